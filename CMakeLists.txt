@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(obspace VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OBSPACE_BUILD_TESTS "Build the test suite" ON)
+option(OBSPACE_BUILD_BENCH "Build the benchmark programs" ON)
+
+# Dependencies: all from Debian packages (scripts/setup.sh installs them).
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+set(OBSPACE_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+# Built-in MJCF models, compiled into the library.
+file(GLOB OBSPACE_MODEL_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.xml)
+set(OBSPACE_EMBEDDED_CC ${PROJECT_BINARY_DIR}/generated/embedded_models.cc)
+add_custom_command(
+  OUTPUT ${OBSPACE_EMBEDDED_CC}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OBSPACE_EMBEDDED_CC} "-DMODEL_FILES=${OBSPACE_MODEL_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_models.cmake
+  DEPENDS ${OBSPACE_MODEL_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_models.cmake
+  COMMENT "Embedding MJCF models"
+  VERBATIM)
+
+file(GLOB_RECURSE OBSPACE_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/*.cc)
+add_library(obspace_lib STATIC ${OBSPACE_LIB_SOURCES} ${OBSPACE_EMBEDDED_CC})
+target_include_directories(obspace_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(obspace_lib PRIVATE ${OBSPACE_WARNINGS})
+target_compile_definitions(obspace_lib PUBLIC OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
+                                         SQLite::SQLite3 Threads::Threads)
+
+add_executable(obspace apps/obspace_main.cc)
+target_compile_options(obspace PRIVATE ${OBSPACE_WARNINGS})
+target_link_libraries(obspace PRIVATE obspace_lib CLI11::CLI11)
+
+if(OBSPACE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OBSPACE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,3 @@
+add_executable(env_bench env_bench.cc)
+target_compile_options(env_bench PRIVATE ${OBSPACE_WARNINGS})
+target_link_libraries(env_bench PRIVATE obspace_lib)

@@ -1,0 +1,152 @@
+#include "obspace/sim/env.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace obspace {
+namespace {
+
+bool AllFinite(const mjtNum* x, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(x[i])) return false;
+  return true;
+}
+
+void CopyOut(const mjtNum* src, int n, std::vector<double>& dst) { dst.assign(src, src + n); }
+
+void CopyIn(const std::vector<double>& src, int n, mjtNum* dst, const char* what) {
+  if (static_cast<int>(src.size()) != n) {
+    throw std::invalid_argument(std::string("EnvState.") + what + " has " +
+                                std::to_string(src.size()) + " entries, the model needs " +
+                                std::to_string(n));
+  }
+  std::memcpy(dst, src.data(), sizeof(mjtNum) * n);
+}
+
+}  // namespace
+
+const char* MujocoWarningName(int warning) {
+  static const char* const kNames[mjNWARNING] = {
+      "mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL", "mjWARN_VGEOMFULL",
+      "mjWARN_BADQPOS", "mjWARN_BADQVEL",     "mjWARN_BADQACC",   "mjWARN_BADCTRL"};
+  return (warning >= 0 && warning < mjNWARNING) ? kNames[warning] : "none";
+}
+
+Env::Env(std::shared_ptr<const TaskModel> task)
+    : task_(std::move(task)), data_(MakeData(&task_->model())) {
+  obs_.assign(task_->default_obs_dim(), 0.0f);
+}
+
+void Env::Observe() { task_->rules().DefaultObservation(model(), *data_, obs_.data()); }
+
+std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
+  if (seed) rng_.Seed(*seed);
+  const mjModel& m = model();
+  mj_resetData(&m, data_.get());
+  task_->rules().ApplyResetNoise(m, *data_, rng_);
+  mj_forward(&m, data_.get());
+  elapsed_steps_ = 0;
+  needs_reset_ = false;
+  Observe();
+  return obs_;
+}
+
+StepResult Env::Step(std::span<const float> action) {
+  if (needs_reset_) throw std::logic_error("Env::Step called before Reset() or after the episode ended");
+  const mjModel& m = model();
+  mjData* d = data_.get();
+  if (static_cast<int>(action.size()) != m.nu) {
+    throw std::invalid_argument("action has " + std::to_string(action.size()) +
+                                " entries, task '" + task_->spec().name + "' needs " +
+                                std::to_string(m.nu));
+  }
+
+  // Gymnasium writes the action to ctrl unclipped; ctrllimited actuators clamp.
+  for (int i = 0; i < m.nu; ++i) d->ctrl[i] = action[i];
+  const double x_before = d->qpos[0];
+  // Zero MuJoCo's warning counters so any warning raised in this step is seen.
+  std::memset(d->warning, 0, sizeof(d->warning));
+  for (int k = 0; k < task_->spec().frame_skip; ++k) mj_step(&m, d);
+  // Gymnasium calls mj_rnePostConstraint here to fill cacc / cfrc_*; the default
+  // observations and rewards never read those fields and it changes no state,
+  // so it is skipped (observation spaces that read them request it).
+  ++elapsed_steps_;
+
+  StepResult r;
+  r.info.x_position = d->qpos[0];
+  r.info.x_velocity = (d->qpos[0] - x_before) / task_->dt();
+
+  int warning = -1;
+  for (int w = 0; w < mjNWARNING && warning < 0; ++w)
+    if (d->warning[w].number > 0) warning = w;
+  if (warning >= 0 || !AllFinite(d->qpos, m.nq) || !AllFinite(d->qvel, m.nv) ||
+      !AllFinite(d->qacc, m.nv)) {
+    // Instability is data: count it, warn, end the episode.
+    ++unstable_count_;
+    spdlog::warn("{}: unstable simulation at step {} ({}); episode ended", task_->spec().name,
+                 elapsed_steps_, warning >= 0 ? MujocoWarningName(warning) : "non-finite state");
+    r.info.unstable = true;
+    r.info.mujoco_warning = warning;
+    r.info.x_velocity = 0.0;
+    r.truncated = true;
+    needs_reset_ = true;
+    Observe();
+    for (float& v : obs_)
+      if (!std::isfinite(v)) v = 0.0f;
+    r.observation = obs_;
+    return r;
+  }
+
+  const StepContext ctx{action, task_->dt()};
+  const StepOutcome out = task_->rules().Evaluate(m, *d, ctx, r.info);
+  r.reward = out.reward;
+  r.terminated = out.terminated;
+  r.truncated = elapsed_steps_ >= task_->spec().max_episode_steps;
+  needs_reset_ = r.terminated || r.truncated;
+  Observe();
+  r.observation = obs_;
+  return r;
+}
+
+EnvState Env::SaveState() const {
+  const mjModel& m = model();
+  const mjData* d = data_.get();
+  EnvState s;
+  CopyOut(d->qpos, m.nq, s.qpos);
+  CopyOut(d->qvel, m.nv, s.qvel);
+  CopyOut(d->act, m.na, s.act);
+  CopyOut(d->qacc_warmstart, m.nv, s.qacc_warmstart);
+  s.time = d->time;
+  s.rng = rng_.state();
+  s.elapsed_steps = elapsed_steps_;
+  s.needs_reset = needs_reset_;
+  s.observation = obs_;
+  return s;
+}
+
+void Env::RestoreState(const EnvState& s) {
+  const mjModel& m = model();
+  mjData* d = data_.get();
+  if (s.observation.size() != obs_.size()) {
+    throw std::invalid_argument("EnvState.observation has " + std::to_string(s.observation.size()) +
+                                " entries, this env observes " + std::to_string(obs_.size()));
+  }
+  mj_resetData(&m, d);
+  CopyIn(s.qpos, m.nq, d->qpos, "qpos");
+  CopyIn(s.qvel, m.nv, d->qvel, "qvel");
+  CopyIn(s.act, m.na, d->act, "act");
+  d->time = s.time;
+  mj_forward(&m, d);
+  // Set the solver warm start after mj_forward so it is exactly the saved one.
+  CopyIn(s.qacc_warmstart, m.nv, d->qacc_warmstart, "qacc_warmstart");
+  rng_.set_state(s.rng);
+  elapsed_steps_ = s.elapsed_steps;
+  needs_reset_ = s.needs_reset;
+  obs_ = s.observation;
+}
+
+}  // namespace obspace

@@ -1,0 +1,85 @@
+// Env: one instance of a task (Gymnasium's MujocoEnv + TimeLimit semantics).
+//
+// The static TaskModel is shared const; the Env owns the dynamic state: mjData,
+// the RNG, the step counter and the observation buffer. Step() does no
+// allocation, name lookup or exception on its normal path.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "obspace/sim/model.h"
+#include "obspace/tasks/registry.h"
+#include "obspace/util/rng.h"
+
+namespace obspace {
+
+// Result of one Env::Step.
+struct StepResult {
+  std::span<const float> observation;  // view of the env's buffer, valid until the next call
+  double reward = 0.0;
+  bool terminated = false;  // the task's own end (unhealthy): do not bootstrap
+  bool truncated = false;   // time limit or instability: bootstrap (or drop, if unstable)
+  StepInfo info;
+};
+
+// Everything that determines the next step, plus the current observation
+// (Cartesian quantities in mjData are from the start of the last substep and
+// cannot be recomputed from qpos/qvel, so the observation is saved as it was).
+struct EnvState {
+  std::vector<double> qpos, qvel, act, qacc_warmstart;
+  double time = 0.0;
+  Rng::State rng{};
+  int64_t elapsed_steps = 0;
+  bool needs_reset = true;
+  std::vector<float> observation;
+};
+
+class Env {
+ public:
+  explicit Env(std::shared_ptr<const TaskModel> task);
+
+  // Starts an episode: mj_resetData, the task's reset noise, mj_forward.
+  // With a seed the RNG is re-seeded (Gymnasium's reset(seed=...)); without,
+  // the stream continues. Returns the first observation.
+  std::span<const float> Reset(std::optional<uint64_t> seed = std::nullopt);
+
+  // Applies `action` (action_dim floats, unclipped; MuJoCo clamps to ctrlrange),
+  // simulates frame_skip substeps, then evaluates reward and termination.
+  // Instability (a MuJoCo warning or a non-finite state) ends the episode with
+  // truncated = true, info.unstable = true and reward 0; it is counted and logged.
+  StepResult Step(std::span<const float> action);
+
+  EnvState SaveState() const;
+  // Restores a state saved from an env of the same task; the next Step is
+  // bit-identical to the one the saved env would have taken.
+  void RestoreState(const EnvState& s);
+
+  const TaskModel& task() const { return *task_; }
+  const mjModel& model() const { return task_->model(); }
+  const mjData& data() const { return *data_; }
+  int obs_dim() const { return static_cast<int>(obs_.size()); }
+  int action_dim() const { return task_->action_dim(); }
+  std::span<const float> observation() const { return obs_; }
+  int64_t elapsed_steps() const { return elapsed_steps_; }
+  int64_t unstable_count() const { return unstable_count_; }
+
+ private:
+  void Observe();
+
+  std::shared_ptr<const TaskModel> task_;
+  DataPtr data_;
+  Rng rng_;
+  std::vector<float> obs_;
+  int64_t elapsed_steps_ = 0;
+  int64_t unstable_count_ = 0;
+  bool needs_reset_ = true;
+};
+
+// Name of a mjtWarning value, e.g. "mjWARN_BADQACC".
+const char* MujocoWarningName(int warning);
+
+}  // namespace obspace

@@ -1,0 +1,26 @@
+#include "obspace/tasks/task.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace obspace {
+
+int RequireId(const mjModel& m, mjtObj type, std::string_view task, const char* name) {
+  const int id = mj_name2id(&m, type, name);
+  if (id < 0) {
+    throw std::runtime_error("task '" + std::string(task) + "' needs " + mju_type2Str(type) +
+                             " '" + name + "' in its model, which has none");
+  }
+  return id;
+}
+
+void RequireJointAt(const mjModel& m, std::string_view task, const char* name, int qposadr) {
+  const int id = RequireId(m, mjOBJ_JOINT, task, name);
+  if (m.jnt_qposadr[id] != qposadr || m.jnt_dofadr[id] != qposadr) {
+    throw std::runtime_error("task '" + std::string(task) + "' needs joint '" + name +
+                             "' at qpos[" + std::to_string(qposadr) + "], found it at qpos[" +
+                             std::to_string(m.jnt_qposadr[id]) + "]");
+  }
+}
+
+}  // namespace obspace

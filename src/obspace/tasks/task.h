@@ -1,0 +1,123 @@
+// Task rules: what turns a MuJoCo model into a Gymnasium-like RL task.
+//
+// A task is a small room (one file per task): its static facts (TaskSpec),
+// its reset noise, reward, termination and default observation (Task).
+// Everything here is const after construction and shared between envs.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "obspace/util/rng.h"
+
+namespace obspace {
+
+// Static facts of a task (the table of ../shared/docs/gym-tasks.md).
+struct TaskSpec {
+  std::string name;            // registry name, e.g. "hopper"
+  std::string gym_id;          // Gymnasium id, e.g. "Hopper-v4" (accepted as alias)
+  std::string model_file;      // built-in MJCF file under models/
+  int frame_skip = 1;          // mj_step calls per env step
+  int max_episode_steps = 1000;  // truncation (TimeLimit) horizon
+};
+
+// One named reward term, e.g. {"ctrl_cost", 0.0012}. Names are static strings.
+struct RewardTerm {
+  const char* name = "";
+  double value = 0.0;
+};
+
+inline constexpr int kMaxRewardTerms = 4;
+
+// The info record of one env step (Gymnasium's info dict, without allocation).
+struct StepInfo {
+  double x_position = 0.0;  // qpos[0] after the step
+  double x_velocity = 0.0;  // (qpos[0] after - qpos[0] before) / dt
+  std::array<RewardTerm, kMaxRewardTerms> reward_terms{};  // signed contributions to reward
+  int num_reward_terms = 0;
+  bool unstable = false;    // MuJoCo warned or the state became non-finite; episode ended
+  int mujoco_warning = -1;  // first mjtWarning raised during the step, -1 if none
+
+  void AddTerm(const char* name, double value) {
+    reward_terms[num_reward_terms++] = RewardTerm{name, value};
+  }
+  // Returns the term's value, or 0 if the task has no such term.
+  double Term(std::string_view name) const {
+    for (int i = 0; i < num_reward_terms; ++i)
+      if (name == reward_terms[i].name) return reward_terms[i].value;
+    return 0.0;
+  }
+};
+
+// What the task needs to know about the step just simulated.
+struct StepContext {
+  std::span<const float> action;  // the action as given (unclipped)
+  double dt = 0.0;                // timestep * frame_skip
+};
+
+// Reward and termination of one step.
+struct StepOutcome {
+  double reward = 0.0;
+  bool terminated = false;
+};
+
+// Task rules. Implementations resolve model ids in their constructor (throwing
+// a clear error when the model lacks something they need) and are const after.
+class Task {
+ public:
+  virtual ~Task() = default;
+
+  // Adds the task's reset noise. `d` holds mj_resetData's state (qpos0, qvel 0).
+  virtual void ApplyResetNoise(const mjModel& m, mjData& d, Rng& rng) const = 0;
+
+  // Computes reward and termination after the frame skip. `info` already has
+  // x_position and x_velocity; the task appends its reward terms.
+  virtual StepOutcome Evaluate(const mjModel& m, const mjData& d, const StepContext& ctx,
+                               StepInfo& info) const = 0;
+
+  // Size of Gym's default observation for this model.
+  virtual int DefaultObservationDim(const mjModel& m) const = 0;
+
+  // Writes Gym's default observation (DefaultObservationDim floats).
+  virtual void DefaultObservation(const mjModel& m, const mjData& d, float* out) const = 0;
+};
+
+// A task definition: the static facts and a factory for the rules.
+struct TaskDefinition {
+  TaskSpec spec;
+  std::unique_ptr<Task> (*make)(const mjModel& m);
+};
+
+// Sum of squares of an action, in double (control costs use the unclipped action).
+inline double SquaredNorm(std::span<const float> a) {
+  double s = 0.0;
+  for (float v : a) s += static_cast<double>(v) * static_cast<double>(v);
+  return s;
+}
+
+// Writes src[0..n) clipped to [-limit, limit] as float.
+inline void WriteClipped(const mjtNum* src, int n, double limit, float* out) {
+  for (int i = 0; i < n; ++i) {
+    const double v = src[i];
+    out[i] = static_cast<float>(v < -limit ? -limit : (v > limit ? limit : v));
+  }
+}
+
+// Writes src[0..n) as float.
+inline void WriteFloats(const mjtNum* src, int n, float* out) {
+  for (int i = 0; i < n; ++i) out[i] = static_cast<float>(src[i]);
+}
+
+// Throws unless joint `name` exists and starts at qpos address `qposadr`
+// (e.g. the planar root joints rootx, rootz, rooty at 0, 1, 2).
+void RequireJointAt(const mjModel& m, std::string_view task, const char* name, int qposadr);
+
+// Resolves a named object id, throwing "task 'x' needs site 'tip' in its model".
+int RequireId(const mjModel& m, mjtObj type, std::string_view task, const char* name);
+
+}  // namespace obspace

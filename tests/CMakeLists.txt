@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per room; each *_test.cc under tests/<room>/ joins its room's binary.
+file(GLOB OBSPACE_TEST_ROOMS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(room ${OBSPACE_TEST_ROOMS})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${room})
+    file(GLOB room_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*_test.cc)
+    if(room_sources)
+      add_executable(${room}_tests ${room_sources})
+      target_compile_options(${room}_tests PRIVATE ${OBSPACE_WARNINGS})
+      target_include_directories(${room}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_link_libraries(${room}_tests PRIVATE obspace_lib GTest::gtest GTest::gtest_main)
+      gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60
+                           PROPERTIES ENVIRONMENT "OBSPACE_BIN=$<TARGET_FILE:obspace>")
+    endif()
+  endif()
+endforeach()
+
+# CLI checks: exit codes and one-line errors of the obspace binary.
+add_test(NAME cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:obspace>
+         ${PROJECT_SOURCE_DIR})
