@@ -19,6 +19,20 @@ namespace {
 
 void LogWarning(const char* msg) { spdlog::warn("MuJoCo: {}", msg); }
 
+// MuJoCo's compiler errors span several lines; errors here are one line.
+std::string OneLine(const char* text) {
+  if (!text[0]) return "unknown MuJoCo error";
+  std::string out;
+  for (const char* p = text; *p; ++p) {
+    if (*p == '\n') {
+      if (p[1]) out += "; ";
+    } else {
+      out += *p;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void InstallMujocoHandlers() {
@@ -40,7 +54,7 @@ ModelPtr LoadModelFromFile(const std::string& path) {
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (m == nullptr) {
     throw std::runtime_error("cannot load MJCF model '" + path + "': " +
-                             (error[0] ? std::string(error) : std::string("unknown MuJoCo error")));
+                             OneLine(error));
   }
   return ModelPtr(m, MjModelDeleter{});
 }
@@ -61,7 +75,7 @@ ModelPtr LoadModelFromString(std::string_view xml, std::string_view name) {
   mj_deleteVFS(vfs.get());
   if (m == nullptr) {
     throw std::runtime_error("cannot load MJCF model '" + fname + "': " +
-                             (error[0] ? std::string(error) : std::string("unknown MuJoCo error")));
+                             OneLine(error));
   }
   return ModelPtr(m, MjModelDeleter{});
 }

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian package obspace needs (only what is missing), builds
+# obspace in build/ (Release), and runs the main job on a small default.
+#   scripts/setup.sh            install + build + main job
+#   scripts/setup.sh --no-run   install + build only (used by scripts/test.sh)
+# Idempotent: a second run installs nothing and rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libmujoco-dev libqhull-dev            # MuJoCo 2.2.2 (its CMake package needs qhull headers)
+  libtorch-dev                          # LibTorch (CPU) for the SAC learner
+  libopenblas-dev libopenblas0          # fast BLAS (the reference BLAS is 15-30x slower)
+  libgoogle-perftools-dev               # tcmalloc
+  libyaml-cpp-dev libcli11-dev libsqlite3-dev libspdlog-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    SUDO=sudo
+  fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
+fi
+
+JOBS=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j "$JOBS"
+
+if [ "${1:-}" != "--no-run" ]; then
+  ./build/obspace rollout --episodes 5
+fi
