@@ -7,6 +7,8 @@
 #include <exception>
 #include <string>
 
+#include "obspace/obs/space.h"
+#include "obspace/sim/env.h"
 #include "obspace/sim/model.h"
 #include "obspace/sim/rollout.h"
 #include "obspace/tasks/registry.h"
@@ -54,6 +56,73 @@ int CmdRollout(const std::string& task, const std::string& model, int episodes, 
   return 0;
 }
 
+// --space text or --space-file YAML, plus --history.
+obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file, int history) {
+  obspace::SpaceSpec spec = file.empty() ? obspace::ParseSpaceSpec(text) : obspace::LoadSpaceSpecFile(file);
+  if (history > 0) spec.history = history;
+  return spec;
+}
+
+int CmdChannels(const std::string& task) {
+  const auto tm = TaskModel::Load(task);
+  const obspace::ObsModelInfo info = obspace::ObsModelInfo::Resolve(tm->model(), &tm->rules());
+  fmt::print("channels on {} ({}):\n", tm->spec().name, tm->spec().gym_id);
+  fmt::print("{:<14} {:<12} {:<16} {:>4} {:<8} {:<12} {}\n", "name", "paper", "group", "dims",
+             "hardware", "stage", "labels");
+  const obspace::ChannelOptions opt;
+  for (const obspace::ChannelDef& c : obspace::Channels()) {
+    const int n = c.dim(tm->model(), info, opt);
+    std::vector<std::string> labels;
+    c.labels(tm->model(), info, opt, labels);
+    std::string joined;
+    for (const std::string& l : labels) joined += (joined.empty() ? "" : " ") + l;
+    fmt::print("{:<14} {:<12} {:<16} {:>4} {:<8} {:<12} {}\n", c.name, c.paper, obspace::GroupName(c.group),
+               n, c.hardware ? "yes" : "no", obspace::StageName(c.stage), n ? joined : "(not on this model)");
+  }
+  fmt::print("\npresets:\n");
+  for (const obspace::Preset& p : obspace::Presets()) {
+    std::string chans;
+    for (const char* c : p.channels) chans += (chans.empty() ? "" : ",") + std::string(c);
+    fmt::print("  {:<8} {:<40} {}\n", p.name, chans, p.description);
+  }
+  return 0;
+}
+
+int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollout, uint64_t seed) {
+  if (rollout < 0) throw std::invalid_argument(fmt::format("--rollout={} must be >= 0", rollout));
+  const auto tm = TaskModel::Load(task);
+  const auto space = obspace::ObservationSpace::Build(*tm, spec);
+  fmt::print("space '{}' on {}: {} dims ({} per frame, history {}), stage {}\n", space->spec().ToString(),
+             tm->spec().name, space->dim(), space->base_dim(), space->history(),
+             obspace::StageName(space->stage()));
+  fmt::print("{:<16} {:>4} {:>7} {:>5}  {}\n", "channel", "lag", "offset", "size", "labels");
+  for (const obspace::ChannelSlice& s : space->layout()) {
+    std::string joined;
+    for (const std::string& l : s.labels) joined += (joined.empty() ? "" : " ") + l;
+    fmt::print("{:<16} {:>4} {:>7} {:>5}  {}\n", s.channel, s.lag, s.offset, s.size, joined);
+  }
+  if (rollout > 0) {
+    obspace::Env env(tm, space);
+    obspace::Rng rng(seed ^ 0xA5A5A5A5ULL);
+    std::vector<float> action(env.action_dim());
+    std::span<const float> obs = env.Reset(seed);
+    for (int t = 0; t <= rollout; ++t) {
+      std::string row;
+      for (float v : obs) row += fmt::format(" {:9.4f}", v);
+      fmt::print("o[{}]{}\n", t, row);
+      if (t == rollout) break;
+      for (float& a : action) a = static_cast<float>(rng.Uniform(-1.0, 1.0));
+      const obspace::StepResult r = env.Step(action);
+      obs = r.observation;
+      if (r.terminated || r.truncated) {
+        fmt::print("episode ended at step {}\n", t + 1);
+        break;
+      }
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,6 +142,22 @@ int main(int argc, char** argv) {
   rollout->add_option("--episodes", episodes, "Episodes per task")->capture_default_str();
   rollout->add_option("--seed", seed, "Seed of the first episode")->capture_default_str();
 
+  auto* channels = app.add_subcommand("channels", "Print the channel table on a task, and the presets");
+  std::string ch_task = "hopper";
+  channels->add_option("--task", ch_task, "Task name or Gymnasium id")->capture_default_str();
+
+  auto* space_cmd = app.add_subcommand("space", "Print an observation space's layout (and observations)");
+  std::string sp_task = "hopper", sp_text = "ours", sp_file;
+  int sp_history = 0, sp_rollout = 0;
+  uint64_t sp_seed = 0;
+  space_cmd->add_option("--task", sp_task, "Task name or Gymnasium id")->capture_default_str();
+  space_cmd->add_option("--space", sp_text, "Preset (rs, gc, mc, oai, rs+c, rs+cp, ours, ours+x) or channel list")
+      ->capture_default_str();
+  space_cmd->add_option("--space-file", sp_file, "YAML file with a space (overrides --space)");
+  space_cmd->add_option("--history", sp_history, "History length N (o_t..o_{t-N+1}, a_{t-1}..)");
+  space_cmd->add_option("--rollout", sp_rollout, "Print this many observations of a random rollout");
+  space_cmd->add_option("--seed", sp_seed, "Seed of the rollout")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -82,6 +167,11 @@ int main(int argc, char** argv) {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
     if (*rollout) return CmdRollout(task, model, episodes, seed);
+    if (*channels) return CmdChannels(ch_task);
+    if (*space_cmd) {
+      if (sp_history < 0) throw std::invalid_argument(fmt::format("--history={} must be >= 1", sp_history));
+      return CmdSpace(sp_task, ResolveSpace(sp_text, sp_file, sp_history), sp_rollout, sp_seed);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "obspace: error: %s\n", e.what());
     return 1;

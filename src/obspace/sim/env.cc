@@ -36,22 +36,31 @@ const char* MujocoWarningName(int warning) {
   return (warning >= 0 && warning < mjNWARNING) ? kNames[warning] : "none";
 }
 
-Env::Env(std::shared_ptr<const TaskModel> task)
-    : task_(std::move(task)), data_(MakeData(&task_->model())) {
-  obs_.assign(task_->default_obs_dim(), 0.0f);
+Env::Env(std::shared_ptr<const TaskModel> task, std::shared_ptr<const ObservationSpace> space)
+    : task_(std::move(task)),
+      space_(space ? std::move(space) : ObservationSpace::Build(*task_, ParseSpaceSpec("oai"))),
+      data_(MakeData(&task_->model())) {
+  if (space_->info().task != &task_->rules()) {
+    throw std::invalid_argument("observation space was built for another task model than '" +
+                                task_->spec().name + "'");
+  }
+  space_->InitRuntime(obs_rt_);
+  obs_.assign(space_->dim(), 0.0f);
 }
 
-void Env::Observe() { task_->rules().DefaultObservation(model(), *data_, obs_.data()); }
-
 std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
-  if (seed) rng_.Seed(*seed);
+  if (seed) {
+    rng_.Seed(*seed);
+    obs_rt_.noise_rng.Seed(*seed ^ 0x6E6F697365ULL);  // the noise probe's own stream
+  }
   const mjModel& m = model();
   mj_resetData(&m, data_.get());
   task_->rules().ApplyResetNoise(m, *data_, rng_);
   mj_forward(&m, data_.get());
   elapsed_steps_ = 0;
   needs_reset_ = false;
-  Observe();
+  space_->Refresh(m, *data_);
+  space_->Reset(m, *data_, obs_rt_, obs_);
   return obs_;
 }
 
@@ -71,9 +80,9 @@ StepResult Env::Step(std::span<const float> action) {
   // Zero MuJoCo's warning counters so any warning raised in this step is seen.
   std::memset(d->warning, 0, sizeof(d->warning));
   for (int k = 0; k < task_->spec().frame_skip; ++k) mj_step(&m, d);
-  // Gymnasium calls mj_rnePostConstraint here to fill cacc / cfrc_*; the default
-  // observations and rewards never read those fields and it changes no state,
-  // so it is skipped (observation spaces that read them request it).
+  // Gymnasium calls mj_rnePostConstraint here to fill cacc / cfrc_*; rewards
+  // never read those fields and it changes no state, so only observation
+  // spaces with acceleration channels run it (ObservationSpace::Refresh).
   ++elapsed_steps_;
 
   StepResult r;
@@ -94,7 +103,7 @@ StepResult Env::Step(std::span<const float> action) {
     r.info.x_velocity = 0.0;
     r.truncated = true;
     needs_reset_ = true;
-    Observe();
+    space_->Observe(m, *d, obs_rt_, action, obs_);
     for (float& v : obs_)
       if (!std::isfinite(v)) v = 0.0f;
     r.observation = obs_;
@@ -107,7 +116,10 @@ StepResult Env::Step(std::span<const float> action) {
   r.terminated = out.terminated;
   r.truncated = elapsed_steps_ >= task_->spec().max_episode_steps;
   needs_reset_ = r.terminated || r.truncated;
-  Observe();
+  // Rewards read mjData as Gymnasium does; the observation then refreshes what
+  // its channels need (docs/observations.md).
+  space_->Refresh(m, *d);
+  space_->Observe(m, *d, obs_rt_, action, obs_);
   r.observation = obs_;
   return r;
 }
@@ -125,13 +137,18 @@ EnvState Env::SaveState() const {
   s.elapsed_steps = elapsed_steps_;
   s.needs_reset = needs_reset_;
   s.observation = obs_;
+  s.prev_action = obs_rt_.prev_action;
+  s.contact_count = obs_rt_.contact_count;
+  s.frame = obs_rt_.frame;
+  s.noise_rng = obs_rt_.noise_rng.state();
   return s;
 }
 
 void Env::RestoreState(const EnvState& s) {
   const mjModel& m = model();
   mjData* d = data_.get();
-  if (s.observation.size() != obs_.size()) {
+  if (s.observation.size() != obs_.size() || s.prev_action.size() != obs_rt_.prev_action.size() ||
+      s.contact_count.size() != obs_rt_.contact_count.size()) {
     throw std::invalid_argument("EnvState.observation has " + std::to_string(s.observation.size()) +
                                 " entries, this env observes " + std::to_string(obs_.size()));
   }
@@ -141,12 +158,17 @@ void Env::RestoreState(const EnvState& s) {
   CopyIn(s.act, m.na, d->act, "act");
   d->time = s.time;
   mj_forward(&m, d);
+  space_->Refresh(m, *d);
   // Set the solver warm start after mj_forward so it is exactly the saved one.
   CopyIn(s.qacc_warmstart, m.nv, d->qacc_warmstart, "qacc_warmstart");
   rng_.set_state(s.rng);
   elapsed_steps_ = s.elapsed_steps;
   needs_reset_ = s.needs_reset;
   obs_ = s.observation;
+  obs_rt_.prev_action = s.prev_action;
+  obs_rt_.contact_count = s.contact_count;
+  obs_rt_.frame = s.frame;
+  obs_rt_.noise_rng.set_state(s.noise_rng);
 }
 
 }  // namespace obspace

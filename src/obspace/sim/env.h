@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "obspace/obs/space.h"
 #include "obspace/sim/model.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
@@ -35,12 +36,18 @@ struct EnvState {
   Rng::State rng{};
   int64_t elapsed_steps = 0;
   bool needs_reset = true;
-  std::vector<float> observation;
+  std::vector<float> observation;  // includes the history frames
+  // Observation runtime: previous action, contact counts, frame, noise stream.
+  std::vector<float> prev_action, contact_count;
+  int64_t frame = 0;
+  Rng::State noise_rng{};
 };
 
 class Env {
  public:
-  explicit Env(std::shared_ptr<const TaskModel> task);
+  // An env observing `space` (built on the same task); null = Gym's default (OAI).
+  explicit Env(std::shared_ptr<const TaskModel> task,
+               std::shared_ptr<const ObservationSpace> space = nullptr);
 
   // Starts an episode: mj_resetData, the task's reset noise, mj_forward.
   // With a seed the RNG is re-seeded (Gymnasium's reset(seed=...)); without,
@@ -61,6 +68,7 @@ class Env {
   const TaskModel& task() const { return *task_; }
   const mjModel& model() const { return task_->model(); }
   const mjData& data() const { return *data_; }
+  const ObservationSpace& space() const { return *space_; }
   int obs_dim() const { return static_cast<int>(obs_.size()); }
   int action_dim() const { return task_->action_dim(); }
   std::span<const float> observation() const { return obs_; }
@@ -68,11 +76,11 @@ class Env {
   int64_t unstable_count() const { return unstable_count_; }
 
  private:
-  void Observe();
-
   std::shared_ptr<const TaskModel> task_;
+  std::shared_ptr<const ObservationSpace> space_;
   DataPtr data_;
   Rng rng_;
+  ObsRuntime obs_rt_;
   std::vector<float> obs_;
   int64_t elapsed_steps_ = 0;
   int64_t unstable_count_ = 0;

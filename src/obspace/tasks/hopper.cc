@@ -39,6 +39,10 @@ class Hopper final : public Task {
     return out;
   }
 
+  std::vector<std::string> DefaultObservationLabels(const mjModel& m) const override {
+    return PlanarObservationLabels(m);
+  }
+
   int DefaultObservationDim(const mjModel& m) const override { return m.nq - 1 + m.nv; }
 
   void DefaultObservation(const mjModel& m, const mjData& d, float* out) const override {

@@ -19,6 +19,11 @@ constexpr double kAliveBonus = 10.0;
 constexpr double kClip = 10.0;
 constexpr double kResetNoise = 0.1;
 
+std::string JointName(const mjModel& m, int dof) {
+  const char* n = mj_id2name(&m, mjOBJ_JOINT, m.dof_jntid[dof]);
+  return n ? n : std::to_string(dof);
+}
+
 class InvertedDoublePendulum final : public Task {
  public:
   explicit InvertedDoublePendulum(const mjModel& m)
@@ -46,6 +51,15 @@ class InvertedDoublePendulum final : public Task {
     StepOutcome out;
     out.reward = kAliveBonus - dist_penalty - vel_penalty;
     out.terminated = y <= 1.0;
+    return out;
+  }
+
+  std::vector<std::string> DefaultObservationLabels(const mjModel& m) const override {
+    std::vector<std::string> out = {"qpos[slider]"};
+    for (int i = 1; i < m.nq; ++i) out.push_back("sin(qpos[" + JointName(m, i) + "])");
+    for (int i = 1; i < m.nq; ++i) out.push_back("cos(qpos[" + JointName(m, i) + "])");
+    AppendDofLabels(m, "qvel", 0, out);
+    AppendDofLabels(m, "qfrc_constraint", 0, out);
     return out;
   }
 

@@ -27,6 +27,14 @@ void PlanarObservation(const mjModel& m, const mjData& d, double vel_clip, float
   }
 }
 
+std::vector<std::string> PlanarObservationLabels(const mjModel& m) {
+  std::vector<std::string> out;
+  // Planar models have one qpos per dof, so qpos labels follow the dof order.
+  AppendDofLabels(m, "qpos", 1, out);
+  AppendDofLabels(m, "qvel", 0, out);
+  return out;
+}
+
 void AddUniformNoise(const mjModel& m, mjData& d, Rng& rng, double scale) {
   for (int i = 0; i < m.nq; ++i) d.qpos[i] += rng.Uniform(-scale, scale);
   for (int i = 0; i < m.nv; ++i) d.qvel[i] += rng.Uniform(-scale, scale);

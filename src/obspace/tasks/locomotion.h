@@ -18,6 +18,9 @@ double ForwardCtrlReward(const StepContext& ctx, double forward_weight, double c
 // [-vel_clip, vel_clip] when vel_clip > 0).
 void PlanarObservation(const mjModel& m, const mjData& d, double vel_clip, float* out);
 
+// Labels of PlanarObservation: qpos[<joint>] for qpos[1:], then qvel[<joint>].
+std::vector<std::string> PlanarObservationLabels(const mjModel& m);
+
 // Adds U(-scale, scale) to every qpos and qvel entry (qpos draws first, as Gym).
 void AddUniformNoise(const mjModel& m, mjData& d, Rng& rng, double scale);
 

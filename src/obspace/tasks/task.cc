@@ -14,6 +14,14 @@ int RequireId(const mjModel& m, mjtObj type, std::string_view task, const char* 
   return id;
 }
 
+void AppendDofLabels(const mjModel& m, const char* prefix, int first_dof,
+                     std::vector<std::string>& out) {
+  for (int v = first_dof; v < m.nv; ++v) {
+    const char* n = mj_id2name(&m, mjOBJ_JOINT, m.dof_jntid[v]);
+    out.push_back(std::string(prefix) + "[" + (n ? n : std::to_string(v)) + "]");
+  }
+}
+
 void RequireJointAt(const mjModel& m, std::string_view task, const char* name, int qposadr) {
   const int id = RequireId(m, mjOBJ_JOINT, task, name);
   if (m.jnt_qposadr[id] != qposadr || m.jnt_dofadr[id] != qposadr) {

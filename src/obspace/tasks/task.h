@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "obspace/util/rng.h"
 
@@ -85,6 +86,9 @@ class Task {
 
   // Writes Gym's default observation (DefaultObservationDim floats).
   virtual void DefaultObservation(const mjModel& m, const mjData& d, float* out) const = 0;
+
+  // One label per element of the default observation, e.g. "qpos[rootz]".
+  virtual std::vector<std::string> DefaultObservationLabels(const mjModel& m) const = 0;
 };
 
 // A task definition: the static facts and a factory for the rules.
@@ -116,6 +120,9 @@ inline void WriteFloats(const mjtNum* src, int n, float* out) {
 // Throws unless joint `name` exists and starts at qpos address `qposadr`
 // (e.g. the planar root joints rootx, rootz, rooty at 0, 1, 2).
 void RequireJointAt(const mjModel& m, std::string_view task, const char* name, int qposadr);
+
+// "prefix[name]" for every joint dof in [first_dof, m.nv), used by default-observation labels.
+void AppendDofLabels(const mjModel& m, const char* prefix, int first_dof, std::vector<std::string>& out);
 
 // Resolves a named object id, throwing "task 'x' needs site 'tip' in its model".
 int RequireId(const mjModel& m, mjtObj type, std::string_view task, const char* name);

@@ -1,0 +1,115 @@
+// Observation channels: one declarative table, one compute function per row.
+//
+// A channel is a named, model-derived quantity (the paper's Table 2 and more).
+// Its row says what it is (name, the paper's term, semantic group), how big it
+// is on a given model, how each dimension is labelled, which MuJoCo stage it
+// needs, whether real hardware measures it without state estimation, and its
+// nominal bounds. Presets, search groups, docs and legends derive from this
+// table; nothing lists channels twice.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "obspace/util/rng.h"
+
+namespace obspace {
+
+class Task;
+
+// Semantic groups (the search of Algorithm 1 adds whole groups).
+enum class ChannelGroup {
+  kJoint,           // encoders and generalized coordinates
+  kImu,             // root orientation, rate, linear acceleration
+  kRootPosition,    // C_1 and its height
+  kRootVelocity,    // C_1 dot
+  kCartesian,       // per-body COM positions, velocities, orientations
+  kContact,         // contact flags
+  kPreviousAction,  // a_{t-1}
+  kProbe,           // the paper's "malicious" candidates (x, t, frame, noise, ...)
+  kDefault,         // Gym's default observation (OAI)
+};
+
+// What must be fresh in mjData before the channel is read (see docs/observations.md).
+enum class ChannelStage {
+  kState,         // qpos / qvel / time / sensors / env counters only
+  kPosition,      // body poses: refreshed with mj_kinematics + mj_comPos
+  kVelocity,      // body velocities: additionally mj_comVel
+  kAcceleration,  // body accelerations: additionally mj_rnePostConstraint
+};
+
+const char* GroupName(ChannelGroup g);
+const char* StageName(ChannelStage s);
+
+// Model facts every channel may need, resolved once per model (names -> ids).
+struct ObsModelInfo {
+  int root_body = -1;            // first body below the world that carries joints
+  int root_x_qpos = -1;          // qpos index of the root's horizontal x, -1 if none
+  int imu_site = -1;             // site "imu" if the model has one, else -1 (root body frame)
+  std::vector<int> root_joints;  // joints of the root body
+  std::vector<int> joints;       // hinge / slide joints below the root (q_jt)
+  std::vector<int> q_index;      // qpos indices of q = [q_root without x, q_jt]
+  std::vector<int> bodies;       // all bodies but the world (C_1..N); bodies[0] is the root
+  std::vector<int> touch;        // touch sensor ids (the paper's contact sites)
+  const Task* task = nullptr;    // task rules (for the OAI channel); may be null
+
+  // Resolves everything from a model. `task` may be null (no OAI channel).
+  static ObsModelInfo Resolve(const mjModel& m, const Task* task);
+};
+
+// Per-channel options given by the user (YAML or CLI).
+struct ChannelOptions {
+  int dim = 0;                  // size for sized probes (noise); 0 = the channel's default
+  double contact_threshold = 0.0;  // touch force (N) above which a contact flag is on
+};
+
+// Dynamic, per-env inputs of the channels that are not in mjData.
+struct ObsRuntime {
+  std::vector<float> prev_action;    // a_{t-1}; zero at episode start
+  std::vector<float> contact_count;  // cumulative contact flags this episode
+  int64_t frame = 0;                 // env steps since reset
+  Rng noise_rng;                     // stream of the noise probe
+};
+
+// Everything a compute function reads.
+struct ChannelInput {
+  const mjModel& m;
+  const mjData& d;
+  const ObsModelInfo& info;
+  const ChannelOptions& opt;
+  ObsRuntime& rt;
+};
+
+// One row of the channel table.
+struct ChannelDef {
+  const char* name;         // identifier used in configs, e.g. "q_jt_dot"
+  const char* paper;        // the paper's term, e.g. "q_jt dot"
+  const char* description;  // one line for `obspace channels` and docs
+  ChannelGroup group;
+  ChannelStage stage;
+  bool hardware;            // measurable on a real robot without state estimation
+  double lo, hi;            // nominal bounds of every dimension
+  int (*dim)(const mjModel& m, const ObsModelInfo& info, const ChannelOptions& opt);
+  void (*labels)(const mjModel& m, const ObsModelInfo& info, const ChannelOptions& opt,
+                 std::vector<std::string>& out);
+  void (*compute)(const ChannelInput& in, float* out);
+};
+
+// The channel table.
+std::span<const ChannelDef> Channels();
+
+// Finds a channel by name; nullptr if none.
+const ChannelDef* FindChannel(std::string_view name);
+
+// Comma-separated names of the channels with at least one dimension on this model.
+std::string ChannelNameList(const mjModel& m, const ObsModelInfo& info);
+
+// Euler angles (roll about x, pitch about y, yaw about z; R = Rz * Ry * Rx) of a
+// row-major 3x3 rotation matrix.
+void MatToEuler(const mjtNum* mat, double* rpy);
+
+}  // namespace obspace

@@ -1,0 +1,333 @@
+// The channel table and the compute function of every row.
+//
+// Conventions (see docs/observations.md):
+// - every global position has the root's x subtracted (the paper's rule);
+// - "root frame" quantities use the site "imu" when the model has one, else the
+//   root body frame;
+// - velocities/accelerations come from mj_objectVelocity / mj_objectAcceleration
+//   (what MuJoCo's gyro / velocimeter / accelerometer sensors compute), so the
+//   accelerometer reads +g up at rest and 0 in free fall.
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "obspace/obs/channel.h"
+#include "obspace/tasks/task.h"
+
+namespace obspace {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr const char* kXyz[3] = {"x", "y", "z"};
+constexpr const char* kRpy[3] = {"roll", "pitch", "yaw"};
+constexpr const char* kMat[9] = {"xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"};
+
+std::string ObjName(const mjModel& m, mjtObj type, int id) {
+  const char* n = mj_id2name(&m, type, id);
+  return (n && n[0]) ? std::string(n) : std::string(mju_type2Str(type)) + std::to_string(id);
+}
+
+// Root frame object for IMU-like channels.
+mjtObj RootObjType(const ObsModelInfo& info) { return info.imu_site >= 0 ? mjOBJ_SITE : mjOBJ_XBODY; }
+int RootObjId(const ObsModelInfo& info) { return info.imu_site >= 0 ? info.imu_site : info.root_body; }
+
+double RootX(const ChannelInput& in) { return in.d.xpos[3 * in.info.root_body]; }
+
+// ---- dimensions ------------------------------------------------------------
+int DimJoints(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { return static_cast<int>(i.joints.size()); }
+int DimQ(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { return static_cast<int>(i.q_index.size()); }
+int DimNv(const mjModel& m, const ObsModelInfo&, const ChannelOptions&) { return m.nv; }
+int DimNu(const mjModel& m, const ObsModelInfo&, const ChannelOptions&) { return m.nu; }
+int Dim1(const mjModel&, const ObsModelInfo&, const ChannelOptions&) { return 1; }
+int Dim2(const mjModel&, const ObsModelInfo&, const ChannelOptions&) { return 2; }
+int Dim3(const mjModel&, const ObsModelInfo&, const ChannelOptions&) { return 3; }
+int DimBodies3(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { return 3 * static_cast<int>(i.bodies.size()); }
+int DimBodies9(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { return 9 * static_cast<int>(i.bodies.size()); }
+int DimTouch(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { return static_cast<int>(i.touch.size()); }
+int DimNoise(const mjModel&, const ObsModelInfo&, const ChannelOptions& o) { return o.dim > 0 ? o.dim : 1; }
+int DimOai(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&) {
+  return i.task ? i.task->DefaultObservationDim(m) : 0;
+}
+
+// ---- labels ----------------------------------------------------------------
+using Labels = std::vector<std::string>;
+
+void LabelJoints(const char* ch, const mjModel& m, const std::vector<int>& joints, Labels& out) {
+  for (int j : joints) out.push_back(std::string(ch) + "[" + ObjName(m, mjOBJ_JOINT, j) + "]");
+}
+void LabQJt(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabelJoints("q_jt", m, i.joints, out); }
+void LabQJtDot(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabelJoints("q_jt_dot", m, i.joints, out); }
+void LabQ(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) {
+  for (int a : i.q_index) {
+    for (int j = 0; j < m.njnt; ++j) {
+      const int nq = m.jnt_type[j] == mjJNT_FREE ? 7 : (m.jnt_type[j] == mjJNT_BALL ? 4 : 1);
+      if (a >= m.jnt_qposadr[j] && a < m.jnt_qposadr[j] + nq) {
+        std::string n = "q[" + ObjName(m, mjOBJ_JOINT, j);
+        if (nq > 1) n.append(".").append(std::to_string(a - m.jnt_qposadr[j]));
+        out.push_back(n + "]");
+      }
+    }
+  }
+}
+void LabQDot(const mjModel& m, const ObsModelInfo&, const ChannelOptions&, Labels& out) {
+  for (int v = 0; v < m.nv; ++v) {
+    const int j = m.dof_jntid[v];
+    std::string n = "q_dot[" + ObjName(m, mjOBJ_JOINT, j);
+    if (m.jnt_type[j] == mjJNT_FREE || m.jnt_type[j] == mjJNT_BALL) n.append(".").append(std::to_string(v - m.jnt_dofadr[j]));
+    out.push_back(n + "]");
+  }
+}
+void LabVec(const char* ch, const char* const* comp, int n, Labels& out) {
+  for (int k = 0; k < n; ++k) out.push_back(std::string(ch) + "." + comp[k]);
+}
+void LabTheta(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { LabVec("theta", kRpy, 3, out); }
+void LabThetaDot(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { LabVec("theta_dot", kXyz, 3, out); }
+void LabC1Ddot(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { LabVec("C_1_ddot", kXyz, 3, out); }
+void LabC1(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { out = {"C_1.y", "C_1.z"}; }
+void LabZ(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { out = {"z"}; }
+void LabX(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { out = {"x"}; }
+void LabC1Dot(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { LabVec("C_1_dot", kXyz, 3, out); }
+void LabBodies(const char* ch, const char* const* comp, int n, const mjModel& m, const ObsModelInfo& i, Labels& out) {
+  for (int b : i.bodies)
+    for (int k = 0; k < n; ++k) out.push_back(std::string(ch) + "[" + ObjName(m, mjOBJ_BODY, b) + "]." + comp[k]);
+}
+void LabCi(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabBodies("C_i", kXyz, 3, m, i, out); }
+void LabCiDot(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabBodies("C_i_dot", kXyz, 3, m, i, out); }
+void LabWi(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabBodies("w_i", kXyz, 3, m, i, out); }
+void LabRi(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabBodies("r_i", kRpy, 3, m, i, out); }
+void LabRmat(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabBodies("R_i", kMat, 9, m, i, out); }
+void LabTouch(const char* ch, const mjModel& m, const ObsModelInfo& i, Labels& out) {
+  for (int s : i.touch) out.push_back(std::string(ch) + "[" + ObjName(m, mjOBJ_SITE, m.sensor_objid[s]) + "]");
+}
+void LabContact(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabTouch("c_i", m, i, out); }
+void LabContactCount(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) { LabTouch("sum_c_i", m, i, out); }
+void LabPrevAction(const mjModel& m, const ObsModelInfo&, const ChannelOptions&, Labels& out) {
+  for (int a = 0; a < m.nu; ++a) out.push_back("a_prev[" + ObjName(m, mjOBJ_ACTUATOR, a) + "]");
+}
+void LabT(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { out = {"t"}; }
+void LabFrame(const mjModel&, const ObsModelInfo&, const ChannelOptions&, Labels& out) { out = {"frame"}; }
+void LabNoise(const mjModel& m, const ObsModelInfo& i, const ChannelOptions& o, Labels& out) {
+  const int n = DimNoise(m, i, o);
+  for (int k = 0; k < n; ++k) out.push_back("noise[" + std::to_string(k) + "]");
+}
+void LabOai(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) {
+  if (i.task) out = i.task->DefaultObservationLabels(m);
+}
+
+// ---- compute ---------------------------------------------------------------
+void F(double v, float* out) { *out = static_cast<float>(v); }
+
+void CompQJt(const ChannelInput& in, float* out) {
+  for (int j : in.info.joints) F(in.d.qpos[in.m.jnt_qposadr[j]], out++);
+}
+void CompQJtDot(const ChannelInput& in, float* out) {
+  for (int j : in.info.joints) F(in.d.qvel[in.m.jnt_dofadr[j]], out++);
+}
+void CompQ(const ChannelInput& in, float* out) {
+  for (int a : in.info.q_index) F(in.d.qpos[a], out++);
+}
+void CompQDot(const ChannelInput& in, float* out) {
+  for (int v = 0; v < in.m.nv; ++v) F(in.d.qvel[v], out++);
+}
+const mjtNum* RootMat(const ChannelInput& in) {
+  return in.info.imu_site >= 0 ? in.d.site_xmat + 9 * in.info.imu_site : in.d.xmat + 9 * in.info.root_body;
+}
+void CompTheta(const ChannelInput& in, float* out) {
+  double rpy[3];
+  MatToEuler(RootMat(in), rpy);
+  for (double v : rpy) F(v, out++);
+}
+void CompThetaDot(const ChannelInput& in, float* out) {
+  mjtNum v[6];  // [angular; linear] in the root frame: a gyro
+  mj_objectVelocity(&in.m, &in.d, RootObjType(in.info), RootObjId(in.info), v, 1);
+  for (int k = 0; k < 3; ++k) F(v[k], out++);
+}
+void CompC1Ddot(const ChannelInput& in, float* out) {
+  mjtNum a[6];  // [angular; linear] in the root frame: an accelerometer (+g up at rest)
+  mj_objectAcceleration(&in.m, &in.d, RootObjType(in.info), RootObjId(in.info), a, 1);
+  for (int k = 3; k < 6; ++k) F(a[k], out++);
+}
+void CompC1(const ChannelInput& in, float* out) {
+  const mjtNum* p = in.d.xpos + 3 * in.info.root_body;
+  F(p[1], out);
+  F(p[2], out + 1);
+}
+void CompZ(const ChannelInput& in, float* out) { F(in.d.xpos[3 * in.info.root_body + 2], out); }
+void CompX(const ChannelInput& in, float* out) { F(RootX(in), out); }
+void CompC1Dot(const ChannelInput& in, float* out) {
+  mjtNum v[6];  // world-frame velocity of the root body frame
+  mj_objectVelocity(&in.m, &in.d, mjOBJ_XBODY, in.info.root_body, v, 0);
+  for (int k = 3; k < 6; ++k) F(v[k], out++);
+}
+void CompCi(const ChannelInput& in, float* out) {
+  const double x0 = RootX(in);
+  for (int b : in.info.bodies) {
+    const mjtNum* p = in.d.xipos + 3 * b;
+    F(p[0] - x0, out++);
+    F(p[1], out++);
+    F(p[2], out++);
+  }
+}
+void BodyComVel(const ChannelInput& in, int first, float* out) {
+  mjtNum v[6];  // [angular; linear] at the body COM, world orientation
+  for (int b : in.info.bodies) {
+    mj_objectVelocity(&in.m, &in.d, mjOBJ_BODY, b, v, 0);
+    for (int k = first; k < first + 3; ++k) F(v[k], out++);
+  }
+}
+void CompCiDot(const ChannelInput& in, float* out) { BodyComVel(in, 3, out); }
+void CompWi(const ChannelInput& in, float* out) { BodyComVel(in, 0, out); }
+void CompRi(const ChannelInput& in, float* out) {
+  double rpy[3];
+  for (int b : in.info.bodies) {
+    MatToEuler(in.d.xmat + 9 * b, rpy);
+    for (double v : rpy) F(v, out++);
+  }
+}
+void CompRmat(const ChannelInput& in, float* out) {
+  for (int b : in.info.bodies)
+    for (int k = 0; k < 9; ++k) F(in.d.xmat[9 * b + k], out++);
+}
+void CompContact(const ChannelInput& in, float* out) {
+  for (int s : in.info.touch) *out++ = in.d.sensordata[in.m.sensor_adr[s]] > in.opt.contact_threshold ? 1.0f : 0.0f;
+}
+void CompContactCount(const ChannelInput& in, float* out) {
+  for (float c : in.rt.contact_count) *out++ = c;
+}
+void CompPrevAction(const ChannelInput& in, float* out) {
+  for (float a : in.rt.prev_action) *out++ = a;
+}
+void CompT(const ChannelInput& in, float* out) { F(in.d.time, out); }
+void CompFrame(const ChannelInput& in, float* out) { F(static_cast<double>(in.rt.frame), out); }
+void CompNoise(const ChannelInput& in, float* out) {
+  const int n = DimNoise(in.m, in.info, in.opt);
+  for (int k = 0; k < n; ++k) F(in.rt.noise_rng.Uniform(-1.0, 1.0), out++);
+}
+void CompOai(const ChannelInput& in, float* out) { in.info.task->DefaultObservation(in.m, in.d, out); }
+
+using G = ChannelGroup;
+using S = ChannelStage;
+
+// The channel table. hardware = measurable on a real robot without state estimation.
+const ChannelDef kChannels[] = {
+    {"q_jt", "q_jt", "joint angles (encoders), root excluded", G::kJoint, S::kState, true, -M_PI, M_PI, DimJoints, LabQJt, CompQJt},
+    {"q_jt_dot", "q_jt dot", "joint velocities (encoders), root excluded", G::kJoint, S::kState, true, -10, 10, DimJoints, LabQJtDot, CompQJtDot},
+    {"q", "q", "generalized coordinates [q_root, q_jt], root x removed", G::kJoint, S::kState, false, -kInf, kInf, DimQ, LabQ, CompQ},
+    {"q_dot", "q dot", "generalized velocities [q_root dot, q_jt dot]", G::kJoint, S::kState, false, -10, 10, DimNv, LabQDot, CompQDot},
+    {"theta", "theta", "root orientation as roll, pitch, yaw (IMU)", G::kImu, S::kPosition, true, -M_PI, M_PI, Dim3, LabTheta, CompTheta},
+    {"theta_dot", "theta dot", "root angular velocity in the root frame (IMU gyro)", G::kImu, S::kVelocity, true, -10, 10, Dim3, LabThetaDot, CompThetaDot},
+    {"c1_ddot", "C_1 ddot", "root linear acceleration in the root frame (IMU accelerometer, +g up at rest)", G::kImu, S::kAcceleration, true, -100, 100, Dim3, LabC1Ddot, CompC1Ddot},
+    {"c1", "C_1", "root position (y, z); x subtracted, so its x is dropped", G::kRootPosition, S::kPosition, false, -kInf, kInf, Dim2, LabC1, CompC1},
+    {"z", "z", "root height", G::kRootPosition, S::kPosition, false, 0, kInf, Dim1, LabZ, CompZ},
+    {"c1_dot", "C_1 dot", "root linear velocity, world frame", G::kRootVelocity, S::kVelocity, false, -10, 10, Dim3, LabC1Dot, CompC1Dot},
+    {"c_i", "C_1..N", "COM position of every body, root x subtracted", G::kCartesian, S::kPosition, false, -kInf, kInf, DimBodies3, LabCi, CompCi},
+    {"c_i_dot", "C_1..N dot", "COM linear velocity of every body, world frame", G::kCartesian, S::kVelocity, false, -10, 10, DimBodies3, LabCiDot, CompCiDot},
+    {"w_i", "omega_1..N", "angular velocity of every body, world frame", G::kCartesian, S::kVelocity, false, -10, 10, DimBodies3, LabWi, CompWi},
+    {"r_i", "r_1..N", "orientation of every body as roll, pitch, yaw", G::kCartesian, S::kPosition, false, -M_PI, M_PI, DimBodies3, LabRi, CompRi},
+    {"rmat_i", "R_1..N", "orientation of every body as a rotation matrix (row-major)", G::kCartesian, S::kPosition, false, -1, 1, DimBodies9, LabRmat, CompRmat},
+    {"contact", "c_i", "binary contact flags at the contact sites (touch sensors)", G::kContact, S::kState, true, 0, 1, DimTouch, LabContact, CompContact},
+    {"contact_count", "sum c_i", "cumulative contact flags this episode", G::kProbe, S::kState, true, 0, kInf, DimTouch, LabContactCount, CompContactCount},
+    {"prev_action", "a_{t-1}", "previous action", G::kPreviousAction, S::kState, true, -1, 1, DimNu, LabPrevAction, CompPrevAction},
+    {"x", "x", "root horizontal position (malicious: grows without bound)", G::kProbe, S::kPosition, false, -kInf, kInf, Dim1, LabX, CompX},
+    {"t", "t", "simulation time since reset", G::kProbe, S::kState, true, 0, kInf, Dim1, LabT, CompT},
+    {"frame", "frame", "env steps since reset", G::kProbe, S::kState, true, 0, kInf, Dim1, LabFrame, CompFrame},
+    {"noise", "noise", "uniform random noise in [-1, 1] (option dim, default 1)", G::kProbe, S::kState, true, -1, 1, DimNoise, LabNoise, CompNoise},
+    {"oai", "OAI", "Gym's default observation of the task, element for element", G::kDefault, S::kState, false, -kInf, kInf, DimOai, LabOai, CompOai},
+};
+
+}  // namespace
+
+const char* GroupName(ChannelGroup g) {
+  switch (g) {
+    case G::kJoint: return "joint";
+    case G::kImu: return "imu";
+    case G::kRootPosition: return "root_position";
+    case G::kRootVelocity: return "root_velocity";
+    case G::kCartesian: return "cartesian";
+    case G::kContact: return "contact";
+    case G::kPreviousAction: return "previous_action";
+    case G::kProbe: return "probe";
+    case G::kDefault: return "default";
+  }
+  return "?";
+}
+
+const char* StageName(ChannelStage s) {
+  switch (s) {
+    case S::kState: return "state";
+    case S::kPosition: return "position";
+    case S::kVelocity: return "velocity";
+    case S::kAcceleration: return "acceleration";
+  }
+  return "?";
+}
+
+std::span<const ChannelDef> Channels() { return kChannels; }
+
+const ChannelDef* FindChannel(std::string_view name) {
+  for (const ChannelDef& c : kChannels)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+std::string ChannelNameList(const mjModel& m, const ObsModelInfo& info) {
+  std::string out;
+  const ChannelOptions opt;
+  for (const ChannelDef& c : kChannels) {
+    if (c.dim(m, info, opt) == 0) continue;
+    if (!out.empty()) out += ", ";
+    out += c.name;
+  }
+  return out;
+}
+
+void MatToEuler(const mjtNum* R, double* rpy) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll), row-major.
+  const double sp = -R[6];
+  rpy[1] = std::asin(sp < -1 ? -1 : (sp > 1 ? 1 : sp));
+  if (std::abs(sp) < 1.0 - 1e-12) {
+    rpy[0] = std::atan2(R[7], R[8]);
+    rpy[2] = std::atan2(R[3], R[0]);
+  } else {  // gimbal lock: put all of the rotation in yaw
+    rpy[0] = 0.0;
+    rpy[2] = std::atan2(-R[1], R[4]);
+  }
+}
+
+ObsModelInfo ObsModelInfo::Resolve(const mjModel& m, const Task* task) {
+  ObsModelInfo info;
+  info.task = task;
+  // Root: the body of the first joint, walked up to the child of the world.
+  if (m.njnt > 0) {
+    int b = m.jnt_bodyid[0];
+    while (m.body_parentid[b] != 0) b = m.body_parentid[b];
+    info.root_body = b;
+  } else {
+    info.root_body = m.nbody > 1 ? 1 : 0;
+  }
+  for (int j = 0; j < m.njnt; ++j) {
+    if (m.jnt_bodyid[j] == info.root_body) {
+      info.root_joints.push_back(j);
+      if (m.jnt_type[j] == mjJNT_FREE) {
+        info.root_x_qpos = m.jnt_qposadr[j];
+      } else if (m.jnt_type[j] == mjJNT_SLIDE && std::abs(m.jnt_axis[3 * j]) > 0.999 &&
+                 info.root_x_qpos < 0) {
+        info.root_x_qpos = m.jnt_qposadr[j];
+      }
+    } else if (m.jnt_type[j] == mjJNT_HINGE || m.jnt_type[j] == mjJNT_SLIDE) {
+      info.joints.push_back(j);
+    }
+  }
+  for (int a = 0; a < m.nq; ++a)
+    if (a != info.root_x_qpos) info.q_index.push_back(a);
+  // C_1..N: the root first, then every other body below the world in tree order.
+  info.bodies.push_back(info.root_body);
+  for (int b = 1; b < m.nbody; ++b)
+    if (b != info.root_body) info.bodies.push_back(b);
+  info.imu_site = mj_name2id(&m, mjOBJ_SITE, "imu");
+  for (int s = 0; s < m.nsensor; ++s)
+    if (m.sensor_type[s] == mjSENS_TOUCH) info.touch.push_back(s);
+  return info;
+}
+
+}  // namespace obspace

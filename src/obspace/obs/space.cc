@@ -1,0 +1,455 @@
+#include "obspace/obs/space.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <stdexcept>
+
+#include "obspace/tasks/registry.h"
+
+namespace obspace {
+namespace {
+
+// The paper's observation spaces (section "Observation Spaces").
+const std::vector<Preset>& PresetTable() {
+  static const std::vector<Preset> kPresets = {
+      {"rs", "raw sensors: encoders + IMU", {"q_jt", "q_jt_dot", "theta", "theta_dot", "c1_ddot"}},
+      {"gc", "generalized coordinates and velocities", {"q", "q_dot"}},
+      {"mc", "maximal coordinates: every body's COM, COM velocity, orientation", {"c_i", "c_i_dot", "r_i"}},
+      {"oai", "Gym's default observation (OpenAI)", {"oai"}},
+      {"rs+c", "RS + contact flags", {"q_jt", "q_jt_dot", "theta", "theta_dot", "c1_ddot", "contact"}},
+      {"rs+cp", "RS + every body's COM position", {"q_jt", "q_jt_dot", "theta", "theta_dot", "c1_ddot", "c_i"}},
+      {"ours", "RS + root height + root velocity (the paper's result)", {"q_jt", "q_jt_dot", "theta", "theta_dot", "c1_ddot", "z", "c1_dot"}},
+      {"ours+x", "Ours + the malicious root x", {"q_jt", "q_jt_dot", "theta", "theta_dot", "c1_ddot", "z", "c1_dot", "x"}},
+  };
+  return kPresets;
+}
+
+std::string Lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string Trim(std::string_view s) {
+  size_t a = 0, b = s.size();
+  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+  return std::string(s.substr(a, b - a));
+}
+
+const Preset* FindPreset(std::string_view name) {
+  const std::string key = Lower(name);
+  for (const Preset& p : PresetTable())
+    if (key == p.name) return &p;
+  return nullptr;
+}
+
+std::string PresetNameList() {
+  std::string out;
+  for (const Preset& p : PresetTable()) out += (out.empty() ? "" : ", ") + std::string(p.name);
+  return out;
+}
+
+std::string AllChannelNames() {
+  std::string out;
+  for (const ChannelDef& c : Channels()) out += (out.empty() ? "" : ", ") + std::string(c.name);
+  return out;
+}
+
+// Adds a request unless a channel of that name is already in the spec.
+void AddUnique(SpaceSpec& spec, ChannelRequest req) {
+  if (!spec.Has(req.name)) spec.channels.push_back(std::move(req));
+}
+
+void ExpandPreset(const Preset& p, SpaceSpec& spec) {
+  for (const char* c : p.channels) AddUnique(spec, ChannelRequest{c, {}, /*from_preset=*/true});
+}
+
+void SetOption(ChannelRequest& req, const std::string& key, const std::string& value) {
+  try {
+    size_t used = 0;
+    if (key == "dim") {
+      req.options.dim = std::stoi(value, &used);
+      if (req.options.dim < 1) throw std::invalid_argument("dim");
+    } else if (key == "contact_threshold") {
+      req.options.contact_threshold = std::stod(value, &used);
+    } else {
+      throw std::invalid_argument("channel '" + req.name + "': unknown option '" + key +
+                                  "'; valid options: dim, contact_threshold");
+    }
+    if (used != value.size()) throw std::invalid_argument("trailing");
+  } catch (const std::invalid_argument& e) {
+    if (std::strncmp(e.what(), "channel", 7) == 0) throw;
+    throw std::invalid_argument("channel '" + req.name + "': bad value '" + value + "' for option '" +
+                                key + "' (" + (key == "dim" ? "an integer >= 1" : "a number") + ")");
+  } catch (const std::out_of_range&) {
+    throw std::invalid_argument("channel '" + req.name + "': value '" + value + "' out of range");
+  }
+}
+
+// One item: a preset name, or a channel name with optional "(k=v;k=v)" options.
+void ParseItem(const std::string& item, SpaceSpec& spec) {
+  if (const Preset* p = FindPreset(item)) {
+    ExpandPreset(*p, spec);
+    return;
+  }
+  ChannelRequest req;
+  const size_t open = item.find('(');
+  req.name = Trim(item.substr(0, open));
+  if (open != std::string::npos) {
+    if (item.back() != ')') throw std::invalid_argument("space item '" + item + "' lacks a closing ')'");
+    const std::string body = item.substr(open + 1, item.size() - open - 2);
+    size_t start = 0;
+    while (start <= body.size()) {
+      size_t end = body.find_first_of(";,", start);
+      if (end == std::string::npos) end = body.size();
+      const std::string kv = Trim(body.substr(start, end - start));
+      if (!kv.empty()) {
+        const size_t eq = kv.find('=');
+        if (eq == std::string::npos) {
+          throw std::invalid_argument("space item '" + item + "': option '" + kv + "' is not key=value");
+        }
+        SetOption(req, Trim(kv.substr(0, eq)), Trim(kv.substr(eq + 1)));
+      }
+      start = end + 1;
+    }
+  }
+  if (FindChannel(req.name) == nullptr) {
+    throw std::invalid_argument("unknown channel or preset '" + req.name + "'; presets: " +
+                                PresetNameList() + "; channels: " + AllChannelNames());
+  }
+  if (spec.Has(req.name)) throw std::invalid_argument("channel '" + req.name + "' is listed twice");
+  spec.channels.push_back(std::move(req));
+}
+
+int ParseHistory(const std::string& text) {
+  size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || n < 1 || n > 64) {
+    throw std::invalid_argument("history '" + text + "' must be an integer in [1, 64]");
+  }
+  return n;
+}
+
+}  // namespace
+
+std::span<const Preset> Presets() { return PresetTable(); }
+
+bool SpaceSpec::Has(std::string_view channel) const {
+  return std::any_of(channels.begin(), channels.end(),
+                     [&](const ChannelRequest& r) { return r.name == channel; });
+}
+
+std::string SpaceSpec::ToString() const {
+  std::string out;
+  for (const ChannelRequest& r : channels) {
+    if (!out.empty()) out += ",";
+    out += r.name;
+    std::string opts;
+    if (r.options.dim > 0) opts += "dim=" + std::to_string(r.options.dim);
+    if (r.options.contact_threshold != 0.0) {
+      opts += (opts.empty() ? "" : ";") + std::string("contact_threshold=") +
+              std::to_string(r.options.contact_threshold);
+    }
+    if (!opts.empty()) out += "(" + opts + ")";
+  }
+  if (history > 1) out += "@h" + std::to_string(history);
+  return out;
+}
+
+SpaceSpec ParseSpaceSpec(std::string_view text_in) {
+  std::string text = Trim(text_in);
+  SpaceSpec spec;
+  const size_t at = text.rfind("@h");
+  if (at != std::string::npos && text.find(')', at) == std::string::npos) {
+    spec.history = ParseHistory(text.substr(at + 2));
+    text = Trim(text.substr(0, at));
+  }
+  if (text.empty()) {
+    throw std::invalid_argument("empty observation space; give a preset (" + PresetNameList() +
+                                ") or a comma-separated channel list");
+  }
+  // Split on commas outside parentheses.
+  int depth = 0;
+  std::string cur;
+  std::vector<std::string> items;
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (c == ',' && depth == 0) {
+      items.push_back(Trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  items.push_back(Trim(cur));
+  for (const std::string& item : items) {
+    if (item.empty()) throw std::invalid_argument("observation space '" + text + "' has an empty item");
+    ParseItem(item, spec);
+  }
+  if (items.size() == 1 && FindPreset(items[0])) spec.name = Lower(items[0]);
+  return spec;
+}
+
+SpaceSpec SpaceSpecFromYaml(const YAML::Node& node) {
+  if (node.IsScalar()) return ParseSpaceSpec(node.as<std::string>());
+  if (!node.IsMap()) throw std::invalid_argument("space must be a string or a map (preset, channels, history)");
+  SpaceSpec spec;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "preset" && key != "channels" && key != "add" && key != "remove" && key != "history" &&
+        key != "name") {
+      throw std::invalid_argument("space: unknown key '" + key +
+                                  "'; valid keys: preset, channels, add, remove, history, name");
+    }
+  }
+  if (node["preset"]) {
+    const std::string p = node["preset"].as<std::string>();
+    const Preset* preset = FindPreset(p);
+    if (!preset) throw std::invalid_argument("space: unknown preset '" + p + "'; presets: " + PresetNameList());
+    ExpandPreset(*preset, spec);
+    spec.name = preset->name;
+  }
+  for (const char* list : {"channels", "add"}) {
+    if (!node[list]) continue;
+    if (!node[list].IsSequence()) throw std::invalid_argument(std::string("space: '") + list + "' must be a list");
+    for (const auto& item : node[list]) {
+      if (item.IsScalar()) {
+        ParseItem(item.as<std::string>(), spec);
+      } else if (item.IsMap() && item["name"]) {
+        std::string text = item["name"].as<std::string>();
+        std::string opts;
+        for (const auto& kv : item) {
+          const std::string k = kv.first.as<std::string>();
+          if (k == "name") continue;
+          opts += (opts.empty() ? "" : ";") + k + "=" + kv.second.as<std::string>();
+        }
+        ParseItem(opts.empty() ? text : text + "(" + opts + ")", spec);
+      } else {
+        throw std::invalid_argument("space: a channel entry must be a name or a map with 'name'");
+      }
+    }
+    spec.name = node["preset"] ? spec.name + "+custom" : "custom";
+  }
+  if (node["remove"]) {
+    for (const auto& item : node["remove"]) {
+      const std::string n = item.as<std::string>();
+      if (!spec.Has(n)) throw std::invalid_argument("space: cannot remove '" + n + "': not in the space");
+      std::erase_if(spec.channels, [&](const ChannelRequest& r) { return r.name == n; });
+    }
+  }
+  if (node["name"]) spec.name = node["name"].as<std::string>();
+  if (node["history"]) spec.history = ParseHistory(node["history"].as<std::string>());
+  if (spec.channels.empty()) throw std::invalid_argument("space: no channels given (preset or channels)");
+  return spec;
+}
+
+SpaceSpec LoadSpaceSpecFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument("cannot read space file '" + path + "'");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("space file '" + path + "': " + e.what());
+  }
+  try {
+    return SpaceSpecFromYaml(root["space"] ? root["space"] : root);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("space file '" + path + "': " + e.what());
+  }
+}
+
+std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const TaskModel& task,
+                                                                const SpaceSpec& spec) {
+  return Build(task.model(), &task.rules(), spec);
+}
+
+std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m, const Task* task,
+                                                                const SpaceSpec& spec) {
+  if (spec.history < 1) {
+    throw std::invalid_argument("history " + std::to_string(spec.history) + " must be >= 1");
+  }
+  auto s = std::shared_ptr<ObservationSpace>(new ObservationSpace());
+  s->spec_ = spec;
+  s->info_ = ObsModelInfo::Resolve(m, task);
+  s->nu_ = m.nu;
+  s->spec_.channels.clear();
+  int offset = 0;
+  for (const ChannelRequest& req : spec.channels) {
+    const ChannelDef* def = FindChannel(req.name);
+    if (def == nullptr) {
+      throw std::invalid_argument("unknown channel '" + req.name + "'; valid channels here: " +
+                                  ChannelNameList(m, s->info_));
+    }
+    if (s->spec_.Has(req.name)) throw std::invalid_argument("channel '" + req.name + "' is listed twice");
+    const int n = def->dim(m, s->info_, req.options);
+    if (n == 0) {
+      if (req.from_preset) continue;  // e.g. contact flags on a model without contact sites
+      throw std::invalid_argument("channel '" + req.name + "' has no dimensions on this model (" +
+                                  def->description + "); valid channels here: " +
+                                  ChannelNameList(m, s->info_));
+    }
+    ChannelSlice slice;
+    slice.channel = def->name;
+    slice.offset = offset;
+    slice.size = n;
+    slice.def = def;
+    slice.options = req.options;
+    def->labels(m, s->info_, req.options, slice.labels);
+    if (static_cast<int>(slice.labels.size()) != n) {
+      throw std::logic_error("channel '" + req.name + "' produced " + std::to_string(slice.labels.size()) +
+                             " labels for " + std::to_string(n) + " dimensions");
+    }
+    offset += n;
+    s->stage_ = std::max(s->stage_, def->stage);
+    if (def == FindChannel("contact_count")) {
+      s->counts_contacts_ = true;
+      s->contact_count_threshold_ = req.options.contact_threshold;
+    }
+    s->layout_.push_back(std::move(slice));
+    s->spec_.channels.push_back(req);
+  }
+  if (s->layout_.empty()) throw std::invalid_argument("observation space '" + spec.ToString() + "' is empty on this model");
+  s->base_channels_ = static_cast<int>(s->layout_.size());
+  s->base_dim_ = offset;
+  // Lagged copies o_{t-1} .. o_{t-N+1}, then actions a_{t-1} .. a_{t-N+1}.
+  for (int lag = 1; lag < spec.history; ++lag) {
+    for (int c = 0; c < s->base_channels_; ++c) {
+      ChannelSlice slice = s->layout_[c];
+      slice.lag = lag;
+      slice.offset = offset;
+      for (std::string& l : slice.labels) l += "@t-" + std::to_string(lag);
+      offset += slice.size;
+      s->layout_.push_back(std::move(slice));
+    }
+  }
+  for (int lag = 1; lag < spec.history; ++lag) {
+    ChannelSlice slice;
+    slice.channel = "action_history";
+    slice.lag = lag;
+    slice.offset = offset;
+    slice.size = m.nu;
+    for (int a = 0; a < m.nu; ++a) {
+      const char* n = mj_id2name(&m, mjOBJ_ACTUATOR, a);
+      slice.labels.push_back("a[" + (n ? std::string(n) : std::to_string(a)) + "]@t-" + std::to_string(lag));
+    }
+    offset += m.nu;
+    s->layout_.push_back(std::move(slice));
+  }
+  s->dim_ = offset;
+  return s;
+}
+
+std::vector<const ChannelSlice*> ObservationSpace::Find(std::string_view channel) const {
+  std::vector<const ChannelSlice*> out;
+  for (const ChannelSlice& s : layout_)
+    if (s.channel == channel) out.push_back(&s);
+  return out;
+}
+
+std::vector<std::string> ObservationSpace::Labels() const {
+  std::vector<std::string> out;
+  out.reserve(dim_);
+  for (const ChannelSlice& s : layout_) out.insert(out.end(), s.labels.begin(), s.labels.end());
+  return out;
+}
+
+SpaceSpec ObservationSpace::Restricted(const std::vector<std::string>& keep) const {
+  SpaceSpec out = spec_;
+  out.name = "custom";
+  for (const std::string& k : keep)
+    if (!spec_.Has(k)) throw std::invalid_argument("cannot keep channel '" + k + "': not in space '" + spec_.ToString() + "'");
+  std::erase_if(out.channels, [&](const ChannelRequest& r) {
+    return std::find(keep.begin(), keep.end(), r.name) == keep.end();
+  });
+  return out;
+}
+
+SpaceSpec ObservationSpace::Without(const std::vector<std::string>& drop) const {
+  std::vector<std::string> keep;
+  for (const std::string& d : drop)
+    if (!spec_.Has(d)) throw std::invalid_argument("cannot remove channel '" + d + "': not in space '" + spec_.ToString() + "'");
+  for (const ChannelRequest& r : spec_.channels)
+    if (std::find(drop.begin(), drop.end(), r.name) == drop.end()) keep.push_back(r.name);
+  return Restricted(keep);
+}
+
+SpaceSpec ObservationSpace::Extended(const std::vector<ChannelRequest>& add) const {
+  SpaceSpec out = spec_;
+  out.name = "custom";
+  for (const ChannelRequest& r : add) {
+    if (FindChannel(r.name) == nullptr) {
+      throw std::invalid_argument("unknown channel '" + r.name + "'; valid channels: " + AllChannelNames());
+    }
+    AddUnique(out, r);
+  }
+  return out;
+}
+
+void ObservationSpace::InitRuntime(ObsRuntime& rt) const {
+  rt.prev_action.assign(nu_, 0.0f);
+  rt.contact_count.assign(info_.touch.size(), 0.0f);
+  rt.frame = 0;
+}
+
+void ObservationSpace::Refresh(const mjModel& m, mjData& d) const {
+  // After mj_step, Cartesian quantities in mjData are from the start of the
+  // last substep; recompute what the channels read from the current qpos/qvel.
+  if (stage_ >= ChannelStage::kPosition) {
+    mj_kinematics(&m, &d);
+    mj_comPos(&m, &d);
+  }
+  if (stage_ >= ChannelStage::kVelocity) mj_comVel(&m, &d);
+  // cacc from the refreshed velocities and the last forward pass's qacc.
+  if (stage_ >= ChannelStage::kAcceleration) mj_rnePostConstraint(&m, &d);
+}
+
+void ObservationSpace::ComputeBase(const mjModel& m, const mjData& d, ObsRuntime& rt, float* out) const {
+  if (counts_contacts_) {
+    for (size_t k = 0; k < info_.touch.size(); ++k)
+      if (d.sensordata[m.sensor_adr[info_.touch[k]]] > contact_count_threshold_) rt.contact_count[k] += 1.0f;
+  }
+  for (int c = 0; c < base_channels_; ++c) {
+    const ChannelSlice& s = layout_[c];
+    const ChannelInput in{m, d, info_, s.options, rt};
+    s.def->compute(in, out + s.offset);
+  }
+}
+
+void ObservationSpace::Reset(const mjModel& m, const mjData& d, ObsRuntime& rt, std::span<float> out) const {
+  std::fill(rt.prev_action.begin(), rt.prev_action.end(), 0.0f);
+  std::fill(rt.contact_count.begin(), rt.contact_count.end(), 0.0f);
+  rt.frame = 0;
+  ComputeBase(m, d, rt, out.data());
+  const int h = spec_.history;
+  for (int lag = 1; lag < h; ++lag) std::copy_n(out.data(), base_dim_, out.data() + lag * base_dim_);
+  std::fill(out.begin() + h * base_dim_, out.end(), 0.0f);
+}
+
+void ObservationSpace::Observe(const mjModel& m, const mjData& d, ObsRuntime& rt,
+                               std::span<const float> action, std::span<float> out) const {
+  const int h = spec_.history;
+  std::copy(action.begin(), action.end(), rt.prev_action.begin());
+  ++rt.frame;
+  if (h > 1) {
+    // Shift o_{t-1}.. right by one frame (dropping the oldest), same for actions.
+    float* o = out.data();
+    std::copy_backward(o, o + (h - 1) * base_dim_, o + h * base_dim_);
+    float* a = o + h * base_dim_;
+    std::copy_backward(a, a + (h - 2) * nu_, a + (h - 1) * nu_);
+    std::copy(action.begin(), action.end(), a);
+  }
+  ComputeBase(m, d, rt, out.data());
+}
+
+}  // namespace obspace
