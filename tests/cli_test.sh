@@ -33,5 +33,18 @@ one_line_error broken-model "$BIN" rollout --task hopper --model "$tmp/broken.xm
 check user-model-file 0 '^hopper ' -- "$BIN" rollout --task hopper --model "$SRC/models/hopper.xml" --episodes 1
 check bad-episodes 1 'episodes=0' -- "$BIN" rollout --episodes 0
 check bad-flag 109 'nosuchflag' -- "$BIN" rollout --nosuchflag
+check channels-table 0 'c1_ddot +C_1 ddot +imu +3 yes +acceleration' -- "$BIN" channels --task hopper
+check channels-contact 0 'contact +c_i +contact +4 ' -- "$BIN" channels --task walker2d
+check space-ours 0 "space 'q_jt,q_jt_dot,theta,theta_dot,c1_ddot,z,c1_dot' on hopper: 19 dims" -- "$BIN" space --task hopper --space ours
+check space-history 0 'action_history +1 +40 +3' -- "$BIN" space --task hopper --space ours+x --history 2
+check space-rollout 0 '^o\[3\]' -- "$BIN" space --task half_cheetah --space q_jt,z --rollout 3
+check space-bad-channel 1 "unknown channel or preset 'q_bogus'.*channels: q_jt" -- "$BIN" space --task hopper --space q_jt,q_bogus
+one_line_error space-bad-channel "$BIN" space --task hopper --space q_jt,q_bogus
+check space-no-contact 1 "channel 'contact' has no dimensions" -- "$BIN" space --task inverted_double_pendulum --space q_jt,contact
+check space-bad-history 1 "history 'x' must be" -- "$BIN" space --task hopper --space ours@hx
+printf 'space:\n  preset: rs\n  add: [z, {name: noise, dim: 3}]\n  history: 2\n' > "$tmp/space.yaml"
+check space-yaml 0 'noise +0 +16 +3' -- "$BIN" space --task hopper --space-file "$tmp/space.yaml"
+printf 'space:\n  preset: rs\n  colour: blue\n' > "$tmp/bad.yaml"
+check space-yaml-bad-key 1 "unknown key 'colour'" -- "$BIN" space --task hopper --space-file "$tmp/bad.yaml"
 rm -rf "$tmp"
 exit $fail
