@@ -30,7 +30,8 @@ int CmdTasks() {
   return 0;
 }
 
-int CmdRollout(const std::string& task, const std::string& model, int episodes, uint64_t seed) {
+int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
+               int episodes, uint64_t seed) {
   if (episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", episodes));
   if (!model.empty() && task == "all") {
     throw std::invalid_argument("--model needs one --task (it replaces that task's built-in model)");
@@ -43,15 +44,20 @@ int CmdRollout(const std::string& task, const std::string& model, int episodes, 
   }
   // Resolve every task first so a bad name fails before any output.
   std::vector<std::shared_ptr<const TaskModel>> models;
-  for (const std::string& name : names) models.push_back(TaskModel::Load(name, model));
-  fmt::print("random-policy rollout: {} episode(s) per task, seed {}\n", episodes, seed);
-  fmt::print("{:<26} {:>8} {:>18} {:>10} {:>6} {:>6} {:>8} {:>10}\n", "task", "episodes",
+  std::vector<std::shared_ptr<const obspace::ObservationSpace>> spaces;
+  for (const std::string& name : names) {
+    models.push_back(TaskModel::Load(name, model));
+    spaces.push_back(obspace::ObservationSpace::Build(*models.back(), spec));
+  }
+  fmt::print("random-policy rollout: {} episode(s) per task, seed {}, space {}\n", episodes, seed,
+             spec.ToString());
+  fmt::print("{:<26} {:>7} {:>8} {:>18} {:>10} {:>6} {:>6} {:>8} {:>10}\n", "task", "obs_dim", "episodes",
              "return mean+-std", "mean len", "term", "trunc", "unstable", "steps/s");
-  for (const auto& tm : models) {
-    const obspace::RolloutSummary s = obspace::RandomRollout(tm, episodes, seed);
-    fmt::print("{:<26} {:>8} {:>9.2f} +-{:>7.2f} {:>10.1f} {:>6} {:>6} {:>8} {:>10.0f}\n", s.task,
-               s.episodes, s.mean_return, s.std_return, s.mean_length, s.terminated, s.truncated,
-               s.unstable, s.steps_per_second);
+  for (size_t i = 0; i < models.size(); ++i) {
+    const obspace::RolloutSummary s = obspace::RandomRollout(models[i], spaces[i], episodes, seed);
+    fmt::print("{:<26} {:>7} {:>8} {:>9.2f} +-{:>7.2f} {:>10.1f} {:>6} {:>6} {:>8} {:>10.0f}\n", s.task,
+               s.obs_dim, s.episodes, s.mean_return, s.std_return, s.mean_length, s.terminated,
+               s.truncated, s.unstable, s.steps_per_second);
   }
   return 0;
 }
@@ -141,6 +147,11 @@ int main(int argc, char** argv) {
   rollout->add_option("--model", model, "MJCF file replacing the task's built-in model");
   rollout->add_option("--episodes", episodes, "Episodes per task")->capture_default_str();
   rollout->add_option("--seed", seed, "Seed of the first episode")->capture_default_str();
+  std::string ro_space = "oai", ro_space_file;
+  int ro_history = 0;
+  rollout->add_option("--space", ro_space, "Observation space: preset or channel list")->capture_default_str();
+  rollout->add_option("--space-file", ro_space_file, "YAML file with a space (overrides --space)");
+  rollout->add_option("--history", ro_history, "History length N");
 
   auto* channels = app.add_subcommand("channels", "Print the channel table on a task, and the presets");
   std::string ch_task = "hopper";
@@ -166,7 +177,10 @@ int main(int argc, char** argv) {
   try {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
-    if (*rollout) return CmdRollout(task, model, episodes, seed);
+    if (*rollout) {
+      if (ro_history < 0) throw std::invalid_argument(fmt::format("--history={} must be >= 1", ro_history));
+      return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);
+    }
     if (*channels) return CmdChannels(ch_task);
     if (*space_cmd) {
       if (sp_history < 0) throw std::invalid_argument(fmt::format("--history={} must be >= 1", sp_history));

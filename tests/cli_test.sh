@@ -22,7 +22,8 @@ for t in walker2d half_cheetah inverted_double_pendulum; do
   check "tasks-has-$t" 0 "^$t " -- "$BIN" tasks
 done
 check tasks-dims 0 'inverted_double_pendulum +InvertedDoublePendulum-v4 +11 +1 ' -- "$BIN" tasks
-check rollout-one 0 '^hopper +2 ' -- "$BIN" rollout --task Hopper-v4 --episodes 2
+check rollout-one 0 '^hopper +11 +2 ' -- "$BIN" rollout --task Hopper-v4 --episodes 2
+check rollout-space 0 '^walker2d +132 +1 ' -- "$BIN" rollout --task walker2d --space mc --history 2 --episodes 1
 check unknown-task 1 "unknown task 'nosuch'.*hopper, walker2d, half_cheetah, inverted_double_pendulum" -- "$BIN" rollout --task nosuch
 one_line_error unknown-task "$BIN" rollout --task nosuch
 check missing-model 1 "'/no/such/file.xml'.*does not exist" -- "$BIN" rollout --task hopper --model /no/such/file.xml

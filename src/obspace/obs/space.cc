@@ -1,5 +1,6 @@
 #include "obspace/obs/space.h"
 
+#include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -156,8 +157,8 @@ std::string SpaceSpec::ToString() const {
     std::string opts;
     if (r.options.dim > 0) opts += "dim=" + std::to_string(r.options.dim);
     if (r.options.contact_threshold != 0.0) {
-      opts += (opts.empty() ? "" : ";") + std::string("contact_threshold=") +
-              std::to_string(r.options.contact_threshold);
+      // {} prints the shortest text that parses back to the same double.
+      opts += (opts.empty() ? "" : ";") + fmt::format("contact_threshold={}", r.options.contact_threshold);
     }
     if (!opts.empty()) out += "(" + opts + ")";
   }

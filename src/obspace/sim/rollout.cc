@@ -7,15 +7,17 @@
 
 namespace obspace {
 
-RolloutSummary RandomRollout(const std::shared_ptr<const TaskModel>& task, int episodes,
+RolloutSummary RandomRollout(const std::shared_ptr<const TaskModel>& task,
+                             const std::shared_ptr<const ObservationSpace>& space, int episodes,
                              uint64_t seed) {
-  Env env(task);
+  Env env(task, space);
   const mjModel& m = task->model();
   Rng action_rng(seed ^ 0xA5A5A5A5ULL);
   std::vector<float> action(m.nu);
   std::vector<double> returns;
   RolloutSummary s;
   s.task = task->spec().name;
+  s.obs_dim = env.obs_dim();
   s.episodes = episodes;
   int64_t total_len = 0;
   const auto t0 = std::chrono::steady_clock::now();

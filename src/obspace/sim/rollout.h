@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "obspace/obs/space.h"
 #include "obspace/tasks/registry.h"
 
 namespace obspace {
@@ -12,6 +13,7 @@ namespace obspace {
 // Summary of random-policy episodes on one task.
 struct RolloutSummary {
   std::string task;
+  int obs_dim = 0;
   int episodes = 0;
   int64_t steps = 0;
   double mean_return = 0.0, std_return = 0.0;
@@ -23,8 +25,10 @@ struct RolloutSummary {
 };
 
 // Runs `episodes` episodes with actions uniform in each actuator's ctrlrange
-// (seeded by `seed`; episode i resets with seed + i).
-RolloutSummary RandomRollout(const std::shared_ptr<const TaskModel>& task, int episodes,
+// (seeded by `seed`; episode i resets with seed + i), observing `space`
+// (null = Gym's default).
+RolloutSummary RandomRollout(const std::shared_ptr<const TaskModel>& task,
+                             const std::shared_ptr<const ObservationSpace>& space, int episodes,
                              uint64_t seed);
 
 }  // namespace obspace
