@@ -20,8 +20,15 @@ find_package(SQLite3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Torch REQUIRED)
+find_package(BLAS REQUIRED)
+find_package(PkgConfig REQUIRED)
+# tcmalloc keeps LibTorch's large blocks instead of returning them to the OS
+# after every update (glibc's default costs 2.5-3.3x on SAC updates here).
+pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
 
-set(OBSPACE_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
+set(OBSPACE_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-restrict)
 
 # Built-in MJCF models, compiled into the library.
 file(GLOB OBSPACE_MODEL_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.xml)
@@ -40,7 +47,8 @@ target_include_directories(obspace_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(obspace_lib PRIVATE ${OBSPACE_WARNINGS})
 target_compile_definitions(obspace_lib PUBLIC OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
-                                         SQLite::SQLite3 Threads::Threads)
+                                         SQLite::SQLite3 Threads::Threads ${TORCH_LIBRARIES}
+                                         ${BLAS_LIBRARIES} PkgConfig::TCMALLOC ${CMAKE_DL_LIBS})
 
 add_executable(obspace apps/obspace_main.cc)
 target_compile_options(obspace PRIVATE ${OBSPACE_WARNINGS})

@@ -3,11 +3,19 @@
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
 
+#include <yaml-cpp/yaml.h>
+#include <torch/torch.h>
+
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <exception>
 #include <string>
 
 #include "obspace/obs/space.h"
+#include "obspace/rl/config.h"
+#include "obspace/rl/learner.h"
+#include "obspace/rl/runtime.h"
 #include "obspace/sim/env.h"
 #include "obspace/sim/model.h"
 #include "obspace/sim/rollout.h"
@@ -129,6 +137,109 @@ int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollou
   return 0;
 }
 
+int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
+             std::string run_dir, bool resume) {
+  obspace::KeyValues kvs;
+  if (!config_file.empty()) {
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(config_file);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("cannot read config '" + config_file + "': " + e.what());
+    }
+    kvs = obspace::FlattenYaml(root);
+  }
+  kvs.insert(kvs.end(), flags.begin(), flags.end());
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("--set '" + s + "' must be key=value (e.g. sac.learning_rate=1e-3)");
+    }
+    kvs.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
+  obspace::Validate(cfg);
+  if (run_dir.empty()) {
+    std::string space = cfg.space;
+    for (char& c : space)
+      if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
+    run_dir = fmt::format("runs/{}-{}-s{}", obspace::FindTask(cfg.task).spec.name, space, cfg.seed);
+  }
+  const std::string ckpt = run_dir + "/checkpoint.pt";
+  if (!resume && std::filesystem::exists(ckpt)) {
+    throw std::invalid_argument("run folder '" + run_dir + "' already has a checkpoint; pass --resume to continue it "
+                                "or --run to choose another folder");
+  }
+  const obspace::RuntimeInfo rt = obspace::ConfigureRuntime(cfg.threads);
+  spdlog::info("BLAS: {}; allocator: {}; threads: {}", rt.blas, rt.allocator, rt.torch_threads);
+  obspace::SacLearner learner(cfg, run_dir);
+  if (resume && std::filesystem::exists(ckpt)) {
+    learner.LoadCheckpoint(ckpt);
+    spdlog::info("resumed {} at step {}", run_dir, learner.steps_done());
+  }
+  learner.Learn();
+  const obspace::Scores s = learner.ComputeScores();
+  std::ofstream(run_dir + "/scores.yaml") << fmt::format(
+      "steps: {}\nepisodes: {}\nall: {:.6g}\nhalf: {:.6g}\ntest: {:.6g}\n", learner.steps_done(), s.episodes, s.all,
+      s.half, s.test);
+  {
+    torch::serialize::OutputArchive ar, be;
+    learner.backend().Save(be);
+    ar.write("backend", be);
+    ar.write("config", c10::IValue(obspace::ToYaml(cfg)));
+    ar.save_to(run_dir + "/policy.pt");
+  }
+  fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner.steps_done(),
+             s.episodes, s.all, s.half, s.test);
+  return 0;
+}
+
+int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
+  if (episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", episodes));
+  std::string path = run_dir + "/policy.pt";
+  if (!std::filesystem::exists(path)) path = run_dir + "/checkpoint.pt";
+  if (!std::filesystem::exists(path)) {
+    throw std::invalid_argument("run folder '" + run_dir + "' has no policy.pt or checkpoint.pt");
+  }
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(path);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("'" + path + "' is not a readable obspace policy");
+  }
+  c10::IValue text;
+  ar.read("config", text);
+  obspace::TrainConfig cfg = obspace::FromYaml(text.toStringRef());
+  cfg.total_steps = 1;
+  obspace::ConfigureRuntime(1);
+  const auto task = TaskModel::Load(cfg.task);
+  obspace::SpaceSpec spec = obspace::ParseSpaceSpec(cfg.space);
+  if (cfg.history > 0) spec.history = cfg.history;
+  const auto space = obspace::ObservationSpace::Build(*task, spec);
+  auto backend = obspace::MakeSacBackend(cfg.sac, space->dim(), task->action_dim(), cfg.seed);
+  torch::serialize::InputArchive be;
+  ar.read("backend", be);
+  backend->LoadActor(be);
+  obspace::Env env(task, space);
+  obspace::Rng unused(0);
+  std::vector<float> sq(task->action_dim());
+  const mjModel& m = task->model();
+  obspace::Policy policy = [&](std::span<const float> obs, std::span<float> action) {
+    backend->Act(obs, true, unused, sq);
+    for (int i = 0; i < m.nu; ++i) {
+      const double lo = m.actuator_ctrlrange[2 * i], hi = m.actuator_ctrlrange[2 * i + 1];
+      action[i] = static_cast<float>(lo + 0.5 * (sq[i] + 1.0) * (hi - lo));
+    }
+  };
+  const obspace::EvalResult r = obspace::EvaluatePolicy(policy, env, episodes, seed);
+  for (size_t i = 0; i < r.returns.size(); ++i) {
+    fmt::print("episode {}: return {:.2f} length {}\n", i, r.returns[i], r.lengths[i]);
+  }
+  fmt::print("{} ({}, space {}): mean return {:.2f} +- {:.2f} over {} episodes\n", run_dir, cfg.task,
+             space->spec().ToString(), r.mean, r.std, episodes);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -169,6 +280,29 @@ int main(int argc, char** argv) {
   space_cmd->add_option("--rollout", sp_rollout, "Print this many observations of a random rollout");
   space_cmd->add_option("--seed", sp_seed, "Seed of the rollout")->capture_default_str();
 
+  auto* train = app.add_subcommand("train", "Train one SAC agent");
+  std::string tr_config, tr_run, tr_task, tr_space, tr_steps, tr_seed, tr_preset, tr_backend;
+  std::vector<std::string> tr_sets;
+  bool tr_resume = false;
+  train->add_option("--task", tr_task, "Task name or Gymnasium id (default hopper)");
+  train->add_option("--space", tr_space, "Observation space (default oai)");
+  train->add_option("--steps", tr_steps, "Total env steps, e.g. 1e6 (default 1e6)");
+  train->add_option("--seed", tr_seed, "Seed (default 0)");
+  train->add_option("--sac", tr_preset, "SAC preset: sb3 (default), sb3-zoo, paper");
+  train->add_option("--backend", tr_backend, "Learner backend: torch");
+  train->add_option("--config", tr_config, "YAML config file (keys as in config.yaml of a run)");
+  train->add_option("--set", tr_sets, "Override key=value, e.g. --set sac.learning_rate=1e-3 (repeatable)");
+  train->add_option("--run", tr_run, "Run folder (default runs/<task>-<space>-s<seed>)");
+  train->add_flag("--resume", tr_resume, "Continue the run folder's checkpoint");
+
+  auto* play = app.add_subcommand("play", "Roll out a trained policy deterministically and print returns");
+  std::string pl_run;
+  int pl_episodes = 5;
+  uint64_t pl_seed = 12345;
+  play->add_option("--run", pl_run, "Run folder written by obspace train")->required();
+  play->add_option("--episodes", pl_episodes, "Episodes")->capture_default_str();
+  play->add_option("--seed", pl_seed, "Seed of the first episode")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -182,6 +316,17 @@ int main(int argc, char** argv) {
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);
     }
     if (*channels) return CmdChannels(ch_task);
+    if (*train) {
+      obspace::KeyValues flags;
+      if (!tr_task.empty()) flags.emplace_back("task", tr_task);
+      if (!tr_space.empty()) flags.emplace_back("space", tr_space);
+      if (!tr_steps.empty()) flags.emplace_back("total_steps", tr_steps);
+      if (!tr_seed.empty()) flags.emplace_back("seed", tr_seed);
+      if (!tr_preset.empty()) flags.emplace_back("sac_preset", tr_preset);
+      if (!tr_backend.empty()) flags.emplace_back("sac.backend", tr_backend);
+      return CmdTrain(tr_config, tr_sets, flags, tr_run, tr_resume);
+    }
+    if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed);
     if (*space_cmd) {
       if (sp_history < 0) throw std::invalid_argument(fmt::format("--history={} must be >= 1", sp_history));
       return CmdSpace(sp_task, ResolveSpace(sp_text, sp_file, sp_history), sp_rollout, sp_seed);

@@ -1,0 +1,81 @@
+// Configuration of SAC and of a training run: plain structs with documented
+// defaults, one parser (YAML file + key=value overrides), one Validate().
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace YAML {
+class Node;
+}
+
+namespace obspace {
+
+// SAC hyperparameters. Defaults are Stable-Baselines3's SAC defaults
+// (sb3/sac/sac.py, v2.x) unless noted.
+struct SacConfig {
+  std::string backend = "torch";        // learner backend: torch (LibTorch)
+  double learning_rate = 3e-4;          // Adam step size for actor, critics and temperature (SB3)
+  int64_t buffer_size = 1'000'000;      // replay capacity in transitions (SB3); capped at total steps
+  int batch_size = 256;                 // minibatch size (SB3)
+  double tau = 0.005;                   // Polyak coefficient of the target critics (SB3)
+  double gamma = 0.99;                  // discount (SB3)
+  int64_t learning_starts = 100;        // uniform random actions before learning (SB3; zoo: 10000)
+  int train_freq = 1;                   // env steps between updates (SB3)
+  int gradient_steps = 1;               // updates per train_freq (SB3)
+  int target_update_interval = 1;       // updates between Polyak steps (SB3)
+  std::vector<int> hidden = {256, 256};  // hidden layers of actor and each critic (SB3 [256, 256])
+  double init_temperature = 1.0;        // initial entropy coefficient alpha (SB3 "auto" = 1.0)
+  double target_entropy = 0.0;          // entropy target; 0 = auto: -dim(A) (SB3)
+  double dropout = 0.0;                 // dropout rate on the actor's input layer, train mode only
+  double log_std_min = -20.0;           // clamp of the actor's log std (SB3)
+  double log_std_max = 2.0;             // clamp of the actor's log std (SB3)
+};
+
+// One training run.
+struct TrainConfig {
+  std::string task = "hopper";          // task name or Gymnasium id
+  std::string space = "oai";            // observation space (preset or channel list, @hN for history)
+  int history = 0;                      // history length override (0 = as in `space`)
+  int64_t total_steps = 1'000'000;      // env steps to train
+  uint64_t seed = 0;                    // seeds env, actions, minibatches and network init
+  int threads = 1;                      // LibTorch / OpenBLAS threads (one trial per core)
+  int64_t eval_freq = 10'000;           // env steps between deterministic evaluations (0 = never)
+  int eval_episodes = 5;                // episodes per evaluation
+  int test_episodes = 10;               // episodes of the final "Test" score
+  int64_t log_interval = 1'000;         // env steps between progress.csv rows
+  int64_t checkpoint_freq = 50'000;     // env steps between checkpoints (0 = only at the end)
+  std::string sac_preset = "sb3";       // base hyperparameters: sb3, sb3-zoo, paper
+  SacConfig sac;                        // hyperparameters (after the preset and overrides)
+};
+
+// Applies a named preset to `sac`: "sb3" (defaults), "sb3-zoo" (learning_starts
+// 10000, the RL Zoo's MuJoCo setting), "paper" (lr 3e-3; [64, 64] for
+// InvertedDoublePendulum, [256, 256] otherwise). Throws on an unknown name.
+void ApplySacPreset(const std::string& preset, const std::string& task, SacConfig& sac);
+
+// Sets one field from text, e.g. ("sac.learning_rate", "1e-3") or ("total_steps", "2e5").
+// Throws std::invalid_argument naming the key and the bad value, listing valid keys.
+void SetConfigValue(TrainConfig& cfg, const std::string& key, const std::string& value);
+
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
+
+// Flattens a YAML map (nested `sac:` map allowed) into key=value pairs.
+KeyValues FlattenYaml(const YAML::Node& node, const std::string& prefix = "");
+
+// Builds a config from key=value pairs (a YAML file's, then --set's): task and
+// sac_preset are applied first, then the preset, then every pair in order.
+TrainConfig ResolveTrainConfig(const KeyValues& kvs);
+
+// Checks every field; throws std::invalid_argument naming the field and value.
+void Validate(const TrainConfig& cfg);
+
+// The resolved config as YAML text (stored with every result).
+std::string ToYaml(const TrainConfig& cfg);
+
+// Parses YAML text written by ToYaml.
+TrainConfig FromYaml(const std::string& text);
+
+}  // namespace obspace

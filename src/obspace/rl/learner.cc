@@ -1,0 +1,459 @@
+#include "obspace/rl/learner.h"
+
+#include <fmt/core.h>
+#include <spdlog/spdlog.h>
+#include <torch/torch.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <stdexcept>
+
+#include "obspace/rl/runtime.h"
+
+namespace obspace {
+namespace {
+
+using torch::serialize::InputArchive;
+using torch::serialize::OutputArchive;
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// --- checkpoint helpers: plain vectors <-> tensors (copies) ---------------
+torch::Tensor FloatTensor(const std::vector<float>& v, int64_t n = -1) {
+  const int64_t len = n < 0 ? static_cast<int64_t>(v.size()) : n;
+  return torch::from_blob(const_cast<float*>(v.data()), {len}, torch::kFloat32).clone();
+}
+torch::Tensor DoubleTensor(const std::vector<double>& v) {
+  return torch::from_blob(const_cast<double*>(v.data()), {static_cast<int64_t>(v.size())}, torch::kFloat64).clone();
+}
+torch::Tensor Int64Tensor(const std::vector<int64_t>& v) {
+  return torch::from_blob(const_cast<int64_t*>(v.data()), {static_cast<int64_t>(v.size())}, torch::kInt64).clone();
+}
+torch::Tensor RngTensor(const Rng::State& s) {
+  std::vector<int64_t> v(s.begin(), s.end());
+  return Int64Tensor(v);
+}
+torch::Tensor Read(InputArchive& ar, const char* key) {
+  torch::Tensor t;
+  ar.read(key, t);
+  return t.contiguous();
+}
+template <typename T>
+std::vector<T> ToVector(const torch::Tensor& t) {
+  return std::vector<T>(t.data_ptr<T>(), t.data_ptr<T>() + t.numel());
+}
+Rng::State ToRng(const torch::Tensor& t) {
+  Rng::State s{};
+  auto v = ToVector<int64_t>(t);
+  for (size_t i = 0; i < 4; ++i) s[i] = static_cast<uint64_t>(v.at(i));
+  return s;
+}
+
+void MeanStd(const std::vector<double>& x, double& mean, double& std) {
+  mean = x.empty() ? 0.0 : std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+  double sq = 0.0;
+  for (double v : x) sq += (v - mean) * (v - mean);
+  std = x.empty() ? 0.0 : std::sqrt(sq / x.size());
+}
+
+constexpr uint64_t kEvalSeedOffset = 1'000'000;
+constexpr uint64_t kTestSeedOffset = 2'000'000;
+
+}  // namespace
+
+EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t seed,
+                          const ObsOverride& override_obs) {
+  EvalResult r;
+  std::vector<float> obs(env.obs_dim()), action(env.action_dim());
+  for (int ep = 0; ep < episodes; ++ep) {
+    auto o = env.Reset(seed + ep);
+    Rng override_rng(seed + ep + 0x0BADC0DEULL);
+    double ret = 0.0;
+    int64_t len = 0;
+    for (;;) {
+      std::copy(o.begin(), o.end(), obs.begin());
+      if (override_obs) override_obs(obs, override_rng);
+      policy(obs, action);
+      const StepResult s = env.Step(action);
+      ret += s.reward;
+      ++len;
+      if (s.terminated || s.truncated) break;
+      o = s.observation;
+    }
+    r.returns.push_back(ret);
+    r.lengths.push_back(len);
+  }
+  MeanStd(r.returns, r.mean, r.std);
+  r.mean_length = episodes ? std::accumulate(r.lengths.begin(), r.lengths.end(), 0.0) / episodes : 0.0;
+  return r;
+}
+
+SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir) : cfg_(cfg), run_dir_(std::move(run_dir)) {
+  Validate(cfg_);
+  ConfigureRuntime(cfg_.threads);
+  task_ = TaskModel::Load(cfg_.task);
+  SpaceSpec spec = ParseSpaceSpec(cfg_.space);
+  if (cfg_.history > 0) spec.history = cfg_.history;
+  space_ = ObservationSpace::Build(*task_, spec);
+  env_ = std::make_unique<Env>(task_, space_);
+  eval_env_ = std::make_unique<Env>(task_, space_);
+  const int od = space_->dim(), ad = task_->action_dim();
+  backend_ = MakeSacBackend(cfg_.sac, od, ad, cfg_.seed);
+  buffer_ = std::make_unique<ReplayBuffer>(std::min(cfg_.sac.buffer_size, cfg_.total_steps), od, ad);
+  batch_.Resize(cfg_.sac.batch_size, od, ad);
+  action_rng_.Seed(cfg_.seed ^ 0xAC7105ULL);
+  sample_rng_.Seed(cfg_.seed ^ 0x5A3B1EULL);
+  obs_.resize(od);
+  next_obs_.resize(od);
+  squashed_.resize(ad);
+  env_action_.resize(ad);
+  auto o = env_->Reset(cfg_.seed);
+  std::copy(o.begin(), o.end(), obs_.begin());
+  tty_ = isatty(STDERR_FILENO) != 0;
+  if (!run_dir_.empty()) {
+    std::filesystem::create_directories(run_dir_);
+    std::ofstream(run_dir_ + "/config.yaml") << ToYaml(cfg_);
+  }
+}
+
+SacLearner::~SacLearner() = default;
+
+void SacLearner::ToEnvAction(std::span<const float> a, std::span<float> out) const {
+  const mjModel& m = task_->model();
+  for (int i = 0; i < m.nu; ++i) {
+    const double lo = m.actuator_ctrlrange[2 * i], hi = m.actuator_ctrlrange[2 * i + 1];
+    out[i] = static_cast<float>(lo + 0.5 * (a[i] + 1.0) * (hi - lo));
+  }
+}
+
+Policy SacLearner::DeterministicPolicy() {
+  return [this](std::span<const float> obs, std::span<float> action) {
+    std::vector<float>& sq = squashed_;
+    backend_->Act(obs, /*deterministic=*/true, action_rng_, sq);
+    ToEnvAction(sq, action);
+  };
+}
+
+EvalResult SacLearner::RunEvaluation(int episodes, uint64_t seed) {
+  // Its own scratch so that evaluation never touches the training loop state.
+  std::vector<float> sq(task_->action_dim());
+  Rng unused(0);
+  Policy p = [&](std::span<const float> obs, std::span<float> action) {
+    backend_->Act(obs, true, unused, sq);
+    ToEnvAction(sq, action);
+  };
+  EvalResult r = EvaluatePolicy(p, *eval_env_, episodes, seed);
+  r.step = t_;
+  return r;
+}
+
+int64_t SacLearner::Learn(TrainCallback* cb) {
+  const SacConfig& sc = cfg_.sac;
+  wall_start_ = Now();
+  last_print_ = 0.0;
+  steps_at_start_ = t_;
+  while (t_ < cfg_.total_steps) {
+    // Uniform random actions until learning_starts (SB3), then the policy.
+    if (t_ < sc.learning_starts) {
+      for (float& a : squashed_) a = static_cast<float>(action_rng_.Uniform(-1.0, 1.0));
+    } else {
+      backend_->Act(obs_, /*deterministic=*/false, action_rng_, squashed_);
+    }
+    ToEnvAction(squashed_, env_action_);
+    const StepResult r = env_->Step(env_action_);
+    ++t_;
+    ep_return_ += r.reward;
+    ++ep_length_;
+    std::copy(r.observation.begin(), r.observation.end(), next_obs_.begin());
+    // A time-limit truncation is stored as not terminated, so it bootstraps;
+    // an unstable step is dropped (its next state is MuJoCo's reset, not data).
+    if (!r.info.unstable) buffer_->Add(obs_, squashed_, r.reward, next_obs_, r.terminated);
+    if (r.terminated || r.truncated) {
+      EpisodeRecord rec{t_, ep_return_, ep_length_, r.terminated};
+      episodes_.push_back(rec);
+      if (cb) cb->OnEpisode(rec);
+      ep_return_ = 0.0;
+      ep_length_ = 0;
+      auto o = env_->Reset();
+      std::copy(o.begin(), o.end(), obs_.begin());
+    } else {
+      obs_.swap(next_obs_);
+    }
+    if (t_ > sc.learning_starts && t_ % sc.train_freq == 0) {
+      for (int g = 0; g < sc.gradient_steps; ++g) {
+        buffer_->Sample(sample_rng_, batch_);
+        last_update_ = backend_->Update(batch_);
+      }
+    }
+    if (t_ % cfg_.log_interval == 0 || t_ == cfg_.total_steps) {
+      LogRow row;
+      row.step = t_;
+      row.time_s = Now() - wall_start_;
+      row.fps = row.time_s > 0 ? (t_ - steps_at_start_) / row.time_s : 0.0;
+      row.episodes = static_cast<int64_t>(episodes_.size());
+      const size_t n = std::min<size_t>(100, episodes_.size());
+      for (size_t i = episodes_.size() - n; i < episodes_.size(); ++i) {
+        row.ep_rew_mean += episodes_[i].ret / n;
+        row.ep_len_mean += static_cast<double>(episodes_[i].length) / n;
+      }
+      row.n_updates = backend_->num_updates();
+      row.train = last_update_;
+      log_rows_.push_back(row);
+      if (cb) cb->OnLog(row);
+      if (!tty_) PrintProgress(true);
+    }
+    if (cfg_.eval_freq > 0 && t_ % cfg_.eval_freq == 0) {
+      evals_.push_back(RunEvaluation(cfg_.eval_episodes, cfg_.seed + kEvalSeedOffset));
+      if (cb) cb->OnEvaluation(evals_.back());
+    }
+    if (!run_dir_.empty() && cfg_.checkpoint_freq > 0 && t_ % cfg_.checkpoint_freq == 0) {
+      SaveCheckpoint(run_dir_ + "/checkpoint.pt");
+      WriteFiles();
+    }
+    if (tty_ && (t_ & 127) == 0) PrintProgress(false);
+    if (cb && !cb->OnStep(t_)) break;
+  }
+  if (tty_) {
+    PrintProgress(true);
+    std::fputc('\n', stderr);
+  }
+  if (!run_dir_.empty()) {
+    SaveCheckpoint(run_dir_ + "/checkpoint.pt");
+    WriteFiles();
+  }
+  return t_;
+}
+
+void SacLearner::PrintProgress(bool force) {
+  const double now = Now();
+  if (!force && now - last_print_ < 0.5) return;
+  last_print_ = now;
+  const double el = now - wall_start_;
+  const double sps = el > 0 ? (t_ - steps_at_start_) / el : 0.0;
+  const double eta = sps > 0 ? (cfg_.total_steps - t_) / sps : 0.0;
+  const double recent = log_rows_.empty() ? 0.0 : log_rows_.back().ep_rew_mean;
+  const std::string line = fmt::format("{} {} seed {}: step {}/{} | {:.0f} steps/s | ETA {:.0f}s | ep_rew_mean {:.1f}",
+                                       cfg_.task, space_->spec().ToString(), cfg_.seed, t_, cfg_.total_steps, sps,
+                                       eta, recent);
+  if (tty_) {
+    std::fprintf(stderr, "\r%s\033[K", line.c_str());
+  } else {
+    spdlog::info("{}", line);
+  }
+}
+
+Scores SacLearner::ComputeScores() {
+  Scores s;
+  s.episodes = static_cast<int64_t>(episodes_.size());
+  std::vector<double> all, half;
+  for (const EpisodeRecord& e : episodes_) {
+    all.push_back(e.ret);
+    if (2 * e.step > cfg_.total_steps) half.push_back(e.ret);
+  }
+  double sd = 0.0;
+  MeanStd(all, s.all, sd);
+  MeanStd(half, s.half, sd);
+  if (cfg_.test_episodes > 0) s.test = RunEvaluation(cfg_.test_episodes, cfg_.seed + kTestSeedOffset).mean;
+  return s;
+}
+
+void SacLearner::WriteFiles() const {
+  if (run_dir_.empty()) return;
+  {
+    std::ofstream f(run_dir_ + "/progress.csv");
+    f << "time/total_timesteps,time/time_elapsed,time/fps,time/episodes,rollout/ep_rew_mean,rollout/ep_len_mean,"
+         "train/n_updates,train/critic_loss,train/actor_loss,train/ent_coef,train/ent_coef_loss,train/q_mean,"
+         "train/entropy\n";
+    for (const LogRow& r : log_rows_) {
+      f << fmt::format("{},{:.3f},{:.1f},{},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", r.step,
+                       r.time_s, r.fps, r.episodes, r.ep_rew_mean, r.ep_len_mean, r.n_updates, r.train.critic_loss,
+                       r.train.actor_loss, r.train.alpha, r.train.alpha_loss, r.train.q_mean, r.train.entropy);
+    }
+  }
+  {
+    std::ofstream f(run_dir_ + "/episodes.csv");
+    f << "step,return,length,terminated\n";
+    for (const EpisodeRecord& e : episodes_)
+      f << fmt::format("{},{:.17g},{},{}\n", e.step, e.ret, e.length, e.terminated ? 1 : 0);
+  }
+  {
+    std::ofstream f(run_dir_ + "/evaluations.csv");
+    f << "step,mean_reward,std_reward,mean_ep_length,returns\n";
+    for (const EvalResult& e : evals_) {
+      std::string rets;
+      for (double r : e.returns) rets += (rets.empty() ? "" : " ") + fmt::format("{:.6g}", r);
+      f << fmt::format("{},{:.6g},{:.6g},{:.1f},{}\n", e.step, e.mean, e.std, e.mean_length, rets);
+    }
+  }
+}
+
+void SacLearner::SaveCheckpoint(const std::string& path) const {
+  OutputArchive ar;
+  OutputArchive be;
+  backend_->Save(be);
+  ar.write("backend", be);
+  ar.write("config", c10::IValue(ToYaml(cfg_)));
+  // Replay buffer (only the filled rows).
+  const int64_t n = buffer_->size();
+  auto& rb = const_cast<ReplayBuffer&>(*buffer_);
+  ar.write("rb_obs", FloatTensor(rb.obs(), n * rb.obs_dim()));
+  ar.write("rb_next_obs", FloatTensor(rb.next_obs(), n * rb.obs_dim()));
+  ar.write("rb_actions", FloatTensor(rb.actions(), n * rb.act_dim()));
+  ar.write("rb_rewards", FloatTensor(rb.rewards(), n));
+  ar.write("rb_terminated", FloatTensor(rb.terminated(), n));
+  ar.write("rb_cursor", Int64Tensor({rb.pos(), rb.full() ? 1 : 0}));
+  // Env state and loop state.
+  const EnvState es = env_->SaveState();
+  ar.write("env_qpos", DoubleTensor(es.qpos));
+  ar.write("env_qvel", DoubleTensor(es.qvel));
+  ar.write("env_act", DoubleTensor(es.act));
+  ar.write("env_warmstart", DoubleTensor(es.qacc_warmstart));
+  ar.write("env_time", DoubleTensor({es.time}));
+  ar.write("env_rng", RngTensor(es.rng));
+  ar.write("env_counters", Int64Tensor({es.elapsed_steps, es.needs_reset ? 1 : 0, es.frame}));
+  ar.write("env_obs", FloatTensor(es.observation));
+  ar.write("env_prev_action", FloatTensor(es.prev_action));
+  ar.write("env_contact_count", FloatTensor(es.contact_count));
+  ar.write("env_noise_rng", RngTensor(es.noise_rng));
+  ar.write("loop", Int64Tensor({t_, ep_length_}));
+  ar.write("loop_return", DoubleTensor({ep_return_}));
+  ar.write("loop_obs", FloatTensor(obs_));
+  ar.write("action_rng", RngTensor(action_rng_.state()));
+  ar.write("sample_rng", RngTensor(sample_rng_.state()));
+  // Records.
+  std::vector<int64_t> ep_i;
+  std::vector<double> ep_r;
+  for (const EpisodeRecord& e : episodes_) {
+    ep_i.insert(ep_i.end(), {e.step, e.length, e.terminated ? 1 : 0});
+    ep_r.push_back(e.ret);
+  }
+  ar.write("episodes_i", Int64Tensor(ep_i));
+  ar.write("episodes_r", DoubleTensor(ep_r));
+  std::vector<int64_t> ev_i;
+  std::vector<double> ev_r;
+  for (const EvalResult& e : evals_) {
+    ev_i.push_back(e.step);
+    ev_i.push_back(static_cast<int64_t>(e.returns.size()));
+    for (size_t k = 0; k < e.returns.size(); ++k) {
+      ev_i.push_back(e.lengths[k]);
+      ev_r.push_back(e.returns[k]);
+    }
+  }
+  ar.write("evals_i", Int64Tensor(ev_i));
+  ar.write("evals_r", DoubleTensor(ev_r));
+  std::vector<double> lr;
+  for (const LogRow& r : log_rows_) {
+    lr.insert(lr.end(), {static_cast<double>(r.step), r.time_s, r.fps, static_cast<double>(r.episodes), r.ep_rew_mean,
+                         r.ep_len_mean, static_cast<double>(r.n_updates), r.train.critic_loss, r.train.actor_loss,
+                         r.train.alpha, r.train.alpha_loss, r.train.q_mean, r.train.entropy});
+  }
+  ar.write("log_rows", DoubleTensor(lr));
+  const UpdateStats& u = last_update_;
+  ar.write("last_update", DoubleTensor({u.critic_loss, u.actor_loss, u.alpha, u.alpha_loss, u.q_mean, u.entropy}));
+  // Write-then-rename: a kill during the save leaves the previous checkpoint intact.
+  const std::string tmp = path + ".tmp";
+  ar.save_to(tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+void SacLearner::LoadCheckpoint(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::invalid_argument("no checkpoint at '" + path + "'");
+  InputArchive ar;
+  try {
+    ar.load_from(path);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("'" + path + "' is not a readable obspace checkpoint");
+  }
+  c10::IValue cfg_text;
+  ar.read("config", cfg_text);
+  const TrainConfig saved = FromYaml(cfg_text.toStringRef());
+  if (saved.task != cfg_.task || saved.space != cfg_.space || saved.history != cfg_.history ||
+      saved.sac.hidden != cfg_.sac.hidden) {
+    throw std::invalid_argument("checkpoint '" + path + "' was made for task " + saved.task + ", space " +
+                                saved.space + "; this run is task " + cfg_.task + ", space " + cfg_.space);
+  }
+  InputArchive be;
+  ar.read("backend", be);
+  backend_->Load(be);
+  auto& rb = *buffer_;
+  auto cursor = ToVector<int64_t>(Read(ar, "rb_cursor"));
+  auto copy_into = [&](const char* key, std::vector<float>& dst) {
+    auto v = ToVector<float>(Read(ar, key));
+    if (v.size() > dst.size()) throw std::invalid_argument("checkpoint replay buffer larger than this run's");
+    std::copy(v.begin(), v.end(), dst.begin());
+  };
+  copy_into("rb_obs", rb.obs());
+  copy_into("rb_next_obs", rb.next_obs());
+  copy_into("rb_actions", rb.actions());
+  copy_into("rb_rewards", rb.rewards());
+  copy_into("rb_terminated", rb.terminated());
+  rb.set_cursor(cursor.at(0), cursor.at(1) != 0);
+  EnvState es;
+  es.qpos = ToVector<double>(Read(ar, "env_qpos"));
+  es.qvel = ToVector<double>(Read(ar, "env_qvel"));
+  es.act = ToVector<double>(Read(ar, "env_act"));
+  es.qacc_warmstart = ToVector<double>(Read(ar, "env_warmstart"));
+  es.time = ToVector<double>(Read(ar, "env_time")).at(0);
+  es.rng = ToRng(Read(ar, "env_rng"));
+  auto counters = ToVector<int64_t>(Read(ar, "env_counters"));
+  es.elapsed_steps = counters.at(0);
+  es.needs_reset = counters.at(1) != 0;
+  es.frame = counters.at(2);
+  es.observation = ToVector<float>(Read(ar, "env_obs"));
+  es.prev_action = ToVector<float>(Read(ar, "env_prev_action"));
+  es.contact_count = ToVector<float>(Read(ar, "env_contact_count"));
+  es.noise_rng = ToRng(Read(ar, "env_noise_rng"));
+  env_->RestoreState(es);
+  auto loop = ToVector<int64_t>(Read(ar, "loop"));
+  t_ = loop.at(0);
+  ep_length_ = loop.at(1);
+  ep_return_ = ToVector<double>(Read(ar, "loop_return")).at(0);
+  obs_ = ToVector<float>(Read(ar, "loop_obs"));
+  action_rng_.set_state(ToRng(Read(ar, "action_rng")));
+  sample_rng_.set_state(ToRng(Read(ar, "sample_rng")));
+  episodes_.clear();
+  auto ep_i = ToVector<int64_t>(Read(ar, "episodes_i"));
+  auto ep_r = ToVector<double>(Read(ar, "episodes_r"));
+  for (size_t k = 0; k < ep_r.size(); ++k) episodes_.push_back({ep_i[3 * k], ep_r[k], ep_i[3 * k + 1], ep_i[3 * k + 2] != 0});
+  evals_.clear();
+  auto ev_i = ToVector<int64_t>(Read(ar, "evals_i"));
+  auto ev_r = ToVector<double>(Read(ar, "evals_r"));
+  size_t pi = 0, pr = 0;
+  while (pi < ev_i.size()) {
+    EvalResult e;
+    e.step = ev_i[pi++];
+    const int64_t n = ev_i[pi++];
+    for (int64_t k = 0; k < n; ++k) {
+      e.lengths.push_back(ev_i[pi++]);
+      e.returns.push_back(ev_r[pr++]);
+    }
+    MeanStd(e.returns, e.mean, e.std);
+    e.mean_length = n ? std::accumulate(e.lengths.begin(), e.lengths.end(), 0.0) / n : 0.0;
+    evals_.push_back(std::move(e));
+  }
+  log_rows_.clear();
+  auto lr = ToVector<double>(Read(ar, "log_rows"));
+  for (size_t k = 0; k + 13 <= lr.size(); k += 13) {
+    LogRow r;
+    r.step = static_cast<int64_t>(lr[k]);
+    r.time_s = lr[k + 1];
+    r.fps = lr[k + 2];
+    r.episodes = static_cast<int64_t>(lr[k + 3]);
+    r.ep_rew_mean = lr[k + 4];
+    r.ep_len_mean = lr[k + 5];
+    r.n_updates = static_cast<int64_t>(lr[k + 6]);
+    r.train = {lr[k + 7], lr[k + 8], lr[k + 9], lr[k + 10], lr[k + 11], lr[k + 12]};
+    log_rows_.push_back(r);
+  }
+  auto u = ToVector<double>(Read(ar, "last_update"));
+  last_update_ = {u.at(0), u.at(1), u.at(2), u.at(3), u.at(4), u.at(5)};
+}
+
+}  // namespace obspace

@@ -1,0 +1,45 @@
+#include "obspace/rl/runtime.h"
+
+#include <dlfcn.h>
+#include <malloc.h>
+#include <spdlog/spdlog.h>
+#include <torch/torch.h>
+
+#include <cstdlib>
+#include <mutex>
+
+namespace obspace {
+
+RuntimeInfo ConfigureRuntime(int threads) {
+  static std::once_flag once;
+  static RuntimeInfo info;
+  std::call_once(once, [&] {
+    // LibTorch allocates and frees blocks > 128 KiB every update; with glibc's
+    // defaults they go back to the OS each time and page-fault on reuse. Keep
+    // them (tcmalloc, when linked, does this by itself).
+    const bool tcmalloc = dlsym(RTLD_DEFAULT, "tc_malloc") != nullptr;
+    if (tcmalloc) {
+      info.allocator = "tcmalloc";
+    } else {
+      mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+      mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+      info.allocator = "glibc (mmap and trim thresholds raised)";
+    }
+    using ConfigFn = char* (*)();
+    auto get_config = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
+    if (get_config != nullptr) {
+      info.blas = std::string("OpenBLAS ") + get_config();
+      info.fast_blas = true;
+    } else {
+      info.blas = "reference BLAS (15-30x slower matmuls: install libopenblas0)";
+      spdlog::warn("LibTorch is using the {}", info.blas);
+    }
+  });
+  using SetThreadsFn = void (*)(int);
+  if (auto set = reinterpret_cast<SetThreadsFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
+  at::set_num_threads(threads);
+  info.torch_threads = threads;
+  return info;
+}
+
+}  // namespace obspace

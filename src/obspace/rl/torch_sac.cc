@@ -1,0 +1,293 @@
+#include "obspace/rl/torch_sac.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <cblas.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace obspace {
+namespace {
+
+constexpr double kLog2 = 0.69314718055994530942;
+constexpr double kHalfLog2Pi = 0.91893853320467274178;
+
+// Gathers (and registers) the parameters of a module list for an optimizer.
+std::vector<torch::Tensor> Params(const torch::nn::Module& m) { return m.parameters(); }
+
+void SetRequiresGrad(torch::nn::Module& m, bool on) {
+  for (auto& p : m.parameters()) p.requires_grad_(on);
+}
+
+}  // namespace
+
+MlpImpl::MlpImpl(int in, const std::vector<int>& hidden, int out) : final_linear(out > 0) {
+  int prev = in;
+  for (size_t i = 0; i < hidden.size(); ++i) {
+    layers.push_back(register_module("fc" + std::to_string(i), torch::nn::Linear(prev, hidden[i])));
+    prev = hidden[i];
+  }
+  if (out > 0) layers.push_back(register_module("out", torch::nn::Linear(prev, out)));
+}
+
+torch::Tensor MlpImpl::forward(torch::Tensor x) {
+  const size_t n_hidden = layers.size() - (final_linear ? 1 : 0);
+  for (size_t i = 0; i < n_hidden; ++i) x = torch::relu(layers[i]->forward(x));
+  if (final_linear) x = layers.back()->forward(x);
+  return x;
+}
+
+ActorImpl::ActorImpl(int obs_dim, const std::vector<int>& hidden, int act_dim, double dropout_rate,
+                     double lo, double hi)
+    : dropout(dropout_rate), log_std_min(lo), log_std_max(hi) {
+  trunk = register_module("trunk", Mlp(obs_dim, hidden, 0));
+  mu = register_module("mu", torch::nn::Linear(hidden.back(), act_dim));
+  log_std = register_module("log_std", torch::nn::Linear(hidden.back(), act_dim));
+}
+
+std::pair<torch::Tensor, torch::Tensor> ActorImpl::forward(torch::Tensor obs, at::Generator& gen) {
+  if (is_training() && dropout > 0.0) {
+    // Inverted dropout on the input layer, drawn from the learner's generator
+    // so that runs are reproducible.
+    auto keep = torch::empty_like(obs).bernoulli_(1.0 - dropout, gen);
+    obs = obs * keep / (1.0 - dropout);
+  }
+  auto h = trunk->forward(obs);
+  return {mu->forward(h), torch::clamp(log_std->forward(h), log_std_min, log_std_max)};
+}
+
+std::pair<torch::Tensor, torch::Tensor> ActorImpl::Sample(torch::Tensor obs, at::Generator& gen) {
+  auto [mean, ls] = forward(obs, gen);
+  auto eps = at::randn(mean.sizes(), gen, mean.options());
+  auto u = mean + ls.exp() * eps;  // reparameterization: gradients flow through mean and std
+  auto a = torch::tanh(u);
+  // log N(u; mean, std) summed over action dims, minus log|d tanh/du| written
+  // stably as 2 (log 2 - u - softplus(-2u)) instead of log(1 - tanh(u)^2 + eps).
+  auto logp = (-0.5 * eps.pow(2) - ls - kHalfLog2Pi).sum(-1, true);
+  logp = logp - (2.0 * (kLog2 - u - torch::softplus(-2.0 * u))).sum(-1, true);
+  return {a, logp};
+}
+
+TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, const std::vector<int>& hidden) {
+  q1 = register_module("q1", Mlp(obs_dim + act_dim, hidden, 1));
+  q2 = register_module("q2", Mlp(obs_dim + act_dim, hidden, 1));
+}
+
+std::pair<torch::Tensor, torch::Tensor> TwinCriticImpl::forward(torch::Tensor obs, torch::Tensor act) {
+  auto x = torch::cat({obs, act}, -1);
+  return {q1->forward(x), q2->forward(x)};
+}
+
+TorchSac::TorchSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed)
+    : cfg_(cfg),
+      obs_dim_(obs_dim),
+      act_dim_(act_dim),
+      target_entropy_(cfg.target_entropy != 0.0 ? cfg.target_entropy : -static_cast<double>(act_dim)),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(seed ^ 0x5AC5AC5ACULL)) {
+  // Network initialization draws from LibTorch's default generator.
+  torch::manual_seed(seed);
+  actor_ = Actor(obs_dim, cfg.hidden, act_dim, cfg.dropout, cfg.log_std_min, cfg.log_std_max);
+  critic_ = TwinCritic(obs_dim, act_dim, cfg.hidden);
+  // Target critics are separate modules with copied values (copying the
+  // holder would only copy a pointer).
+  critic_target_ = TwinCritic(obs_dim, act_dim, cfg.hidden);
+  {
+    torch::NoGradGuard ng;
+    auto src = critic_->parameters();
+    auto dst = critic_target_->parameters();
+    for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+  }
+  SetRequiresGrad(*critic_target_, false);
+  log_alpha_ = torch::full({1}, std::log(cfg.init_temperature)).set_requires_grad(true);
+  const auto opt = torch::optim::AdamOptions(cfg.learning_rate);
+  actor_opt_ = std::make_unique<torch::optim::Adam>(Params(*actor_), opt);
+  critic_opt_ = std::make_unique<torch::optim::Adam>(Params(*critic_), opt);
+  alpha_opt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_}, opt);
+  RefreshActorViews();
+}
+
+void TorchSac::RefreshActorViews() {
+  auto view = [](torch::nn::Linear& l) {
+    return LayerView{l->weight.data_ptr<float>(), l->bias.data_ptr<float>(),
+                     static_cast<int>(l->weight.size(1)), static_cast<int>(l->weight.size(0))};
+  };
+  trunk_views_.clear();
+  size_t widest = obs_dim_;
+  for (auto& l : actor_->trunk->layers) {
+    trunk_views_.push_back(view(l));
+    widest = std::max<size_t>(widest, trunk_views_.back().out);
+  }
+  mu_view_ = view(actor_->mu);
+  log_std_view_ = view(actor_->log_std);
+  h0_.assign(widest, 0.0f);
+  h1_.assign(widest, 0.0f);
+  mean_.assign(act_dim_, 0.0f);
+  logstd_.assign(act_dim_, 0.0f);
+}
+
+void TorchSac::Act(std::span<const float> obs, bool deterministic, Rng& rng, std::span<float> action) {
+  // One observation through the actor with sgemv: LibTorch's per-op overhead
+  // (~10 ops x several us) would cost more than the arithmetic.
+  const float* x = obs.data();
+  float* out = h0_.data();
+  for (const LayerView& l : trunk_views_) {
+    std::copy_n(l.b, l.out, out);
+    cblas_sgemv(CblasRowMajor, CblasNoTrans, l.out, l.in, 1.0f, l.w, l.in, x, 1, 1.0f, out, 1);
+    for (int i = 0; i < l.out; ++i) out[i] = out[i] > 0.0f ? out[i] : 0.0f;
+    x = out;
+    out = (out == h0_.data()) ? h1_.data() : h0_.data();
+  }
+  for (const LayerView* l : {&mu_view_, &log_std_view_}) {
+    float* y = (l == &mu_view_) ? mean_.data() : logstd_.data();
+    std::copy_n(l->b, l->out, y);
+    cblas_sgemv(CblasRowMajor, CblasNoTrans, l->out, l->in, 1.0f, l->w, l->in, x, 1, 1.0f, y, 1);
+  }
+  for (int i = 0; i < act_dim_; ++i) {
+    double u = mean_[i];
+    if (!deterministic) {
+      const double ls = std::clamp<double>(logstd_[i], cfg_.log_std_min, cfg_.log_std_max);
+      u += std::exp(ls) * rng.Normal();
+    }
+    action[i] = static_cast<float>(std::tanh(u));
+  }
+}
+
+std::pair<torch::Tensor, torch::Tensor> TorchSac::ActorForwardEval(torch::Tensor obs) {
+  torch::NoGradGuard ng;
+  const bool was_training = actor_->is_training();
+  actor_->eval();
+  auto out = actor_->forward(obs, gen_);
+  actor_->train(was_training);
+  return out;
+}
+
+UpdateStats TorchSac::Update(const Batch& batch) {
+  const int64_t B = batch.size;
+  auto opts = torch::TensorOptions().dtype(torch::kFloat32);
+  // Views of the gathered minibatch (no copy).
+  auto obs = torch::from_blob(const_cast<float*>(batch.obs.data()), {B, obs_dim_}, opts);
+  auto next_obs = torch::from_blob(const_cast<float*>(batch.next_obs.data()), {B, obs_dim_}, opts);
+  auto act = torch::from_blob(const_cast<float*>(batch.actions.data()), {B, act_dim_}, opts);
+  auto rew = torch::from_blob(const_cast<float*>(batch.rewards.data()), {B, 1}, opts);
+  auto term = torch::from_blob(const_cast<float*>(batch.terminated.data()), {B, 1}, opts);
+  actor_->train();
+  critic_->train();
+  UpdateStats st;
+  const auto alpha = log_alpha_.detach().exp();  // this update's entropy coefficient
+  st.alpha = alpha.item<float>();
+
+  // 1. TD target from the target critics, without gradients. Terminations
+  //    (not time-limit truncations) stop the bootstrap.
+  torch::Tensor target_q;
+  {
+    torch::NoGradGuard ng;
+    auto [next_a, next_logp] = actor_->Sample(next_obs, gen_);
+    auto [tq1, tq2] = critic_target_->forward(next_obs, next_a);
+    auto next_v = torch::min(tq1, tq2) - alpha * next_logp;
+    target_q = rew + (1.0 - term) * cfg_.gamma * next_v;
+  }
+
+  // 2. Twin-Q loss (SB3: 0.5 * sum of the two MSEs).
+  auto [q1, q2] = critic_->forward(obs, act);
+  auto critic_loss = 0.5 * (torch::mse_loss(q1, target_q) + torch::mse_loss(q2, target_q));
+  critic_opt_->zero_grad();
+  critic_loss.backward();
+  critic_opt_->step();
+
+  // 3. Actor loss through the updated critics; their parameters are frozen so
+  //    no weight gradients are computed for them (only d/da flows back).
+  SetRequiresGrad(*critic_, false);
+  auto [a_pi, logp] = actor_->Sample(obs, gen_);
+  auto [qp1, qp2] = critic_->forward(obs, a_pi);
+  auto actor_loss = (alpha * logp - torch::min(qp1, qp2)).mean();
+  actor_opt_->zero_grad();
+  actor_loss.backward();
+  actor_opt_->step();
+  SetRequiresGrad(*critic_, true);
+
+  // 4. Temperature: move log alpha so the policy entropy tracks the target.
+  auto alpha_loss = -(log_alpha_ * (logp.detach() + target_entropy_)).mean();
+  alpha_opt_->zero_grad();
+  alpha_loss.backward();
+  alpha_opt_->step();
+
+  // 5. Polyak averaging of the target critics.
+  ++num_updates_;
+  if (num_updates_ % cfg_.target_update_interval == 0) {
+    torch::NoGradGuard ng;
+    auto src = critic_->parameters();
+    auto dst = critic_target_->parameters();
+    for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(1.0 - cfg_.tau).add_(src[i], cfg_.tau);
+  }
+  st.critic_loss = critic_loss.item<float>();
+  st.actor_loss = actor_loss.item<float>();
+  st.alpha_loss = alpha_loss.item<float>();
+  st.q_mean = q1.mean().item<float>();
+  st.entropy = -logp.mean().item<float>();
+  return st;
+}
+
+void TorchSac::Save(torch::serialize::OutputArchive& ar) const {
+  torch::serialize::OutputArchive actor, critic, target, aopt, copt, lopt;
+  actor_->save(actor);
+  critic_->save(critic);
+  critic_target_->save(target);
+  actor_opt_->save(aopt);
+  critic_opt_->save(copt);
+  alpha_opt_->save(lopt);
+  ar.write("actor", actor);
+  ar.write("critic", critic);
+  ar.write("critic_target", target);
+  ar.write("actor_opt", aopt);
+  ar.write("critic_opt", copt);
+  ar.write("alpha_opt", lopt);
+  ar.write("log_alpha", log_alpha_.detach().clone());
+  ar.write("generator", gen_.get_state());
+  ar.write("num_updates", torch::tensor({num_updates_}, torch::kInt64));
+}
+
+void TorchSac::Load(torch::serialize::InputArchive& ar) {
+  torch::serialize::InputArchive actor, critic, target, aopt, copt, lopt;
+  ar.read("actor", actor);
+  ar.read("critic", critic);
+  ar.read("critic_target", target);
+  ar.read("actor_opt", aopt);
+  ar.read("critic_opt", copt);
+  ar.read("alpha_opt", lopt);
+  actor_->load(actor);
+  critic_->load(critic);
+  critic_target_->load(target);
+  SetRequiresGrad(*critic_target_, false);
+  // Optimizers refer to parameter tensors by position; the modules were
+  // loaded in place, so the same tensors are reused.
+  actor_opt_->load(aopt);
+  critic_opt_->load(copt);
+  torch::Tensor la;
+  ar.read("log_alpha", la);
+  {
+    torch::NoGradGuard ng;
+    log_alpha_.copy_(la);
+  }
+  alpha_opt_->load(lopt);
+  torch::Tensor g;
+  ar.read("generator", g);
+  gen_.set_state(g);
+  torch::Tensor n;
+  ar.read("num_updates", n);
+  num_updates_ = n.item<int64_t>();
+  RefreshActorViews();
+}
+
+void TorchSac::LoadActor(torch::serialize::InputArchive& ar) {
+  torch::serialize::InputArchive actor;
+  ar.read("actor", actor);
+  actor_->load(actor);
+  RefreshActorViews();
+}
+
+std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed) {
+  if (cfg.backend == "torch") return std::make_unique<TorchSac>(cfg, obs_dim, act_dim, seed);
+  throw std::invalid_argument("unknown SAC backend '" + cfg.backend + "'; valid backends: torch");
+}
+
+}  // namespace obspace

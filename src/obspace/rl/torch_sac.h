@@ -1,0 +1,84 @@
+// SAC with automatic entropy adjustment on LibTorch (CPU).
+#pragma once
+
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "obspace/rl/backend.h"
+
+namespace obspace {
+
+// ReLU MLP: Linear layers of `hidden` sizes with ReLU after each, then a final
+// Linear to `out` when out > 0.
+struct MlpImpl : torch::nn::Module {
+  MlpImpl(int in, const std::vector<int>& hidden, int out);
+  torch::Tensor forward(torch::Tensor x);
+  std::vector<torch::nn::Linear> layers;
+  bool final_linear = false;
+};
+TORCH_MODULE(Mlp);
+
+// Squashed-Gaussian actor: trunk -> (mean, log_std), with optional dropout on
+// its input layer while training.
+struct ActorImpl : torch::nn::Module {
+  ActorImpl(int obs_dim, const std::vector<int>& hidden, int act_dim, double dropout, double log_std_min,
+            double log_std_max);
+  // (mean, log_std clamped). `gen` drives the dropout mask in train mode.
+  std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs, at::Generator& gen);
+  // Reparameterized sample: (tanh action, log prob with the tanh correction).
+  std::pair<torch::Tensor, torch::Tensor> Sample(torch::Tensor obs, at::Generator& gen);
+  Mlp trunk{nullptr};
+  torch::nn::Linear mu{nullptr}, log_std{nullptr};
+  double dropout, log_std_min, log_std_max;
+};
+TORCH_MODULE(Actor);
+
+// Twin Q networks on [obs, action].
+struct TwinCriticImpl : torch::nn::Module {
+  TwinCriticImpl(int obs_dim, int act_dim, const std::vector<int>& hidden);
+  std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs, torch::Tensor act);
+  Mlp q1{nullptr}, q2{nullptr};
+};
+TORCH_MODULE(TwinCritic);
+
+class TorchSac final : public SacBackend {
+ public:
+  TorchSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed);
+
+  void Act(std::span<const float> obs, bool deterministic, Rng& rng, std::span<float> action) override;
+  UpdateStats Update(const Batch& batch) override;
+  void Save(torch::serialize::OutputArchive& ar) const override;
+  void Load(torch::serialize::InputArchive& ar) override;
+  void LoadActor(torch::serialize::InputArchive& ar) override;
+  int64_t num_updates() const override { return num_updates_; }
+  std::string name() const override { return "torch"; }
+
+  // The LibTorch forward of the actor in eval mode (reference for Act's fast path).
+  std::pair<torch::Tensor, torch::Tensor> ActorForwardEval(torch::Tensor obs);
+  Actor& actor() { return actor_; }
+  TwinCritic& critic() { return critic_; }
+  TwinCritic& critic_target() { return critic_target_; }
+  torch::Tensor& log_alpha() { return log_alpha_; }
+
+ private:
+  void RefreshActorViews();
+
+  SacConfig cfg_;
+  int obs_dim_, act_dim_;
+  double target_entropy_;
+  at::Generator gen_;
+  Actor actor_{nullptr};
+  TwinCritic critic_{nullptr}, critic_target_{nullptr};
+  torch::Tensor log_alpha_;
+  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_;
+  int64_t num_updates_ = 0;
+  // Fast single-observation path: raw views of the actor's parameters
+  // (updated in place by Adam, so the views stay valid) and scratch buffers.
+  struct LayerView { const float* w; const float* b; int in, out; };
+  std::vector<LayerView> trunk_views_;
+  LayerView mu_view_{}, log_std_view_{};
+  std::vector<float> h0_, h1_, mean_, logstd_;
+};
+
+}  // namespace obspace
