@@ -175,11 +175,11 @@ TrainConfig ResolveTrainConfig(const KeyValues& kvs) {
   return cfg;
 }
 
-void Validate(const TrainConfig& c) {
+void Validate(const TrainConfig& c, bool check_task) {
   auto bad = [](const std::string& key, const std::string& value, const std::string& valid) {
     throw std::invalid_argument(key + "=" + value + " is invalid: " + valid);
   };
-  FindTask(c.task);  // throws with the valid task names
+  if (check_task) FindTask(c.task);  // throws with the valid task names
   if (c.history < 0) bad("history", std::to_string(c.history), "must be >= 0 (0 = as in space)");
   if (c.total_steps < 1) bad("total_steps", std::to_string(c.total_steps), "must be >= 1");
   if (c.threads < 1 || c.threads > 256) bad("threads", std::to_string(c.threads), "must be in [1, 256]");

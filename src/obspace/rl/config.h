@@ -70,7 +70,8 @@ KeyValues FlattenYaml(const YAML::Node& node, const std::string& prefix = "");
 TrainConfig ResolveTrainConfig(const KeyValues& kvs);
 
 // Checks every field; throws std::invalid_argument naming the field and value.
-void Validate(const TrainConfig& cfg);
+// `check_task` = false for tasks built outside the registry.
+void Validate(const TrainConfig& cfg, bool check_task = true);
 
 // The resolved config as YAML text (stored with every result).
 std::string ToYaml(const TrainConfig& cfg);

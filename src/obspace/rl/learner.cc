@@ -95,10 +95,12 @@ EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t
   return r;
 }
 
-SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir) : cfg_(cfg), run_dir_(std::move(run_dir)) {
-  Validate(cfg_);
+SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_ptr<const TaskModel> task)
+    : cfg_(cfg), run_dir_(std::move(run_dir)) {
+  if (task) cfg_.task = task->spec().name;
+  Validate(cfg_, /*check_task=*/task == nullptr);
   ConfigureRuntime(cfg_.threads);
-  task_ = TaskModel::Load(cfg_.task);
+  task_ = task ? std::move(task) : TaskModel::Load(cfg_.task);
   SpaceSpec spec = ParseSpaceSpec(cfg_.space);
   if (cfg_.history > 0) spec.history = cfg_.history;
   space_ = ObservationSpace::Build(*task_, spec);

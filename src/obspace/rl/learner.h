@@ -77,7 +77,9 @@ EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t
 class SacLearner {
  public:
   // `run_dir` empty: nothing is written (tests, search candidates in memory).
-  SacLearner(const TrainConfig& cfg, std::string run_dir = "");
+  // `task` overrides the registry lookup of cfg.task (custom or test tasks).
+  SacLearner(const TrainConfig& cfg, std::string run_dir = "",
+             std::shared_ptr<const TaskModel> task = nullptr);
   ~SacLearner();
 
   // Trains until total_steps (or a callback stops it). Resumes where a loaded
