@@ -1,0 +1,201 @@
+// SAC update throughput against the single-thread sgemm roofline, measured in
+// the same run, and end-to-end training steps/s.
+//
+//   build/bench/sac_bench [updates=300] [train_steps=3000]
+//
+// FLOPs of one update are those of its matmuls (2*B*in*out per product) for
+// the standard SAC update: target actor + twin target critics forward; twin
+// critic forward + weight and input gradients; actor forward, critic forward
+// and backward to the action, actor weight and input gradients. "standard"
+// also counts the critic weight gradients of the actor step (what a plain
+// autograd loop computes, and what the 635 / 44 MFLOP count); the
+// obspace update skips them, so "needed" is the smaller count.
+#include <cblas.h>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <vector>
+
+#include "obspace/rl/learner.h"
+#include "obspace/rl/runtime.h"
+#include "obspace/rl/torch_sac.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Best single-thread sgemm rate (GFLOP/s) over a few shapes.
+double SgemmRate(int m, int n, int k) {
+  std::vector<float> a(static_cast<size_t>(m) * k, 0.5f), b(static_cast<size_t>(k) * n, 0.25f),
+      c(static_cast<size_t>(m) * n, 0.0f);
+  double best = 0.0;
+  for (int rep = 0; rep < 5; ++rep) {
+    const int iters = std::max(1, static_cast<int>(2e9 / (2.0 * m * n * k)));
+    const auto t0 = Clock::now();
+    for (int i = 0; i < iters; ++i)
+      cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, m, n, k, 1.0f, a.data(), k, b.data(), n, 0.0f,
+                  c.data(), n);
+    best = std::max(best, 2.0 * m * n * k * iters / Seconds(t0) / 1e9);
+  }
+  return best;
+}
+
+struct Flops {
+  double standard = 0.0, needed = 0.0;
+};
+
+Flops UpdateFlops(int B, int obs, int act, const std::vector<int>& hidden) {
+  auto layers = [&](int in, int out_last, bool two_heads) {
+    std::vector<std::pair<int, int>> l;
+    int prev = in;
+    for (int h : hidden) {
+      l.push_back({prev, h});
+      prev = h;
+    }
+    l.push_back({prev, out_last});
+    if (two_heads) l.push_back({prev, out_last});
+    return l;
+  };
+  auto mm = [&](const std::vector<std::pair<int, int>>& l, size_t skip_first) {
+    double f = 0.0;
+    for (size_t i = skip_first; i < l.size(); ++i) f += 2.0 * B * l[i].first * l[i].second;
+    return f;
+  };
+  const auto A = layers(obs, act, true);
+  const auto C = layers(obs + act, 1, false);
+  const double fa = mm(A, 0), fc = mm(C, 0);
+  const double target = fa + 2 * fc;
+  const double critic = 2 * (fc + fc + mm(C, 1));
+  const double actor = fa + 2 * (fc + mm(C, 0)) + fa + mm(A, 1);
+  Flops f;
+  f.needed = target + critic + actor;
+  f.standard = f.needed + 2 * fc;  // critic weight gradients in the actor step
+  return f;
+}
+
+double UpdatesPerSecond(int obs, int act, const std::vector<int>& hidden, int updates) {
+  obspace::SacConfig cfg;
+  cfg.hidden = hidden;
+  cfg.learning_rate = 3e-4;
+  obspace::TorchSac sac(cfg, obs, act, 1);
+  obspace::Batch batch;
+  batch.Resize(cfg.batch_size, obs, act);
+  obspace::Rng rng(2);
+  for (float& v : batch.obs) v = static_cast<float>(rng.Uniform(-1, 1));
+  for (float& v : batch.next_obs) v = static_cast<float>(rng.Uniform(-1, 1));
+  for (float& v : batch.actions) v = static_cast<float>(rng.Uniform(-1, 1));
+  for (float& v : batch.rewards) v = static_cast<float>(rng.Uniform(0, 1));
+  for (float& v : batch.terminated) v = rng.Uniform01() < 0.05 ? 1.0f : 0.0f;
+  for (int i = 0; i < 20; ++i) sac.Update(batch);  // warm up allocator and caches
+  double best = 0.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < updates; ++i) sac.Update(batch);
+    best = std::max(best, updates / Seconds(t0));
+  }
+  return best;
+}
+
+double ActLatencyUs(int obs, int act, const std::vector<int>& hidden) {
+  obspace::SacConfig cfg;
+  cfg.hidden = hidden;
+  obspace::TorchSac sac(cfg, obs, act, 1);
+  std::vector<float> o(obs, 0.1f), a(act);
+  obspace::Rng rng(1);
+  const int n = 20000;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) sac.Act(o, false, rng, a);
+  return 1e6 * Seconds(t0) / n;
+}
+
+double TorchActLatencyUs(int obs, int act, const std::vector<int>& hidden) {
+  obspace::SacConfig cfg;
+  cfg.hidden = hidden;
+  obspace::TorchSac sac(cfg, obs, act, 1);
+  auto o = torch::full({1, obs}, 0.1f);
+  const int n = 5000;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    auto [mean, ls] = sac.ActorForwardEval(o);
+    (void)torch::tanh(mean).data_ptr<float>();
+  }
+  return 1e6 * Seconds(t0) / n;
+}
+
+double TrainStepsPerSecond(const std::string& task, const std::vector<int>& hidden, int steps) {
+  obspace::TrainConfig cfg;
+  cfg.task = task;
+  cfg.space = "oai";
+  cfg.total_steps = steps + 200;
+  cfg.eval_freq = 0;
+  cfg.test_episodes = 0;
+  cfg.log_interval = 1000000;
+  cfg.sac.hidden = hidden;
+  cfg.sac.learning_starts = 100;
+  obspace::SacLearner learner(cfg);
+  // Warm up past learning_starts, then time the rest.
+  struct Stop : obspace::TrainCallback {
+    bool OnStep(int64_t step) override { return step < 200; }
+  } stop;
+  learner.Learn(&stop);
+  const auto t0 = Clock::now();
+  learner.Learn();
+  return steps / Seconds(t0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int updates = argc > 1 ? std::atoi(argv[1]) : 300;
+  const int train_steps = argc > 2 ? std::atoi(argv[2]) : 3000;
+  if (updates < 1 || train_steps < 1) {
+    fmt::print(stderr, "usage: sac_bench [updates>=1] [train_steps>=1]\n");
+    return 2;
+  }
+  const obspace::RuntimeInfo rt = obspace::ConfigureRuntime(1);
+  const char* ct = std::getenv("OPENBLAS_CORETYPE");
+  fmt::print("BLAS: {} | allocator: {} | threads 1 | OPENBLAS_CORETYPE={}\n", rt.blas, rt.allocator,
+             ct ? ct : "(unset)");
+  const double r256 = SgemmRate(256, 256, 256), r1024 = SgemmRate(1024, 1024, 1024);
+  const double roof = std::max(r256, r1024);
+  fmt::print("sgemm single thread: {:.1f} GFLOP/s (256^3), {:.1f} GFLOP/s (1024^3); roofline uses {:.1f}\n", r256,
+             r1024, roof);
+  struct Case {
+    const char* name;
+    const char* task;
+    int obs, act;
+    std::vector<int> hidden;
+    double target;
+  };
+  const Case cases[] = {{"hopper [256,256]", "hopper", 11, 3, {256, 256}, 0.70},
+                        {"idp [64,64]", "inverted_double_pendulum", 11, 1, {64, 64}, 0.22}};
+  fmt::print("\n{:<18} {:>10} {:>10} {:>11} {:>13} {:>10} {:>9}  {}\n", "networks", "MFLOP std", "updates/s",
+             "roofline/s", "frac (std)", "frac need", "target", "");
+  for (const Case& c : cases) {
+    const Flops f = UpdateFlops(256, c.obs, c.act, c.hidden);
+    const double ups = UpdatesPerSecond(c.obs, c.act, c.hidden, updates);
+    const double roof_ups = roof * 1e9 / f.standard;
+    const double frac = ups / roof_ups;
+    const double frac_needed = ups * f.needed / (roof * 1e9);
+    fmt::print("{:<18} {:>10.1f} {:>10.1f} {:>11.1f} {:>13.3f} {:>10.3f} {:>9.2f}  {}\n", c.name, f.standard / 1e6,
+               ups, roof_ups, frac, frac_needed, c.target, frac >= c.target ? "ok" : "MISSED");
+  }
+  fmt::print("\n{:<18} {:>14} {:>16}\n", "acting (1 obs)", "fast path us", "LibTorch fwd us");
+  for (const Case& c : cases) {
+    fmt::print("{:<18} {:>14.2f} {:>16.2f}\n", c.name, ActLatencyUs(c.obs, c.act, c.hidden),
+               TorchActLatencyUs(c.obs, c.act, c.hidden));
+  }
+  fmt::print("\n{:<18} {:>14} {:>12} {:>8}  {}\n", "end to end", "train steps/s", "updates/s", "ratio",
+             "target >= 0.95");
+  for (const Case& c : cases) {
+    const double ups = UpdatesPerSecond(c.obs, c.act, c.hidden, updates);
+    const double sps = TrainStepsPerSecond(c.task, c.hidden, train_steps);
+    fmt::print("{:<18} {:>14.1f} {:>12.1f} {:>8.3f}  {}\n", c.name, sps, ups, sps / ups,
+               sps / ups >= 0.95 ? "ok" : "MISSED");
+  }
+  return 0;
+}
