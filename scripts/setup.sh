@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package obspace needs (only what is missing), builds
-# obspace in build/ (Release), and runs the main job on a small default.
+# obspace in build/ (Release), and runs the main job on a small default:
+# a benchmark grid of observation spaces on InvertedDoublePendulum, with its report.
 #   scripts/setup.sh            install + build + main job
 #   scripts/setup.sh --no-run   install + build only (used by scripts/test.sh)
 # Idempotent: a second run installs nothing and rebuilds only what changed.
@@ -15,6 +16,9 @@ PACKAGES=(
   libgoogle-perftools-dev               # tcmalloc
   libyaml-cpp-dev libcli11-dev libsqlite3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin            # cluster execution (mpirun / srun)
+  gnuplot-nox                           # report figures (PNG + SVG)
+  chromium                              # headless check that report.html renders
 )
 
 missing=()
@@ -37,5 +41,8 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$JOBS"
 
 if [ "${1:-}" != "--no-run" ]; then
-  ./build/obspace rollout --episodes 5
+  # The main job: a small benchmark grid on the local pool (a few minutes on
+  # 2 cores), then the path of its report.
+  ./build/obspace rollout --episodes 3
+  ./build/obspace run experiments/quick.yaml
 fi

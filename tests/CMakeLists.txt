@@ -21,3 +21,7 @@ endforeach()
 # CLI checks: exit codes and one-line errors of the obspace binary.
 add_test(NAME cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:obspace>
          ${PROJECT_SOURCE_DIR})
+
+# Experiments end to end: kill -9 and resume, MPI with 3 ranks, report, export.
+add_test(NAME study_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:obspace>)
+set_tests_properties(study_cli_checks PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# End-to-end checks of `obspace run`: dry run, kill -9 mid-run and resume
+# (nothing finished is lost or rerun; unfinished trials resume from their
+# checkpoints), MPI with 3 ranks on localhost, report and export, bad stores.
+set -u
+BIN="$1"
+fail=0
+ok() { echo "ok   $1"; }
+bad() { echo "FAIL $1"; fail=1; }
+tmp=$(mktemp -d)
+trap 'pkill -9 -f "exp-dir $tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
+
+cat > "$tmp/exp.yaml" <<'YAML'
+name: killtest
+tasks: [inverted_double_pendulum]
+spaces: [oai, rs]
+seeds: 2
+steps: 2400
+sac_preset: paper
+eval_freq: 600
+eval_episodes: 2
+test_episodes: 2
+log_interval: 600
+checkpoint_freq: 300
+YAML
+
+out=$("$BIN" run "$tmp/exp.yaml" --dry-run --out "$tmp/k" 2>&1)
+[ "$(grep -c inverted_double_pendulum <<<"$out")" = 4 ] && ok dry-run-lists-4 || bad "dry-run: $out"
+ids1=$(grep inverted <<<"$out" | awk '{print $1}' | sort)
+ids2=$("$BIN" run "$tmp/exp.yaml" --dry-run --out "$tmp/k" 2>&1 | grep inverted | awk '{print $1}' | sort)
+[ "$ids1" = "$ids2" ] && ok stable-ids || bad stable-ids
+
+# Start, wait until one trial is done and another has a checkpoint, kill -9 the pool.
+"$BIN" run "$tmp/exp.yaml" --out "$tmp/k" --jobs 2 --no-report > "$tmp/run1.log" 2>&1 &
+pool=$!
+for _ in $(seq 1 600); do
+  done_n=$(grep -c "^done " "$tmp/run1.log" 2>/dev/null)
+  ck=$(ls "$tmp"/k/trials/*/checkpoint.pt 2>/dev/null | wc -l)
+  [ "$done_n" -ge 1 ] && [ "$ck" -ge 2 ] && break
+  sleep 0.2
+done
+kill -9 $pool 2>/dev/null; wait $pool 2>/dev/null
+sleep 1
+if pgrep -f "exp-dir $tmp/k" >/dev/null; then bad "children survived the killed pool"; else ok children-die-with-pool; fi
+first_done=$(grep "^done " "$tmp/run1.log" | head -1 | awk '{print $2}')
+[ -n "$first_done" ] && ok "one-trial-done-before-kill ($first_done)" || bad "no trial finished before the kill: $(cat "$tmp/run1.log")"
+
+"$BIN" run "$tmp/exp.yaml" --out "$tmp/k" --jobs 2 > "$tmp/run2.log" 2>&1
+rc=$?
+[ $rc = 0 ] && ok resume-run-exit-0 || bad "resume run exit $rc: $(tail -5 "$tmp/run2.log")"
+grep -q "already done" "$tmp/run2.log" && ! grep -q "^done $first_done" "$tmp/run2.log" && ok finished-trial-not-rerun || bad "finished trial rerun: $(cat "$tmp/run2.log")"
+grep -qs "resuming from checkpoint" "$tmp"/k/trials/*/trial.log && ok unfinished-trial-resumed-from-checkpoint || bad "no trial resumed from a checkpoint"
+"$BIN" export "$tmp/k" --csv > /dev/null 2>&1 && ok export || bad export
+n_done=$(grep -c ",done," "$tmp/k/csv/trials.csv" 2>/dev/null)
+[ "$n_done" = 4 ] && ok all-4-trials-done || bad "trials.csv: $(cat "$tmp/k/csv/trials.csv" 2>/dev/null)"
+[ -f "$tmp/k/report/report.html" ] && ok report-written || bad "no report: $(tail -3 "$tmp/run2.log")"
+n_eval=$(grep -c "^[0-9a-f]\{16\}," "$tmp/k/csv/evaluations.csv" 2>/dev/null)
+[ "$n_eval" = 16 ] && ok "evaluations-complete (16 rows)" || bad "evaluations.csv has $n_eval rows, want 16"
+"$BIN" run "$tmp/exp.yaml" --out "$tmp/k" --no-report > "$tmp/run3.log" 2>&1
+grep -q "4 already done, 0 completed now" "$tmp/run3.log" && ok third-run-does-nothing || bad "third run: $(cat "$tmp/run3.log")"
+
+# MPI: 3 ranks (1 scheduler + 2 workers) on localhost.
+if command -v mpirun >/dev/null; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  mpirun --oversubscribe -n 3 "$BIN" run "$tmp/exp.yaml" --out "$tmp/m" --no-report > "$tmp/mpi.log" 2>&1
+  rc=$?
+  [ $rc = 0 ] && ok mpi-exit-0 || bad "mpirun exit $rc: $(tail -5 "$tmp/mpi.log")"
+  grep -q "rank 1 done" "$tmp/mpi.log" && grep -q "rank 2 done" "$tmp/mpi.log" && ok mpi-both-workers-ran || bad "mpi: $(cat "$tmp/mpi.log")"
+  "$BIN" export "$tmp/m" --csv > /dev/null 2>&1
+  [ "$(grep -c ",done," "$tmp/m/csv/trials.csv" 2>/dev/null)" = 4 ] && ok mpi-all-done || bad "mpi trials: $(cat "$tmp/m/csv/trials.csv" 2>/dev/null)"
+  # Same seeds, same configs: MPI and the local pool give identical evaluations.
+  if diff <(cut -d, -f1,5- "$tmp/k/csv/evaluations.csv" | sort) <(cut -d, -f1,5- "$tmp/m/csv/evaluations.csv" | sort) > /dev/null; then
+    ok mpi-equals-local-pool
+  else
+    bad "MPI evaluations differ from the local pool's"
+  fi
+else
+  bad "mpirun not installed"
+fi
+
+# Bad inputs: one-line errors, non-zero exit.
+mkdir -p "$tmp/bad"; printf 'name: x\n' > "$tmp/bad/run.yaml"; echo "not a database" > "$tmp/bad/store.sqlite"
+err=$("$BIN" report "$tmp/bad" 2>&1 >/dev/null); rc=$?
+[ $rc != 0 ] && grep -q "store.sqlite" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok corrupt-store-error || bad "corrupt store: rc $rc: $err"
+printf 'tasks: [hopper]\nspaces: [rs]\nsteps: abc\n' > "$tmp/bad.yaml"
+err=$("$BIN" run "$tmp/bad.yaml" --dry-run 2>&1); rc=$?
+[ $rc != 0 ] && grep -q "abc" <<<"$err" && ok bad-steps-error || bad "bad steps: $err"
+printf 'tasks: [hopper]\nspaces: [rs]\ncolour: red\n' > "$tmp/bad2.yaml"
+err=$("$BIN" run "$tmp/bad2.yaml" --dry-run 2>&1); rc=$?
+[ $rc != 0 ] && grep -q "colour" <<<"$err" && ok unknown-key-error || bad "unknown key: $err"
+err=$("$BIN" run "$tmp/exp.yaml" --scale 2 --dry-run 2>&1); rc=$?
+[ $rc != 0 ] && grep -q "scale" <<<"$err" && ok bad-scale-error || bad "bad scale: $err"
+exit $fail
