@@ -22,6 +22,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Torch REQUIRED)
 find_package(BLAS REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 # tcmalloc keeps LibTorch's large blocks instead of returning them to the OS
 # after every update (glibc's default costs 2.5-3.3x on SAC updates here).
@@ -48,7 +49,8 @@ target_compile_options(obspace_lib PRIVATE ${OBSPACE_WARNINGS})
 target_compile_definitions(obspace_lib PUBLIC OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
                                          SQLite::SQLite3 Threads::Threads ${TORCH_LIBRARIES}
-                                         ${BLAS_LIBRARIES} PkgConfig::TCMALLOC ${CMAKE_DL_LIBS})
+                                         ${BLAS_LIBRARIES} PkgConfig::TCMALLOC ${CMAKE_DL_LIBS}
+                                         MPI::MPI_CXX)
 
 add_executable(obspace apps/obspace_main.cc)
 target_compile_options(obspace PRIVATE ${OBSPACE_WARNINGS})

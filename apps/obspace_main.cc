@@ -16,6 +16,10 @@
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
+#include "obspace/report/report.h"
+#include "obspace/study/executor.h"
+#include "obspace/study/experiment.h"
+#include "obspace/study/store.h"
 #include "obspace/sim/env.h"
 #include "obspace/sim/model.h"
 #include "obspace/sim/rollout.h"
@@ -240,6 +244,67 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
   return 0;
 }
 
+std::string SelfExe() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the obspace binary (/proc/self/exe)");
+  return p.string();
+}
+
+// Name of the experiment recorded in an experiment folder by `obspace run`.
+std::string ExperimentNameOf(const std::string& exp_dir) {
+  const std::string path = exp_dir + "/run.yaml";
+  if (!std::filesystem::exists(path)) {
+    throw std::invalid_argument("'" + exp_dir + "' is not an experiment folder (no run.yaml; made by obspace run)");
+  }
+  return YAML::LoadFile(path)["name"].as<std::string>();
+}
+
+std::string WriteExperimentReport(const std::string& exp_dir) {
+  const std::string name = ExperimentNameOf(exp_dir);
+  auto store = obspace::ResultStore::Open(obspace::StorePath(exp_dir));
+  std::vector<obspace::RunCurve> runs;
+  for (const obspace::TrialRow& row : store->Trials(name)) {
+    if (row.status != obspace::TrialStatus::kDone) continue;
+    obspace::RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}};
+    for (const obspace::EvalPoint& e : store->Evaluations(row.spec.id)) c.points.push_back({e.step, e.mean});
+    if (!c.points.empty()) runs.push_back(std::move(c));
+  }
+  if (runs.empty()) throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial with evaluations yet");
+  obspace::ReportOptions opt;
+  opt.title = "obspace: " + name;
+  return obspace::WriteReport(runs, exp_dir + "/report", opt);
+}
+
+int CmdRun(const std::string& file, double scale, int jobs, bool dry_run, std::string out, bool no_report) {
+  const obspace::Experiment exp = obspace::LoadExperiment(file, scale);
+  if (out.empty()) out = scale == 1.0 ? "runs/" + exp.name : fmt::format("runs/{}-scale{}", exp.name, scale);
+  if (dry_run) {
+    fmt::print("experiment {}: {} trials (scale {}), folder {}\n", exp.name, exp.trials.size(), scale, out);
+    fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", "id", "task", "space", "seed", "steps");
+    for (const obspace::Trial& t : exp.trials) {
+      fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", t.id, t.config.task, t.config.space, t.config.seed,
+                 t.config.total_steps);
+    }
+    return 0;
+  }
+  std::filesystem::create_directories(out);
+  std::ofstream(out + "/experiment.yaml") << exp.source_yaml;
+  std::ofstream(out + "/run.yaml") << fmt::format("name: {}\nscale: {}\nsource: {}\n", exp.name, scale, file);
+  obspace::RunOptions opt;
+  opt.exp_dir = out;
+  opt.jobs = jobs;
+  opt.self_exe = SelfExe();
+  const obspace::RunSummary sum = obspace::LaunchedUnderMpi() ? obspace::RunMpi(exp, opt) : obspace::RunLocal(exp, opt);
+  if (!sum.is_root) return 0;
+  fmt::print("experiment {}: {} trials, {} already done, {} completed now, {} failed; store {}\n", exp.name, sum.total,
+             sum.already_done, sum.completed, sum.failed, obspace::StorePath(out));
+  if (!no_report && sum.already_done + sum.completed > 0) {
+    fmt::print("report: {}\n", WriteExperimentReport(out));
+  }
+  return sum.failed > 0 ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -303,6 +368,35 @@ int main(int argc, char** argv) {
   play->add_option("--episodes", pl_episodes, "Episodes")->capture_default_str();
   play->add_option("--seed", pl_seed, "Seed of the first episode")->capture_default_str();
 
+  auto* run_cmd = app.add_subcommand("run", "Run an experiment file (local pool, or MPI under mpirun)");
+  std::string run_file, run_out;
+  double run_scale = 1.0;
+  int run_jobs = 0;
+  bool run_dry = false, run_no_report = false;
+  run_cmd->add_option("experiment", run_file, "Experiment YAML (see experiments/)")->required();
+  run_cmd->add_option("--scale", run_scale, "Shorten every run by this factor in (0, 1]")->capture_default_str();
+  run_cmd->add_option("--jobs", run_jobs, "Parallel trials (default: one per core)");
+  run_cmd->add_option("--out", run_out, "Experiment folder (default runs/<name>[-scale<F>])");
+  run_cmd->add_flag("--dry-run", run_dry, "List the trials and exit");
+  run_cmd->add_flag("--no-report", run_no_report, "Do not write the report at the end");
+
+  auto* trial_cmd = app.add_subcommand("trial", "Internal: run one trial of an experiment folder");
+  std::string tc_dir, tc_id;
+  trial_cmd->add_option("--exp-dir", tc_dir)->required();
+  trial_cmd->add_option("--id", tc_id)->required();
+  trial_cmd->group("");
+
+  auto* report_cmd = app.add_subcommand("report", "Write figures, tables and report.html of an experiment folder");
+  std::string rep_dir;
+  report_cmd->add_option("exp_dir", rep_dir, "Experiment folder (made by obspace run)")->required();
+
+  auto* export_cmd = app.add_subcommand("export", "Export an experiment's store as flat CSV files");
+  std::string exp_dir_arg, exp_out;
+  bool exp_csv = true;
+  export_cmd->add_option("exp_dir", exp_dir_arg, "Experiment folder")->required();
+  export_cmd->add_flag("--csv", exp_csv, "CSV (the only format)");
+  export_cmd->add_option("--out", exp_out, "Output folder (default <exp_dir>/csv)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -327,6 +421,23 @@ int main(int argc, char** argv) {
       return CmdTrain(tr_config, tr_sets, flags, tr_run, tr_resume);
     }
     if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed);
+    if (*run_cmd) {
+      if (run_jobs < 0) throw std::invalid_argument(fmt::format("--jobs={} must be >= 1", run_jobs));
+      return CmdRun(run_file, run_scale, run_jobs, run_dry, run_out, run_no_report);
+    }
+    if (*trial_cmd) return obspace::RunTrialChild(tc_dir, tc_id);
+    if (*report_cmd) {
+      fmt::print("report: {}\n", WriteExperimentReport(rep_dir));
+      return 0;
+    }
+    if (*export_cmd) {
+      const std::string name = ExperimentNameOf(exp_dir_arg);
+      if (exp_out.empty()) exp_out = exp_dir_arg + "/csv";
+      std::filesystem::create_directories(exp_out);
+      obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg))->ExportCsv(name, exp_out);
+      fmt::print("wrote {}/trials.csv, evaluations.csv, episodes.csv\n", exp_out);
+      return 0;
+    }
     if (*space_cmd) {
       if (sp_history < 0) throw std::invalid_argument(fmt::format("--history={} must be >= 1", sp_history));
       return CmdSpace(sp_task, ResolveSpace(sp_text, sp_file, sp_history), sp_rollout, sp_seed);

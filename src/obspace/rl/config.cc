@@ -129,7 +129,12 @@ void ApplySacPreset(const std::string& preset, const std::string& task, SacConfi
   } else if (preset == "paper") {
     sac = SacConfig{};
     sac.learning_rate = 3e-3;
-    const bool idp = FindTask(task).spec.name == "inverted_double_pendulum";
+    // Tasks outside the registry (user or test tasks) get the locomotion size.
+    bool idp = false;
+    try {
+      idp = FindTask(task).spec.name == "inverted_double_pendulum";
+    } catch (const std::invalid_argument&) {
+    }
     sac.hidden = idp ? std::vector<int>{64, 64} : std::vector<int>{256, 256};
   } else {
     throw std::invalid_argument("unknown SAC preset '" + preset + "'; valid presets: sb3, sb3-zoo, paper");
@@ -165,11 +170,11 @@ KeyValues FlattenYaml(const YAML::Node& node, const std::string& prefix) {
   return out;
 }
 
-TrainConfig ResolveTrainConfig(const KeyValues& kvs) {
+TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task) {
   TrainConfig cfg;
   for (const auto& [k, v] : kvs)
     if (k == "task" || k == "sac_preset") SetConfigValue(cfg, k, v);
-  FindTask(cfg.task);
+  if (check_task) FindTask(cfg.task);  // throws listing the valid tasks
   ApplySacPreset(cfg.sac_preset, cfg.task, cfg.sac);
   for (const auto& [k, v] : kvs) SetConfigValue(cfg, k, v);
   return cfg;
@@ -218,7 +223,9 @@ std::string ToYaml(const TrainConfig& cfg) {
         section = key.substr(0, dot);
         out += section + ":\n";
       }
-      out += "  " + key.substr(dot + 1) + ": " + YAML::Dump(YAML::Node(f.get(cfg))) + "\n";
+      // Lists (sac.hidden) are written as YAML flow sequences, scalars through the emitter.
+      const std::string v = f.get(cfg);
+      out += "  " + key.substr(dot + 1) + ": " + (v.size() > 1 && v.front() == '[' ? v : YAML::Dump(YAML::Node(v))) + "\n";
     } else {
       out += key + ": " + YAML::Dump(YAML::Node(f.get(cfg))) + "\n";
     }
@@ -226,6 +233,9 @@ std::string ToYaml(const TrainConfig& cfg) {
   return out;
 }
 
-TrainConfig FromYaml(const std::string& text) { return ResolveTrainConfig(FlattenYaml(YAML::Load(text))); }
+TrainConfig FromYaml(const std::string& text) {
+  // Stored configs may name tasks built outside the registry (checkpoints of custom tasks).
+  return ResolveTrainConfig(FlattenYaml(YAML::Load(text)), /*check_task=*/false);
+}
 
 }  // namespace obspace

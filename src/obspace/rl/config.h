@@ -67,7 +67,8 @@ KeyValues FlattenYaml(const YAML::Node& node, const std::string& prefix = "");
 
 // Builds a config from key=value pairs (a YAML file's, then --set's): task and
 // sac_preset are applied first, then the preset, then every pair in order.
-TrainConfig ResolveTrainConfig(const KeyValues& kvs);
+// Throws for an unknown task unless `check_task` is false.
+TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task = true);
 
 // Checks every field; throws std::invalid_argument naming the field and value.
 // `check_task` = false for tasks built outside the registry.

@@ -384,19 +384,42 @@ void SacLearner::LoadCheckpoint(const std::string& path) {
   InputArchive be;
   ar.read("backend", be);
   backend_->Load(be);
+  // Replay buffer: put the rows rows back in time order. The capacity may
+  // differ from the rows run's (it is min(buffer_size, total_steps), and a
+  // resumed run may train longer): keep the newest rows that fit.
   auto& rb = *buffer_;
-  auto cursor = ToVector<int64_t>(Read(ar, "rb_cursor"));
-  auto copy_into = [&](const char* key, std::vector<float>& dst) {
-    auto v = ToVector<float>(Read(ar, key));
-    if (v.size() > dst.size()) throw std::invalid_argument("checkpoint replay buffer larger than this run's");
-    std::copy(v.begin(), v.end(), dst.begin());
-  };
-  copy_into("rb_obs", rb.obs());
-  copy_into("rb_next_obs", rb.next_obs());
-  copy_into("rb_actions", rb.actions());
-  copy_into("rb_rewards", rb.rewards());
-  copy_into("rb_terminated", rb.terminated());
-  rb.set_cursor(cursor.at(0), cursor.at(1) != 0);
+  const auto cursor = ToVector<int64_t>(Read(ar, "rb_cursor"));
+  const auto r_obs = ToVector<float>(Read(ar, "rb_obs"));
+  const auto r_next = ToVector<float>(Read(ar, "rb_next_obs"));
+  const auto r_act = ToVector<float>(Read(ar, "rb_actions"));
+  const auto r_rew = ToVector<float>(Read(ar, "rb_rewards"));
+  const auto r_term = ToVector<float>(Read(ar, "rb_terminated"));
+  const int64_t rows = static_cast<int64_t>(r_rew.size());
+  const int64_t od = rb.obs_dim(), ad = rb.act_dim();
+  if (static_cast<int64_t>(r_obs.size()) != rows * od || static_cast<int64_t>(r_act.size()) != rows * ad) {
+    throw std::invalid_argument("checkpoint '" + path + "' has a replay buffer of other dimensions");
+  }
+  const int64_t rows_pos = cursor.at(0);
+  const bool rows_full = cursor.at(1) != 0;
+  // Same capacity: the physical layout and cursor as rows, so minibatch
+  // indices (and thus the whole run) match an uninterrupted one exactly.
+  const bool same_layout = rows <= rb.capacity() && (!rows_full || rows == rb.capacity());
+  const int64_t keep = std::min<int64_t>(rows, rb.capacity());
+  for (int64_t k = 0; k < keep; ++k) {
+    // k-th oldest kept row; the oldest rows row is at rows_pos when the ring was full.
+    const int64_t age = rows - keep + k;
+    const int64_t src = same_layout ? k : (rows_full ? (rows_pos + age) % rows : age);
+    std::copy_n(r_obs.begin() + src * od, od, rb.obs().begin() + k * od);
+    std::copy_n(r_next.begin() + src * od, od, rb.next_obs().begin() + k * od);
+    std::copy_n(r_act.begin() + src * ad, ad, rb.actions().begin() + k * ad);
+    rb.rewards()[k] = r_rew[src];
+    rb.terminated()[k] = r_term[src];
+  }
+  if (same_layout) {
+    rb.set_cursor(rows_pos, rows_full);
+  } else {
+    rb.set_cursor(keep % rb.capacity(), keep == rb.capacity());
+  }
   EnvState es;
   es.qpos = ToVector<double>(Read(ar, "env_qpos"));
   es.qvel = ToVector<double>(Read(ar, "env_qvel"));

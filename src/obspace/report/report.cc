@@ -1,0 +1,99 @@
+#include "obspace/report/report.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "obspace/report/html.h"
+#include "obspace/report/plots.h"
+#include "obspace/report/stats.h"
+
+namespace obspace {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("report: cannot read " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("report: cannot write " + path);
+}
+
+std::string RunName(const RunCurve& r) {
+  return "(task '" + r.task + "', space '" + r.space + "', seed " + std::to_string(r.seed) + ")";
+}
+
+// Rejects input that would give a silently wrong report.
+void Validate(const std::vector<RunCurve>& runs, const ReportOptions& opt) {
+  if (runs.empty()) throw std::invalid_argument("WriteReport: no runs");
+  if (opt.bootstrap_samples < 1) {
+    throw std::invalid_argument("WriteReport: bootstrap_samples must be >= 1, got " +
+                                std::to_string(opt.bootstrap_samples));
+  }
+  std::set<std::tuple<std::string, std::string, uint64_t>> seen;
+  std::map<std::string, std::string> file_to_task;
+  for (const RunCurve& r : runs) {
+    if (r.task.empty() || r.space.empty()) {
+      throw std::invalid_argument("WriteReport: empty task or space name in run " + RunName(r));
+    }
+    if (r.points.empty())
+      throw std::invalid_argument("WriteReport: run " + RunName(r) + " has no points");
+    if (!seen.emplace(r.task, r.space, r.seed).second) {
+      throw std::invalid_argument("WriteReport: duplicate run " + RunName(r));
+    }
+    // Two tasks must not share a figure file.
+    const auto [it, inserted] = file_to_task.try_emplace(SanitizeFileName(r.task), r.task);
+    if (!inserted && it->second != r.task) {
+      throw std::invalid_argument("WriteReport: tasks '" + it->second + "' and '" + r.task +
+                                  "' map to the same file name curves_" + it->first);
+    }
+  }
+}
+
+}  // namespace
+
+std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& out_dir,
+                        const ReportOptions& opt) {
+  Validate(runs, opt);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error("report: cannot create " + out_dir + ": " + ec.message());
+
+  std::set<std::string> tasks, spaces;
+  for (const RunCurve& r : runs) {
+    tasks.insert(r.task);
+    spaces.insert(r.space);
+  }
+  HtmlPage page;
+  page.title = opt.title;
+  page.bootstrap_samples = opt.bootstrap_samples;
+  page.all_spaces.assign(spaces.begin(), spaces.end());
+  page.cells = ComputeCellStats(runs, opt.bootstrap_samples, opt.seed);
+  page.aggregates = ComputeSpaceAggregates(runs, opt.bootstrap_samples, opt.seed);
+  for (const std::string& task : tasks) {
+    const FigureFiles files = PlotTaskCurves(task, runs, page.all_spaces, out_dir);
+    page.figures.push_back({task, ReadFile(files.svg), ReadFile(files.png)});
+  }
+
+  const fs::path dir(out_dir);
+  WriteFile((dir / "table.md").string(), RenderMarkdown(opt.title, page.cells, page.aggregates));
+  WriteFile((dir / "table.csv").string(), RenderCsv(page.cells, page.aggregates));
+  const std::string html = (dir / "report.html").string();
+  WriteFile(html, RenderHtml(page));
+  return html;
+}
+
+}  // namespace obspace

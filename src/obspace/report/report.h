@@ -1,0 +1,46 @@
+// The report: learning-curve figures, statistics tables and one HTML page for
+// a set of finished runs (task x observation space x seed).
+//
+// The input types below are plain data, independent of the results store, so
+// the report can be fed from SQLite, a CSV or a test alike.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace obspace {
+
+// One evaluation of a policy during training.
+struct CurvePoint {
+  int64_t step;  // environment steps taken when the evaluation ran
+  double value;  // mean evaluation return
+};
+
+// The learning curve of one run. Points need not be sorted (they are sorted by
+// step where it matters); a run needs at least one point.
+struct RunCurve {
+  std::string task, space;
+  uint64_t seed;
+  std::vector<CurvePoint> points;  // evaluation mean return over steps
+};
+
+struct ReportOptions {
+  std::string title = "obspace report";  // page title (escaped in HTML)
+  int bootstrap_samples = 2000;          // resamples per confidence interval (>= 1)
+  uint64_t seed = 0;                     // seeds every bootstrap (same seed, same report)
+};
+
+// Writes into out_dir (created if missing):
+//   curves_<task>.png and curves_<task>.svg  one figure per task (stats in plots.h)
+//   table.md, table.csv                       per (task, space) cell and per-space aggregate
+//   report.html                               self-contained: SVGs inline, no external resources
+// <task> in file names keeps [A-Za-z0-9._-] and maps anything else to '_'.
+// Returns the path of report.html. Throws std::invalid_argument on bad input
+// (no runs, a run without points, a duplicate (task, space, seed)) and
+// std::runtime_error when gnuplot is missing or fails, or a file cannot be
+// written.
+std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& out_dir,
+                        const ReportOptions& opt);
+
+}  // namespace obspace

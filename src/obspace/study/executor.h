@@ -1,0 +1,49 @@
+// Executors: run an experiment's unfinished trials and record their outcomes
+// in the experiment folder's store (the only writer is this process / rank 0).
+#pragma once
+
+#include <string>
+
+#include "obspace/study/experiment.h"
+
+namespace obspace {
+
+struct RunOptions {
+  std::string exp_dir;      // experiment folder: store.sqlite, trials/<id>/
+  int jobs = 0;             // local pool size; 0 = one per core
+  std::string self_exe;     // the obspace binary the pool re-executes for each trial
+  bool quiet = false;       // no live overview
+};
+
+// Summary of one `obspace run`.
+struct RunSummary {
+  int total = 0, already_done = 0, completed = 0, failed = 0;
+  bool is_root = true;  // false on MPI worker ranks (they report nothing)
+};
+
+// Path of the store of an experiment folder.
+std::string StorePath(const std::string& exp_dir);
+// Run folder of one trial.
+std::string TrialDir(const std::string& exp_dir, const std::string& id);
+
+// Registers the experiment and its trials in the store, then runs every trial
+// that is not done, one child process per trial (each trains with one thread;
+// a crash or kill of one does not affect the others; children die with the
+// parent). Finished trials are never rerun; unfinished ones resume from their
+// checkpoint. Prints a live overview unless quiet.
+RunSummary RunLocal(const Experiment& exp, const RunOptions& opt);
+
+// The child side of RunLocal: trains trial `id` of `exp_dir` (its config is
+// in trials/<id>/trial.yaml) and writes trials/<id>/outcome.txt. Returns the
+// process exit code.
+int RunTrialChild(const std::string& exp_dir, const std::string& id);
+
+// True when this process was started by mpirun/srun with more than one rank.
+bool LaunchedUnderMpi();
+
+// MPI execution: rank 0 schedules trials dynamically to ranks 1..N-1 and is
+// the only store writer; workers train in-process and send outcomes back.
+// Call from every rank; returns the summary on rank 0 (empty elsewhere).
+RunSummary RunMpi(const Experiment& exp, const RunOptions& opt);
+
+}  // namespace obspace

@@ -1,0 +1,148 @@
+#include "obspace/study/trial_runner.h"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace obspace {
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Writes the step counter for the parent's overview, at most once a second.
+class ProgressWriter : public TrainCallback {
+ public:
+  ProgressWriter(std::string path, int64_t total) : path_(std::move(path)), total_(total) {}
+  bool OnStep(int64_t step) override {
+    if ((step & 255) != 0) return true;
+    const double now = Now();
+    if (now - last_ < 1.0) return true;
+    last_ = now;
+    Write(step);
+    return true;
+  }
+  void Write(int64_t step) const {
+    const std::string tmp = path_ + ".tmp";
+    std::ofstream(tmp) << step << " " << total_ << "\n";
+    std::error_code ec;
+    std::filesystem::rename(tmp, path_, ec);
+  }
+
+ private:
+  std::string path_;
+  int64_t total_;
+  double last_ = 0.0;
+};
+
+}  // namespace
+
+std::string SerializeOutcome(const TrialOutcome& o) {
+  std::string s = fmt::format("obspace-outcome 1\nid {}\nok {}\nwall {:.17g}\n", o.id, o.ok ? 1 : 0, o.wall_seconds);
+  std::string msg = o.message;
+  for (char& c : msg)
+    if (c == '\n') c = ' ';
+  s += "message " + msg + "\n";
+  s += fmt::format("scores {:.17g} {:.17g} {:.17g} {}\n", o.scores.all, o.scores.half, o.scores.test, o.scores.episodes);
+  s += fmt::format("episodes {}\n", o.episodes.size());
+  for (const EpisodeRecord& e : o.episodes)
+    s += fmt::format("{} {:.17g} {} {}\n", e.step, e.ret, e.length, e.terminated ? 1 : 0);
+  s += fmt::format("evals {}\n", o.evals.size());
+  for (const EvalResult& e : o.evals) {
+    s += fmt::format("{} {}", e.step, e.returns.size());
+    for (size_t k = 0; k < e.returns.size(); ++k) s += fmt::format(" {:.17g} {}", e.returns[k], e.lengths[k]);
+    s += "\n";
+  }
+  return s + "end\n";
+}
+
+TrialOutcome DeserializeOutcome(const std::string& text) {
+  std::istringstream in(text);
+  auto fail = [](const std::string& why) -> TrialOutcome { throw std::runtime_error("bad trial outcome: " + why); };
+  std::string tag;
+  int version = 0;
+  if (!(in >> tag >> version) || tag != "obspace-outcome" || version != 1) return fail("header");
+  TrialOutcome o;
+  int ok = 0;
+  in >> tag >> o.id >> tag >> ok >> tag >> o.wall_seconds >> tag;
+  o.ok = ok != 0;
+  std::getline(in, o.message);
+  if (!o.message.empty() && o.message[0] == ' ') o.message.erase(0, 1);
+  in >> tag >> o.scores.all >> o.scores.half >> o.scores.test >> o.scores.episodes;
+  size_t n = 0;
+  in >> tag >> n;
+  if (tag != "episodes") return fail("episodes");
+  o.episodes.resize(n);
+  for (EpisodeRecord& e : o.episodes) {
+    int term = 0;
+    in >> e.step >> e.ret >> e.length >> term;
+    e.terminated = term != 0;
+  }
+  in >> tag >> n;
+  if (tag != "evals") return fail("evals");
+  o.evals.resize(n);
+  for (EvalResult& e : o.evals) {
+    size_t k = 0;
+    in >> e.step >> k;
+    e.returns.resize(k);
+    e.lengths.resize(k);
+    double sum = 0, len = 0;
+    for (size_t i = 0; i < k; ++i) {
+      in >> e.returns[i] >> e.lengths[i];
+      sum += e.returns[i];
+      len += static_cast<double>(e.lengths[i]);
+    }
+    e.mean = k ? sum / k : 0.0;
+    double sq = 0;
+    for (double r : e.returns) sq += (r - e.mean) * (r - e.mean);
+    e.std = k ? std::sqrt(sq / k) : 0.0;
+    e.mean_length = k ? len / k : 0.0;
+  }
+  in >> tag;
+  if (tag != "end" || !in) return fail("truncated");
+  return o;
+}
+
+TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const std::string& run_dir) {
+  TrialOutcome o;
+  o.id = id;
+  const double t0 = Now();
+  try {
+    std::filesystem::create_directories(run_dir);
+    SacLearner learner(config, run_dir);
+    const std::string ckpt = run_dir + "/checkpoint.pt";
+    if (std::filesystem::exists(ckpt)) {
+      learner.LoadCheckpoint(ckpt);
+      std::fprintf(stderr, "trial %s: resuming from checkpoint at step %lld\n", id.c_str(),
+                   static_cast<long long>(learner.steps_done()));
+    }
+    ProgressWriter progress(run_dir + "/progress", config.total_steps);
+    learner.Learn(&progress);
+    progress.Write(learner.steps_done());
+    o.scores = learner.ComputeScores();
+    o.episodes = learner.episodes();
+    o.evals = learner.evaluations();
+    o.ok = true;
+  } catch (const std::exception& e) {
+    o.ok = false;
+    o.message = e.what();
+  }
+  o.wall_seconds = Now() - t0;
+  return o;
+}
+
+int64_t ReadTrialProgress(const std::string& run_dir) {
+  std::ifstream f(run_dir + "/progress");
+  int64_t step = 0;
+  if (f >> step) return step;
+  return 0;
+}
+
+}  // namespace obspace

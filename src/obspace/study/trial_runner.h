@@ -1,0 +1,37 @@
+// Running one trial, and the text form of its outcome that crosses process
+// and MPI boundaries (the store has one writer; workers only send outcomes).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "obspace/rl/learner.h"
+#include "obspace/study/experiment.h"
+
+namespace obspace {
+
+struct TrialOutcome {
+  std::string id;
+  bool ok = false;
+  std::string message;  // error text when !ok
+  std::vector<EpisodeRecord> episodes;
+  std::vector<EvalResult> evals;
+  Scores scores;
+  double wall_seconds = 0.0;
+};
+
+// Text serialization (exact: doubles printed with 17 significant digits).
+std::string SerializeOutcome(const TrialOutcome& o);
+TrialOutcome DeserializeOutcome(const std::string& text);
+
+// Trains `config` in this process with run folder `run_dir` (checkpoints
+// there; resumes from run_dir/checkpoint.pt when present). Every ~second,
+// writes run_dir/progress ("<step> <total>") for the live overview.
+// Exceptions become a failed outcome.
+TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const std::string& run_dir);
+
+// Progress of a running trial read from its run folder: steps done (0 if unknown).
+int64_t ReadTrialProgress(const std::string& run_dir);
+
+}  // namespace obspace

@@ -1,0 +1,242 @@
+#include "obspace/report/html.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "obspace/report/plots.h"
+#include "obspace/report/report.h"
+
+namespace obspace {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+size_t Count(const std::string& haystack, const std::string& needle) {
+  size_t n = 0;
+  for (size_t i = haystack.find(needle); i != std::string::npos; i = haystack.find(needle, i + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+const std::vector<std::string> kTasks = {"hopper", "walker2d"};
+const std::vector<std::string> kSpaces = {"base", "base+contacts", "full<state>"};
+
+std::vector<RunCurve> SyntheticRuns() {
+  std::vector<RunCurve> runs;
+  for (size_t t = 0; t < kTasks.size(); ++t) {
+    for (size_t s = 0; s < kSpaces.size(); ++s) {
+      for (uint64_t seed = 0; seed < 3; ++seed) {
+        RunCurve r{kTasks[t], kSpaces[s], seed, {}};
+        for (int i = 0; i <= 10; ++i) {
+          const double level = 100.0 * static_cast<double>(s + 1) * static_cast<double>(t + 1);
+          r.points.push_back(
+              {i * 10000, level * (1.0 - std::exp(-i / 3.0)) + 7.0 * static_cast<double>(seed)});
+        }
+        runs.push_back(std::move(r));
+      }
+    }
+  }
+  return runs;
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "obspace-report-test-XXXXXX").string();
+    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  // Writes the synthetic report into dir_/sub; skips without gnuplot.
+  std::string Write(const std::string& sub = "out") {
+    ReportOptions opt;
+    opt.title = "obspace <report> & \"friends\"";
+    opt.bootstrap_samples = 300;
+    opt.seed = 11;
+    return WriteReport(SyntheticRuns(), dir_ + "/" + sub, opt);
+  }
+  std::string dir_;
+};
+
+TEST(HtmlEscapeTest, EscapesMarkupCharacters) {
+  EXPECT_EQ(HtmlEscape("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
+  EXPECT_EQ(HtmlEscape("plain"), "plain");
+}
+
+TEST(Base64Test, Rfc4648Vectors) {
+  EXPECT_EQ(Base64Encode(""), "");
+  EXPECT_EQ(Base64Encode("f"), "Zg==");
+  EXPECT_EQ(Base64Encode("fo"), "Zm8=");
+  EXPECT_EQ(Base64Encode("foo"), "Zm9v");
+  EXPECT_EQ(Base64Encode("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(Base64Encode(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+TEST(InlineSvgTest, StripsPrologNamespacesTitlesAndPrefixesIds) {
+  const std::string svg =
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 1.1//EN\" "
+      "\"http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd\">\n"
+      "<svg width=\"10\"\n xmlns=\"http://www.w3.org/2000/svg\"\n"
+      " xmlns:xlink=\"http://www.w3.org/1999/xlink\">\n<title>Gnuplot</title>"
+      "<defs><path id='gpPt0' d='M0,0'/></defs><use xlink:href='#gpPt0'/>"
+      "<g clip-path=\"url(#clip1)\"><text>id='x' &lt;b></text></g></svg>\ntrailing";
+  const std::string out = InlineSvg(svg, "t3_");
+  EXPECT_EQ(out.rfind("<svg width=\"10\"", 0), 0u) << out;
+  EXPECT_EQ(out.find("http"), std::string::npos) << out;
+  EXPECT_EQ(out.find("<title>"), std::string::npos);
+  EXPECT_NE(out.find("id='t3_gpPt0'"), std::string::npos);
+  EXPECT_NE(out.find("xlink:href='#t3_gpPt0'"), std::string::npos);
+  EXPECT_NE(out.find("url(#t3_clip1)"), std::string::npos);
+  EXPECT_NE(out.find("<text>id='x' &lt;b></text>"), std::string::npos);  // text untouched
+  EXPECT_TRUE(out.ends_with("</svg>"));
+  EXPECT_THROW(InlineSvg("<html></html>", "x"), std::invalid_argument);
+}
+
+TEST(RenderTest, CsvHasOneColumnCountAndQuotes) {
+  CellStats c;
+  c.task = "hop,per";
+  c.space = "a\"b";
+  c.n_seeds = 3;
+  SpaceAggregate a;
+  a.space = "a\"b";
+  a.n_tasks = 1;
+  a.n_runs = 3;
+  const std::string csv = RenderCsv({c}, {a});
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(Count(line, ","), 16u);  // 17 columns
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("cell,\"hop,per\",\"a\"\"b\",1,3,", 0), 0u) << line;
+  EXPECT_EQ(Count(line, ","), 17u);  // one comma is inside the quoted task
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("aggregate,,\"a\"\"b\",1,3,", 0), 0u) << line;
+  EXPECT_EQ(Count(line, ","), 16u);
+}
+
+TEST(RenderTest, MarkdownEscapesPipes) {
+  CellStats c;
+  c.task = "t";
+  c.space = "a|b";
+  const std::string md = RenderMarkdown("T", {c}, {});
+  EXPECT_NE(md.find("| a\\|b |"), std::string::npos) << md;
+}
+
+TEST_F(ReportTest, RejectsBadInput) {
+  ReportOptions opt;
+  EXPECT_THROW(WriteReport({}, dir_, opt), std::invalid_argument);
+  std::vector<RunCurve> runs = SyntheticRuns();
+  runs.push_back(runs.front());
+  EXPECT_THROW(WriteReport(runs, dir_, opt), std::invalid_argument);
+  runs.pop_back();
+  runs.front().points.clear();
+  EXPECT_THROW(WriteReport(runs, dir_, opt), std::invalid_argument);
+}
+
+TEST_F(ReportTest, WritesEveryFigureAndTableSelfContained) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  const std::string html_path = Write();
+  EXPECT_EQ(html_path, dir_ + "/out/report.html");
+  for (const std::string& task : kTasks) {
+    EXPECT_TRUE(fs::exists(dir_ + "/out/curves_" + task + ".png")) << task;
+    EXPECT_TRUE(fs::exists(dir_ + "/out/curves_" + task + ".svg")) << task;
+  }
+  const std::string html = ReadAll(html_path);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_EQ(Count(html, "<svg"), kTasks.size());
+  EXPECT_EQ(Count(html, "</svg>"), kTasks.size());
+  EXPECT_EQ(Count(html, "<table"), kTasks.size() + 1);  // one per task + aggregate
+  for (const std::string& task : kTasks) {
+    EXPECT_NE(html.find("<h2>" + task + "</h2>"), std::string::npos) << task;
+  }
+  // Each space in each task table plus the aggregate table, escaped.
+  EXPECT_EQ(Count(html, "full&lt;state&gt;</td>"), kTasks.size() + 1);
+  EXPECT_EQ(html.find("full<state>"), std::string::npos);
+  EXPECT_NE(html.find("<h1>obspace &lt;report&gt; &amp; &quot;friends&quot;</h1>"),
+            std::string::npos);
+  // Self-contained: no URL of any scheme but data:, no external resource.
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("@import"), std::string::npos);
+  EXPECT_EQ(Count(html, " src=\""), Count(html, " src=\"data:"));
+
+  const std::string md = ReadAll(dir_ + "/out/table.md");
+  for (const std::string& task : kTasks) EXPECT_NE(md.find("## " + task), std::string::npos);
+  EXPECT_NE(md.find("## Aggregate across tasks"), std::string::npos);
+  const std::string csv = ReadAll(dir_ + "/out/table.csv");
+  EXPECT_EQ(Count(csv, "\ncell,"), kTasks.size() * kSpaces.size());
+  EXPECT_EQ(Count(csv, "\naggregate,"), kSpaces.size());
+}
+
+TEST_F(ReportTest, SameSeedSameTables) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  Write("a");
+  Write("b");
+  EXPECT_EQ(ReadAll(dir_ + "/a/table.csv"), ReadAll(dir_ + "/b/table.csv"));
+  EXPECT_EQ(ReadAll(dir_ + "/a/table.md"), ReadAll(dir_ + "/b/table.md"));
+}
+
+// Runs `cmd`, returns its standard output.
+std::string Capture(const std::string& cmd) {
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return "";
+  std::string out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  pclose(pipe);
+  return out;
+}
+
+TEST_F(ReportTest, HeadlessChromiumRendersFiguresAndTables) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  std::string chromium = FindProgram("chromium");
+  if (chromium.empty()) chromium = FindProgram("chromium-browser");
+  if (chromium.empty()) GTEST_SKIP() << "chromium not installed (Debian package chromium)";
+  const std::string html_path = Write();
+  // Network off: a page that tried to load anything would still render, but
+  // nothing here may reach out.
+  const std::string cmd = "timeout 60 '" + chromium +
+                          "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                          "--disable-background-networking --disable-component-update "
+                          "--disable-sync --user-data-dir='" +
+                          dir_ +
+                          "/chromium-profile' "
+                          "--dump-dom 'file://" +
+                          html_path + "' 2>/dev/null";
+  const std::string dom = Capture(cmd);
+  ASSERT_NE(dom.find("</html>"), std::string::npos) << "no DOM from: " << cmd;
+  EXPECT_EQ(Count(dom, "<svg"), kTasks.size());
+  EXPECT_EQ(Count(dom, "<img"), 0u);
+  EXPECT_EQ(Count(dom, "<table"), kTasks.size() + 1);
+  EXPECT_EQ(Count(dom, "<figure>"), kTasks.size());
+  // Parsed as SVG content, the gnuplot paths and legend texts survive.
+  EXPECT_GE(Count(dom, "<path"), kTasks.size());
+  EXPECT_NE(dom.find("full&lt;state&gt; (n=3)"), std::string::npos);
+  EXPECT_EQ(dom.find("<script"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace obspace

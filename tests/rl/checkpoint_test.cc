@@ -1,0 +1,271 @@
+// Checkpoints: a run stopped, saved, loaded into a fresh learner and continued
+// is bit-identical to the uninterrupted run (stopped mid-episode, with
+// evaluations and updates on both sides of the stop). Bad checkpoints fail
+// with std::invalid_argument naming the file.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "obspace/rl/config.h"
+#include "obspace/rl/learner.h"
+#include "obspace/rl/torch_sac.h"
+#include "obspace/tasks/registry.h"
+
+namespace obspace {
+
+// Defined in trivial_task_test.cc.
+std::shared_ptr<const TaskModel> PointMassTask();
+TrainConfig PointMassConfig(int64_t steps, uint64_t seed);
+
+namespace {
+
+constexpr int64_t kSteps = 600;
+
+TrainConfig HopperConfig(int64_t steps) {
+  TrainConfig cfg;
+  cfg.task = "hopper";
+  cfg.space = "oai";
+  cfg.total_steps = steps;
+  cfg.seed = 3;
+  cfg.eval_freq = 200;
+  cfg.eval_episodes = 2;
+  cfg.test_episodes = 0;
+  cfg.log_interval = 100;
+  cfg.checkpoint_freq = 0;
+  cfg.sac.hidden = {64, 64};
+  cfg.sac.batch_size = 64;
+  cfg.sac.learning_starts = 100;
+  return cfg;
+}
+
+std::string TempPath(const std::string& name) {
+  const std::string path = testing::TempDir() + "obspace_rl_ckpt_" + name;
+  std::filesystem::remove(path);
+  return path;
+}
+
+// Stops training after step `at`.
+class StopAt : public TrainCallback {
+ public:
+  explicit StopAt(int64_t at) : at_(at) {}
+  bool OnStep(int64_t step) override { return step < at_; }
+
+ private:
+  int64_t at_;
+};
+
+template <typename F>
+std::string InvalidArgumentMessage(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected std::invalid_argument, got: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "expected std::invalid_argument";
+  return "";
+}
+
+TorchSac& Torch(SacLearner& l) { return dynamic_cast<TorchSac&>(l.backend()); }
+
+// Every parameter of the learner, in a fixed order, with a name for messages.
+std::vector<std::pair<std::string, torch::Tensor>> NamedState(SacLearner& l) {
+  TorchSac& t = Torch(l);
+  std::vector<std::pair<std::string, torch::Tensor>> out;
+  for (const auto& p : t.actor()->named_parameters()) out.emplace_back("actor." + p.key(), p.value());
+  for (const auto& p : t.critic()->named_parameters()) out.emplace_back("critic." + p.key(), p.value());
+  for (const auto& p : t.critic_target()->named_parameters()) out.emplace_back("target." + p.key(), p.value());
+  out.emplace_back("log_alpha", t.log_alpha());
+  return out;
+}
+
+// Bit-exact equality of everything a run records and learns.
+void ExpectSameRun(SacLearner& a, SacLearner& b) {
+  EXPECT_EQ(a.steps_done(), b.steps_done());
+  EXPECT_EQ(a.backend().num_updates(), b.backend().num_updates());
+  ASSERT_EQ(a.episodes().size(), b.episodes().size());
+  for (size_t i = 0; i < a.episodes().size(); ++i) {
+    const EpisodeRecord &x = a.episodes()[i], &y = b.episodes()[i];
+    EXPECT_EQ(x.step, y.step) << "episode " << i;
+    EXPECT_EQ(x.ret, y.ret) << "episode " << i;
+    EXPECT_EQ(x.length, y.length) << "episode " << i;
+    EXPECT_EQ(x.terminated, y.terminated) << "episode " << i;
+  }
+  ASSERT_EQ(a.evaluations().size(), b.evaluations().size());
+  for (size_t i = 0; i < a.evaluations().size(); ++i) {
+    EXPECT_EQ(a.evaluations()[i].step, b.evaluations()[i].step) << "evaluation " << i;
+    EXPECT_EQ(a.evaluations()[i].returns, b.evaluations()[i].returns) << "evaluation " << i;
+    EXPECT_EQ(a.evaluations()[i].lengths, b.evaluations()[i].lengths) << "evaluation " << i;
+  }
+  ASSERT_EQ(a.log_rows().size(), b.log_rows().size());
+  for (size_t i = 0; i < a.log_rows().size(); ++i) {
+    const LogRow &x = a.log_rows()[i], &y = b.log_rows()[i];
+    EXPECT_EQ(x.step, y.step) << "log row " << i;
+    EXPECT_EQ(x.episodes, y.episodes) << "log row " << i;
+    EXPECT_EQ(x.ep_rew_mean, y.ep_rew_mean) << "log row " << i;
+    EXPECT_EQ(x.n_updates, y.n_updates) << "log row " << i;
+    EXPECT_EQ(x.train.critic_loss, y.train.critic_loss) << "log row " << i;
+    EXPECT_EQ(x.train.alpha, y.train.alpha) << "log row " << i;
+  }
+  const auto sa = NamedState(a), sb = NamedState(b);
+  ASSERT_EQ(sa.size(), sb.size());
+  for (size_t i = 0; i < sa.size(); ++i)
+    EXPECT_TRUE(torch::equal(sa[i].second, sb[i].second)) << sa[i].first << " differs";
+}
+
+class HopperCheckpoint : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    full_ = std::make_unique<SacLearner>(HopperConfig(kSteps));
+    full_->Learn();
+  }
+  static void TearDownTestSuite() { full_.reset(); }
+  static std::unique_ptr<SacLearner> full_;  // the uninterrupted run
+};
+std::unique_ptr<SacLearner> HopperCheckpoint::full_;
+
+TEST_F(HopperCheckpoint, StopSaveLoadContinueIsBitIdentical) {
+  const std::string path = TempPath("half.pt");
+  {
+    SacLearner first(HopperConfig(kSteps));
+    StopAt stop(kSteps / 2);
+    ASSERT_EQ(first.Learn(&stop), kSteps / 2);
+    // The stop must fall inside an episode, so the env and the episode's
+    // running return travel through the checkpoint too.
+    ASSERT_FALSE(first.episodes().empty());
+    ASSERT_LT(first.episodes().back().step, kSteps / 2);
+    ASSERT_EQ(first.evaluations().size(), 1u);  // one evaluation before the stop, two after
+    first.SaveCheckpoint(path);
+  }
+  ASSERT_TRUE(std::filesystem::exists(path));
+  ASSERT_FALSE(std::filesystem::exists(path + ".tmp"));
+  SacLearner resumed(HopperConfig(kSteps));
+  resumed.LoadCheckpoint(path);
+  EXPECT_EQ(resumed.steps_done(), kSteps / 2);
+  EXPECT_EQ(resumed.Learn(), kSteps);
+  ASSERT_EQ(full_->evaluations().size(), 3u);
+  ExpectSameRun(*full_, resumed);
+  // Not vacuous: training changed the networks from their initialization.
+  SacLearner fresh(HopperConfig(kSteps));
+  EXPECT_FALSE(torch::equal(Torch(fresh).actor()->parameters()[0], Torch(*full_).actor()->parameters()[0]));
+  std::filesystem::remove(path);
+}
+
+TEST_F(HopperCheckpoint, LoadingIntoAFreshLearnerRestoresPolicyAndRecords) {
+  const std::string path = TempPath("end.pt");
+  full_->SaveCheckpoint(path);
+  SacLearner loaded(HopperConfig(kSteps));
+  loaded.LoadCheckpoint(path);
+  ExpectSameRun(*full_, loaded);
+  // Nothing left to train; the policies act identically.
+  EXPECT_EQ(loaded.Learn(), kSteps);
+  std::vector<float> obs(full_->space()->dim(), 0.1f), a(3), b(3);
+  full_->DeterministicPolicy()(obs, a);
+  loaded.DeterministicPolicy()(obs, b);
+  EXPECT_EQ(a, b);
+  std::filesystem::remove(path);
+}
+
+// Reads the replay-buffer cursor {pos, full} stored in a checkpoint.
+std::vector<int64_t> BufferCursor(const std::string& path) {
+  torch::serialize::InputArchive ar;
+  ar.load_from(path);
+  torch::Tensor t;
+  ar.read("rb_cursor", t);
+  return {t[0].item<int64_t>(), t[1].item<int64_t>()};
+}
+
+TEST_F(HopperCheckpoint, ResumeWithMoreStepsKeepsOnlyRealTransitions) {
+  // `obspace train --resume --steps N` loads a run whose replay buffer was
+  // sized to its old total_steps. Continuing must not count unwritten rows as
+  // data: the continued run is the same as a run planned for N from the start.
+  const std::string path = TempPath("grow.pt");
+  full_->SaveCheckpoint(path);
+  const std::vector<int64_t> saved = BufferCursor(path);
+  SacLearner longer(HopperConfig(kSteps + 300));
+  longer.LoadCheckpoint(path);
+  StopAt stop(kSteps + 1);
+  longer.Learn(&stop);
+  const std::string path2 = TempPath("grow2.pt");
+  longer.SaveCheckpoint(path2);
+  // Rows written so far: the saved ones plus one (the step is a stable one).
+  const int64_t saved_rows = saved[1] ? kSteps : saved[0];
+  EXPECT_EQ(BufferCursor(path2), (std::vector<int64_t>{saved_rows + 1, 0}))
+      << "saved cursor {" << saved[0] << ", " << saved[1] << "}";
+  longer.Learn();
+  SacLearner planned(HopperConfig(kSteps + 300));
+  planned.Learn();
+  ExpectSameRun(planned, longer);
+  std::filesystem::remove(path);
+  std::filesystem::remove(path2);
+}
+
+TEST(Checkpoint, MissingFileThrowsNamingIt) {
+  SacLearner l(HopperConfig(10));
+  const std::string path = TempPath("does_not_exist.pt");
+  const std::string msg = InvalidArgumentMessage([&] { l.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+}
+
+TEST(Checkpoint, GarbageFileThrowsNamingIt) {
+  SacLearner l(HopperConfig(10));
+  const std::string path = TempPath("garbage.pt");
+  std::ofstream(path) << "this is not a torch archive\n";
+  const std::string msg = InvalidArgumentMessage([&] { l.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, OtherSpaceOrNetworkThrows) {
+  const std::string path = TempPath("oai.pt");
+  SacLearner oai(HopperConfig(10));
+  oai.Learn();
+  oai.SaveCheckpoint(path);
+
+  TrainConfig rs_cfg = HopperConfig(10);
+  rs_cfg.space = "rs";
+  SacLearner rs(rs_cfg);
+  std::string msg = InvalidArgumentMessage([&] { rs.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_NE(msg.find("rs"), std::string::npos) << msg;
+
+  TrainConfig wide_cfg = HopperConfig(10);
+  wide_cfg.sac.hidden = {32, 32};
+  SacLearner wide(wide_cfg);
+  msg = InvalidArgumentMessage([&] { wide.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+
+  TrainConfig other_task = HopperConfig(10);
+  other_task.task = "walker2d";
+  SacLearner walker(other_task);
+  msg = InvalidArgumentMessage([&] { walker.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find("hopper"), std::string::npos) << msg;
+  std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, CustomTaskRoundTrips) {
+  // SacLearner accepts tasks outside the registry; their checkpoints must load too.
+  const std::string path = TempPath("point_mass.pt");
+  TrainConfig cfg = PointMassConfig(200, 1);
+  cfg.sac.learning_starts = 100;
+  cfg.sac.hidden = {32, 32};
+  SacLearner a(cfg, "", PointMassTask());
+  a.Learn();
+  a.SaveCheckpoint(path);
+  SacLearner b(cfg, "", PointMassTask());
+  EXPECT_NO_THROW(b.LoadCheckpoint(path));
+  EXPECT_EQ(b.steps_done(), 200);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace obspace
