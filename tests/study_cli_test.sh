@@ -30,13 +30,17 @@ ids1=$(grep inverted <<<"$out" | awk '{print $1}' | sort)
 ids2=$("$BIN" run "$tmp/exp.yaml" --dry-run --out "$tmp/k" 2>&1 | grep inverted | awk '{print $1}' | sort)
 [ "$ids1" = "$ids2" ] && ok stable-ids || bad stable-ids
 
-# Start, wait until one trial is done and another has a checkpoint, kill -9 the pool.
+# Start, wait until one trial is done and a running one has a checkpoint, kill -9 the pool.
 "$BIN" run "$tmp/exp.yaml" --out "$tmp/k" --jobs 2 --no-report > "$tmp/run1.log" 2>&1 &
 pool=$!
 for _ in $(seq 1 600); do
   done_n=$(grep -c "^done " "$tmp/run1.log" 2>/dev/null)
-  ck=$(ls "$tmp"/k/trials/*/checkpoint.pt 2>/dev/null | wc -l)
-  [ "$done_n" -ge 1 ] && [ "$ck" -ge 2 ] && break
+  # A trial still running (no outcome yet) that already has a checkpoint.
+  ck=0
+  for d in "$tmp"/k/trials/*/; do
+    [ -f "$d/checkpoint.pt" ] && [ ! -f "$d/outcome.txt" ] && ck=$((ck + 1))
+  done
+  [ "$done_n" -ge 1 ] && [ "$ck" -ge 1 ] && break
   sleep 0.2
 done
 kill -9 $pool 2>/dev/null; wait $pool 2>/dev/null
