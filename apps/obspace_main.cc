@@ -110,8 +110,10 @@ int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollou
   if (rollout < 0) throw std::invalid_argument(fmt::format("--rollout={} must be >= 0", rollout));
   const auto tm = TaskModel::Load(task);
   const auto space = obspace::ObservationSpace::Build(*tm, spec);
-  fmt::print("space '{}' on {}: {} dims ({} per frame, history {}), stage {}\n", space->spec().ToString(),
-             tm->spec().name, space->dim(), space->base_dim(), space->history(),
+  std::string channels;
+  for (const obspace::ChannelRequest& r : space->spec().channels) channels += (channels.empty() ? "" : ",") + r.name;
+  fmt::print("space '{}' = {} on {}: {} dims ({} per frame, history {}), stage {}\n", space->spec().ToString(),
+             channels, tm->spec().name, space->dim(), space->base_dim(), space->history(),
              obspace::StageName(space->stage()));
   fmt::print("{:<16} {:>4} {:>7} {:>5}  {}\n", "channel", "lag", "offset", "size", "labels");
   for (const obspace::ChannelSlice& s : space->layout()) {

@@ -36,7 +36,7 @@ check bad-episodes 1 'episodes=0' -- "$BIN" rollout --episodes 0
 check bad-flag 109 'nosuchflag' -- "$BIN" rollout --nosuchflag
 check channels-table 0 'c1_ddot +C_1 ddot +imu +3 yes +acceleration' -- "$BIN" channels --task hopper
 check channels-contact 0 'contact +c_i +contact +4 ' -- "$BIN" channels --task walker2d
-check space-ours 0 "space 'q_jt,q_jt_dot,theta,theta_dot,c1_ddot,z,c1_dot' on hopper: 19 dims" -- "$BIN" space --task hopper --space ours
+check space-ours 0 "space 'ours' = q_jt,q_jt_dot,theta,theta_dot,c1_ddot,z,c1_dot on hopper: 19 dims" -- "$BIN" space --task hopper --space ours
 check space-history 0 'action_history +1 +40 +3' -- "$BIN" space --task hopper --space ours+x --history 2
 check space-rollout 0 '^o\[3\]' -- "$BIN" space --task half_cheetah --space q_jt,z --rollout 3
 check space-bad-channel 1 "unknown channel or preset 'q_bogus'.*channels: q_jt" -- "$BIN" space --task hopper --space q_jt,q_bogus

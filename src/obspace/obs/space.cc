@@ -150,8 +150,22 @@ bool SpaceSpec::Has(std::string_view channel) const {
 }
 
 std::string SpaceSpec::ToString() const {
-  std::string out;
-  for (const ChannelRequest& r : channels) {
+  // Name the longest preset the channel list starts with ("rs", "ours+x",
+  // "ours,noise(dim=3)@h2"): readable in stores and legends, and it parses
+  // back to the same channels.
+  const Preset* best = nullptr;
+  for (const Preset& p : PresetTable()) {
+    if (p.channels.size() > channels.size() || (best && p.channels.size() <= best->channels.size())) continue;
+    bool prefix = true;
+    for (size_t i = 0; i < p.channels.size() && prefix; ++i) {
+      prefix = channels[i].name == p.channels[i] && channels[i].options.dim == 0 &&
+               channels[i].options.contact_threshold == 0.0;
+    }
+    if (prefix) best = &p;
+  }
+  std::string out = best ? best->name : "";
+  for (size_t c = best ? best->channels.size() : 0; c < channels.size(); ++c) {
+    const ChannelRequest& r = channels[c];
     if (!out.empty()) out += ",";
     out += r.name;
     std::string opts;
