@@ -1,6 +1,7 @@
 // The obspace command line: parse, validate, call the library.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <yaml-cpp/yaml.h>
@@ -20,6 +21,9 @@
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
 #include "obspace/study/store.h"
+#include "obspace/search/probe.h"
+#include "obspace/search/sac_trainer.h"
+#include "obspace/search/search.h"
 #include "obspace/sim/env.h"
 #include "obspace/sim/model.h"
 #include "obspace/sim/rollout.h"
@@ -307,6 +311,184 @@ int CmdRun(const std::string& file, double scale, int jobs, bool dry_run, std::s
   return sum.failed > 0 ? 1 : 0;
 }
 
+// Base training config of search / probe from the common flags.
+obspace::TrainConfig SearchBaseConfig(const std::string& task, const std::string& preset, const std::string& steps,
+                                      const std::vector<std::string>& sets) {
+  obspace::KeyValues kvs = {{"task", task}, {"sac_preset", preset}, {"total_steps", steps},
+                            {"eval_freq", "0"}, {"checkpoint_freq", "0"}, {"test_episodes", "10"}};
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
+    kvs.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
+  obspace::Validate(cfg);
+  return cfg;
+}
+
+std::vector<double> ParseRates(const std::string& text) {
+  std::vector<double> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(start, end - start);
+    size_t used = 0;
+    double v = -1;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !(v >= 0.0 && v < 1.0)) {
+      throw std::invalid_argument("--dropout item '" + item + "' must be a rate in [0, 1), e.g. 0.3,0.1,0.05,0.01");
+    }
+    out.push_back(v);
+    start = end + 1;
+  }
+  return out;
+}
+
+int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
+             const obspace::ProbeOptions& popt, std::string out) {
+  if (out.empty()) out = fmt::format("runs/probe-{}-{}-s{}", obspace::FindTask(base.task).spec.name, spec.ToString(), base.seed);
+  for (char& c : out)
+    if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
+  std::filesystem::create_directories(out);
+  obspace::ConfigureRuntime(1);
+  std::vector<obspace::ProbeResult> results;
+  for (double d : rates) {
+    fmt::print(stderr, "probe: training {} on {} with dropout {} for {} steps\n", spec.ToString(), base.task, d,
+               base.total_steps);
+    results.push_back(obspace::TrainAndProbe(base, spec, base.seed, d, base.total_steps, popt));
+  }
+  // Tables: per channel and per dimension, one column per dropout rate.
+  std::vector<std::string> rows, cols;
+  std::vector<std::vector<double>> values;
+  for (double d : rates) cols.push_back(fmt::format("{}", d));
+  std::ofstream csv(out + "/importance.csv");
+  csv << "kind,name";
+  for (const std::string& c : cols) csv << ",d=" << c;
+  csv << "\n";
+  fmt::print("{:<32}", "channel (importance; stderr)");
+  for (const std::string& c : cols) fmt::print(" {:>18}", "d=" + c);
+  fmt::print("\n{:<32}", "base score");
+  for (const auto& r : results) fmt::print(" {:>10.1f} +-{:<6.1f}", r.base_score, r.base_std);
+  fmt::print("\n");
+  const auto& chans = results.front().channels;
+  for (size_t c = 0; c < chans.size(); ++c) {
+    fmt::print("{:<32}", chans[c].channel);
+    csv << "channel," << chans[c].channel;
+    for (const auto& r : results) {
+      fmt::print(" {:>+10.3f} ({:.3f}){}", r.channels[c].importance, r.channels[c].diff_stderr,
+                 r.channels[c].importance < popt.threshold ? "*" : " ");
+      csv << "," << fmt::format("{:.6g}", r.channels[c].importance);
+    }
+    fmt::print("\n");
+    csv << "\n";
+    for (size_t k = 0; k < chans[c].dim_labels.size(); ++k) {
+      rows.push_back(chans[c].dim_labels[k]);
+      std::vector<double> row;
+      csv << "dimension," << chans[c].dim_labels[k];
+      for (const auto& r : results) {
+        row.push_back(r.channels[c].dim_importance[k]);
+        csv << "," << fmt::format("{:.6g}", r.channels[c].dim_importance[k]);
+      }
+      csv << "\n";
+      values.push_back(row);
+    }
+  }
+  fmt::print("* = below the threshold {} (removed by Algorithm 2)\n", popt.threshold);
+  for (size_t i = 0; i < results.size(); ++i) {
+    std::string rem;
+    for (const std::string& r : results[i].removed) rem += (rem.empty() ? "" : ", ") + r;
+    fmt::print("dropout {}: remove {{{}}}\n", rates[i], rem);
+  }
+  const std::string png = obspace::WriteImportanceHeatmap(
+      rows, cols, values, fmt::format("{} {}: importance per dimension", base.task, spec.ToString()), out + "/heatmap");
+  fmt::print("heatmap: {} (and .svg); table: {}/importance.csv\n", png, out);
+  return 0;
+}
+
+int CmdSearch(const obspace::TrainConfig& base, const std::string& metric, const std::string& grouping,
+              bool prune, double dropout, int64_t probe_steps, const obspace::ProbeOptions& popt, std::string out) {
+  const auto task = TaskModel::Load(base.task);
+  obspace::SearchOptions so;
+  so.start = obspace::ParseSpaceSpec("rs");
+  so.metric = obspace::ParseScoreMetric(metric);
+  so.prune = prune;
+  so.seed = base.seed;
+  if (grouping == "semantic") {
+    so.groups = obspace::SemanticGroups(task->model(), &task->rules());
+  } else if (grouping == "random") {
+    so.groups = obspace::RandomGroups(task->model(), &task->rules(), so.start, base.seed);
+  } else {
+    throw std::invalid_argument("--grouping '" + grouping + "' must be semantic or random");
+  }
+  if (out.empty()) out = fmt::format("runs/search-{}-{}-{}-s{}", task->spec().name, metric, grouping, base.seed);
+  std::filesystem::create_directories(out);
+  obspace::ConfigureRuntime(1);
+  // Journal: one line per finished step, so an interrupted search resumes.
+  const std::string jpath = out + "/search.journal";
+  obspace::SearchJournal journal;
+  if (std::filesystem::exists(jpath)) {
+    std::ifstream jf(jpath);
+    std::string line;
+    while (std::getline(jf, line)) {
+      if (line.empty()) continue;
+      const YAML::Node n = YAML::Load(line);
+      obspace::SearchStep st;
+      st.index = n["index"].as<int>();
+      st.group = n["group"].as<std::string>();
+      st.space = n["space"].as<std::string>();
+      st.score = n["score"].as<double>();
+      st.accepted = n["accepted"].as<bool>();
+      for (const auto& p : n["pruned"]) st.pruned.push_back(p.as<std::string>());
+      st.best_after = n["best_after"].as<std::string>();
+      journal.replay.push_back(st);
+    }
+    fmt::print(stderr, "search: resuming {} with {} finished steps\n", out, journal.replay.size());
+  }
+  journal.on_step = [&](const obspace::SearchStep& st) {
+    YAML::Emitter e;
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "index" << YAML::Value << st.index << YAML::Key << "group"
+      << YAML::Value << st.group << YAML::Key << "space" << YAML::Value << st.space << YAML::Key << "score"
+      << YAML::Value << fmt::format("{:.17g}", st.score) << YAML::Key << "accepted" << YAML::Value << st.accepted
+      << YAML::Key << "pruned" << YAML::Value << YAML::BeginSeq;
+    for (const std::string& p : st.pruned) e << p;
+    e << YAML::EndSeq << YAML::Key << "best_after" << YAML::Value << st.best_after << YAML::EndMap;
+    std::ofstream(jpath, std::ios::app) << e.c_str() << "\n";
+    fmt::print(stderr, "search step {}: +{} -> {:.2f} {}{}\n", st.index, st.group.empty() ? "(start)" : st.group,
+               st.score, st.accepted ? "ACCEPTED" : "rejected",
+               st.pruned.empty() ? "" : fmt::format(", pruned {}", fmt::join(st.pruned, ",")));
+  };
+  obspace::SacTrainerOptions to;
+  to.base = base;
+  to.dropout = dropout;
+  to.probe_steps = probe_steps;
+  to.probe = popt;
+  obspace::SacTrainer trainer(to);
+  const obspace::SearchResult res = obspace::RunSearch(trainer, so, &journal);
+  std::ofstream csv(out + "/search.csv");
+  csv << "index,group,space,score,accepted,pruned,best_after\n";
+  fmt::print("{:>3} {:<12} {:>10} {:<9} {:<16} {}\n", "#", "group", "score", "decision", "pruned", "best space after");
+  for (const obspace::SearchStep& st : res.steps) {
+    const std::string pr = fmt::format("{}", fmt::join(st.pruned, " "));
+    fmt::print("{:>3} {:<12} {:>10.2f} {:<9} {:<16} {}\n", st.index, st.group.empty() ? "(start)" : st.group, st.score,
+               st.accepted ? "accepted" : "rejected", pr, st.best_after);
+    csv << fmt::format("{},{},\"{}\",{:.17g},{},{},\"{}\"\n", st.index, st.group, st.space, st.score,
+                       st.accepted ? 1 : 0, pr, st.best_after);
+  }
+  std::ofstream(out + "/result.yaml") << fmt::format(
+      "task: {}\nseed: {}\nmetric: {}\ngrouping: {}\nK: {}\nselected_groups: [{}]\nselected_space: \"{}\"\nscore: {:.6g}\n",
+      task->spec().name, base.seed, metric, grouping, base.total_steps, fmt::join(res.selected_groups, ", "),
+      res.best.ToString(), res.best_score);
+  fmt::print("selected space: {} (score {:.2f}; groups added: {})\n", res.best.ToString(), res.best_score,
+             res.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(res.selected_groups, ", ")));
+  fmt::print("record: {}/search.csv, {}/result.yaml\n", out, out);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -399,6 +581,44 @@ int main(int argc, char** argv) {
   export_cmd->add_flag("--csv", exp_csv, "CSV (the only format)");
   export_cmd->add_option("--out", exp_out, "Output folder (default <exp_dir>/csv)");
 
+  auto* probe_cmd = app.add_subcommand("probe", "Dropout-Permutation test (Algorithm 2): importance of each channel");
+  std::string pb_task = "hopper", pb_space = "ours+x", pb_rates = "0.1", pb_steps = "200000", pb_preset = "paper", pb_out;
+  uint64_t pb_seed = 0;
+  std::vector<std::string> pb_sets;
+  obspace::ProbeOptions pb_opt;
+  pb_opt.per_dimension = true;
+  probe_cmd->add_option("--task", pb_task, "Task")->capture_default_str();
+  probe_cmd->add_option("--space", pb_space, "Observation space to test")->capture_default_str();
+  probe_cmd->add_option("--dropout", pb_rates, "Dropout rates, comma-separated (paper: 0.3,0.1,0.05,0.01)")->capture_default_str();
+  probe_cmd->add_option("--steps", pb_steps, "Training steps of each dropout policy")->capture_default_str();
+  probe_cmd->add_option("--episodes", pb_opt.episodes, "Evaluation episodes per score")->capture_default_str();
+  probe_cmd->add_option("--threshold", pb_opt.threshold, "Remove channels with importance below this")->capture_default_str();
+  probe_cmd->add_option("--seed", pb_seed, "Seed")->capture_default_str();
+  probe_cmd->add_option("--sac", pb_preset, "SAC preset")->capture_default_str();
+  probe_cmd->add_option("--set", pb_sets, "Training override key=value (repeatable)");
+  probe_cmd->add_option("--out", pb_out, "Output folder");
+
+  auto* search_cmd = app.add_subcommand("search", "Observation-space search (Algorithm 1) from RS");
+  std::string se_task = "inverted_double_pendulum", se_steps = "30000", se_preset = "paper", se_metric = "all",
+              se_grouping = "semantic", se_out, se_probe_steps = "0";
+  uint64_t se_seed = 0;
+  double se_dropout = 0.1;
+  bool se_no_prune = false;
+  std::vector<std::string> se_sets;
+  obspace::ProbeOptions se_opt;
+  search_cmd->add_option("--task", se_task, "Task")->capture_default_str();
+  search_cmd->add_option("--steps", se_steps, "K: training steps per candidate (paper: 200k, 30k for IDP)")->capture_default_str();
+  search_cmd->add_option("--metric", se_metric, "Score: all, half, test")->capture_default_str();
+  search_cmd->add_option("--grouping", se_grouping, "Candidate groups: semantic or random")->capture_default_str();
+  search_cmd->add_option("--dropout", se_dropout, "Dropout of Algorithm 2's policy")->capture_default_str();
+  search_cmd->add_option("--threshold", se_opt.threshold, "Importance threshold of Algorithm 2")->capture_default_str();
+  search_cmd->add_option("--probe-steps", se_probe_steps, "Training steps of Algorithm 2's policy (0 = K)")->capture_default_str();
+  search_cmd->add_flag("--no-prune", se_no_prune, "Skip Algorithm 2 (ablation)");
+  search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->capture_default_str();
+  search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
+  search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
+  search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -428,6 +648,21 @@ int main(int argc, char** argv) {
       return CmdRun(run_file, run_scale, run_jobs, run_dry, run_out, run_no_report);
     }
     if (*trial_cmd) return obspace::RunTrialChild(tc_dir, tc_id);
+    if (*probe_cmd) {
+      obspace::TrainConfig base = SearchBaseConfig(pb_task, pb_preset, pb_steps, pb_sets);
+      base.seed = pb_seed;
+      if (pb_opt.episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", pb_opt.episodes));
+      return CmdProbe(base, obspace::ParseSpaceSpec(pb_space), ParseRates(pb_rates), pb_opt, pb_out);
+    }
+    if (*search_cmd) {
+      obspace::TrainConfig base = SearchBaseConfig(se_task, se_preset, se_steps, se_sets);
+      base.seed = se_seed;
+      if (!(se_dropout >= 0 && se_dropout < 1)) throw std::invalid_argument(fmt::format("--dropout={} must be in [0, 1)", se_dropout));
+      obspace::TrainConfig probe_cfg;
+      obspace::SetConfigValue(probe_cfg, "total_steps", se_probe_steps == "0" ? "1" : se_probe_steps);
+      const int64_t probe_steps = se_probe_steps == "0" ? 0 : probe_cfg.total_steps;
+      return CmdSearch(base, se_metric, se_grouping, !se_no_prune, se_dropout, probe_steps, se_opt, se_out);
+    }
     if (*report_cmd) {
       fmt::print("report: {}\n", WriteExperimentReport(rep_dir));
       return 0;

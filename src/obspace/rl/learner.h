@@ -100,6 +100,7 @@ class SacLearner {
   const std::vector<LogRow>& log_rows() const { return log_rows_; }
   int64_t steps_done() const { return t_; }
   SacBackend& backend() { return *backend_; }
+  const ReplayBuffer& buffer() const { return *buffer_; }
   const std::shared_ptr<const TaskModel>& task() const { return task_; }
   const std::shared_ptr<const ObservationSpace>& space() const { return space_; }
 

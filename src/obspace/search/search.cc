@@ -1,0 +1,171 @@
+#include "obspace/search/search.h"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+#include "obspace/util/rng.h"
+
+namespace obspace {
+namespace {
+
+// Deterministic Fisher-Yates with the project's RNG (std::shuffle's result
+// depends on the standard library).
+template <typename T>
+void Shuffle(std::vector<T>& v, Rng& rng) {
+  for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.Next() % i]);
+}
+
+bool Same(const SearchStep& a, const std::string& group, const std::string& space) {
+  return a.group == group && a.space == space;
+}
+
+}  // namespace
+
+ScoreMetric ParseScoreMetric(const std::string& text) {
+  if (text == "all") return ScoreMetric::kAll;
+  if (text == "half") return ScoreMetric::kHalf;
+  if (text == "test") return ScoreMetric::kTest;
+  throw std::invalid_argument("unknown score metric '" + text + "'; valid metrics: all, half, test");
+}
+
+const char* ScoreMetricName(ScoreMetric m) {
+  switch (m) {
+    case ScoreMetric::kAll: return "all";
+    case ScoreMetric::kHalf: return "half";
+    case ScoreMetric::kTest: return "test";
+  }
+  return "?";
+}
+
+std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const Task* task) {
+  // The paper's candidate groups (section "Optimization of Observation Spaces").
+  const std::vector<ChannelGroupSpec> all = {
+      {"C_1", {"c1"}},
+      {"C_1_dot", {"c1_dot"}},
+      {"cartesian", {"c_i"}},
+      {"contact", {"contact"}},
+      {"prev_action", {"prev_action"}},
+  };
+  const ObsModelInfo info = ObsModelInfo::Resolve(m, task);
+  std::vector<ChannelGroupSpec> out;
+  for (const ChannelGroupSpec& g : all) {
+    bool has_dims = true;
+    for (const std::string& c : g.channels) has_dims = has_dims && FindChannel(c)->dim(m, info, {}) > 0;
+    if (has_dims) out.push_back(g);
+  }
+  return out;
+}
+
+std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const Task* task, const SpaceSpec& start,
+                                           uint64_t seed) {
+  const ObsModelInfo info = ObsModelInfo::Resolve(m, task);
+  std::vector<std::string> pool;
+  for (const ChannelDef& c : Channels()) {
+    if (c.group == ChannelGroup::kProbe || c.group == ChannelGroup::kDefault) continue;
+    if (start.Has(c.name) || c.dim(m, info, {}) == 0) continue;
+    pool.push_back(c.name);
+  }
+  Rng rng(seed ^ 0x6A0F5ULL);
+  Shuffle(pool, rng);
+  const size_t n = std::max<size_t>(1, SemanticGroups(m, task).size());
+  std::vector<ChannelGroupSpec> out(std::min(n, pool.size()));
+  for (size_t i = 0; i < out.size(); ++i) out[i].name = "random_" + std::to_string(i);
+  for (size_t i = 0; i < pool.size(); ++i) out[i % out.size()].channels.push_back(pool[i]);
+  return out;
+}
+
+SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal* journal) {
+  if (opt.start.channels.empty()) throw std::invalid_argument("search: the start space is empty");
+  SearchResult res;
+  size_t replayed = 0;
+  // Runs one candidate, or takes its result from the journal of an
+  // interrupted search (it must match what this search proposes).
+  auto evaluate = [&](SearchStep step, const SpaceSpec& space) -> SearchStep {
+    if (journal && replayed < journal->replay.size()) {
+      const SearchStep& old = journal->replay[replayed];
+      if (!Same(old, step.group, step.space)) {
+        throw std::invalid_argument("search journal does not match this search (step " + std::to_string(replayed) +
+                                    " was '" + old.space + "', now '" + step.space + "'); use a new folder");
+      }
+      ++replayed;
+      return old;
+    }
+    step.score = trainer.TrainAndScore(space, opt.seed, opt.metric);
+    return step;
+  };
+  auto record = [&](const SearchStep& s, bool fresh) {
+    res.steps.push_back(s);
+    if (fresh && journal && journal->on_step) journal->on_step(s);
+  };
+
+  SearchStep first;
+  first.index = 0;
+  first.space = opt.start.ToString();
+  const bool fresh0 = !(journal && replayed < journal->replay.size());
+  first = evaluate(first, opt.start);
+  first.accepted = true;
+  first.best_after = first.space;
+  record(first, fresh0);
+  res.best = opt.start;
+  res.best_score = first.score;
+
+  std::vector<ChannelGroupSpec> order = opt.groups;
+  Rng rng(opt.seed ^ 0x5EA4C4ULL);
+  Shuffle(order, rng);
+  std::set<std::string> used;  // groups accepted (even if later pruned) are not proposed again
+  int index = 1;
+  bool accepted_in_round = true;
+  while (accepted_in_round) {
+    accepted_in_round = false;
+    for (const ChannelGroupSpec& g : order) {
+      if (used.count(g.name)) continue;
+      std::vector<ChannelRequest> add;
+      for (const std::string& c : g.channels)
+        if (!res.best.Has(c)) add.push_back(ChannelRequest{c, {}, false});
+      if (add.empty()) {
+        used.insert(g.name);  // already fully in the best space
+        continue;
+      }
+      SpaceSpec cand = res.best;
+      for (const ChannelRequest& r : add) cand.channels.push_back(r);
+      cand.name = "custom";
+      SearchStep step;
+      step.index = index++;
+      step.group = g.name;
+      step.space = cand.ToString();
+      const bool fresh = !(journal && replayed < journal->replay.size());
+      step = evaluate(step, cand);
+      if (step.score > res.best_score) {
+        // Accepted: prune with Algorithm 2, then restart the round.
+        step.accepted = true;
+        used.insert(g.name);
+        res.selected_groups.push_back(g.name);
+        if (opt.prune && fresh) {
+          const ProbeResult pr = trainer.Probe(cand, opt.seed);
+          step.pruned = pr.removed;
+        }
+        SpaceSpec kept = cand;
+        std::erase_if(kept.channels, [&](const ChannelRequest& r) {
+          return std::find(step.pruned.begin(), step.pruned.end(), r.name) != step.pruned.end();
+        });
+        if (kept.channels.empty()) kept = cand;  // never prune to nothing
+        res.best = kept;
+        res.best_score = step.score;
+        step.best_after = kept.ToString();
+        record(step, fresh);
+        accepted_in_round = true;
+        break;
+      }
+      step.best_after = res.best.ToString();
+      record(step, fresh);
+    }
+    // A round without acceptance tried every remaining group: converged.
+    if (!accepted_in_round) break;
+    // Groups rejected before this acceptance may help the new best space:
+    // they stay eligible (only accepted groups are used up).
+  }
+  return res;
+}
+
+}  // namespace obspace

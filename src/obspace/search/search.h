@@ -1,0 +1,108 @@
+// Observation-space optimization (the paper's Algorithms 1 and 2).
+//
+// Algorithm 1 (RunSearch) grows a space from RS by semantic groups of
+// channels, keeping a candidate only when its learning score improves, and
+// after every accepted step removes the channels the Dropout-Permutation test
+// (Algorithm 2, RunProbe in probe.h) finds unnecessary. Both talk to training
+// through the small Trainer interface, so the logic is tested with scripted
+// scores and runs for real on SAC.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "obspace/obs/space.h"
+
+namespace obspace {
+
+// Which score of a candidate run decides acceptance (the paper's ablation).
+enum class ScoreMetric { kAll, kHalf, kTest };
+ScoreMetric ParseScoreMetric(const std::string& text);  // "all" | "half" | "test"
+const char* ScoreMetricName(ScoreMetric m);
+
+// A named group of channels the search may add at once.
+struct ChannelGroupSpec {
+  std::string name;                  // e.g. "C_1", "contact", or "random_2"
+  std::vector<std::string> channels;
+};
+
+// The outcome of the Dropout-Permutation test on one space.
+struct ChannelImportance {
+  std::string channel;
+  double importance = 0.0;      // (base - score) / |base|: > 0 when randomizing hurts
+  double score = 0.0;           // mean return with the channel randomized
+  double diff_stderr = 0.0;     // standard error of the paired per-episode differences / |base|
+  std::vector<double> dim_importance;  // per dimension (empty unless requested)
+  std::vector<std::string> dim_labels;
+};
+struct ProbeResult {
+  double base_score = 0.0, base_std = 0.0;
+  std::vector<ChannelImportance> channels;  // in space order
+  std::vector<std::string> removed;         // importance < threshold
+};
+
+// Training as the search sees it.
+class Trainer {
+ public:
+  virtual ~Trainer() = default;
+  // Trains a fresh agent on `space` for the search's K steps and returns its score.
+  virtual double TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) = 0;
+  // Algorithm 2 on `space`: trains with input dropout, then tests each channel.
+  virtual ProbeResult Probe(const SpaceSpec& space, uint64_t seed) = 0;
+};
+
+struct SearchOptions {
+  SpaceSpec start;                         // the paper: RS
+  std::vector<ChannelGroupSpec> groups;    // candidate groups (SemanticGroups or RandomGroups)
+  ScoreMetric metric = ScoreMetric::kAll;  // the paper's choice
+  bool prune = true;                       // run Algorithm 2 after each acceptance
+  uint64_t seed = 0;                       // proposal order and training seeds
+};
+
+// One evaluated candidate.
+struct SearchStep {
+  int index = 0;                      // 0 = the start space
+  std::string group;                  // group added ("" for the start)
+  std::string space;                  // candidate space text
+  double score = 0.0;
+  bool accepted = false;
+  std::vector<std::string> pruned;    // channels removed by Algorithm 2 after acceptance
+  std::string best_after;             // best space after this step
+};
+
+struct SearchResult {
+  SpaceSpec best;
+  double best_score = 0.0;
+  std::vector<SearchStep> steps;
+  std::vector<std::string> selected_groups;  // accepted groups, in order
+};
+
+// Journal of finished steps, so that an interrupted search resumes without
+// retraining: `replay` holds the steps done before; `on_step` is called after
+// every new step (to persist it).
+struct SearchJournal {
+  std::vector<SearchStep> replay;
+  std::function<void(const SearchStep&)> on_step;
+};
+
+// Algorithm 1. Proposal order: the groups shuffled by `seed` once; each round
+// tries, in that order, every group not yet tried since the last acceptance
+// and not already in the best space. A candidate is accepted only if its
+// score is strictly greater than the best score; after an acceptance the
+// round restarts with the remaining groups. Converged when a full round
+// accepts nothing (or no group remains).
+SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal* journal = nullptr);
+
+// The paper's semantic groups that have dimensions on this model: C_1,
+// C_1 dot, Cartesian coordinates (C_i), contact flags, previous action.
+std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const Task* task);
+
+// The "random grouping" ablation: the candidate channels (all non-probe
+// channels with dimensions, not in `start`) shuffled by `seed` and dealt into
+// as many groups as there are semantic groups.
+std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const Task* task, const SpaceSpec& start,
+                                           uint64_t seed);
+
+}  // namespace obspace
