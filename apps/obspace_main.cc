@@ -7,7 +7,15 @@
 #include <yaml-cpp/yaml.h>
 #include <torch/torch.h>
 
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
+#include <map>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <exception>
@@ -410,6 +418,112 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   return 0;
 }
 
+// Runs `obspace search` once per seed as child processes (`jobs` at a time),
+// each in <out>/seed-<s> (resumable), then writes Table 3: how many seeds
+// selected each group.
+int CmdSearchSeeds(const std::vector<std::string>& argv_in, int seeds, int jobs, const std::string& task,
+                   const std::string& metric, const std::string& grouping, std::string out) {
+  if (out.empty()) out = fmt::format("runs/search-{}-{}-{}", obspace::FindTask(task).spec.name, metric, grouping);
+  std::filesystem::create_directories(out);
+  // The child command: the same arguments without --seeds/--jobs/--seed/--out.
+  std::vector<std::string> base_args;
+  for (size_t i = 1; i < argv_in.size(); ++i) {
+    const std::string& a = argv_in[i];
+    const bool with_value = a == "--seeds" || a == "--jobs" || a == "--seed" || a == "--out";
+    const bool inline_value = a.rfind("--seeds=", 0) == 0 || a.rfind("--jobs=", 0) == 0 || a.rfind("--seed=", 0) == 0 ||
+                              a.rfind("--out=", 0) == 0;
+    if (with_value) {
+      ++i;
+      continue;
+    }
+    if (!inline_value) base_args.push_back(a);
+  }
+  const std::string exe = SelfExe();
+  std::map<pid_t, int> running;
+  int next = 0, failed = 0;
+  if (jobs < 1) jobs = std::max(1u, std::thread::hardware_concurrency());
+  while (next < seeds || !running.empty()) {
+    while (static_cast<int>(running.size()) < jobs && next < seeds) {
+      const int seed = next++;
+      const std::string dir = fmt::format("{}/seed-{}", out, seed);
+      std::filesystem::create_directories(dir);
+      if (std::filesystem::exists(dir + "/result.yaml")) {
+        fmt::print(stderr, "search seed {}: already done\n", seed);
+        continue;
+      }
+      std::vector<std::string> args = {"obspace"};
+      args.insert(args.end(), base_args.begin(), base_args.end());
+      args.insert(args.end(), {"--seed", std::to_string(seed), "--out", dir});
+      const pid_t parent = getpid();
+      const pid_t pid = fork();
+      if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(3);
+        const int fd = open((dir + "/search.log").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+        if (fd >= 0) {
+          dup2(fd, STDOUT_FILENO);
+          dup2(fd, STDERR_FILENO);
+          close(fd);
+        }
+        std::vector<char*> cargs;
+        for (std::string& a : args) cargs.push_back(a.data());
+        cargs.push_back(nullptr);
+        execv(exe.c_str(), cargs.data());
+        _exit(127);
+      }
+      fmt::print(stderr, "search seed {}: started (log {}/search.log)\n", seed, dir);
+      running[pid] = seed;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid > 0 && running.count(pid)) {
+      const int seed = running[pid];
+      running.erase(pid);
+      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      if (!ok) ++failed;
+      fmt::print(stderr, "search seed {}: {}\n", seed, ok ? "done" : "FAILED (see its search.log)");
+    } else if (pid < 0) {
+      break;
+    }
+  }
+  // Table 3.
+  std::map<std::string, int> counts;
+  std::vector<std::string> group_order;
+  const auto tm = TaskModel::Load(task);
+  const auto groups = grouping == "random" ? std::vector<obspace::ChannelGroupSpec>{}
+                                           : obspace::SemanticGroups(tm->model(), &tm->rules());
+  for (const auto& g : groups) {
+    group_order.push_back(g.name);
+    counts[g.name] = 0;
+  }
+  int finished = 0;
+  std::string spaces;
+  for (int seed = 0; seed < seeds; ++seed) {
+    const std::string path = fmt::format("{}/seed-{}/result.yaml", out, seed);
+    if (!std::filesystem::exists(path)) continue;
+    ++finished;
+    const YAML::Node r = YAML::LoadFile(path);
+    for (const auto& g : r["selected_groups"]) {
+      const std::string name = g.as<std::string>();
+      if (!counts.count(name)) group_order.push_back(name);
+      ++counts[name];
+    }
+    spaces += fmt::format("| {} | {} | {} |\n", seed, r["selected_space"].as<std::string>(), r["score"].as<std::string>());
+  }
+  std::string table = fmt::format("# Table 3: groups selected by the search ({}, metric {}, {} grouping)\n\n", task,
+                                  metric, grouping);
+  table += fmt::format("Runs finished: {} of {} seeds.\n\n| task |", finished, seeds);
+  for (const std::string& g : group_order) table += " " + g + " |";
+  table += "\n|---|";
+  for (size_t i = 0; i < group_order.size(); ++i) table += "---:|";
+  table += "\n| " + tm->spec().name + " |";
+  for (const std::string& g : group_order) table += fmt::format(" {} |", counts[g]);
+  table += "\n\n| seed | selected space | score |\n|---|---|---:|\n" + spaces;
+  std::ofstream(out + "/table3.md") << table;
+  fmt::print("{}\ntable: {}/table3.md\n", table, out);
+  return failed > 0 ? 1 : 0;
+}
+
 int CmdSearch(const obspace::TrainConfig& base, const std::string& metric, const std::string& grouping,
               bool prune, double dropout, int64_t probe_steps, const obspace::ProbeOptions& popt, std::string out) {
   const auto task = TaskModel::Load(base.task);
@@ -618,6 +732,9 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
   search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
+  int se_seeds = 1, se_jobs = 0;
+  search_cmd->add_option("--seeds", se_seeds, "Run seeds 0..N-1 as parallel processes and write Table 3")->capture_default_str();
+  search_cmd->add_option("--jobs", se_jobs, "Parallel seeds (default: one per core)");
 
   try {
     app.parse(argc, argv);
@@ -654,7 +771,14 @@ int main(int argc, char** argv) {
       if (pb_opt.episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", pb_opt.episodes));
       return CmdProbe(base, obspace::ParseSpaceSpec(pb_space), ParseRates(pb_rates), pb_opt, pb_out);
     }
+    if (*search_cmd && se_seeds > 1) {
+      SearchBaseConfig(se_task, se_preset, se_steps, se_sets);  // validate before spawning
+      obspace::ParseScoreMetric(se_metric);
+      return CmdSearchSeeds(std::vector<std::string>(argv, argv + argc), se_seeds, se_jobs, se_task, se_metric,
+                            se_grouping, se_out);
+    }
     if (*search_cmd) {
+      if (se_seeds < 1) throw std::invalid_argument(fmt::format("--seeds={} must be >= 1", se_seeds));
       obspace::TrainConfig base = SearchBaseConfig(se_task, se_preset, se_steps, se_sets);
       base.seed = se_seed;
       if (!(se_dropout >= 0 && se_dropout < 1)) throw std::invalid_argument(fmt::format("--dropout={} must be in [0, 1)", se_dropout));
