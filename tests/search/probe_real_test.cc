@@ -1,0 +1,132 @@
+// Algorithm 2 for real, CI-sized: SAC with input dropout learns a 1-D point
+// mass observed through "oai" (x, xdot) plus two noise dimensions, then the
+// Dropout-Permutation test must rank the task's own observation important and
+// the noise unnecessary.
+//
+// TrainAndProbe loads its task from the registry (cfg.task), so the test task
+// is wired by hand with the same pieces TrainAndProbe uses: SacLearner with
+// cfg.sac.dropout, Learn, RangeOf(buffer), DropoutPermutationTest of the
+// deterministic policy on a fresh Env.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "obspace/rl/config.h"
+#include "obspace/rl/learner.h"
+#include "obspace/search/probe.h"
+#include "obspace/sim/env.h"
+#include "obspace/sim/model.h"
+#include "obspace/tasks/registry.h"
+#include "obspace/tasks/task.h"
+#include "obspace/util/rng.h"
+
+namespace obspace {
+namespace {
+
+// Point mass on a damped slide joint: the motor sets the speed (up to
+// 2 m/s, 0.1 m per env step); reward -x^2 - 1e-3 u^2 for 50 steps from
+// x0 ~ U(-1, 1); default observation [x, xdot].
+constexpr char kPointMassXml[] = R"(
+<mujoco model="point_mass">
+  <option timestep="0.01"/>
+  <worldbody>
+    <body name="mass">
+      <joint name="x" type="slide" axis="1 0 0" limited="true" range="-2 2" damping="20"/>
+      <geom type="sphere" size="0.05" mass="1" contype="0" conaffinity="0"/>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor joint="x" gear="40" ctrllimited="true" ctrlrange="-1 1"/>
+  </actuator>
+</mujoco>
+)";
+
+class PointMass final : public Task {
+ public:
+  explicit PointMass(const mjModel& m) { RequireJointAt(m, "probe_point_mass", "x", 0); }
+  void ApplyResetNoise(const mjModel&, mjData& d, Rng& rng) const override { d.qpos[0] = rng.Uniform(-1.0, 1.0); }
+  StepOutcome Evaluate(const mjModel&, const mjData& d, const StepContext& ctx, StepInfo& info) const override {
+    const double x = d.qpos[0];
+    const double ctrl = 1e-3 * SquaredNorm(ctx.action);
+    info.AddTerm("distance", -x * x);
+    info.AddTerm("ctrl_cost", -ctrl);
+    return StepOutcome{-x * x - ctrl, false};
+  }
+  int DefaultObservationDim(const mjModel&) const override { return 2; }
+  void DefaultObservation(const mjModel&, const mjData& d, float* out) const override {
+    out[0] = static_cast<float>(d.qpos[0]);
+    out[1] = static_cast<float>(d.qvel[0]);
+  }
+  std::vector<std::string> DefaultObservationLabels(const mjModel&) const override { return {"qpos[x]", "qvel[x]"}; }
+};
+
+std::unique_ptr<Task> MakePointMass(const mjModel& m) { return std::make_unique<PointMass>(m); }
+
+std::shared_ptr<const TaskModel> PointMassTask() {
+  static const TaskDefinition def{TaskSpec{"probe_point_mass", "ProbePointMass-v0", "", 5, 50}, &MakePointMass};
+  return TaskModel::FromModel(def, LoadModelFromString(kPointMassXml, "point_mass.xml"), "test");
+}
+
+// Small SAC for the point mass, with Algorithm 2's input dropout.
+TrainConfig ProbeConfig(int64_t steps, uint64_t seed) {
+  TrainConfig cfg;
+  cfg.space = "oai,noise(dim=2)";
+  cfg.history = 0;
+  cfg.total_steps = steps;
+  cfg.seed = seed;
+  cfg.eval_freq = 0;
+  cfg.log_interval = 1000;
+  cfg.checkpoint_freq = 0;
+  cfg.test_episodes = 0;
+  cfg.sac.hidden = {64, 64};
+  cfg.sac.batch_size = 64;
+  cfg.sac.learning_rate = 1e-3;
+  cfg.sac.learning_starts = 500;
+  cfg.sac.init_temperature = 0.1;
+  cfg.sac.dropout = 0.1;  // the paper's rate
+  return cfg;
+}
+
+TEST(ProbeRealTest, SacWithDropoutRanksTheTaskObservationAboveNoise) {
+  SacLearner learner(ProbeConfig(3000, 0), "", PointMassTask());
+  learner.Learn();
+  ASSERT_EQ(learner.space()->dim(), 4);
+  Env env(learner.task(), learner.space());
+  const ObservedRange range = RangeOf(learner.buffer());
+  ProbeOptions opt;
+  opt.episodes = 10;
+  opt.threshold = 0.05;
+  opt.per_dimension = true;
+  const ProbeResult r = DropoutPermutationTest(learner.DeterministicPolicy(), env, *learner.space(), range, opt);
+
+  std::printf("probe: base %.3f", r.base_score);
+  for (const ChannelImportance& c : r.channels) {
+    std::printf(" | %s %+.3f (stderr %.3f)", c.channel.c_str(), c.importance, c.diff_stderr);
+    for (size_t k = 0; k < c.dim_importance.size(); ++k)
+      std::printf(" %s %+.3f", c.dim_labels[k].c_str(), c.dim_importance[k]);
+  }
+  std::printf("\n");
+
+  // The policy learned the task: far better than doing nothing (about -50/3).
+  EXPECT_GT(r.base_score, -5.0);
+  ASSERT_EQ(r.channels.size(), 2u);
+  ASSERT_EQ(r.channels[0].channel, "oai");
+  ASSERT_EQ(r.channels[1].channel, "noise");
+  EXPECT_GT(r.channels[0].importance, 0.2) << "the task's own observation must be important";
+  EXPECT_LT(std::abs(r.channels[1].importance), 0.05) << "the noise must be unimportant";
+  EXPECT_EQ(r.removed, std::vector<std::string>{"noise"});
+  // Per dimension: the position drives the policy; no noise dimension matters.
+  ASSERT_EQ(r.channels[0].dim_labels, (std::vector<std::string>{"qpos[x]", "qvel[x]"}));
+  EXPECT_GT(r.channels[0].dim_importance[0], 0.2);
+  ASSERT_EQ(r.channels[1].dim_importance.size(), 2u);
+  for (double v : r.channels[1].dim_importance) EXPECT_LT(std::abs(v), 0.05);
+}
+
+}  // namespace
+}  // namespace obspace
