@@ -7,12 +7,9 @@
 #include <yaml-cpp/yaml.h>
 #include <torch/torch.h>
 
-#include <fcntl.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -29,6 +26,7 @@
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
 #include "obspace/study/store.h"
+#include "obspace/util/process.h"
 #include "obspace/search/probe.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/search/search.h"
@@ -258,12 +256,7 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
   return 0;
 }
 
-std::string SelfExe() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the obspace binary (/proc/self/exe)");
-  return p.string();
-}
+std::string SelfExe() { return obspace::SelfExecutable(); }
 
 // Name of the experiment recorded in an experiment folder by `obspace run`.
 std::string ExperimentNameOf(const std::string& exp_dir) {
@@ -454,23 +447,7 @@ int CmdSearchSeeds(const std::vector<std::string>& argv_in, int seeds, int jobs,
       std::vector<std::string> args = {"obspace"};
       args.insert(args.end(), base_args.begin(), base_args.end());
       args.insert(args.end(), {"--seed", std::to_string(seed), "--out", dir});
-      const pid_t parent = getpid();
-      const pid_t pid = fork();
-      if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (getppid() != parent) _exit(3);
-        const int fd = open((dir + "/search.log").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-        if (fd >= 0) {
-          dup2(fd, STDOUT_FILENO);
-          dup2(fd, STDERR_FILENO);
-          close(fd);
-        }
-        std::vector<char*> cargs;
-        for (std::string& a : args) cargs.push_back(a.data());
-        cargs.push_back(nullptr);
-        execv(exe.c_str(), cargs.data());
-        _exit(127);
-      }
+      const pid_t pid = obspace::SpawnBoundChild(exe, args, dir + "/search.log");
       fmt::print(stderr, "search seed {}: started (log {}/search.log)\n", seed, dir);
       running[pid] = seed;
     }

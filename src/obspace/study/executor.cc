@@ -1,9 +1,6 @@
 #include "obspace/study/executor.h"
 
-#include <fcntl.h>
 #include <fmt/core.h>
-#include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +14,7 @@
 
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
+#include "obspace/util/process.h"
 
 namespace obspace {
 namespace {
@@ -93,33 +91,8 @@ pid_t SpawnTrial(const RunOptions& opt, const Trial& t) {
   fs::create_directories(dir);
   WriteFileAtomic(dir + "/trial.yaml", t.config_yaml);
   fs::remove(dir + "/outcome.txt");
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed for trial " + t.id);
-  if (pid == 0) {
-    // Die with the pool: an orphaned trial must never run beside its rerun.
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(3);
-    const int fd = open((dir + "/trial.log").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
-    }
-    execl(opt.self_exe.c_str(), "obspace", "trial", "--exp-dir", opt.exp_dir.c_str(), "--id", t.id.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
-std::vector<TrialSpec> Specs(const Experiment& exp) {
-  std::vector<TrialSpec> specs;
-  for (const Trial& t : exp.trials) {
-    specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.config.space, t.config.seed, t.config.total_steps,
-                              t.config_yaml});
-  }
-  return specs;
+  return SpawnBoundChild(opt.self_exe, {"obspace", "trial", "--exp-dir", opt.exp_dir, "--id", t.id},
+                         dir + "/trial.log");
 }
 
 }  // namespace
@@ -127,23 +100,33 @@ std::vector<TrialSpec> Specs(const Experiment& exp) {
 std::string StorePath(const std::string& exp_dir) { return exp_dir + "/store.sqlite"; }
 std::string TrialDir(const std::string& exp_dir, const std::string& id) { return exp_dir + "/trials/" + id; }
 
-RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
-  fs::create_directories(opt.exp_dir);
-  auto store = ResultStore::Open(StorePath(opt.exp_dir));
-  store->PutExperiment(exp.name, exp.source_yaml);
-  store->AddTrials(Specs(exp));
-  store->RequeueRunning();
-  RunSummary sum;
+std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum) {
+  std::vector<TrialSpec> specs;
+  for (const Trial& t : exp.trials) {
+    specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.config.space, t.config.seed, t.config.total_steps,
+                              t.config_yaml});
+  }
+  store.PutExperiment(exp.name, exp.source_yaml);
+  store.AddTrials(specs);
+  store.RequeueRunning();  // trials of a killed run go back to the queue
   sum.total = static_cast<int>(exp.trials.size());
   std::vector<const Trial*> queue;
   for (const Trial& t : exp.trials) {
-    const auto row = store->Trial(t.id);
+    const auto row = store.Trial(t.id);
     if (row && row->status == TrialStatus::kDone) {
       ++sum.already_done;
     } else {
       queue.push_back(&t);
     }
   }
+  return queue;
+}
+
+RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
+  fs::create_directories(opt.exp_dir);
+  auto store = ResultStore::Open(StorePath(opt.exp_dir));
+  RunSummary sum;
+  const std::vector<const Trial*> queue = PrepareRun(exp, *store, sum);
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::map<pid_t, Running> running;
   Overview view(exp.name, opt.quiet);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "obspace/study/experiment.h"
 
@@ -25,6 +26,13 @@ struct RunSummary {
 std::string StorePath(const std::string& exp_dir);
 // Run folder of one trial.
 std::string TrialDir(const std::string& exp_dir, const std::string& id);
+
+class ResultStore;
+
+// Registers the experiment and its trials in `store`, puts trials left
+// 'running' by a killed run back in the queue, counts the finished ones in
+// `sum`, and returns the trials still to run (in experiment order).
+std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum);
 
 // Registers the experiment and its trials in the store, then runs every trial
 // that is not done, one child process per trial (each trains with one thread;

@@ -39,25 +39,9 @@ void SendString(const std::string& s, int dest, int tag) {
 RunSummary Scheduler(const Experiment& exp, const RunOptions& opt, int size) {
   std::filesystem::create_directories(opt.exp_dir);
   auto store = ResultStore::Open(StorePath(opt.exp_dir));
-  store->PutExperiment(exp.name, exp.source_yaml);
-  std::vector<TrialSpec> specs;
-  for (const Trial& t : exp.trials) {
-    specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.config.space, t.config.seed, t.config.total_steps,
-                              t.config_yaml});
-  }
-  store->AddTrials(specs);
-  store->RequeueRunning();
   RunSummary sum;
-  sum.total = static_cast<int>(exp.trials.size());
-  std::deque<const Trial*> queue;
-  for (const Trial& t : exp.trials) {
-    const auto row = store->Trial(t.id);
-    if (row && row->status == TrialStatus::kDone) {
-      ++sum.already_done;
-    } else {
-      queue.push_back(&t);
-    }
-  }
+  const std::vector<const Trial*> pending = PrepareRun(exp, *store, sum);
+  std::deque<const Trial*> queue(pending.begin(), pending.end());
   if (!opt.quiet) {
     std::fprintf(stderr, "[%s] MPI: %d workers, %zu trials to run (%d already done)\n", exp.name.c_str(), size - 1,
                  queue.size(), sum.already_done);

@@ -1,0 +1,20 @@
+// Child processes bound to their parent (the local pools of `run` and `search`).
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace obspace {
+
+// Starts `exe` with `args` (args[0] is the program name) in a child process
+// whose stdout and stderr are appended to `log_path`. The child is killed
+// when this process dies (PR_SET_PDEATHSIG), so an interrupted pool never
+// leaves a trial running beside its rerun. Throws if fork fails.
+pid_t SpawnBoundChild(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path);
+
+// Path of the running executable (/proc/self/exe).
+std::string SelfExecutable();
+
+}  // namespace obspace
