@@ -17,11 +17,11 @@
 #include "obspace/rl/learner.h"
 #include "obspace/rl/torch_sac.h"
 #include "obspace/tasks/registry.h"
+#include "common/point_mass.h"
 
 namespace obspace {
 
 // Defined in trivial_task_test.cc.
-std::shared_ptr<const TaskModel> PointMassTask();
 TrainConfig PointMassConfig(int64_t steps, uint64_t seed);
 
 namespace {

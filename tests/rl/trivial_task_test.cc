@@ -3,8 +3,8 @@
 // (zero and random policies) and from an analytic bound on the optimum, and a
 // learner with a negligible step size is shown not to pass them.
 //
-// Also defines PointMassTask(), shared with the other tests of this room
-// (the room holds only *_test.cc files, so there is no header for it).
+// The task itself is in tests/common/point_mass.h; PointMassConfig() here is
+// shared with the other tests of this room.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -23,78 +23,9 @@
 #include "obspace/tasks/registry.h"
 #include "obspace/tasks/task.h"
 #include "obspace/util/rng.h"
+#include "common/point_mass.h"
 
 namespace obspace {
-
-// The point mass: x in [-2, 2], damping 20 N s/m, motor force 40 * u with
-// u in [-1, 1]. With mass 1 the velocity settles to 2 * u m/s within about
-// 0.05 s, so one env step (5 x 0.01 s) moves it up to 0.1 m: the origin is
-// at most ~10 steps away from any start in [-1, 1].
-constexpr char kPointMassXml[] = R"(
-<mujoco model="point_mass">
-  <option timestep="0.01"/>
-  <worldbody>
-    <body name="mass">
-      <joint name="x" type="slide" axis="1 0 0" limited="true" range="-2 2" damping="20"/>
-      <geom type="sphere" size="0.05" mass="1" contype="0" conaffinity="0"/>
-    </body>
-  </worldbody>
-  <actuator>
-    <motor joint="x" gear="40" ctrllimited="true" ctrlrange="-1 1"/>
-  </actuator>
-</mujoco>
-)";
-
-constexpr int kPointMassSteps = 50;        // episode length (always truncated)
-constexpr double kPointMassCtrlCost = 1e-3;
-
-namespace {
-
-// reward = -x^2 - 1e-3 u^2, never terminates; start x ~ U(-1, 1) at rest;
-// observation [x, xdot].
-class PointMass final : public Task {
- public:
-  explicit PointMass(const mjModel& m) { RequireJointAt(m, "point_mass", "x", 0); }
-
-  void ApplyResetNoise(const mjModel&, mjData& d, Rng& rng) const override {
-    d.qpos[0] = rng.Uniform(-1.0, 1.0);
-  }
-
-  StepOutcome Evaluate(const mjModel&, const mjData& d, const StepContext& ctx,
-                       StepInfo& info) const override {
-    const double x = d.qpos[0];
-    const double ctrl = kPointMassCtrlCost * SquaredNorm(ctx.action);
-    info.AddTerm("distance", -x * x);
-    info.AddTerm("ctrl_cost", -ctrl);
-    return StepOutcome{-x * x - ctrl, false};
-  }
-
-  int DefaultObservationDim(const mjModel&) const override { return 2; }
-
-  void DefaultObservation(const mjModel&, const mjData& d, float* out) const override {
-    out[0] = static_cast<float>(d.qpos[0]);
-    out[1] = static_cast<float>(d.qvel[0]);
-  }
-
-  std::vector<std::string> DefaultObservationLabels(const mjModel&) const override {
-    return {"qpos[x]", "qvel[x]"};
-  }
-};
-
-std::unique_ptr<Task> MakePointMass(const mjModel& m) { return std::make_unique<PointMass>(m); }
-
-}  // namespace
-
-const TaskDefinition& PointMassDefinition() {
-  static const TaskDefinition def{
-      TaskSpec{"point_mass", "PointMass-v0", "", /*frame_skip=*/5, kPointMassSteps}, &MakePointMass};
-  return def;
-}
-
-std::shared_ptr<const TaskModel> PointMassTask() {
-  return TaskModel::FromModel(PointMassDefinition(), LoadModelFromString(kPointMassXml, "point_mass.xml"),
-                              "test");
-}
 
 // A small, fast SAC config for the point mass.
 TrainConfig PointMassConfig(int64_t steps, uint64_t seed) {

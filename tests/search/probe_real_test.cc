@@ -25,53 +25,12 @@
 #include "obspace/tasks/registry.h"
 #include "obspace/tasks/task.h"
 #include "obspace/util/rng.h"
+#include "common/point_mass.h"
 
 namespace obspace {
 namespace {
 
-// Point mass on a damped slide joint: the motor sets the speed (up to
-// 2 m/s, 0.1 m per env step); reward -x^2 - 1e-3 u^2 for 50 steps from
-// x0 ~ U(-1, 1); default observation [x, xdot].
-constexpr char kPointMassXml[] = R"(
-<mujoco model="point_mass">
-  <option timestep="0.01"/>
-  <worldbody>
-    <body name="mass">
-      <joint name="x" type="slide" axis="1 0 0" limited="true" range="-2 2" damping="20"/>
-      <geom type="sphere" size="0.05" mass="1" contype="0" conaffinity="0"/>
-    </body>
-  </worldbody>
-  <actuator>
-    <motor joint="x" gear="40" ctrllimited="true" ctrlrange="-1 1"/>
-  </actuator>
-</mujoco>
-)";
-
-class PointMass final : public Task {
- public:
-  explicit PointMass(const mjModel& m) { RequireJointAt(m, "probe_point_mass", "x", 0); }
-  void ApplyResetNoise(const mjModel&, mjData& d, Rng& rng) const override { d.qpos[0] = rng.Uniform(-1.0, 1.0); }
-  StepOutcome Evaluate(const mjModel&, const mjData& d, const StepContext& ctx, StepInfo& info) const override {
-    const double x = d.qpos[0];
-    const double ctrl = 1e-3 * SquaredNorm(ctx.action);
-    info.AddTerm("distance", -x * x);
-    info.AddTerm("ctrl_cost", -ctrl);
-    return StepOutcome{-x * x - ctrl, false};
-  }
-  int DefaultObservationDim(const mjModel&) const override { return 2; }
-  void DefaultObservation(const mjModel&, const mjData& d, float* out) const override {
-    out[0] = static_cast<float>(d.qpos[0]);
-    out[1] = static_cast<float>(d.qvel[0]);
-  }
-  std::vector<std::string> DefaultObservationLabels(const mjModel&) const override { return {"qpos[x]", "qvel[x]"}; }
-};
-
-std::unique_ptr<Task> MakePointMass(const mjModel& m) { return std::make_unique<PointMass>(m); }
-
-std::shared_ptr<const TaskModel> PointMassTask() {
-  static const TaskDefinition def{TaskSpec{"probe_point_mass", "ProbePointMass-v0", "", 5, 50}, &MakePointMass};
-  return TaskModel::FromModel(def, LoadModelFromString(kPointMassXml, "point_mass.xml"), "test");
-}
+// The task: tests/common/point_mass.h.
 
 // Small SAC for the point mass, with Algorithm 2's input dropout.
 TrainConfig ProbeConfig(int64_t steps, uint64_t seed) {
