@@ -38,6 +38,10 @@ RuntimeInfo ConfigureRuntime(int threads) {
   using SetThreadsFn = void (*)(int);
   if (auto set = reinterpret_cast<SetThreadsFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
   at::set_num_threads(threads);
+  // Flush denormals to zero (FTZ/DAZ): Adam's second moments and small
+  // gradients drift into the denormal range during training, where x86
+  // arithmetic is many times slower.
+  at::globalContext().setFlushDenormal(true);
   info.torch_threads = threads;
   return info;
 }
