@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "obspace/rl/config.h"
 #include "obspace/sim/model.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/tasks/task.h"
@@ -84,6 +85,26 @@ inline const TaskDefinition& PointMassDefinition() {
 inline std::shared_ptr<const TaskModel> PointMassTask() {
   return TaskModel::FromModel(PointMassDefinition(), LoadModelFromString(kPointMassXml, "point_mass.xml"),
                               "test");
+}
+
+// A small, fast SAC config for the point mass.
+inline TrainConfig PointMassConfig(int64_t steps, uint64_t seed) {
+  TrainConfig cfg;
+  cfg.space = "oai";
+  cfg.total_steps = steps;
+  cfg.seed = seed;
+  cfg.eval_freq = 0;
+  cfg.log_interval = 1000;
+  cfg.checkpoint_freq = 0;
+  cfg.test_episodes = 0;
+  cfg.sac.hidden = {64, 64};
+  cfg.sac.batch_size = 64;
+  cfg.sac.learning_rate = 1e-3;
+  cfg.sac.learning_starts = 500;
+  // Per-step rewards are O(0.1-1); start with less entropy bonus than SB3's 1.0
+  // so that a few thousand steps suffice.
+  cfg.sac.init_temperature = 0.1;
+  return cfg;
 }
 
 }  // namespace obspace

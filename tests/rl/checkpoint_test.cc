@@ -22,7 +22,6 @@
 namespace obspace {
 
 // Defined in trivial_task_test.cc.
-TrainConfig PointMassConfig(int64_t steps, uint64_t seed);
 
 namespace {
 

@@ -3,8 +3,7 @@
 // (zero and random policies) and from an analytic bound on the optimum, and a
 // learner with a negligible step size is shown not to pass them.
 //
-// The task itself is in tests/common/point_mass.h; PointMassConfig() here is
-// shared with the other tests of this room.
+// The task and PointMassConfig() are in tests/common/point_mass.h.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -27,25 +26,6 @@
 
 namespace obspace {
 
-// A small, fast SAC config for the point mass.
-TrainConfig PointMassConfig(int64_t steps, uint64_t seed) {
-  TrainConfig cfg;
-  cfg.space = "oai";
-  cfg.total_steps = steps;
-  cfg.seed = seed;
-  cfg.eval_freq = 0;
-  cfg.log_interval = 1000;
-  cfg.checkpoint_freq = 0;
-  cfg.test_episodes = 0;
-  cfg.sac.hidden = {64, 64};
-  cfg.sac.batch_size = 64;
-  cfg.sac.learning_rate = 1e-3;
-  cfg.sac.learning_starts = 500;
-  // Per-step rewards are O(0.1-1); start with less entropy bonus than SB3's 1.0
-  // so that a few thousand steps suffice.
-  cfg.sac.init_temperature = 0.1;
-  return cfg;
-}
 
 namespace {
 

@@ -34,20 +34,8 @@ namespace {
 
 // Small SAC for the point mass, with Algorithm 2's input dropout.
 TrainConfig ProbeConfig(int64_t steps, uint64_t seed) {
-  TrainConfig cfg;
+  TrainConfig cfg = PointMassConfig(steps, seed);
   cfg.space = "oai,noise(dim=2)";
-  cfg.history = 0;
-  cfg.total_steps = steps;
-  cfg.seed = seed;
-  cfg.eval_freq = 0;
-  cfg.log_interval = 1000;
-  cfg.checkpoint_freq = 0;
-  cfg.test_episodes = 0;
-  cfg.sac.hidden = {64, 64};
-  cfg.sac.batch_size = 64;
-  cfg.sac.learning_rate = 1e-3;
-  cfg.sac.learning_starts = 500;
-  cfg.sac.init_temperature = 0.1;
   cfg.sac.dropout = 0.1;  // the paper's rate
   return cfg;
 }

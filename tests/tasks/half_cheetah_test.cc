@@ -13,6 +13,7 @@
 #include "obspace/sim/env.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
+#include "common/task_test_util.h"
 
 namespace obspace {
 namespace {
@@ -27,22 +28,6 @@ constexpr double kRadius = 0.046;
 std::shared_ptr<const TaskModel> Cheetah() {
   static const std::shared_ptr<const TaskModel> task = TaskModel::Load("half_cheetah");
   return task;
-}
-
-double CapsuleVolume(double r, double len) {
-  return kPi * r * r * len + 4.0 / 3.0 * kPi * r * r * r;
-}
-
-std::vector<float> RandomAction(Rng& rng, int n, double lo, double hi) {
-  std::vector<float> a(n);
-  for (float& v : a) v = static_cast<float>(rng.Uniform(lo, hi));
-  return a;
-}
-
-double SumSquares(const std::vector<float>& a) {
-  double s = 0.0;
-  for (float v : a) s += static_cast<double>(v) * v;
-  return s;
 }
 
 TEST(HalfCheetahModel, SizesOptionsAndSpec) {

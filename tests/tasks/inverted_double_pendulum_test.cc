@@ -15,6 +15,7 @@
 #include "obspace/sim/env.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
+#include "common/task_test_util.h"
 
 namespace obspace {
 namespace {
@@ -25,10 +26,6 @@ constexpr double kPole = 0.6;  // length of each pole
 std::shared_ptr<const TaskModel> Idp() {
   static const std::shared_ptr<const TaskModel> task = TaskModel::Load("inverted_double_pendulum");
   return task;
-}
-
-double CapsuleVolume(double r, double len) {
-  return kPi * r * r * len + 4.0 / 3.0 * kPi * r * r * r;
 }
 
 double Clip(double v) { return std::clamp(v, -10.0, 10.0); }

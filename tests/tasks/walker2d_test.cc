@@ -13,6 +13,7 @@
 #include "obspace/sim/env.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
+#include "common/task_test_util.h"
 
 namespace obspace {
 namespace {
@@ -28,22 +29,6 @@ constexpr double kCtrlWeight = 1e-3;
 std::shared_ptr<const TaskModel> Walker() {
   static const std::shared_ptr<const TaskModel> task = TaskModel::Load("walker2d");
   return task;
-}
-
-double CapsuleVolume(double r, double len) {
-  return kPi * r * r * len + 4.0 / 3.0 * kPi * r * r * r;
-}
-
-std::vector<float> RandomAction(Rng& rng, int n, double lo, double hi) {
-  std::vector<float> a(n);
-  for (float& v : a) v = static_cast<float>(rng.Uniform(lo, hi));
-  return a;
-}
-
-double SumSquares(const std::vector<float>& a) {
-  double s = 0.0;
-  for (float v : a) s += static_cast<double>(v) * v;
-  return s;
 }
 
 void SetState(Env& env, const std::vector<double>& qpos, const std::vector<double>& qvel) {
