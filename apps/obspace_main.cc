@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <exception>
+#include <sstream>
 #include <string>
 
 #include "obspace/obs/space.h"
@@ -25,6 +26,7 @@
 #include "obspace/report/report.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
+#include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/util/process.h"
 #include "obspace/search/probe.h"
@@ -280,18 +282,74 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
   if (runs.empty()) throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial with evaluations yet");
   obspace::ReportOptions opt;
   opt.title = "obspace: " + name;
+  // Figures and searches of the experiment file: panels and Table 3.
+  const std::string source = exp_dir + "/experiment.yaml";
+  if (std::filesystem::exists(source)) {
+    const YAML::Node run = YAML::LoadFile(exp_dir + "/run.yaml");
+    const double scale = run["scale"] ? run["scale"].as<double>() : 1.0;
+    std::ifstream f(source);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const obspace::Experiment exp = obspace::ParseExperiment(ss.str(), name, scale);
+    for (const obspace::FigurePanel& p : exp.figures) opt.panels.push_back({p.title, p.spaces});
+    for (const obspace::SelectionCount& c : obspace::CountSelections(exp, exp_dir)) {
+      const obspace::SearchVariant* v = nullptr;
+      for (const obspace::SearchVariant& sv : exp.searches)
+        if (sv.name == c.variant) v = &sv;
+      obspace::ReportTable t;
+      t.title = fmt::format("Table 3, search:{} on {}: groups selected", c.variant, c.task);
+      t.note = fmt::format("How many of the {} finished searches (seeds) ended with each group in the selected space "
+                           "(accepted and not pruned; metric {}, {} grouping, K {}, "
+                           "dropout {}, pruning {}), then each seed's selected space and its score.",
+                           c.runs, v->metric, v->grouping, v->steps.at(c.task), v->dropout, v->prune ? "on" : "off");
+      t.header = {"seed"};
+      for (const auto& [g, n] : c.groups) t.header.push_back(g);
+      t.header.push_back("selected space");
+      t.header.push_back("score");
+      std::vector<std::string> total = {"all"};
+      for (const auto& [g, n] : c.groups) total.push_back(std::to_string(n));
+      total.push_back(fmt::format("{} runs", c.runs));
+      total.push_back("");
+      t.rows.push_back(total);
+      for (const obspace::SearchJob& job : exp.search_jobs) {
+        if (exp.searches[job.variant].name != c.variant || job.task != c.task) continue;
+        const obspace::SearchJobResult r = obspace::ReadSearchJobResult(exp_dir + "/" + job.dir);
+        if (!r.ok) continue;
+        std::vector<std::string> row = {std::to_string(job.seed)};
+        const std::vector<std::string> in_final = obspace::GroupsInFinalSpace(exp, job, r);
+        for (const auto& [g, n] : c.groups) {
+          const bool sel = std::find(in_final.begin(), in_final.end(), g) != in_final.end();
+          row.push_back(sel ? "x" : "");
+        }
+        row.push_back(r.selected_space);
+        row.push_back(fmt::format("{:.1f}", r.score));
+        t.rows.push_back(row);
+      }
+      opt.tables.push_back(std::move(t));
+    }
+  }
   return obspace::WriteReport(runs, exp_dir + "/report", opt);
 }
 
 int CmdRun(const std::string& file, double scale, int jobs, bool dry_run, std::string out, bool no_report) {
-  const obspace::Experiment exp = obspace::LoadExperiment(file, scale);
+  obspace::Experiment exp = obspace::LoadExperiment(file, scale);
   if (out.empty()) out = scale == 1.0 ? "runs/" + exp.name : fmt::format("runs/{}-scale{}", exp.name, scale);
   if (dry_run) {
-    fmt::print("experiment {}: {} trials (scale {}), folder {}\n", exp.name, exp.trials.size(), scale, out);
+    fmt::print("experiment {}: {} trials{} (scale {}), folder {}\n", exp.name, exp.trials.size() + exp.pending.size(),
+               exp.search_jobs.empty() ? "" : fmt::format(" after {} searches", exp.search_jobs.size()), scale, out);
+    for (const obspace::SearchJob& j : exp.search_jobs) {
+      const obspace::SearchVariant& v = exp.searches[j.variant];
+      fmt::print("search {:<14} {:<26} seed {:>3}  K {:>8}  metric {}, {} grouping, prune {}, dropout {}\n", v.name,
+                 j.task, j.seed, j.base.total_steps, v.metric, v.grouping, v.prune ? "on" : "off", v.dropout);
+    }
     fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", "id", "task", "space", "seed", "steps");
     for (const obspace::Trial& t : exp.trials) {
       fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", t.id, t.config.task, t.config.space, t.config.seed,
                  t.config.total_steps);
+    }
+    for (const obspace::PendingTrial& p : exp.pending) {
+      fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", "(after search)", p.proto.config.task, p.proto.label,
+                 p.proto.config.seed, p.proto.config.total_steps);
     }
     return 0;
   }
@@ -302,14 +360,44 @@ int CmdRun(const std::string& file, double scale, int jobs, bool dry_run, std::s
   opt.exp_dir = out;
   opt.jobs = jobs;
   opt.self_exe = SelfExe();
-  const obspace::RunSummary sum = obspace::LaunchedUnderMpi() ? obspace::RunMpi(exp, opt) : obspace::RunLocal(exp, opt);
+  const bool mpi = obspace::LaunchedUnderMpi();
+  int search_failed = 0;
+  if (!exp.search_jobs.empty()) {
+    // Stage 1: the searches (on the local pool; under MPI on rank 0's node
+    // while the other ranks wait), then their selected spaces join the grid.
+    obspace::SearchStageSummary st;
+    const bool root = obspace::RunOnMpiRoot([&] { st = obspace::RunSearchStage(exp, opt); });
+    if (root) {
+      fmt::print("experiment {}: {} searches, {} done before, {} now, {} failed\n", exp.name, st.jobs,
+                 st.already_done, st.completed, st.failed);
+    }
+    // Every rank needs the selected spaces: they are read back from the files.
+    std::vector<std::string> selected;
+    std::vector<obspace::PendingTrial> ok;
+    for (const obspace::SearchJob& j : exp.search_jobs) {
+      selected.push_back(obspace::ReadSearchJobResult(out + "/" + j.dir).selected_space);
+    }
+    for (const obspace::PendingTrial& p : exp.pending) {
+      if (selected[p.job].empty()) {
+        ++search_failed;
+      } else {
+        ok.push_back(p);
+      }
+    }
+    exp.pending = ok;
+    obspace::ResolvePendingTrials(exp, selected);
+    if (search_failed > 0 && root) {
+      fmt::print(stderr, "experiment {}: {} trials skipped because their search failed\n", exp.name, search_failed);
+    }
+  }
+  const obspace::RunSummary sum = mpi ? obspace::RunMpi(exp, opt) : obspace::RunLocal(exp, opt);
   if (!sum.is_root) return 0;
   fmt::print("experiment {}: {} trials, {} already done, {} completed now, {} failed; store {}\n", exp.name, sum.total,
              sum.already_done, sum.completed, sum.failed, obspace::StorePath(out));
   if (!no_report && sum.already_done + sum.completed > 0) {
     fmt::print("report: {}\n", WriteExperimentReport(out));
   }
-  return sum.failed > 0 ? 1 : 0;
+  return sum.failed > 0 || search_failed > 0 ? 1 : 0;
 }
 
 // Base training config of search / probe from the common flags.
@@ -411,173 +499,66 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   return 0;
 }
 
-// Runs `obspace search` once per seed as child processes (`jobs` at a time),
-// each in <out>/seed-<s> (resumable), then writes Table 3: how many seeds
-// selected each group.
-int CmdSearchSeeds(const std::vector<std::string>& argv_in, int seeds, int jobs, const std::string& task,
-                   const std::string& metric, const std::string& grouping, std::string out) {
-  if (out.empty()) out = fmt::format("runs/search-{}-{}-{}", obspace::FindTask(task).spec.name, metric, grouping);
+// `obspace search`: one search variant as a small experiment in the folder
+// `out` (candidates in its store, run by the local pool; resumable), then
+// Table 3 over the seeds.
+int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
+              const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
+              const std::string& grouping, bool prune, double dropout, const std::string& probe_steps,
+              const obspace::ProbeOptions& popt, int jobs, std::string out) {
+  const std::string name = obspace::FindTask(task).spec.name;
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "search-" + name;
+  e << YAML::Key << "tasks" << YAML::Value << YAML::Flow << std::vector<std::string>{name};
+  e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << seeds;
+  e << YAML::Key << "sac_preset" << YAML::Value << preset << YAML::Key << "eval_freq" << YAML::Value << 0;
+  e << YAML::Key << "checkpoint_freq" << YAML::Value << 0 << YAML::Key << "test_episodes" << YAML::Value << 10;
+  if (!sets.empty()) {
+    e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
+    for (const std::string& s : sets) {
+      const size_t eq = s.find('=');
+      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
+      e << YAML::Key << s.substr(0, eq) << YAML::Value << s.substr(eq + 1);
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::Key << "searches" << YAML::Value << YAML::BeginMap << YAML::Key << "search" << YAML::Value
+    << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << steps << YAML::Key << "metric" << YAML::Value << metric
+    << YAML::Key << "grouping" << YAML::Value << grouping << YAML::Key << "prune" << YAML::Value << prune << YAML::Key
+    << "dropout" << YAML::Value << fmt::format("{}", dropout) << YAML::Key << "threshold" << YAML::Value
+    << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
+    << "probe_episodes" << YAML::Value << popt.episodes << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+  const obspace::Experiment exp = obspace::ParseExperiment(std::string(e.c_str()) + "\n", "search");
+  if (out.empty()) {
+    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}-s{}", name, metric, grouping, seeds[0])
+                            : fmt::format("runs/search-{}-{}-{}", name, metric, grouping);
+  }
   std::filesystem::create_directories(out);
-  // The child command: the same arguments without --seeds/--jobs/--seed/--out.
-  std::vector<std::string> base_args;
-  for (size_t i = 1; i < argv_in.size(); ++i) {
-    const std::string& a = argv_in[i];
-    const bool with_value = a == "--seeds" || a == "--jobs" || a == "--seed" || a == "--out";
-    const bool inline_value = a.rfind("--seeds=", 0) == 0 || a.rfind("--jobs=", 0) == 0 || a.rfind("--seed=", 0) == 0 ||
-                              a.rfind("--out=", 0) == 0;
-    if (with_value) {
-      ++i;
-      continue;
-    }
-    if (!inline_value) base_args.push_back(a);
+  std::ofstream(out + "/search.yaml") << exp.source_yaml;
+  obspace::RunOptions opt;
+  opt.exp_dir = out;
+  opt.jobs = jobs;
+  opt.self_exe = SelfExe();
+  fmt::print(stderr, "search {} in {}: {} seed(s), K {}, metric {}, {} grouping, {} parallel trainings\n", name, out,
+             seeds.size(), exp.searches[0].steps.at(name), metric, grouping,
+             jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const obspace::SearchStageSummary sum = obspace::RunSearchStage(exp, opt);
+  for (size_t i = 0; i < exp.search_jobs.size(); ++i) {
+    const obspace::SearchJob& job = exp.search_jobs[i];
+    const obspace::SearchJobResult& r = sum.results[i];
+    if (!r.ok) continue;
+    const std::string dir = out + "/" + job.dir;
+    fmt::print("seed {}: selected space {} (score {:.2f}; groups added: {})\n", job.seed, r.selected_space, r.score,
+               r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")));
+    fmt::print("        record: {}/search.csv, {}/result.yaml\n", dir, dir);
   }
-  const std::string exe = SelfExe();
-  std::map<pid_t, int> running;
-  int next = 0, failed = 0;
-  if (jobs < 1) jobs = std::max(1u, std::thread::hardware_concurrency());
-  while (next < seeds || !running.empty()) {
-    while (static_cast<int>(running.size()) < jobs && next < seeds) {
-      const int seed = next++;
-      const std::string dir = fmt::format("{}/seed-{}", out, seed);
-      std::filesystem::create_directories(dir);
-      if (std::filesystem::exists(dir + "/result.yaml")) {
-        fmt::print(stderr, "search seed {}: already done\n", seed);
-        continue;
-      }
-      std::vector<std::string> args = {"obspace"};
-      args.insert(args.end(), base_args.begin(), base_args.end());
-      args.insert(args.end(), {"--seed", std::to_string(seed), "--out", dir});
-      const pid_t pid = obspace::SpawnBoundChild(exe, args, dir + "/search.log");
-      fmt::print(stderr, "search seed {}: started (log {}/search.log)\n", seed, dir);
-      running[pid] = seed;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid > 0 && running.count(pid)) {
-      const int seed = running[pid];
-      running.erase(pid);
-      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-      if (!ok) ++failed;
-      fmt::print(stderr, "search seed {}: {}\n", seed, ok ? "done" : "FAILED (see its search.log)");
-    } else if (pid < 0) {
-      break;
-    }
-  }
-  // Table 3.
-  std::map<std::string, int> counts;
-  std::vector<std::string> group_order;
-  const auto tm = TaskModel::Load(task);
-  const auto groups = grouping == "random" ? std::vector<obspace::ChannelGroupSpec>{}
-                                           : obspace::SemanticGroups(tm->model(), &tm->rules());
-  for (const auto& g : groups) {
-    group_order.push_back(g.name);
-    counts[g.name] = 0;
-  }
-  int finished = 0;
-  std::string spaces;
-  for (int seed = 0; seed < seeds; ++seed) {
-    const std::string path = fmt::format("{}/seed-{}/result.yaml", out, seed);
-    if (!std::filesystem::exists(path)) continue;
-    ++finished;
-    const YAML::Node r = YAML::LoadFile(path);
-    for (const auto& g : r["selected_groups"]) {
-      const std::string name = g.as<std::string>();
-      if (!counts.count(name)) group_order.push_back(name);
-      ++counts[name];
-    }
-    spaces += fmt::format("| {} | {} | {} |\n", seed, r["selected_space"].as<std::string>(), r["score"].as<std::string>());
-  }
-  std::string table = fmt::format("# Table 3: groups selected by the search ({}, metric {}, {} grouping)\n\n", task,
-                                  metric, grouping);
-  table += fmt::format("Runs finished: {} of {} seeds.\n\n| task |", finished, seeds);
-  for (const std::string& g : group_order) table += " " + g + " |";
-  table += "\n|---|";
-  for (size_t i = 0; i < group_order.size(); ++i) table += "---:|";
-  table += "\n| " + tm->spec().name + " |";
-  for (const std::string& g : group_order) table += fmt::format(" {} |", counts[g]);
-  table += "\n\n| seed | selected space | score |\n|---|---|---:|\n" + spaces;
-  std::ofstream(out + "/table3.md") << table;
-  fmt::print("{}\ntable: {}/table3.md\n", table, out);
-  return failed > 0 ? 1 : 0;
-}
-
-int CmdSearch(const obspace::TrainConfig& base, const std::string& metric, const std::string& grouping,
-              bool prune, double dropout, int64_t probe_steps, const obspace::ProbeOptions& popt, std::string out) {
-  const auto task = TaskModel::Load(base.task);
-  obspace::SearchOptions so;
-  so.start = obspace::ParseSpaceSpec("rs");
-  so.metric = obspace::ParseScoreMetric(metric);
-  so.prune = prune;
-  so.seed = base.seed;
-  if (grouping == "semantic") {
-    so.groups = obspace::SemanticGroups(task->model(), &task->rules());
-  } else if (grouping == "random") {
-    so.groups = obspace::RandomGroups(task->model(), &task->rules(), so.start, base.seed);
-  } else {
-    throw std::invalid_argument("--grouping '" + grouping + "' must be semantic or random");
-  }
-  if (out.empty()) out = fmt::format("runs/search-{}-{}-{}-s{}", task->spec().name, metric, grouping, base.seed);
-  std::filesystem::create_directories(out);
-  obspace::ConfigureRuntime(1);
-  // Journal: one line per finished step, so an interrupted search resumes.
-  const std::string jpath = out + "/search.journal";
-  obspace::SearchJournal journal;
-  if (std::filesystem::exists(jpath)) {
-    std::ifstream jf(jpath);
-    std::string line;
-    while (std::getline(jf, line)) {
-      if (line.empty()) continue;
-      const YAML::Node n = YAML::Load(line);
-      obspace::SearchStep st;
-      st.index = n["index"].as<int>();
-      st.group = n["group"].as<std::string>();
-      st.space = n["space"].as<std::string>();
-      st.score = n["score"].as<double>();
-      st.accepted = n["accepted"].as<bool>();
-      for (const auto& p : n["pruned"]) st.pruned.push_back(p.as<std::string>());
-      st.best_after = n["best_after"].as<std::string>();
-      journal.replay.push_back(st);
-    }
-    fmt::print(stderr, "search: resuming {} with {} finished steps\n", out, journal.replay.size());
-  }
-  journal.on_step = [&](const obspace::SearchStep& st) {
-    YAML::Emitter e;
-    e << YAML::Flow << YAML::BeginMap << YAML::Key << "index" << YAML::Value << st.index << YAML::Key << "group"
-      << YAML::Value << st.group << YAML::Key << "space" << YAML::Value << st.space << YAML::Key << "score"
-      << YAML::Value << fmt::format("{:.17g}", st.score) << YAML::Key << "accepted" << YAML::Value << st.accepted
-      << YAML::Key << "pruned" << YAML::Value << YAML::BeginSeq;
-    for (const std::string& p : st.pruned) e << p;
-    e << YAML::EndSeq << YAML::Key << "best_after" << YAML::Value << st.best_after << YAML::EndMap;
-    std::ofstream(jpath, std::ios::app) << e.c_str() << "\n";
-    fmt::print(stderr, "search step {}: +{} -> {:.2f} {}{}\n", st.index, st.group.empty() ? "(start)" : st.group,
-               st.score, st.accepted ? "ACCEPTED" : "rejected",
-               st.pruned.empty() ? "" : fmt::format(", pruned {}", fmt::join(st.pruned, ",")));
-  };
-  obspace::SacTrainerOptions to;
-  to.base = base;
-  to.dropout = dropout;
-  to.probe_steps = probe_steps;
-  to.probe = popt;
-  obspace::SacTrainer trainer(to);
-  const obspace::SearchResult res = obspace::RunSearch(trainer, so, &journal);
-  std::ofstream csv(out + "/search.csv");
-  csv << "index,group,space,score,accepted,pruned,best_after\n";
-  fmt::print("{:>3} {:<12} {:>10} {:<9} {:<16} {}\n", "#", "group", "score", "decision", "pruned", "best space after");
-  for (const obspace::SearchStep& st : res.steps) {
-    const std::string pr = fmt::format("{}", fmt::join(st.pruned, " "));
-    fmt::print("{:>3} {:<12} {:>10.2f} {:<9} {:<16} {}\n", st.index, st.group.empty() ? "(start)" : st.group, st.score,
-               st.accepted ? "accepted" : "rejected", pr, st.best_after);
-    csv << fmt::format("{},{},\"{}\",{:.17g},{},{},\"{}\"\n", st.index, st.group, st.space, st.score,
-                       st.accepted ? 1 : 0, pr, st.best_after);
-  }
-  std::ofstream(out + "/result.yaml") << fmt::format(
-      "task: {}\nseed: {}\nmetric: {}\ngrouping: {}\nK: {}\nselected_groups: [{}]\nselected_space: \"{}\"\nscore: {:.6g}\n",
-      task->spec().name, base.seed, metric, grouping, base.total_steps, fmt::join(res.selected_groups, ", "),
-      res.best.ToString(), res.best_score);
-  fmt::print("selected space: {} (score {:.2f}; groups added: {})\n", res.best.ToString(), res.best_score,
-             res.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(res.selected_groups, ", ")));
-  fmt::print("record: {}/search.csv, {}/result.yaml\n", out, out);
-  return 0;
+  const std::string table = obspace::RenderSelectionTable(exp, out);
+  std::ofstream(out + "/table3.md") << "# Table 3: groups selected by the search\n\n" << table;
+  if (seeds.size() > 1) fmt::print("\n{}", table);
+  fmt::print("{} search(es): {} done before, {} now, {} failed; {} candidates trained, {} reused, {} probes; table: {}/table3.md\n",
+             sum.jobs, sum.already_done, sum.completed, sum.failed, sum.candidates_trained, sum.candidates_reused,
+             sum.probes, out);
+  return sum.failed > 0 ? 1 : 0;
 }
 
 }  // namespace
@@ -661,6 +642,11 @@ int main(int argc, char** argv) {
   trial_cmd->add_option("--id", tc_id)->required();
   trial_cmd->group("");
 
+  auto* probe_job_cmd = app.add_subcommand("probe-job", "Internal: run one probe of a search stage");
+  std::string pj_dir;
+  probe_job_cmd->add_option("--dir", pj_dir)->required();
+  probe_job_cmd->group("");
+
   auto* report_cmd = app.add_subcommand("report", "Write figures, tables and report.html of an experiment folder");
   std::string rep_dir;
   report_cmd->add_option("exp_dir", rep_dir, "Experiment folder (made by obspace run)")->required();
@@ -710,8 +696,8 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
   search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
   int se_seeds = 1, se_jobs = 0;
-  search_cmd->add_option("--seeds", se_seeds, "Run seeds 0..N-1 as parallel processes and write Table 3")->capture_default_str();
-  search_cmd->add_option("--jobs", se_jobs, "Parallel seeds (default: one per core)");
+  search_cmd->add_option("--seeds", se_seeds, "Search seeds 0..N-1 (side by side) and write Table 3")->capture_default_str();
+  search_cmd->add_option("--jobs", se_jobs, "Parallel trainings (default: one per core)");
 
   try {
     app.parse(argc, argv);
@@ -748,22 +734,20 @@ int main(int argc, char** argv) {
       if (pb_opt.episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", pb_opt.episodes));
       return CmdProbe(base, obspace::ParseSpaceSpec(pb_space), ParseRates(pb_rates), pb_opt, pb_out);
     }
-    if (*search_cmd && se_seeds > 1) {
-      SearchBaseConfig(se_task, se_preset, se_steps, se_sets);  // validate before spawning
-      obspace::ParseScoreMetric(se_metric);
-      return CmdSearchSeeds(std::vector<std::string>(argv, argv + argc), se_seeds, se_jobs, se_task, se_metric,
-                            se_grouping, se_out);
-    }
     if (*search_cmd) {
       if (se_seeds < 1) throw std::invalid_argument(fmt::format("--seeds={} must be >= 1", se_seeds));
-      obspace::TrainConfig base = SearchBaseConfig(se_task, se_preset, se_steps, se_sets);
-      base.seed = se_seed;
-      if (!(se_dropout >= 0 && se_dropout < 1)) throw std::invalid_argument(fmt::format("--dropout={} must be in [0, 1)", se_dropout));
-      obspace::TrainConfig probe_cfg;
-      obspace::SetConfigValue(probe_cfg, "total_steps", se_probe_steps == "0" ? "1" : se_probe_steps);
-      const int64_t probe_steps = se_probe_steps == "0" ? 0 : probe_cfg.total_steps;
-      return CmdSearch(base, se_metric, se_grouping, !se_no_prune, se_dropout, probe_steps, se_opt, se_out);
+      if (se_jobs < 0) throw std::invalid_argument(fmt::format("--jobs={} must be >= 1", se_jobs));
+      obspace::ParseScoreMetric(se_metric);
+      std::vector<uint64_t> seeds;
+      if (se_seeds > 1) {
+        for (int i = 0; i < se_seeds; ++i) seeds.push_back(static_cast<uint64_t>(i));
+      } else {
+        seeds.push_back(se_seed);
+      }
+      return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
+                       se_probe_steps, se_opt, se_jobs, se_out);
     }
+    if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {
       fmt::print("report: {}\n", WriteExperimentReport(rep_dir));
       return 0;

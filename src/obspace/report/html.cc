@@ -252,6 +252,17 @@ std::string RenderHtml(const HtmlPage& page) {
   for (size_t t = 0; t < page.figures.size(); ++t) {
     const TaskFigure& fig = page.figures[t];
     const std::string task = HtmlEscape(fig.task);
+    if (!fig.panel.empty()) {
+      const std::string title = task + ": " + HtmlEscape(fig.panel);
+      h += fmt::format("<section class=\"panel\" id=\"panel-{}\">\n<h3>{}</h3>\n<figure>\n", t, title);
+      h += (!fig.svg.empty() ? InlineSvg(fig.svg, fmt::format("t{}_", t))
+                             : "<img alt=\"learning curves: " + title + "\" src=\"data:image/png;base64," +
+                                   Base64Encode(fig.png) + "\">") +
+           "\n";
+      h += "<figcaption>" + title + ": mean evaluation return over seeds and &plusmn;1 standard deviation; "
+           "statistics in the task's table above.</figcaption>\n</figure>\n</section>\n";
+      continue;
+    }
     h += fmt::format("<section class=\"task\" id=\"task-{}\">\n<h2>{}</h2>\n<figure>\n", t, task);
     if (!fig.svg.empty()) {
       h += InlineSvg(fig.svg, fmt::format("t{}_", t)) + "\n";
@@ -287,12 +298,28 @@ std::string RenderHtml(const HtmlPage& page) {
     h += fmt::format("<td class=\"num\">{}</td><td class=\"num\">{}</td>", a.n_tasks, a.n_runs);
     h += "<td class=\"num\">" + FormatInterval(a.normalized_iqm) + "</td></tr>\n";
   }
-  h += "</tbody>\n</table>\n</section>\n</body>\n</html>\n";
+  h += "</tbody>\n</table>\n</section>\n";
+  for (size_t i = 0; i < page.tables.size(); ++i) {
+    const ReportTable& tb = page.tables[i];
+    h += fmt::format("<section class=\"extra\" id=\"table-{}\">\n<h2>{}</h2>\n", i, HtmlEscape(tb.title));
+    if (!tb.note.empty()) h += "<p class=\"note\">" + HtmlEscape(tb.note) + "</p>\n";
+    h += "<table class=\"extra\">\n<thead><tr>";
+    for (const std::string& c : tb.header) h += "<th>" + HtmlEscape(c) + "</th>";
+    h += "</tr></thead>\n<tbody>\n";
+    for (const auto& row : tb.rows) {
+      h += "<tr>";
+      for (const std::string& c : row) h += "<td>" + HtmlEscape(c) + "</td>";
+      h += "</tr>\n";
+    }
+    h += "</tbody>\n</table>\n</section>\n";
+  }
+  h += "</body>\n</html>\n";
   return h;
 }
 
 std::string RenderMarkdown(const std::string& title, const std::vector<CellStats>& cells,
-                           const std::vector<SpaceAggregate>& aggregates) {
+                           const std::vector<SpaceAggregate>& aggregates,
+                           const std::vector<ReportTable>& tables) {
   std::string md = "# " + MarkdownEscape(title) + "\n";
   const std::string* task = nullptr;
   for (const CellStats& c : cells) {
@@ -315,6 +342,20 @@ std::string RenderMarkdown(const std::string& title, const std::vector<CellStats
   for (const SpaceAggregate& a : aggregates) {
     md += "| " + MarkdownEscape(a.space) + fmt::format(" | {} | {} | ", a.n_tasks, a.n_runs) +
           FormatInterval(a.normalized_iqm) + " |\n";
+  }
+  for (const ReportTable& tb : tables) {
+    md += "\n## " + MarkdownEscape(tb.title) + "\n\n";
+    if (!tb.note.empty()) md += MarkdownEscape(tb.note) + "\n\n";
+    md += "|";
+    for (const std::string& c : tb.header) md += " " + MarkdownEscape(c) + " |";
+    md += "\n|";
+    for (size_t i = 0; i < tb.header.size(); ++i) md += "---|";
+    md += "\n";
+    for (const auto& row : tb.rows) {
+      md += "|";
+      for (const std::string& c : row) md += " " + MarkdownEscape(c) + " |";
+      md += "\n";
+    }
   }
   return md;
 }

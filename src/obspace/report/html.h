@@ -39,6 +39,7 @@ std::string FormatInterval(const Interval& x);
 // One task's figure, as file contents.
 struct TaskFigure {
   std::string task;
+  std::string panel;  // "" = the task's main figure (with its table); else a panel title
   std::string svg;  // SVG document; inlined when non-empty
   std::string png;  // PNG bytes; embedded as a data: URI when svg is empty
 };
@@ -51,6 +52,7 @@ struct HtmlPage {
   std::vector<TaskFigure> figures;      // one section per figure, in this order
   std::vector<CellStats> cells;         // shown in their task's section
   std::vector<SpaceAggregate> aggregates;
+  std::vector<ReportTable> tables;      // extra tables after the aggregate
 };
 
 // The page: title, a methods note, then per task its figure and a table
@@ -60,7 +62,8 @@ std::string RenderHtml(const HtmlPage& page);
 
 // table.md: the same tables in GitHub Markdown ('|' and markup escaped).
 std::string RenderMarkdown(const std::string& title, const std::vector<CellStats>& cells,
-                           const std::vector<SpaceAggregate>& aggregates);
+                           const std::vector<SpaceAggregate>& aggregates,
+                           const std::vector<ReportTable>& tables = {});
 
 // table.csv (RFC 4180), one row per cell (scope "cell") then per space
 // (scope "aggregate"), columns:

@@ -186,7 +186,8 @@ std::string FindProgram(std::string_view program) {
 }
 
 FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>& runs,
-                           const std::vector<std::string>& all_spaces, const std::string& out_dir) {
+                           const std::vector<std::string>& all_spaces, const std::string& out_dir,
+                           const std::string& figure) {
   // space -> seeds' curves; std::map draws spaces in name order.
   std::map<std::string, std::vector<std::vector<CurvePoint>>> by_space;
   int64_t max_step = 0;
@@ -236,10 +237,12 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
   // Bands first, lines after, so no band hides a mean line.
   const std::string plot = "plot " + bands + lines + "\n";
 
-  const std::string stem = (fs::path(out_dir) / ("curves_" + SanitizeFileName(task))).string();
+  const std::string file = figure.empty() ? task : task + "_" + figure;
+  const std::string title = figure.empty() ? task : task + ": " + figure;
+  const std::string stem = (fs::path(out_dir) / ("curves_" + SanitizeFileName(file))).string();
   FigureFiles files{stem + ".png", stem + ".svg"};
   std::string script = data;
-  script += "set title " + GnuplotQuote(task) + "\n";
+  script += "set title " + GnuplotQuote(title) + "\n";
   script += "set xlabel " + GnuplotQuote(xlabel) + "\n";
   script += "set ylabel 'evaluation return'\n";
   script += "set grid\nset key top left opaque box\n";

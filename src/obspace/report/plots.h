@@ -62,7 +62,10 @@ struct FigureFiles {
 // this task with their seed counts. Throws std::runtime_error naming gnuplot
 // when the program is missing or fails, std::invalid_argument when the task
 // has no runs or a run's space is not in all_spaces.
+// `figure` names a figure of chosen spaces (a panel): its title becomes
+// "<task>: <figure>" and its files curves_<task>_<figure>.* (sanitized).
 FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>& runs,
-                           const std::vector<std::string>& all_spaces, const std::string& out_dir);
+                           const std::vector<std::string>& all_spaces, const std::string& out_dir,
+                           const std::string& figure = "");
 
 }  // namespace obspace

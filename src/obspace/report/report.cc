@@ -1,5 +1,7 @@
 #include "obspace/report/report.h"
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -85,11 +87,30 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
   page.aggregates = ComputeSpaceAggregates(runs, opt.bootstrap_samples, opt.seed);
   for (const std::string& task : tasks) {
     const FigureFiles files = PlotTaskCurves(task, runs, page.all_spaces, out_dir);
-    page.figures.push_back({task, ReadFile(files.svg), ReadFile(files.png)});
+    page.figures.push_back({task, "", ReadFile(files.svg), ReadFile(files.png)});
+    for (const ReportPanel& panel : opt.panels) {
+      std::vector<RunCurve> sel;
+      for (const RunCurve& r : runs) {
+        if (r.task == task && std::find(panel.spaces.begin(), panel.spaces.end(), r.space) != panel.spaces.end()) {
+          sel.push_back(r);
+        }
+      }
+      if (sel.empty()) continue;
+      const FigureFiles pf = PlotTaskCurves(task, sel, page.all_spaces, out_dir, panel.title);
+      page.figures.push_back({task, panel.title, ReadFile(pf.svg), ReadFile(pf.png)});
+    }
   }
+  for (const ReportTable& tb : opt.tables) {
+    for (const auto& row : tb.rows) {
+      if (row.size() != tb.header.size()) {
+        throw std::invalid_argument("WriteReport: a row of table '" + tb.title + "' does not match its header");
+      }
+    }
+  }
+  page.tables = opt.tables;
 
   const fs::path dir(out_dir);
-  WriteFile((dir / "table.md").string(), RenderMarkdown(opt.title, page.cells, page.aggregates));
+  WriteFile((dir / "table.md").string(), RenderMarkdown(opt.title, page.cells, page.aggregates, opt.tables));
   WriteFile((dir / "table.csv").string(), RenderCsv(page.cells, page.aggregates));
   const std::string html = (dir / "report.html").string();
   WriteFile(html, RenderHtml(page));

@@ -25,10 +25,27 @@ struct RunCurve {
   std::vector<CurvePoint> points;  // evaluation mean return over steps
 };
 
+// An extra figure per task showing only some spaces (e.g. a panel of the
+// paper's Figure 5); tasks with none of its spaces are skipped.
+struct ReportPanel {
+  std::string title;
+  std::vector<std::string> spaces;
+};
+
+// An extra table (e.g. the paper's Table 3), shown after the task sections.
+struct ReportTable {
+  std::string title;
+  std::string note;                              // one paragraph, may be empty
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;    // each as long as the header
+};
+
 struct ReportOptions {
   std::string title = "obspace report";  // page title (escaped in HTML)
   int bootstrap_samples = 2000;          // resamples per confidence interval (>= 1)
   uint64_t seed = 0;                     // seeds every bootstrap (same seed, same report)
+  std::vector<ReportPanel> panels;       // extra figures: curves_<task>_<title>.png/.svg
+  std::vector<ReportTable> tables;       // extra tables, also appended to table.md
 };
 
 // Writes into out_dir (created if missing):

@@ -99,10 +99,38 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
     if (fresh && journal && journal->on_step) journal->on_step(s);
   };
 
+  std::vector<ChannelGroupSpec> order = opt.groups;
+  Rng rng(opt.seed ^ 0x5EA4C4ULL);
+  Shuffle(order, rng);
+  // The candidates a round will propose from `best`, starting at group
+  // `from`, in proposal order (what a parallel trainer may start at once).
+  auto round_candidates = [&](const SpaceSpec& best, const ChannelGroupSpec* from,
+                              const std::set<std::string>& used_groups) {
+    std::vector<SpaceSpec> out;
+    bool on = from == nullptr;
+    for (const ChannelGroupSpec& h : order) {
+      on = on || &h == from;
+      if (!on || used_groups.count(h.name)) continue;
+      SpaceSpec c2 = best;
+      for (const std::string& c : h.channels)
+        if (!best.Has(c)) c2.channels.push_back(ChannelRequest{c, {}, false});
+      if (c2.channels.size() == best.channels.size()) continue;
+      c2.name = "custom";
+      out.push_back(c2);
+    }
+    return out;
+  };
+
   SearchStep first;
   first.index = 0;
   first.space = opt.start.ToString();
   const bool fresh0 = !(journal && replayed < journal->replay.size());
+  if (fresh0) {
+    // The start space and the first round do not depend on each other's scores.
+    std::vector<SpaceSpec> ahead = {opt.start};
+    for (SpaceSpec& c : round_candidates(opt.start, nullptr, {})) ahead.push_back(std::move(c));
+    trainer.Prefetch(ahead, opt.seed, opt.metric);
+  }
   first = evaluate(first, opt.start);
   first.accepted = true;
   first.best_after = first.space;
@@ -110,14 +138,12 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
   res.best = opt.start;
   res.best_score = first.score;
 
-  std::vector<ChannelGroupSpec> order = opt.groups;
-  Rng rng(opt.seed ^ 0x5EA4C4ULL);
-  Shuffle(order, rng);
   std::set<std::string> used;  // groups accepted (even if later pruned) are not proposed again
   int index = 1;
   bool accepted_in_round = true;
   while (accepted_in_round) {
     accepted_in_round = false;
+    bool prefetched = false;
     for (const ChannelGroupSpec& g : order) {
       if (used.count(g.name)) continue;
       std::vector<ChannelRequest> add;
@@ -135,6 +161,13 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
       step.group = g.name;
       step.space = cand.ToString();
       const bool fresh = !(journal && replayed < journal->replay.size());
+      if (fresh && !prefetched) {
+        // This and the round's remaining candidates, in proposal order, for
+        // a parallel trainer to start at once.
+        const std::vector<SpaceSpec> ahead = round_candidates(res.best, &g, used);
+        trainer.Prefetch(ahead, opt.seed, opt.metric);
+        prefetched = true;
+      }
       step = evaluate(step, cand);
       if (step.score > res.best_score) {
         // Accepted: prune with Algorithm 2, then restart the round.
@@ -165,6 +198,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
     // Groups rejected before this acceptance may help the new best space:
     // they stay eligible (only accepted groups are used up).
   }
+  trainer.Prefetch({}, opt.seed, opt.metric);  // nothing more will be asked
   return res;
 }
 

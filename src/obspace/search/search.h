@@ -51,6 +51,12 @@ class Trainer {
   virtual double TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) = 0;
   // Algorithm 2 on `space`: trains with input dropout, then tests each channel.
   virtual ProbeResult Probe(const SpaceSpec& space, uint64_t seed) = 0;
+  // A hint: these candidates (in proposal order) are the ones the search will
+  // ask for next, unless one of them is accepted first. A parallel trainer
+  // starts them speculatively; TrainAndScore then returns their scores. A new
+  // call replaces the previous list (candidates no longer listed and not yet
+  // started are dropped). Decisions never depend on it.
+  virtual void Prefetch(const std::vector<SpaceSpec>& /*spaces*/, uint64_t /*seed*/, ScoreMetric /*metric*/) {}
 };
 
 struct SearchOptions {

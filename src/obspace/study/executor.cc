@@ -14,6 +14,7 @@
 
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
+#include "obspace/util/files.h"
 #include "obspace/util/process.h"
 
 namespace obspace {
@@ -23,19 +24,6 @@ namespace fs = std::filesystem;
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-void WriteFileAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::ofstream(tmp) << text;
-  fs::rename(tmp, path);
 }
 
 std::string FormatDuration(double s) {
@@ -86,6 +74,11 @@ class Overview {
   double last_ = 0.0;
 };
 
+}  // namespace
+
+std::string StorePath(const std::string& exp_dir) { return exp_dir + "/store.sqlite"; }
+std::string TrialDir(const std::string& exp_dir, const std::string& id) { return exp_dir + "/trials/" + id; }
+
 pid_t SpawnTrial(const RunOptions& opt, const Trial& t) {
   const std::string dir = TrialDir(opt.exp_dir, t.id);
   fs::create_directories(dir);
@@ -95,15 +88,10 @@ pid_t SpawnTrial(const RunOptions& opt, const Trial& t) {
                          dir + "/trial.log");
 }
 
-}  // namespace
-
-std::string StorePath(const std::string& exp_dir) { return exp_dir + "/store.sqlite"; }
-std::string TrialDir(const std::string& exp_dir, const std::string& id) { return exp_dir + "/trials/" + id; }
-
 std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum) {
   std::vector<TrialSpec> specs;
   for (const Trial& t : exp.trials) {
-    specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.config.space, t.config.seed, t.config.total_steps,
+    specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.label.empty() ? t.config.space : t.label, t.config.seed, t.config.total_steps,
                               t.config_yaml});
   }
   store.PutExperiment(exp.name, exp.source_yaml);
@@ -151,7 +139,7 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
       std::string why;
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(dir + "/outcome.txt")) {
         try {
-          const TrialOutcome o = DeserializeOutcome(ReadFile(dir + "/outcome.txt"));
+          const TrialOutcome o = DeserializeOutcome(ReadTextFile(dir + "/outcome.txt"));
           if (o.ok) {
             store->CompleteTrial(o.id, o.episodes, o.evals, o.scores, o.wall_seconds);
             ++sum.completed;
@@ -195,7 +183,7 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
 
 int RunTrialChild(const std::string& exp_dir, const std::string& id) {
   const std::string dir = TrialDir(exp_dir, id);
-  const std::string yaml = ReadFile(dir + "/trial.yaml");
+  const std::string yaml = ReadTextFile(dir + "/trial.yaml");
   if (yaml.empty()) {
     std::fprintf(stderr, "obspace: error: no trial.yaml in '%s'\n", dir.c_str());
     return 2;

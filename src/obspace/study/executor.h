@@ -2,6 +2,9 @@
 // in the experiment folder's store (the only writer is this process / rank 0).
 #pragma once
 
+#include <sys/types.h>
+
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +32,10 @@ std::string TrialDir(const std::string& exp_dir, const std::string& id);
 
 class ResultStore;
 
+// Starts the child process that trains trial `t` in TrialDir(opt.exp_dir,
+// t.id) (writes its trial.yaml; the child writes outcome.txt). Returns its pid.
+pid_t SpawnTrial(const RunOptions& opt, const Trial& t);
+
 // Registers the experiment and its trials in `store`, puts trials left
 // 'running' by a killed run back in the queue, counts the finished ones in
 // `sum`, and returns the trials still to run (in experiment order).
@@ -53,5 +60,9 @@ bool LaunchedUnderMpi();
 // the only store writer; workers train in-process and send outcomes back.
 // Call from every rank; returns the summary on rank 0 (empty elsewhere).
 RunSummary RunMpi(const Experiment& exp, const RunOptions& opt);
+
+// Runs `work` on rank 0 only while the other ranks wait without spinning;
+// outside MPI just runs it. Returns true on the rank that ran it.
+bool RunOnMpiRoot(const std::function<void()>& work);
 
 }  // namespace obspace

@@ -7,11 +7,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "obspace/obs/space.h"
+#include "obspace/search/search.h"
 #include "obspace/tasks/registry.h"
 
 namespace obspace {
@@ -19,7 +22,10 @@ namespace {
 
 const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps", "sac_preset", "eval_freq",
                                      "eval_episodes", "test_episodes", "log_interval", "checkpoint_freq",
-                                     "threads", "set"};
+                                     "threads", "set", "searches", "figures"};
+const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
+                                           "threshold", "probe_steps", "probe_episodes", "seeds"};
+constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
 
@@ -36,7 +42,79 @@ int64_t Scaled(int64_t v, double scale) {
   return std::max<int64_t>(1, static_cast<int64_t>(std::llround(static_cast<double>(v) * scale)));
 }
 
+std::string Join(const std::set<std::string>& keys) {
+  std::string out;
+  for (const std::string& v : keys) out += (out.empty() ? "" : ", ") + v;
+  return out;
+}
+
+// `steps` text of a task from a scalar or a {task: n, default: n} map.
+std::string StepsText(const YAML::Node& st, const std::string& task, const std::string& fallback,
+                      const std::function<void(const std::string&)>& bad, const std::string& key) {
+  if (!st) return fallback;
+  if (!st.IsMap()) return Scalar(st);
+  if (st[task]) return Scalar(st[task]);
+  if (st["default"]) return Scalar(st["default"]);
+  bad("'" + key + "' has no entry for task '" + task + "' and no 'default'");
+  return fallback;
+}
+
+std::vector<uint64_t> ParseSeeds(const YAML::Node& n, const std::function<void(const std::string&)>& bad,
+                                 const std::string& key) {
+  std::vector<uint64_t> seeds;
+  if (!n) return {0};
+  if (n.IsSequence()) {
+    for (const auto& s : n) seeds.push_back(s.as<uint64_t>());
+    if (seeds.empty()) bad("'" + key + "' must not be an empty list");
+    return seeds;
+  }
+  const int count = n.as<int>();
+  if (count < 1 || count > 1000) bad(fmt::format("{}={} must be in [1, 1000] or a list", key, count));
+  for (int i = 0; i < count; ++i) seeds.push_back(static_cast<uint64_t>(i));
+  return seeds;
+}
+
+int64_t ParseCount(const std::string& text, const std::string& key, const std::function<void(const std::string&)>& bad) {
+  size_t used = 0;
+  double v = -1;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(v >= 0) || v != std::floor(v) || v > 1e12) {
+    bad(fmt::format("{}='{}' must be a whole number >= 0 (e.g. 200000 or 2e5)", key, text));
+  }
+  return static_cast<int64_t>(v);
+}
+
+// Applies --scale to a resolved config.
+void ScaleConfig(TrainConfig& c, double scale) {
+  c.total_steps = Scaled(c.total_steps, scale);
+  c.eval_freq = Scaled(c.eval_freq, scale);
+  c.log_interval = Scaled(c.log_interval, scale);
+  c.checkpoint_freq = Scaled(c.checkpoint_freq, scale);
+  c.sac.learning_starts = std::min<int64_t>(Scaled(c.sac.learning_starts, scale), c.total_steps);
+}
+
 }  // namespace
+
+void ResolvePendingTrials(Experiment& exp, const std::vector<std::string>& selected) {
+  if (selected.size() != exp.search_jobs.size()) {
+    throw std::invalid_argument("ResolvePendingTrials: one selected space per search job is needed");
+  }
+  std::set<std::string> ids;
+  for (const Trial& t : exp.trials) ids.insert(t.id);
+  for (const PendingTrial& p : exp.pending) {
+    Trial t = p.proto;
+    t.config.space = selected.at(p.job);
+    Validate(t.config);
+    t.config_yaml = ToYaml(t.config);
+    t.id = TrialId(t.config_yaml + "label: " + t.label + "\n");
+    if (ids.insert(t.id).second) exp.trials.push_back(std::move(t));
+  }
+  exp.pending.clear();
+}
 
 std::string TrialId(const std::string& config_yaml) {
   // FNV-1a 64 over the resolved config: ids survive restarts and machines.
@@ -60,18 +138,17 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
   if (!root.IsMap()) bad("must be a YAML map (tasks, spaces, seeds, steps, ...)");
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
-    if (!kKeys.count(k)) {
-      std::string valid;
-      for (const std::string& v : kKeys) valid += (valid.empty() ? "" : ", ") + v;
-      bad("unknown key '" + k + "'; valid keys: " + valid);
-    }
+    if (!kKeys.count(k)) bad("unknown key '" + k + "'; valid keys: " + Join(kKeys));
   }
   Experiment exp;
   exp.name = root["name"] ? Scalar(root["name"]) : name;
   exp.source_yaml = yaml_text;
   exp.scale = scale;
   if (!root["tasks"] || !root["tasks"].IsSequence() || root["tasks"].size() == 0) bad("'tasks' must be a non-empty list");
-  if (!root["spaces"] || !root["spaces"].IsSequence() || root["spaces"].size() == 0) bad("'spaces' must be a non-empty list");
+  if (root["spaces"] && !root["spaces"].IsSequence()) bad("'spaces' must be a list");
+  if (!root["searches"] && (!root["spaces"] || root["spaces"].size() == 0)) {
+    bad("'spaces' must be a non-empty list (or give 'searches')");
+  }
   std::vector<std::string> tasks, spaces;
   for (const auto& t : root["tasks"]) {
     try {
@@ -81,22 +158,17 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
     }
   }
   for (const auto& s : root["spaces"]) {
+    if (s.IsScalar() && Scalar(s).rfind(kSearchPrefix, 0) == 0) {
+      spaces.push_back(Scalar(s));  // resolved after the search stage
+      continue;
+    }
     try {
       spaces.push_back(SpaceText(s));
     } catch (const std::exception& e) {
       bad(std::string("space: ") + e.what());
     }
   }
-  std::vector<uint64_t> seeds;
-  if (!root["seeds"]) {
-    seeds = {0};
-  } else if (root["seeds"].IsSequence()) {
-    for (const auto& s : root["seeds"]) seeds.push_back(s.as<uint64_t>());
-  } else {
-    const int n = root["seeds"].as<int>();
-    if (n < 1 || n > 1000) bad(fmt::format("seeds={} must be in [1, 1000] or a list", n));
-    for (int i = 0; i < n; ++i) seeds.push_back(static_cast<uint64_t>(i));
-  }
+  const std::vector<uint64_t> seeds = ParseSeeds(root["seeds"], bad, "seeds");
   KeyValues common;
   for (const char* k : kTrainKeys)
     if (root[k]) common.emplace_back(k, Scalar(root[k]));
@@ -105,43 +177,148 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
     const KeyValues s = FlattenYaml(root["set"]);
     common.insert(common.end(), s.begin(), s.end());
   }
-  for (const std::string& task : tasks) {
-    std::string steps_text = "1000000";
-    if (root["steps"]) {
-      const YAML::Node st = root["steps"];
-      if (st.IsMap()) {
-        if (st[task]) {
-          steps_text = Scalar(st[task]);
-        } else if (st["default"]) {
-          steps_text = Scalar(st["default"]);
-        } else {
-          bad("'steps' has no entry for task '" + task + "' and no 'default'");
+  // A resolved, scaled training config.
+  auto resolve = [&](const std::string& task, const std::string& space, uint64_t seed, const std::string& steps) {
+    KeyValues kvs = {{"task", task}, {"space", space}, {"seed", std::to_string(seed)}, {"total_steps", steps}};
+    kvs.insert(kvs.end(), common.begin(), common.end());
+    TrainConfig c;
+    try {
+      c = ResolveTrainConfig(kvs);
+      ScaleConfig(c, scale);
+      Validate(c);
+    } catch (const std::invalid_argument& e) {
+      bad(e.what());
+    }
+    return c;
+  };
+
+  // Search variants, and one search job per variant, task and seed.
+  std::map<std::string, size_t> variant_index;
+  if (root["searches"]) {
+    if (!root["searches"].IsMap() || root["searches"].size() == 0) {
+      bad("'searches' must be a map of search names to settings, e.g. {default: {steps: 200000}}");
+    }
+    for (const auto& kv : root["searches"]) {
+      SearchVariant v;
+      v.name = Scalar(kv.first);
+      const YAML::Node n = kv.second;
+      const std::string where = "searches." + v.name;
+      if (!n.IsMap() && !n.IsNull()) bad("'" + where + "' must be a map of settings");
+      if (n.IsMap()) {
+        for (const auto& f : n) {
+          const std::string k = Scalar(f.first);
+          if (!kSearchKeys.count(k)) bad("unknown key '" + where + "." + k + "'; valid keys: " + Join(kSearchKeys));
         }
-      } else {
-        steps_text = Scalar(st);
+      }
+      try {
+        if (n["metric"]) v.metric = Scalar(n["metric"]);
+        ParseScoreMetric(v.metric);
+        if (n["grouping"]) v.grouping = Scalar(n["grouping"]);
+        if (v.grouping != "semantic" && v.grouping != "random") {
+          bad(where + ".grouping='" + v.grouping + "' must be semantic or random");
+        }
+        if (n["start"]) v.start = SpaceText(n["start"]);
+        if (n["prune"]) v.prune = n["prune"].as<bool>();
+        if (n["dropout"]) v.dropout = n["dropout"].as<double>();
+        if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
+        if (n["threshold"]) v.threshold = n["threshold"].as<double>();
+        if (n["probe_steps"]) v.probe_steps = Scaled(ParseCount(Scalar(n["probe_steps"]), where + ".probe_steps", bad), scale);
+        if (n["probe_episodes"]) v.probe_episodes = n["probe_episodes"].as<int>();
+        if (v.probe_episodes < 1) bad(fmt::format("{}.probe_episodes={} must be >= 1", where, v.probe_episodes));
+      } catch (const YAML::Exception& e) {
+        bad(where + ": " + e.what());
+      } catch (const std::invalid_argument& e) {
+        const std::string msg = e.what();
+        if (msg.rfind("experiment '", 0) == 0) throw;
+        bad(where + ": " + msg);
+      }
+      v.seeds = n["seeds"] ? ParseSeeds(n["seeds"], bad, where + ".seeds") : seeds;
+      for (const std::string& task : tasks) {
+        const std::string k = StepsText(n["steps"], task, "200000", bad, where + ".steps");
+        v.steps[task] = Scaled(ParseCount(k, where + ".steps", bad), scale);
+        if (v.steps[task] < 1) bad(fmt::format("{}.steps={} must be >= 1", where, k));
+      }
+      variant_index[v.name] = exp.searches.size();
+      exp.searches.push_back(std::move(v));
+    }
+    for (size_t vi = 0; vi < exp.searches.size(); ++vi) {
+      const SearchVariant& v = exp.searches[vi];
+      for (const std::string& task : tasks) {
+        for (uint64_t seed : v.seeds) {
+          SearchJob job;
+          job.variant = vi;
+          job.task = task;
+          job.seed = seed;
+          job.base = resolve(task, v.start, seed, std::to_string(v.steps.at(task)));
+          job.base.total_steps = v.steps.at(task);  // K is already scaled
+          job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
+          job.base.checkpoint_freq = 0;
+          job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, task, seed);
+          exp.search_jobs.push_back(std::move(job));
+        }
       }
     }
+  }
+  auto find_job = [&](size_t vi, const std::string& task, uint64_t seed) -> size_t {
+    for (size_t j = 0; j < exp.search_jobs.size(); ++j) {
+      const SearchJob& job = exp.search_jobs[j];
+      if (job.variant == vi && job.task == task && job.seed == seed) return j;
+    }
+    bad(fmt::format("search '{}' has no run for seed {} (its seeds must include the experiment's)",
+                    exp.searches[vi].name, seed));
+    return 0;
+  };
+
+  for (const std::string& task : tasks) {
+    const std::string steps_text = StepsText(root["steps"], task, "1000000", bad, "steps");
     for (const std::string& space : spaces) {
+      const bool from_search = space.rfind(kSearchPrefix, 0) == 0;
+      size_t vi = 0;
+      if (from_search) {
+        const std::string vname = space.substr(std::string(kSearchPrefix).size());
+        if (!variant_index.count(vname)) {
+          std::set<std::string> names;
+          for (const auto& [k, i] : variant_index) names.insert(k);
+          bad("space '" + space + "' names no search; searches: " + (names.empty() ? "(none: add a 'searches:' map)" : Join(names)));
+        }
+        vi = variant_index[vname];
+      }
       for (uint64_t seed : seeds) {
-        KeyValues kvs = {{"task", task}, {"space", space}, {"seed", std::to_string(seed)}, {"total_steps", steps_text}};
-        kvs.insert(kvs.end(), common.begin(), common.end());
         Trial t;
-        try {
-          t.config = ResolveTrainConfig(kvs);
-          TrainConfig& c = t.config;
-          c.total_steps = Scaled(c.total_steps, scale);
-          c.eval_freq = Scaled(c.eval_freq, scale);
-          c.log_interval = Scaled(c.log_interval, scale);
-          c.checkpoint_freq = Scaled(c.checkpoint_freq, scale);
-          c.sac.learning_starts = std::min<int64_t>(Scaled(c.sac.learning_starts, scale), c.total_steps);
-          Validate(c);
-        } catch (const std::invalid_argument& e) {
-          bad(e.what());
+        t.config = resolve(task, from_search ? exp.searches[vi].start : space, seed, steps_text);
+        if (from_search) {
+          t.label = space;
+          exp.pending.push_back(PendingTrial{find_job(vi, task, seed), std::move(t)});
+          continue;
         }
         t.config_yaml = ToYaml(t.config);
         t.id = TrialId(t.config_yaml);
         exp.trials.push_back(std::move(t));
       }
+    }
+  }
+  if (root["figures"]) {
+    if (!root["figures"].IsSequence()) bad("'figures' must be a list of {title, spaces}");
+    std::set<std::string> known(spaces.begin(), spaces.end());
+    for (const auto& f : root["figures"]) {
+      FigurePanel p;
+      if (!f.IsMap() || !f["title"] || !f["spaces"] || !f["spaces"].IsSequence()) {
+        bad("each 'figures' entry must be {title: ..., spaces: [...]}");
+      }
+      p.title = Scalar(f["title"]);
+      for (const auto& sp : f["spaces"]) {
+        std::string text = Scalar(sp);
+        if (text.rfind(kSearchPrefix, 0) != 0) {
+          try {
+            text = SpaceText(sp);
+          } catch (const std::exception& e) {
+            bad(std::string("figures: ") + e.what());
+          }
+        }
+        if (!known.count(text)) bad("figure '" + p.title + "' shows space '" + text + "', which is not in 'spaces'");
+        p.spaces.push_back(text);
+      }
+      exp.figures.push_back(std::move(p));
     }
   }
   std::set<std::string> ids;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,46 @@ struct Trial {
   std::string id;  // 16 hex digits of a hash of the resolved config: same content, same id
   TrainConfig config;
   std::string config_yaml;
+  std::string label;  // space name in the store and report ("" = config.space), e.g. "search:default"
+};
+
+// One search variant of an experiment file (`searches:`): Algorithm 1 with
+// its settings, run for every task and seed; the space it selects is used by
+// the `spaces:` entry "search:<name>".
+struct SearchVariant {
+  std::string name;
+  std::map<std::string, int64_t> steps;  // K per task (after --scale); paper: 200k, 30k for IDP
+  std::string metric = "all";            // all | half | test (the paper: all)
+  std::string grouping = "semantic";     // semantic | random
+  std::string start = "rs";              // start space (the paper: RS)
+  bool prune = true;                     // Algorithm 2 after each acceptance
+  double dropout = 0.1;                  // Algorithm 2's input dropout (0 = the "no dropout" ablation)
+  double threshold = 0.05;               // Algorithm 2's importance threshold
+  int64_t probe_steps = 0;               // training steps of Algorithm 2's policy (0 = K)
+  int probe_episodes = 10;               // evaluation episodes per probe score
+  std::vector<uint64_t> seeds;           // default: the experiment's seeds
+};
+
+// One run of a search variant on one task and seed.
+struct SearchJob {
+  size_t variant = 0;     // index into Experiment::searches
+  std::string task;
+  uint64_t seed = 0;
+  TrainConfig base;       // candidate training settings: total_steps = K, space = start
+  std::string dir;        // folder relative to the experiment folder
+};
+
+// A trial whose space is the result of a search job (filled in after it).
+struct PendingTrial {
+  size_t job = 0;         // index into Experiment::search_jobs
+  Trial proto;            // config with the placeholder space; label "search:<name>"
+};
+
+// A learning-curve figure of chosen spaces (one per task), e.g. a panel of
+// the paper's Figure 5.
+struct FigurePanel {
+  std::string title;
+  std::vector<std::string> spaces;  // labels as in the store ("rs", "search:metric_half")
 };
 
 // A parsed experiment file.
@@ -23,7 +64,15 @@ struct Experiment {
   std::string source_yaml;          // the file as given
   double scale = 1.0;               // --scale applied to steps and frequencies
   std::vector<Trial> trials;        // task-major, then space, then seed
+  std::vector<SearchVariant> searches;
+  std::vector<SearchJob> search_jobs;  // variant-major, then task, then seed
+  std::vector<PendingTrial> pending;   // trials of "search:<name>" spaces
+  std::vector<FigurePanel> figures;    // extra figures of the report
 };
+
+// After the search stage: turns every pending trial into a trial on the
+// space its search selected (`selected[i]` for search_jobs[i]).
+void ResolvePendingTrials(Experiment& exp, const std::vector<std::string>& selected);
 
 // Reads and expands an experiment file. Keys:
 //   name: fig1
@@ -33,6 +82,12 @@ struct Experiment {
 //   steps: 1e6 | {inverted_double_pendulum: 30000, default: 1e6}
 //   sac_preset, eval_freq, eval_episodes, test_episodes, log_interval, checkpoint_freq: as train
 //   set: {sac.learning_rate: 1e-3, ...}          (any train config key)
+//   searches: {default: {steps: 2e5 | {task: K, default: K}, metric: all,
+//              grouping: semantic, start: rs, prune: true, dropout: 0.1,
+//              threshold: 0.05, probe_steps: 0, probe_episodes: 10, seeds: 10}}
+//             and "search:<name>" in `spaces` trains the space each seed's
+//             search selected (the paper's Figures 4 and 5)
+//   figures: [{title: "(a) metric", spaces: [search:all, search:half]}]
 // `scale` (0 < scale <= 1) multiplies steps, eval_freq, log_interval,
 // checkpoint_freq and learning_starts (each at least 1) for a quick look.
 // Throws std::invalid_argument naming the file, the key and the bad value.

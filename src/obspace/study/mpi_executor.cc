@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <exception>
+#include <functional>
 #include <filesystem>
 #include <thread>
 
@@ -123,6 +125,37 @@ bool LaunchedUnderMpi() {
   }
   const char* slurm = std::getenv("SLURM_NTASKS");
   return slurm && std::atoi(slurm) > 1 && std::getenv("SLURM_PROCID");
+}
+
+bool RunOnMpiRoot(const std::function<void()>& work) {
+  if (!LaunchedUnderMpi()) {
+    work();
+    return true;
+  }
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::exception_ptr error;
+  if (rank == 0) {
+    try {
+      work();
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  // A non-blocking barrier polled with sleeps: waiting ranks leave the cores
+  // to rank 0's pool (a blocking barrier spins in Open MPI).
+  MPI_Request req;
+  MPI_Ibarrier(MPI_COMM_WORLD, &req);
+  int done = 0;
+  while (!done) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (error) std::rethrow_exception(error);
+  return rank == 0;
 }
 
 RunSummary RunMpi(const Experiment& exp, const RunOptions& opt) {

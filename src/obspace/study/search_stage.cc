@@ -1,0 +1,551 @@
+#include "obspace/study/search_stage.h"
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "obspace/rl/runtime.h"
+#include "obspace/search/sac_trainer.h"
+#include "obspace/study/store.h"
+#include "obspace/study/trial_runner.h"
+#include "obspace/tasks/registry.h"
+#include "obspace/util/files.h"
+#include "obspace/util/process.h"
+
+namespace obspace {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A counting semaphore that hands free slots to the waiter with the lowest
+// priority value first (ties: first come, first served), so the candidate a
+// search is waiting for goes before speculative ones.
+class Slots {
+ public:
+  explicit Slots(int n) : free_(n) {}
+  void Acquire(int64_t priority) {
+    std::unique_lock lock(mu_);
+    const std::pair<int64_t, uint64_t> me{priority, seq_++};
+    waiting_.insert(me);
+    cv_.wait(lock, [&] { return free_ > 0 && *waiting_.begin() == me; });
+    waiting_.erase(me);
+    --free_;
+    cv_.notify_all();
+  }
+  void Release() {
+    std::lock_guard lock(mu_);
+    ++free_;
+    cv_.notify_all();
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  int free_;
+  uint64_t seq_ = 0;
+  std::set<std::pair<int64_t, uint64_t>> waiting_;
+};
+
+class SlotGuard {
+ public:
+  SlotGuard(Slots& s, int64_t priority) : s_(s) { s_.Acquire(priority); }
+  ~SlotGuard() { s_.Release(); }
+  SlotGuard(const SlotGuard&) = delete;
+  SlotGuard& operator=(const SlotGuard&) = delete;
+
+ private:
+  Slots& s_;
+};
+
+struct StageContext {
+  const Experiment* exp = nullptr;
+  RunOptions opt;
+  std::string candidates;  // experiment name of the candidate trials
+  std::unique_ptr<ResultStore> store;
+  std::mutex store_mu;
+  std::unique_ptr<Slots> slots;
+  std::mutex print_mu;
+  std::atomic<int> trained{0}, reused{0}, probes{0};
+
+  void Print(const std::string& line) {
+    if (opt.quiet) return;
+    std::lock_guard lock(print_mu);
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+};
+
+// Waits for a child and says why it failed ("" when it exited with 0).
+std::string WaitChild(pid_t pid, const std::string& log) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return "waitpid failed";
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  if (WIFSIGNALED(status)) return fmt::format("killed by signal {}", WTERMSIG(status));
+  return fmt::format("exited with code {} (see {})", WEXITSTATUS(status), log);
+}
+
+double Pick(const Scores& s, ScoreMetric m) {
+  return m == ScoreMetric::kAll ? s.all : (m == ScoreMetric::kHalf ? s.half : s.test);
+}
+
+std::string JournalLine(const SearchStep& st) {
+  YAML::Emitter e;
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "index" << YAML::Value << st.index << YAML::Key << "group"
+    << YAML::Value << st.group << YAML::Key << "space" << YAML::Value << st.space << YAML::Key << "score"
+    << YAML::Value << fmt::format("{:.17g}", st.score) << YAML::Key << "accepted" << YAML::Value << st.accepted
+    << YAML::Key << "pruned" << YAML::Value << YAML::BeginSeq;
+  for (const std::string& p : st.pruned) e << p;
+  e << YAML::EndSeq << YAML::Key << "best_after" << YAML::Value << st.best_after << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+std::vector<SearchStep> ReadJournal(const std::string& path) {
+  std::vector<SearchStep> steps;
+  std::ifstream jf(path);
+  std::string line;
+  while (std::getline(jf, line)) {
+    if (line.empty()) continue;
+    try {
+      const YAML::Node n = YAML::Load(line);
+      SearchStep st;
+      st.index = n["index"].as<int>();
+      st.group = n["group"].as<std::string>();
+      st.space = n["space"].as<std::string>();
+      st.score = n["score"].as<double>();
+      st.accepted = n["accepted"].as<bool>();
+      for (const auto& p : n["pruned"]) st.pruned.push_back(p.as<std::string>());
+      st.best_after = n["best_after"].as<std::string>();
+      steps.push_back(st);
+    } catch (const YAML::Exception&) {
+      break;  // a line cut short by a kill: that step reruns
+    }
+  }
+  return steps;
+}
+
+// Candidates of one search job as trials of the store, run by the shared pool.
+class StudyTrainer final : public Trainer {
+ public:
+  StudyTrainer(StageContext& ctx, const SearchJob& job, const SearchVariant& v, std::string tag)
+      : ctx_(ctx), job_(job), v_(v), tag_(std::move(tag)) {}
+  ~StudyTrainer() override {
+    {
+      std::lock_guard lock(mu_);
+      wanted_.clear();
+    }
+    for (auto& [id, f] : inflight_) f.wait();
+  }
+
+  double TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) override {
+    const Trial t = MakeTrial(space, seed);
+    for (;;) {
+      std::shared_future<std::optional<Scores>> f;
+      {
+        std::lock_guard lock(mu_);
+        wanted_.insert(t.id);
+        auto it = inflight_.find(t.id);
+        if (it == inflight_.end()) it = inflight_.emplace(t.id, Launch(t, 0)).first;
+        f = it->second;
+      }
+      const std::optional<Scores> s = f.get();  // rethrows a failed candidate
+      if (s) {
+        const double score = Pick(*s, metric);
+        ctx_.Print(fmt::format("[{}]   candidate {}: {} {:.2f} (all {:.1f}, half {:.1f}, test {:.1f})", tag_,
+                               t.config.space, ScoreMetricName(metric), score, s->all, s->half, s->test));
+        return score;
+      }
+      std::lock_guard lock(mu_);  // dropped before it started: run it now
+      inflight_.erase(t.id);
+    }
+  }
+
+  void Prefetch(const std::vector<SpaceSpec>& spaces, uint64_t seed, ScoreMetric /*metric*/) override {
+    std::lock_guard lock(mu_);
+    wanted_.clear();
+    for (size_t i = 0; i < spaces.size(); ++i) {
+      const Trial t = MakeTrial(spaces[i], seed);
+      wanted_.insert(t.id);
+      if (!inflight_.count(t.id)) inflight_.emplace(t.id, Launch(t, static_cast<int64_t>(i)));
+    }
+  }
+
+  ProbeResult Probe(const SpaceSpec& space, uint64_t seed) override {
+    TrainConfig cfg = job_.base;
+    cfg.space = space.ToString();
+    cfg.history = 0;
+    cfg.seed = seed;
+    cfg.total_steps = v_.probe_steps > 0 ? v_.probe_steps : job_.base.total_steps;
+    cfg.sac.learning_starts = std::min(cfg.sac.learning_starts, cfg.total_steps);
+    cfg.sac.dropout = v_.dropout;
+    cfg.test_episodes = 0;
+    cfg.eval_freq = 0;
+    cfg.checkpoint_freq = 0;
+    Validate(cfg);
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "config" << YAML::Value << YAML::Literal << ToYaml(cfg) << YAML::Key
+      << "episodes" << YAML::Value << v_.probe_episodes << YAML::Key << "threshold" << YAML::Value
+      << fmt::format("{:.17g}", v_.threshold) << YAML::EndMap;
+    const std::string request = std::string(e.c_str()) + "\n";
+    const std::string dir = ctx_.opt.exp_dir + "/probes/" + TrialId(request);
+    const std::string result = dir + "/probe_result.yaml";
+    if (!fs::exists(result)) {
+      fs::create_directories(dir);
+      WriteFileAtomic(dir + "/probe.yaml", request);
+      SlotGuard slot(*ctx_.slots, 0);
+      ctx_.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag_, cfg.space, v_.dropout, cfg.total_steps));
+      const pid_t pid = SpawnBoundChild(ctx_.opt.self_exe, {"obspace", "probe-job", "--dir", dir}, dir + "/probe.log");
+      const std::string why = WaitChild(pid, dir + "/probe.log");
+      if (!why.empty() || !fs::exists(result)) {
+        throw std::runtime_error(fmt::format("probe of '{}' failed: {}", cfg.space, why.empty() ? "no result" : why));
+      }
+      ++ctx_.probes;
+    }
+    const YAML::Node n = YAML::LoadFile(result);
+    ProbeResult r;
+    r.base_score = n["base_score"].as<double>();
+    r.base_std = n["base_std"].as<double>();
+    for (const auto& c : n["channels"]) {
+      ChannelImportance ci;
+      ci.channel = c["channel"].as<std::string>();
+      ci.importance = c["importance"].as<double>();
+      ci.score = c["score"].as<double>();
+      ci.diff_stderr = c["diff_stderr"].as<double>();
+      r.channels.push_back(ci);
+    }
+    for (const auto& c : n["removed"]) r.removed.push_back(c.as<std::string>());
+    std::string line = fmt::format("[{}]   probe: base {:.1f}", tag_, r.base_score);
+    for (const ChannelImportance& c : r.channels) line += fmt::format(" | {} {:+.3f}", c.channel, c.importance);
+    ctx_.Print(line);
+    return r;
+  }
+
+ private:
+  Trial MakeTrial(const SpaceSpec& space, uint64_t seed) const {
+    Trial t;
+    t.config = job_.base;
+    t.config.space = space.ToString();
+    t.config.history = 0;
+    t.config.seed = seed;
+    t.config.sac.dropout = 0.0;
+    t.config_yaml = ToYaml(t.config);
+    // Salted: a candidate never shares an id with a grid trial of the same
+    // config (ids belong to one experiment of the store).
+    t.id = TrialId(t.config_yaml + "role: search candidate\n");
+    return t;
+  }
+
+  std::shared_future<std::optional<Scores>> Launch(const Trial& t, int64_t priority) {
+    return std::async(std::launch::async, [this, t, priority] { return RunCandidate(t, priority); }).share();
+  }
+
+  bool Wanted(const std::string& id) {
+    std::lock_guard lock(mu_);
+    return wanted_.count(id) > 0;
+  }
+
+  // Scores of a candidate: from the store when done, else trained in a child
+  // process. nullopt when it was dropped from the wanted list before starting.
+  std::optional<Scores> RunCandidate(const Trial& t, int64_t priority) {
+    {
+      std::lock_guard lock(ctx_.store_mu);
+      ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space, t.config.seed,
+                                       t.config.total_steps, t.config_yaml}});
+      const auto row = ctx_.store->Trial(t.id);
+      if (row && row->status == TrialStatus::kDone) {
+        ++ctx_.reused;
+        return ctx_.store->TrialScores(t.id);
+      }
+    }
+    if (!Wanted(t.id)) return std::nullopt;
+    SlotGuard slot(*ctx_.slots, priority);
+    if (!Wanted(t.id)) return std::nullopt;
+    {
+      std::lock_guard lock(ctx_.store_mu);
+      ctx_.store->MarkRunning(t.id);
+    }
+    RunOptions opt = ctx_.opt;
+    const std::string dir = TrialDir(opt.exp_dir, t.id);
+    const pid_t pid = SpawnTrial(opt, t);
+    std::string why = WaitChild(pid, dir + "/trial.log");
+    std::optional<TrialOutcome> outcome;
+    if (why.empty()) {
+      try {
+        outcome = DeserializeOutcome(ReadTextFile(dir + "/outcome.txt"));
+        if (!outcome->ok) why = outcome->message;
+      } catch (const std::exception& e) {
+        why = e.what();
+      }
+    }
+    std::lock_guard lock(ctx_.store_mu);
+    if (!why.empty()) {
+      ctx_.store->MarkFailed(t.id, why);
+      throw std::runtime_error(fmt::format("candidate '{}' (trial {}) failed: {}", t.config.space, t.id, why));
+    }
+    ctx_.store->CompleteTrial(t.id, outcome->episodes, outcome->evals, outcome->scores, outcome->wall_seconds);
+    ++ctx_.trained;
+    return outcome->scores;
+  }
+
+  StageContext& ctx_;
+  const SearchJob& job_;
+  const SearchVariant& v_;
+  std::string tag_;
+  std::mutex mu_;
+  std::set<std::string> wanted_;
+  std::map<std::string, std::shared_future<std::optional<Scores>>> inflight_;
+};
+
+// One search job, start to end (or from its journal).
+SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) {
+  const SearchVariant& v = ctx.exp->searches.at(job.variant);
+  const std::string dir = ctx.opt.exp_dir + "/" + job.dir;
+  SearchJobResult done = ReadSearchJobResult(dir);
+  was_done = done.ok;
+  if (done.ok) return done;
+  fs::create_directories(dir);
+  const std::string tag = fmt::format("{} {} s{}", v.name, job.task, job.seed);
+  SearchOptions so;
+  so.start = ParseSpaceSpec(v.start);
+  so.groups = VariantGroups(v, job.task, job.seed);
+  so.metric = ParseScoreMetric(v.metric);
+  so.prune = v.prune;
+  so.seed = job.seed;
+  const std::string jpath = dir + "/search.journal";
+  SearchJournal journal;
+  journal.replay = ReadJournal(jpath);
+  if (!journal.replay.empty()) ctx.Print(fmt::format("[{}] resuming with {} finished steps", tag, journal.replay.size()));
+  // Rewrite the journal without a line a kill may have cut short.
+  {
+    std::string text;
+    for (const SearchStep& st : journal.replay) text += JournalLine(st);
+    WriteFileAtomic(jpath, text);
+  }
+  journal.on_step = [&](const SearchStep& st) {
+    std::ofstream(jpath, std::ios::app) << JournalLine(st);
+    ctx.Print(fmt::format("[{}] step {}: +{} -> {:.2f} {}{}", tag, st.index, st.group.empty() ? "(start)" : st.group,
+                          st.score, st.accepted ? "ACCEPTED" : "rejected",
+                          st.pruned.empty() ? "" : fmt::format(", pruned {}", fmt::join(st.pruned, ","))));
+  };
+  SearchResult res;
+  {
+    StudyTrainer trainer(ctx, job, v, tag);
+    res = RunSearch(trainer, so, &journal);
+  }
+  std::string csv = "index,group,space,score,accepted,pruned,best_after\n";
+  for (const SearchStep& st : res.steps) {
+    csv += fmt::format("{},{},\"{}\",{:.17g},{},{},\"{}\"\n", st.index, st.group, st.space, st.score,
+                       st.accepted ? 1 : 0, fmt::join(st.pruned, " "), st.best_after);
+  }
+  WriteFileAtomic(dir + "/search.csv", csv);
+  WriteFileAtomic(dir + "/result.yaml",
+                  fmt::format("search: {}\ntask: {}\nseed: {}\nmetric: {}\ngrouping: {}\nK: {}\nselected_groups: [{}]\n"
+                              "selected_space: \"{}\"\nscore: {:.17g}\n",
+                              v.name, job.task, job.seed, v.metric, v.grouping, job.base.total_steps,
+                              fmt::join(res.selected_groups, ", "), res.best.ToString(), res.best_score));
+  ctx.Print(fmt::format("[{}] selected {} (score {:.2f}; groups added: {})", tag, res.best.ToString(), res.best_score,
+                        res.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(res.selected_groups, ", "))));
+  return ReadSearchJobResult(dir);
+}
+
+}  // namespace
+
+std::string SearchCandidatesName(const Experiment& exp) { return exp.name + ".search"; }
+
+std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed) {
+  const auto tm = TaskModel::Load(task);
+  if (v.grouping == "random") return RandomGroups(tm->model(), &tm->rules(), ParseSpaceSpec(v.start), seed);
+  return SemanticGroups(tm->model(), &tm->rules());
+}
+
+SearchJobResult ReadSearchJobResult(const std::string& job_dir) {
+  SearchJobResult r;
+  const std::string path = job_dir + "/result.yaml";
+  if (!fs::exists(path)) return r;
+  try {
+    const YAML::Node n = YAML::LoadFile(path);
+    r.selected_space = n["selected_space"].as<std::string>();
+    r.score = n["score"].as<double>();
+    for (const auto& g : n["selected_groups"]) r.selected_groups.push_back(g.as<std::string>());
+    r.ok = true;
+  } catch (const YAML::Exception& e) {
+    r.message = "unreadable " + path + ": " + e.what();
+  }
+  return r;
+}
+
+SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt) {
+  SearchStageSummary sum;
+  sum.jobs = static_cast<int>(exp.search_jobs.size());
+  sum.results.resize(exp.search_jobs.size());
+  if (exp.search_jobs.empty()) return sum;
+  fs::create_directories(opt.exp_dir);
+  StageContext ctx;
+  ctx.exp = &exp;
+  ctx.opt = opt;
+  ctx.candidates = SearchCandidatesName(exp);
+  ctx.store = ResultStore::Open(StorePath(opt.exp_dir));
+  ctx.store->PutExperiment(ctx.candidates, exp.source_yaml);
+  ctx.store->RequeueRunning();
+  const int pool = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ctx.slots = std::make_unique<Slots>(pool);
+  // Enough jobs at once to keep the pool busy between acceptances.
+  const size_t workers = std::min(exp.search_jobs.size(), static_cast<size_t>(4 * pool));
+  std::atomic<size_t> next{0};
+  std::mutex sum_mu;
+  std::vector<std::thread> threads;
+  for (size_t w = 0; w < workers; ++w) {
+    threads.emplace_back([&] {
+      for (size_t j = next++; j < exp.search_jobs.size(); j = next++) {
+        SearchJobResult r;
+        bool was_done = false;
+        try {
+          r = RunJob(ctx, exp.search_jobs[j], was_done);
+          if (!r.ok && r.message.empty()) r.message = "no result";
+        } catch (const std::exception& e) {
+          r.ok = false;
+          r.message = e.what();
+        }
+        std::lock_guard lock(sum_mu);
+        sum.results[j] = r;
+        if (was_done) {
+          ++sum.already_done;
+        } else if (r.ok) {
+          ++sum.completed;
+        } else {
+          ++sum.failed;
+          const SearchJob& job = exp.search_jobs[j];
+          ctx.Print(fmt::format("search {} {} seed {} FAILED: {}", exp.searches[job.variant].name, job.task, job.seed,
+                                r.message));
+        }
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  sum.candidates_trained = ctx.trained;
+  sum.candidates_reused = ctx.reused;
+  sum.probes = ctx.probes;
+  return sum;
+}
+
+std::vector<std::string> GroupsInFinalSpace(const Experiment& exp, const SearchJob& job, const SearchJobResult& r) {
+  std::vector<std::string> out;
+  if (!r.ok) return out;
+  const SpaceSpec final_space = ParseSpaceSpec(r.selected_space);
+  for (const ChannelGroupSpec& g : VariantGroups(exp.searches.at(job.variant), job.task, job.seed)) {
+    if (std::any_of(g.channels.begin(), g.channels.end(), [&](const std::string& c) { return final_space.Has(c); })) {
+      out.push_back(g.name);
+    }
+  }
+  return out;
+}
+
+std::vector<SelectionCount> CountSelections(const Experiment& exp, const std::string& exp_dir) {
+  std::vector<SelectionCount> out;
+  for (size_t vi = 0; vi < exp.searches.size(); ++vi) {
+    const SearchVariant& v = exp.searches[vi];
+    std::vector<std::string> tasks;
+    for (const SearchJob& job : exp.search_jobs)
+      if (job.variant == vi && std::find(tasks.begin(), tasks.end(), job.task) == tasks.end()) tasks.push_back(job.task);
+    for (const std::string& task : tasks) {
+      SelectionCount c{v.name, task, 0, {}};
+      if (v.grouping == "semantic") {
+        for (const ChannelGroupSpec& g : VariantGroups(v, task, 0)) c.groups.emplace_back(g.name, 0);
+      }
+      for (const SearchJob& job : exp.search_jobs) {
+        if (job.variant != vi || job.task != task) continue;
+        const SearchJobResult r = ReadSearchJobResult(exp_dir + "/" + job.dir);
+        if (!r.ok) continue;
+        ++c.runs;
+        for (const std::string& g : GroupsInFinalSpace(exp, job, r)) {
+          auto it = std::find_if(c.groups.begin(), c.groups.end(), [&](const auto& p) { return p.first == g; });
+          if (it == c.groups.end()) {
+            c.groups.emplace_back(g, 1);
+          } else {
+            ++it->second;
+          }
+        }
+      }
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_dir) {
+  std::string md;
+  for (const SelectionCount& c : CountSelections(exp, exp_dir)) {
+    const SearchVariant* v = nullptr;
+    for (const SearchVariant& s : exp.searches)
+      if (s.name == c.variant) v = &s;
+    md += fmt::format("### search:{} on {} ({} finished runs; metric {}, {} grouping, K {})\n\n", c.variant, c.task,
+                      c.runs, v->metric, v->grouping, v->steps.at(c.task));
+    md += "| task |";
+    for (const auto& [g, n] : c.groups) md += " " + g + " |";
+    md += "\n|---|";
+    for (size_t i = 0; i < c.groups.size(); ++i) md += "---:|";
+    md += "\n| " + c.task + " |";
+    for (const auto& [g, n] : c.groups) md += fmt::format(" {} |", n);
+    md += "\n\n| seed | selected space | score |\n|---:|---|---:|\n";
+    for (const SearchJob& job : exp.search_jobs) {
+      if (exp.searches[job.variant].name != c.variant || job.task != c.task) continue;
+      const SearchJobResult r = ReadSearchJobResult(exp_dir + "/" + job.dir);
+      if (r.ok) md += fmt::format("| {} | {} | {:.1f} |\n", job.seed, r.selected_space, r.score);
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+int RunProbeChild(const std::string& dir) {
+  const std::string path = dir + "/probe.yaml";
+  if (!fs::exists(path)) {
+    std::fprintf(stderr, "obspace: error: no probe.yaml in '%s'\n", dir.c_str());
+    return 2;
+  }
+  try {
+    const YAML::Node n = YAML::LoadFile(path);
+    const TrainConfig cfg = FromYaml(n["config"].as<std::string>());
+    ConfigureRuntime(cfg.threads);
+    ProbeOptions popt;
+    popt.episodes = n["episodes"].as<int>();
+    popt.threshold = n["threshold"].as<double>();
+    const ProbeResult r =
+        TrainAndProbe(cfg, ParseSpaceSpec(cfg.space), cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "base_score" << YAML::Value << fmt::format("{:.17g}", r.base_score)
+      << YAML::Key << "base_std" << YAML::Value << fmt::format("{:.17g}", r.base_std) << YAML::Key << "removed"
+      << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const std::string& c : r.removed) e << c;
+    e << YAML::EndSeq << YAML::Key << "channels" << YAML::Value << YAML::BeginSeq;
+    for (const ChannelImportance& c : r.channels) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "channel" << YAML::Value << c.channel << YAML::Key
+        << "importance" << YAML::Value << fmt::format("{:.17g}", c.importance) << YAML::Key << "score" << YAML::Value
+        << fmt::format("{:.17g}", c.score) << YAML::Key << "diff_stderr" << YAML::Value
+        << fmt::format("{:.17g}", c.diff_stderr) << YAML::EndMap;
+    }
+    e << YAML::EndSeq << YAML::EndMap;
+    WriteFileAtomic(dir + "/probe_result.yaml", std::string(e.c_str()) + "\n");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "obspace: error: probe in '%s': %s\n", dir.c_str(), e.what());
+    return 1;
+  }
+}
+
+}  // namespace obspace

@@ -1,0 +1,75 @@
+// The search stage of an experiment: every search job (Algorithm 1 for one
+// variant, task and seed) runs with its candidate trainings as trials of the
+// experiment's store ("<name>.search"), executed by a local pool of child
+// processes shared by all jobs. Algorithm 2's dropout policy and test run as
+// child processes too, so the pool size bounds the cores used.
+//
+// Within a job, the candidates of a round are independent until one is
+// accepted, so they are trained speculatively in parallel (Trainer::Prefetch);
+// the decisions are the same as a sequential search's. Finished candidates
+// are never retrained: a killed stage resumes from the store and each job's
+// journal.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "obspace/search/probe.h"
+#include "obspace/search/search.h"
+#include "obspace/study/executor.h"
+#include "obspace/study/experiment.h"
+
+namespace obspace {
+
+// Experiment name of the candidate trials in the store.
+std::string SearchCandidatesName(const Experiment& exp);
+
+// What one search job found (read back from its folder's result.yaml).
+struct SearchJobResult {
+  bool ok = false;
+  std::string message;                  // why it failed
+  std::string selected_space;
+  double score = 0.0;
+  std::vector<std::string> selected_groups;
+};
+
+struct SearchStageSummary {
+  int jobs = 0, already_done = 0, completed = 0, failed = 0;
+  int candidates_trained = 0, candidates_reused = 0, probes = 0;
+  std::vector<SearchJobResult> results;  // one per Experiment::search_jobs entry
+};
+
+// Runs every unfinished search job of `exp` in the folder opt.exp_dir
+// (results in <exp_dir>/<job.dir>: search.journal, search.csv, result.yaml),
+// `opt.jobs` child processes at a time. Prints one line per search step.
+SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt);
+
+// The job's result from its folder, if it finished.
+SearchJobResult ReadSearchJobResult(const std::string& job_dir);
+
+// The candidate groups with a channel in the job's final space (accepted and
+// not pruned away): what Table 3 counts.
+std::vector<std::string> GroupsInFinalSpace(const Experiment& exp, const SearchJob& job, const SearchJobResult& r);
+
+// Table 3 of the paper: for each (variant, task), how many seeds' final
+// spaces contain each group, from the finished jobs' result.yaml files.
+struct SelectionCount {
+  std::string variant, task;
+  int runs = 0;                                     // finished searches
+  std::vector<std::pair<std::string, int>> groups;  // candidate group -> times selected
+};
+std::vector<SelectionCount> CountSelections(const Experiment& exp, const std::string& exp_dir);
+
+// Markdown of those counts, with each seed's selected space.
+std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_dir);
+
+// The candidate groups a variant searches over on `task` (seed for random grouping).
+std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed);
+
+// The child side of a probe: reads <dir>/probe.yaml (written by the stage),
+// trains the dropout policy, runs the Dropout-Permutation test and writes
+// <dir>/probe_result.yaml. Returns the process exit code.
+int RunProbeChild(const std::string& dir);
+
+}  // namespace obspace
