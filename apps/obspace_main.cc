@@ -23,6 +23,7 @@
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
+#include "obspace/report/plots.h"
 #include "obspace/report/report.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
@@ -279,7 +280,6 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
     for (const obspace::EvalPoint& e : store->Evaluations(row.spec.id)) c.points.push_back({e.step, e.mean});
     if (!c.points.empty()) runs.push_back(std::move(c));
   }
-  if (runs.empty()) throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial with evaluations yet");
   obspace::ReportOptions opt;
   opt.title = "obspace: " + name;
   // Figures and searches of the experiment file: panels and Table 3.
@@ -327,6 +327,57 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
       }
       opt.tables.push_back(std::move(t));
     }
+    // Figure 3: importance per dimension (rows) by dropout rate (columns).
+    std::filesystem::create_directories(exp_dir + "/report");
+    for (const obspace::ProbeSpec& p : exp.probes) {
+      std::vector<obspace::ProbeResult> res;
+      std::vector<std::string> cols;
+      for (double d : p.dropouts) {
+        const std::string path = obspace::ProbeResultPath(exp_dir, p, d);
+        if (!std::filesystem::exists(path)) continue;
+        res.push_back(obspace::ReadProbeResult(path));
+        cols.push_back(fmt::format("d={}", d));
+      }
+      if (res.empty()) continue;
+      std::vector<std::string> rows;
+      std::vector<std::vector<double>> values;
+      obspace::ReportTable t;
+      t.title = "Figure 3, " + p.name + ": channel importance by dropout rate";
+      t.note = fmt::format("importance = (base - score) / |base| with the channel randomized over its observed range, "
+                           "{} episodes on common seeds, {} training steps per rate; (standard error of the paired "
+                           "differences); * = below the threshold {} (removed by Algorithm 2).",
+                           p.episodes, p.base.total_steps, p.threshold);
+      t.header = {"channel"};
+      for (const std::string& c : cols) t.header.push_back(c);
+      std::vector<std::string> base_row = {"base score"};
+      for (const auto& r : res) base_row.push_back(fmt::format("{:.1f} +- {:.1f}", r.base_score, r.base_std));
+      t.rows.push_back(base_row);
+      const auto& chans = res.front().channels;
+      for (size_t c = 0; c < chans.size(); ++c) {
+        std::vector<std::string> row = {chans[c].channel};
+        for (const auto& r : res) {
+          const auto& ci = r.channels.at(c);
+          row.push_back(fmt::format("{:+.3f} ({:.3f}){}", ci.importance, ci.diff_stderr,
+                                    ci.importance < p.threshold ? " *" : ""));
+        }
+        t.rows.push_back(row);
+        for (size_t k = 0; k < chans[c].dim_labels.size(); ++k) {
+          rows.push_back(chans[c].dim_labels[k]);
+          std::vector<double> v;
+          for (const auto& r : res) v.push_back(r.channels.at(c).dim_importance.at(k));
+          values.push_back(v);
+        }
+      }
+      opt.tables.push_back(std::move(t));
+      const std::string base =
+          exp_dir + "/report/importance_" + obspace::SanitizeFileName(p.name);
+      const std::string png = obspace::WriteImportanceHeatmap(rows, cols, values, p.name + ": importance per dimension", base);
+      opt.images.push_back({"Figure 3, " + p.name, "Importance per observation dimension (rows) by dropout rate "
+                            "(columns): green = essential, red = unnecessary or malicious.", base + ".svg", png});
+    }
+  }
+  if (runs.empty() && opt.tables.empty()) {
+    throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");
   }
   return obspace::WriteReport(runs, exp_dir + "/report", opt);
 }
@@ -390,14 +441,19 @@ int CmdRun(const std::string& file, double scale, int jobs, bool dry_run, std::s
       fmt::print(stderr, "experiment {}: {} trials skipped because their search failed\n", exp.name, search_failed);
     }
   }
+  int probe_failed = 0;
+  if (!exp.probes.empty()) {
+    obspace::RunOnMpiRoot([&] { probe_failed = obspace::RunProbeStage(exp, opt); });
+  }
   const obspace::RunSummary sum = mpi ? obspace::RunMpi(exp, opt) : obspace::RunLocal(exp, opt);
   if (!sum.is_root) return 0;
   fmt::print("experiment {}: {} trials, {} already done, {} completed now, {} failed; store {}\n", exp.name, sum.total,
              sum.already_done, sum.completed, sum.failed, obspace::StorePath(out));
-  if (!no_report && sum.already_done + sum.completed > 0) {
+  const bool has_stages = !exp.search_jobs.empty() || !exp.probes.empty();
+  if (!no_report && (sum.already_done + sum.completed > 0 || has_stages)) {
     fmt::print("report: {}\n", WriteExperimentReport(out));
   }
-  return sum.failed > 0 || search_failed > 0 ? 1 : 0;
+  return sum.failed > 0 || search_failed > 0 || probe_failed > 0 ? 1 : 0;
 }
 
 // Base training config of search / probe from the common flags.

@@ -8,7 +8,7 @@ fail=0
 ok() { echo "ok   $1"; }
 bad() { echo "FAIL $1"; fail=1; }
 tmp=$(mktemp -d)
-trap 'pkill -9 -f "exp-dir $tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
+trap 'pkill -9 -f "exp-dir $tmp" 2>/dev/null; pkill -9 -f "dir $tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
 
 cat > "$tmp/exp.yaml" <<'YAML'
 name: killtest
@@ -81,6 +81,62 @@ if command -v mpirun >/dev/null; then
 else
   bad "mpirun not installed"
 fi
+
+# Search and probe stages: candidates through the store and the pool, kill -9
+# and resume, Table 3 / Figure 3 / panels in the report, MPI.
+cat > "$tmp/search.yaml" <<'YAML'
+name: stagetest
+tasks: [inverted_double_pendulum]
+searches:
+  s: {steps: 1500, probe_episodes: 2}
+spaces: [rs, "search:s"]
+figures:
+  - {title: "selected vs rs", spaces: [rs, "search:s"]}
+probes:
+  - {task: inverted_double_pendulum, space: "oai,noise", dropout: [0.1], steps: 1500, episodes: 2}
+seeds: 1
+steps: 1500
+sac_preset: paper
+eval_freq: 500
+eval_episodes: 2
+test_episodes: 2
+log_interval: 500
+checkpoint_freq: 0
+YAML
+"$BIN" run "$tmp/search.yaml" --out "$tmp/sa" --jobs 2 > "$tmp/sa.log" 2>&1
+rc=$?
+sel_a=$(grep -o 'selected_space: .*' "$tmp/sa/searches/s/inverted_double_pendulum/seed-0/result.yaml" 2>/dev/null)
+[ $rc = 0 ] && [ -n "$sel_a" ] && ok "search-stage-runs ($sel_a)" || bad "search stage: rc $rc: $(tail -5 "$tmp/sa.log")"
+grep -q "Table 3, search:s" "$tmp/sa/report/table.md" 2>/dev/null && ok report-has-table3 || bad "no Table 3 in the report"
+grep -q "Figure 3, " "$tmp/sa/report/report.html" 2>/dev/null && [ -f "$tmp/sa/report/importance_inverted_double_pendulum_oai_noise.png" ] \
+  && ok report-has-figure3 || bad "no Figure 3 in the report: $(ls "$tmp/sa/report" 2>/dev/null)"
+[ -f "$tmp/sa/report/curves_inverted_double_pendulum_selected_vs_rs.png" ] && ok report-has-panel || bad "no panel figure"
+grep -q "search:s" "$tmp/sa/report/table.md" && ok search-space-in-grid || bad "search:s not in the grid table"
+# Kill the stage after its first finished candidate, then resume: the same
+# result, finished candidates reused, not retrained.
+"$BIN" run "$tmp/search.yaml" --out "$tmp/sb" --jobs 2 --no-report > "$tmp/sb1.log" 2>&1 &
+pool=$!
+for _ in $(seq 1 600); do
+  grep -q "step 1:" "$tmp/sb1.log" 2>/dev/null && break
+  sleep 0.2
+done
+kill -9 $pool 2>/dev/null; wait $pool 2>/dev/null
+sleep 1
+"$BIN" run "$tmp/search.yaml" --out "$tmp/sb" --jobs 2 --no-report > "$tmp/sb2.log" 2>&1
+sel_b=$(grep -o 'selected_space: .*' "$tmp/sb/searches/s/inverted_double_pendulum/seed-0/result.yaml" 2>/dev/null)
+[ -n "$sel_b" ] && [ "$sel_a" = "$sel_b" ] && ok "search-resume-same-result" || bad "resumed search: '$sel_b' vs '$sel_a': $(tail -5 "$tmp/sb2.log")"
+grep -q "resuming with" "$tmp/sb2.log" && ok search-resumed-from-journal || bad "no journal resume: $(head -5 "$tmp/sb2.log")"
+[ "$(grep -c "step 0:" "$tmp/sb2.log")" = 0 ] && ok finished-candidates-not-rerun || bad "the start space was retrained after resume"
+# MPI: rank 0 runs the stages, the grid goes to the workers.
+if command -v mpirun >/dev/null; then
+  mpirun --oversubscribe -n 3 "$BIN" run "$tmp/search.yaml" --out "$tmp/sm" --no-report > "$tmp/sm.log" 2>&1
+  rc=$?
+  sel_m=$(grep -o 'selected_space: .*' "$tmp/sm/searches/s/inverted_double_pendulum/seed-0/result.yaml" 2>/dev/null)
+  [ $rc = 0 ] && [ "$sel_m" = "$sel_a" ] && ok mpi-search-stage || bad "mpi search stage: rc $rc '$sel_m': $(tail -5 "$tmp/sm.log")"
+fi
+printf 'tasks: [hopper]\nspaces: ["search:x"]\n' > "$tmp/bad3.yaml"
+err=$("$BIN" run "$tmp/bad3.yaml" --dry-run 2>&1); rc=$?
+[ $rc != 0 ] && grep -q "search:x" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok unknown-search-error || bad "unknown search: $err"
 
 # Bad inputs: one-line errors, non-zero exit.
 mkdir -p "$tmp/bad"; printf 'name: x\n' > "$tmp/bad/run.yaml"; echo "not a database" > "$tmp/bad/store.sqlite"

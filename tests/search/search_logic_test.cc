@@ -69,8 +69,20 @@ class FakeTrainer final : public Trainer {
     return r;
   }
 
+  void Prefetch(const std::vector<SpaceSpec>& spaces, uint64_t seed, ScoreMetric metric) override {
+    std::vector<std::string> texts;
+    for (const SpaceSpec& s : spaces) texts.push_back(s.ToString());
+    prefetch_calls.push_back(texts);
+    prefetch_before_score.push_back(score_calls.size());
+    if (expected_seed >= 0) EXPECT_EQ(static_cast<int64_t>(seed), expected_seed);
+    (void)metric;
+  }
+
   std::vector<ScoreCall> score_calls;
   std::vector<ProbeCall> probe_calls;
+  std::vector<std::vector<std::string>> prefetch_calls;  // each call's spaces
+  std::vector<size_t> prefetch_before_score;             // score calls made before it
+  int64_t expected_seed = -1;  // checked when set
 
  private:
   std::function<double(const ChannelSet&)> score_;
@@ -654,6 +666,103 @@ TEST(ScoreMetricTest, BadTextThrowsListingTheValidOnes) {
       for (const char* valid : {"all", "half", "test"}) EXPECT_NE(msg.find(valid), std::string::npos) << msg;
     }
   }
+}
+
+
+// ---------------------------------------------------------------------------
+// Prefetch: the hint a parallel trainer uses to train a round at once.
+
+// A scripted search with two acceptances and pruning.
+SearchResult PrefetchRun(FakeTrainer& t, uint64_t seed) {
+  t.expected_seed = static_cast<int64_t>(seed);
+  return RunSearch(t, Options(FiveGroups(), seed));
+}
+
+FakeTrainer TwoAcceptances() {
+  return FakeTrainer(
+      [](const ChannelSet& s) {
+        double v = 1.0;
+        if (Contains(s, "c1_dot")) v += 1.0;
+        if (Contains(s, "c_i")) v += 0.5;
+        if (Contains(s, "contact")) v -= 0.2;
+        return v;
+      },
+      [](const ChannelSet& s) {
+        return Contains(s, "theta") ? std::vector<std::string>{"theta"} : std::vector<std::string>{};
+      });
+}
+
+TEST(PrefetchTest, EveryScoredCandidateWasAnnouncedInProposalOrder) {
+  for (uint64_t seed : {1u, 2u, 7u}) {
+    FakeTrainer t = TwoAcceptances();
+    const SearchResult r = PrefetchRun(t, seed);
+    ASSERT_GE(t.prefetch_calls.size(), 2u);
+    // The first call announces the start and the whole first round.
+    EXPECT_EQ(t.prefetch_before_score.front(), 0u);
+    EXPECT_EQ(t.prefetch_calls.front().at(0), Start().ToString());
+    EXPECT_EQ(t.prefetch_calls.front().size(), FiveGroups().size() + 1);
+    // The last call withdraws everything.
+    EXPECT_TRUE(t.prefetch_calls.back().empty());
+    // Every scored space appears in the latest announcement before it, and
+    // the scored spaces of one announcement come in its order.
+    for (size_t i = 0; i < t.score_calls.size(); ++i) {
+      int latest = -1;
+      for (size_t k = 0; k < t.prefetch_calls.size(); ++k)
+        if (t.prefetch_before_score[k] <= i) latest = static_cast<int>(k);
+      ASSERT_GE(latest, 0) << "score call " << i << " was never announced";
+      const auto& list = t.prefetch_calls[latest];
+      EXPECT_NE(std::find(list.begin(), list.end(), t.score_calls[i].space), list.end())
+          << "seed " << seed << ": " << t.score_calls[i].space << " was not in the latest announcement";
+    }
+    // The start (with round 1), then one per round (acceptances + 1 rounds,
+    // round 1 again, already in flight), then the withdrawal.
+    EXPECT_EQ(t.prefetch_calls.size(), r.selected_groups.size() + 3) << "seed " << seed;
+  }
+}
+
+TEST(PrefetchTest, AnnouncementsNeverChangeTheDecisions) {
+  // A trainer that ignores Prefetch (the default) and one that records it
+  // give the same search.
+  class Plain final : public Trainer {
+   public:
+    explicit Plain(FakeTrainer& f) : f_(f) {}
+    double TrainAndScore(const SpaceSpec& s, uint64_t seed, ScoreMetric m) override { return f_.TrainAndScore(s, seed, m); }
+    ProbeResult Probe(const SpaceSpec& s, uint64_t seed) override { return f_.Probe(s, seed); }
+
+   private:
+    FakeTrainer& f_;
+  };
+  FakeTrainer a = TwoAcceptances(), b = TwoAcceptances();
+  Plain plain(b);
+  const SearchResult ra = PrefetchRun(a, 3);
+  const SearchResult rb = RunSearch(plain, Options(FiveGroups(), 3));
+  ExpectSameResult(ra, rb);
+  EXPECT_FALSE(a.prefetch_calls.empty());
+  EXPECT_TRUE(b.prefetch_calls.empty());
+}
+
+TEST(PrefetchTest, ResumedSearchAnnouncesOnlyWhatIsLeft) {
+  FakeTrainer full = TwoAcceptances();
+  const SearchResult ref = PrefetchRun(full, 4);
+  ASSERT_GE(ref.steps.size(), 4u);
+  SearchJournal j;
+  j.replay.assign(ref.steps.begin(), ref.steps.begin() + 3);
+  FakeTrainer rest = TwoAcceptances();
+  rest.expected_seed = 4;
+  const SearchResult r = RunSearch(rest, Options(FiveGroups(), 4), &j);
+  ExpectSameResult(ref, r);
+  // Nothing of the replayed part is announced or trained again.
+  for (const auto& list : rest.prefetch_calls) {
+    for (size_t i = 0; i < 3; ++i) {
+      if (ref.steps[i].index == 0) continue;
+      const bool later_again = std::any_of(ref.steps.begin() + 3, ref.steps.end(),
+                                           [&](const SearchStep& s) { return s.space == ref.steps[i].space; });
+      if (!later_again) {
+        EXPECT_EQ(std::find(list.begin(), list.end(), ref.steps[i].space), list.end()) << ref.steps[i].space;
+      }
+    }
+  }
+  EXPECT_EQ(rest.score_calls.size(), ref.steps.size() - 3);
 }
 
 }  // namespace

@@ -313,6 +313,15 @@ std::string RenderHtml(const HtmlPage& page) {
     }
     h += "</tbody>\n</table>\n</section>\n";
   }
+  for (size_t i = 0; i < page.images.size(); ++i) {
+    const TaskFigure& im = page.images[i];
+    h += fmt::format("<section class=\"image\" id=\"image-{}\">\n<h2>{}</h2>\n<figure>\n", i, HtmlEscape(im.task));
+    h += (!im.svg.empty() ? InlineSvg(im.svg, fmt::format("i{}_", i))
+                          : "<img alt=\"" + HtmlEscape(im.task) + "\" src=\"data:image/png;base64," +
+                                Base64Encode(im.png) + "\">") +
+         "\n";
+    h += "<figcaption>" + HtmlEscape(im.panel) + "</figcaption>\n</figure>\n</section>\n";
+  }
   h += "</body>\n</html>\n";
   return h;
 }

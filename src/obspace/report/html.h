@@ -53,6 +53,7 @@ struct HtmlPage {
   std::vector<CellStats> cells;         // shown in their task's section
   std::vector<SpaceAggregate> aggregates;
   std::vector<ReportTable> tables;      // extra tables after the aggregate
+  std::vector<TaskFigure> images;       // extra pictures (task = title, panel = caption)
 };
 
 // The page: title, a methods note, then per task its figure and a table

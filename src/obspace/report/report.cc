@@ -40,7 +40,9 @@ std::string RunName(const RunCurve& r) {
 
 // Rejects input that would give a silently wrong report.
 void Validate(const std::vector<RunCurve>& runs, const ReportOptions& opt) {
-  if (runs.empty()) throw std::invalid_argument("WriteReport: no runs");
+  if (runs.empty() && opt.tables.empty() && opt.images.empty()) {
+    throw std::invalid_argument("WriteReport: no runs (and no tables or pictures)");
+  }
   if (opt.bootstrap_samples < 1) {
     throw std::invalid_argument("WriteReport: bootstrap_samples must be >= 1, got " +
                                 std::to_string(opt.bootstrap_samples));
@@ -108,6 +110,12 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
     }
   }
   page.tables = opt.tables;
+  for (const ReportImage& im : opt.images) {
+    const std::string svg = im.svg_path.empty() ? "" : ReadFile(im.svg_path);
+    const std::string png = im.png_path.empty() ? "" : ReadFile(im.png_path);
+    if (svg.empty() && png.empty()) throw std::runtime_error("report: cannot read the picture of '" + im.title + "'");
+    page.images.push_back({im.title, im.caption, svg, png});
+  }
 
   const fs::path dir(out_dir);
   WriteFile((dir / "table.md").string(), RenderMarkdown(opt.title, page.cells, page.aggregates, opt.tables));

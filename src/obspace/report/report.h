@@ -40,12 +40,20 @@ struct ReportTable {
   std::vector<std::vector<std::string>> rows;    // each as long as the header
 };
 
+// An extra picture made elsewhere (e.g. an importance heatmap), inlined.
+struct ReportImage {
+  std::string title, caption;
+  std::string svg_path;  // inlined when readable
+  std::string png_path;  // else embedded
+};
+
 struct ReportOptions {
   std::string title = "obspace report";  // page title (escaped in HTML)
   int bootstrap_samples = 2000;          // resamples per confidence interval (>= 1)
   uint64_t seed = 0;                     // seeds every bootstrap (same seed, same report)
   std::vector<ReportPanel> panels;       // extra figures: curves_<task>_<title>.png/.svg
   std::vector<ReportTable> tables;       // extra tables, also appended to table.md
+  std::vector<ReportImage> images;       // extra pictures, after the tables
 };
 
 // Writes into out_dir (created if missing):
@@ -54,7 +62,7 @@ struct ReportOptions {
 //   report.html                               self-contained: SVGs inline, no external resources
 // <task> in file names keeps [A-Za-z0-9._-] and maps anything else to '_'.
 // Returns the path of report.html. Throws std::invalid_argument on bad input
-// (no runs, a run without points, a duplicate (task, space, seed)) and
+// (no runs and no extra tables or pictures, a run without points, a duplicate (task, space, seed)) and
 // std::runtime_error when gnuplot is missing or fails, or a file cannot be
 // written.
 std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& out_dir,

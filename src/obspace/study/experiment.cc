@@ -22,7 +22,8 @@ namespace {
 
 const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps", "sac_preset", "eval_freq",
                                      "eval_episodes", "test_episodes", "log_interval", "checkpoint_freq",
-                                     "threads", "set", "searches", "figures"};
+                                     "threads", "set", "searches", "figures", "probes"};
+const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
                                            "threshold", "probe_steps", "probe_episodes", "seeds"};
 constexpr const char* kSearchPrefix = "search:";
@@ -146,8 +147,8 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
   exp.scale = scale;
   if (!root["tasks"] || !root["tasks"].IsSequence() || root["tasks"].size() == 0) bad("'tasks' must be a non-empty list");
   if (root["spaces"] && !root["spaces"].IsSequence()) bad("'spaces' must be a list");
-  if (!root["searches"] && (!root["spaces"] || root["spaces"].size() == 0)) {
-    bad("'spaces' must be a non-empty list (or give 'searches')");
+  if (!root["searches"] && !root["probes"] && (!root["spaces"] || root["spaces"].size() == 0)) {
+    bad("'spaces' must be a non-empty list (or give 'searches' or 'probes')");
   }
   std::vector<std::string> tasks, spaces;
   for (const auto& t : root["tasks"]) {
@@ -295,6 +296,50 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
         t.id = TrialId(t.config_yaml);
         exp.trials.push_back(std::move(t));
       }
+    }
+  }
+  if (root["probes"]) {
+    if (!root["probes"].IsSequence()) bad("'probes' must be a list of {task, space, dropout, steps, ...}");
+    for (const auto& n : root["probes"]) {
+      if (!n.IsMap() || !n["task"] || !n["space"]) bad("each 'probes' entry needs task and space");
+      for (const auto& f : n) {
+        const std::string k = Scalar(f.first);
+        if (!kProbeKeys.count(k)) bad("unknown key 'probes." + k + "'; valid keys: " + Join(kProbeKeys));
+      }
+      ProbeSpec p;
+      std::string task;
+      try {
+        task = FindTask(Scalar(n["task"])).spec.name;
+      } catch (const std::invalid_argument& e) {
+        bad(std::string("probes: ") + e.what());
+      }
+      std::string space;
+      try {
+        space = SpaceText(n["space"]);
+      } catch (const std::exception& e) {
+        bad(std::string("probes: space: ") + e.what());
+      }
+      const uint64_t seed = n["seed"] ? n["seed"].as<uint64_t>() : 0;
+      const std::string steps = n["steps"] ? Scalar(n["steps"]) : "200000";
+      ParseCount(steps, "probes.steps", bad);
+      p.base = resolve(task, space, seed, steps);
+      p.name = n["name"] ? Scalar(n["name"]) : task + " " + space;
+      if (n["dropout"]) {
+        p.dropouts.clear();
+        const YAML::Node d = n["dropout"];
+        if (d.IsSequence()) {
+          for (const auto& r : d) p.dropouts.push_back(r.as<double>());
+        } else {
+          p.dropouts.push_back(d.as<double>());
+        }
+      }
+      for (double r : p.dropouts)
+        if (!(r >= 0.0 && r < 1.0)) bad(fmt::format("probes '{}': dropout {} must be in [0, 1)", p.name, r));
+      if (p.dropouts.empty()) bad("probes '" + p.name + "': dropout must list at least one rate");
+      if (n["episodes"]) p.episodes = n["episodes"].as<int>();
+      if (p.episodes < 1) bad(fmt::format("probes '{}': episodes={} must be >= 1", p.name, p.episodes));
+      if (n["threshold"]) p.threshold = n["threshold"].as<double>();
+      exp.probes.push_back(std::move(p));
     }
   }
   if (root["figures"]) {

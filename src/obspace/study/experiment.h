@@ -51,6 +51,16 @@ struct PendingTrial {
   Trial proto;            // config with the placeholder space; label "search:<name>"
 };
 
+// A Dropout-Permutation study of one space (`probes:`): the paper's Figure 3,
+// importance per dimension by dropout rate.
+struct ProbeSpec {
+  std::string name;                 // e.g. "hopper_ours+x"
+  TrainConfig base;                 // task, space, seed, total_steps = training steps per rate
+  std::vector<double> dropouts = {0.3, 0.1, 0.05, 0.01};
+  int episodes = 10;                // evaluation episodes per score
+  double threshold = 0.05;          // marks the channels Algorithm 2 would remove
+};
+
 // A learning-curve figure of chosen spaces (one per task), e.g. a panel of
 // the paper's Figure 5.
 struct FigurePanel {
@@ -68,6 +78,7 @@ struct Experiment {
   std::vector<SearchJob> search_jobs;  // variant-major, then task, then seed
   std::vector<PendingTrial> pending;   // trials of "search:<name>" spaces
   std::vector<FigurePanel> figures;    // extra figures of the report
+  std::vector<ProbeSpec> probes;       // Figure 3 studies
 };
 
 // After the search stage: turns every pending trial into a trial on the
@@ -88,6 +99,8 @@ void ResolvePendingTrials(Experiment& exp, const std::vector<std::string>& selec
 //             and "search:<name>" in `spaces` trains the space each seed's
 //             search selected (the paper's Figures 4 and 5)
 //   figures: [{title: "(a) metric", spaces: [search:all, search:half]}]
+//   probes: [{task: hopper, space: ours+x, dropout: [0.3, 0.1, 0.05, 0.01],
+//             steps: 200000, episodes: 10, threshold: 0.05, seed: 0}]
 // `scale` (0 < scale <= 1) multiplies steps, eval_freq, log_interval,
 // checkpoint_freq and learning_starts (each at least 1) for a quick look.
 // Throws std::invalid_argument naming the file, the key and the bad value.

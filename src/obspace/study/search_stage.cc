@@ -139,6 +139,46 @@ std::vector<SearchStep> ReadJournal(const std::string& path) {
   return steps;
 }
 
+// The probe.yaml text of a request (cfg normalized for the probe's training);
+// its hash names the request's folder.
+std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& popt) {
+  cfg.history = 0;
+  cfg.sac.learning_starts = std::min(cfg.sac.learning_starts, cfg.total_steps);
+  cfg.sac.dropout = dropout;
+  cfg.test_episodes = 0;
+  cfg.eval_freq = 0;
+  cfg.checkpoint_freq = 0;
+  Validate(cfg);
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "config" << YAML::Value << YAML::Literal << ToYaml(cfg) << YAML::Key
+    << "episodes" << YAML::Value << popt.episodes << YAML::Key << "threshold" << YAML::Value
+    << fmt::format("{:.17g}", popt.threshold) << YAML::Key << "per_dimension" << YAML::Value << popt.per_dimension
+    << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+// Algorithm 2 on cfg.space as a child process of the pool (or its stored
+// result): trains cfg.total_steps with input dropout, then tests.
+ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, const ProbeOptions& popt,
+                            const std::string& tag) {
+  const std::string request = ProbeRequest(cfg, dropout, popt);
+  const std::string dir = ctx.opt.exp_dir + "/probes/" + TrialId(request);
+  const std::string result = dir + "/probe_result.yaml";
+  if (!fs::exists(result)) {
+    fs::create_directories(dir);
+    WriteFileAtomic(dir + "/probe.yaml", request);
+    SlotGuard slot(*ctx.slots, 0);
+    ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space, dropout, cfg.total_steps));
+    const pid_t pid = SpawnBoundChild(ctx.opt.self_exe, {"obspace", "probe-job", "--dir", dir}, dir + "/probe.log");
+    const std::string why = WaitChild(pid, dir + "/probe.log");
+    if (!why.empty() || !fs::exists(result)) {
+      throw std::runtime_error(fmt::format("probe of '{}' failed: {}", cfg.space, why.empty() ? "no result" : why));
+    }
+    ++ctx.probes;
+  }
+  return ReadProbeResult(result);
+}
+
 // Candidates of one search job as trials of the store, run by the shared pool.
 class StudyTrainer final : public Trainer {
  public:
@@ -188,47 +228,12 @@ class StudyTrainer final : public Trainer {
   ProbeResult Probe(const SpaceSpec& space, uint64_t seed) override {
     TrainConfig cfg = job_.base;
     cfg.space = space.ToString();
-    cfg.history = 0;
     cfg.seed = seed;
     cfg.total_steps = v_.probe_steps > 0 ? v_.probe_steps : job_.base.total_steps;
-    cfg.sac.learning_starts = std::min(cfg.sac.learning_starts, cfg.total_steps);
-    cfg.sac.dropout = v_.dropout;
-    cfg.test_episodes = 0;
-    cfg.eval_freq = 0;
-    cfg.checkpoint_freq = 0;
-    Validate(cfg);
-    YAML::Emitter e;
-    e << YAML::BeginMap << YAML::Key << "config" << YAML::Value << YAML::Literal << ToYaml(cfg) << YAML::Key
-      << "episodes" << YAML::Value << v_.probe_episodes << YAML::Key << "threshold" << YAML::Value
-      << fmt::format("{:.17g}", v_.threshold) << YAML::EndMap;
-    const std::string request = std::string(e.c_str()) + "\n";
-    const std::string dir = ctx_.opt.exp_dir + "/probes/" + TrialId(request);
-    const std::string result = dir + "/probe_result.yaml";
-    if (!fs::exists(result)) {
-      fs::create_directories(dir);
-      WriteFileAtomic(dir + "/probe.yaml", request);
-      SlotGuard slot(*ctx_.slots, 0);
-      ctx_.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag_, cfg.space, v_.dropout, cfg.total_steps));
-      const pid_t pid = SpawnBoundChild(ctx_.opt.self_exe, {"obspace", "probe-job", "--dir", dir}, dir + "/probe.log");
-      const std::string why = WaitChild(pid, dir + "/probe.log");
-      if (!why.empty() || !fs::exists(result)) {
-        throw std::runtime_error(fmt::format("probe of '{}' failed: {}", cfg.space, why.empty() ? "no result" : why));
-      }
-      ++ctx_.probes;
-    }
-    const YAML::Node n = YAML::LoadFile(result);
-    ProbeResult r;
-    r.base_score = n["base_score"].as<double>();
-    r.base_std = n["base_std"].as<double>();
-    for (const auto& c : n["channels"]) {
-      ChannelImportance ci;
-      ci.channel = c["channel"].as<std::string>();
-      ci.importance = c["importance"].as<double>();
-      ci.score = c["score"].as<double>();
-      ci.diff_stderr = c["diff_stderr"].as<double>();
-      r.channels.push_back(ci);
-    }
-    for (const auto& c : n["removed"]) r.removed.push_back(c.as<std::string>());
+    ProbeOptions popt;
+    popt.episodes = v_.probe_episodes;
+    popt.threshold = v_.threshold;
+    const ProbeResult r = RunProbeRequest(ctx_, cfg, v_.dropout, popt, tag_);
     std::string line = fmt::format("[{}]   probe: base {:.1f}", tag_, r.base_score);
     for (const ChannelImportance& c : r.channels) line += fmt::format(" | {} {:+.3f}", c.channel, c.importance);
     ctx_.Print(line);
@@ -366,6 +371,27 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
 }  // namespace
 
 std::string SearchCandidatesName(const Experiment& exp) { return exp.name + ".search"; }
+
+ProbeResult ReadProbeResult(const std::string& path) {
+  const YAML::Node n = YAML::LoadFile(path);
+  ProbeResult r;
+  r.base_score = n["base_score"].as<double>();
+  r.base_std = n["base_std"].as<double>();
+  for (const auto& c : n["channels"]) {
+    ChannelImportance ci;
+    ci.channel = c["channel"].as<std::string>();
+    ci.importance = c["importance"].as<double>();
+    ci.score = c["score"].as<double>();
+    ci.diff_stderr = c["diff_stderr"].as<double>();
+    for (const auto& d : c["dims"]) {
+      ci.dim_labels.push_back(d["label"].as<std::string>());
+      ci.dim_importance.push_back(d["importance"].as<double>());
+    }
+    r.channels.push_back(ci);
+  }
+  for (const auto& c : n["removed"]) r.removed.push_back(c.as<std::string>());
+  return r;
+}
 
 std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed) {
   const auto tm = TaskModel::Load(task);
@@ -512,6 +538,44 @@ std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_d
   return md;
 }
 
+ProbeOptions StudyProbeOptions(const ProbeSpec& p) {
+  ProbeOptions o;
+  o.episodes = p.episodes;
+  o.threshold = p.threshold;
+  o.per_dimension = true;
+  return o;
+}
+
+std::string ProbeResultPath(const std::string& exp_dir, const ProbeSpec& p, double dropout) {
+  TrainConfig cfg = p.base;
+  return exp_dir + "/probes/" + TrialId(ProbeRequest(cfg, dropout, StudyProbeOptions(p))) + "/probe_result.yaml";
+}
+
+int RunProbeStage(const Experiment& exp, const RunOptions& opt) {
+  if (exp.probes.empty()) return 0;
+  StageContext ctx;
+  ctx.exp = &exp;
+  ctx.opt = opt;
+  const int pool = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ctx.slots = std::make_unique<Slots>(pool);
+  std::atomic<int> failed{0};
+  std::vector<std::thread> threads;
+  for (const ProbeSpec& p : exp.probes) {
+    for (double d : p.dropouts) {
+      threads.emplace_back([&, d] {
+        try {
+          RunProbeRequest(ctx, p.base, d, StudyProbeOptions(p), fmt::format("probe {} d={}", p.name, d));
+        } catch (const std::exception& e) {
+          ++failed;
+          ctx.Print(fmt::format("probe {} dropout {} FAILED: {}", p.name, d, e.what()));
+        }
+      });
+    }
+  }
+  for (std::thread& t : threads) t.join();
+  return failed;
+}
+
 int RunProbeChild(const std::string& dir) {
   const std::string path = dir + "/probe.yaml";
   if (!fs::exists(path)) {
@@ -525,6 +589,7 @@ int RunProbeChild(const std::string& dir) {
     ProbeOptions popt;
     popt.episodes = n["episodes"].as<int>();
     popt.threshold = n["threshold"].as<double>();
+    popt.per_dimension = n["per_dimension"] && n["per_dimension"].as<bool>();
     const ProbeResult r =
         TrainAndProbe(cfg, ParseSpaceSpec(cfg.space), cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
     YAML::Emitter e;
@@ -537,7 +602,12 @@ int RunProbeChild(const std::string& dir) {
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "channel" << YAML::Value << c.channel << YAML::Key
         << "importance" << YAML::Value << fmt::format("{:.17g}", c.importance) << YAML::Key << "score" << YAML::Value
         << fmt::format("{:.17g}", c.score) << YAML::Key << "diff_stderr" << YAML::Value
-        << fmt::format("{:.17g}", c.diff_stderr) << YAML::EndMap;
+        << fmt::format("{:.17g}", c.diff_stderr) << YAML::Key << "dims" << YAML::Value << YAML::BeginSeq;
+      for (size_t k = 0; k < c.dim_labels.size(); ++k) {
+        e << YAML::BeginMap << YAML::Key << "label" << YAML::Value << c.dim_labels[k] << YAML::Key << "importance"
+          << YAML::Value << fmt::format("{:.17g}", c.dim_importance[k]) << YAML::EndMap;
+      }
+      e << YAML::EndSeq << YAML::EndMap;
     }
     e << YAML::EndSeq << YAML::EndMap;
     WriteFileAtomic(dir + "/probe_result.yaml", std::string(e.c_str()) + "\n");

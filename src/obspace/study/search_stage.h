@@ -67,6 +67,15 @@ std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_d
 // The candidate groups a variant searches over on `task` (seed for random grouping).
 std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed);
 
+// Runs every (probe, dropout rate) of exp.probes (per-dimension importances),
+// `opt.jobs` at a time; finished ones are kept. Returns how many failed.
+int RunProbeStage(const Experiment& exp, const RunOptions& opt);
+
+// Where the result of one (probe, dropout rate) lives (it may not exist yet),
+// and the reader of such a file.
+std::string ProbeResultPath(const std::string& exp_dir, const ProbeSpec& p, double dropout);
+ProbeResult ReadProbeResult(const std::string& path);
+
 // The child side of a probe: reads <dir>/probe.yaml (written by the stage),
 // trains the dropout policy, runs the Dropout-Permutation test and writes
 // <dir>/probe_result.yaml. Returns the process exit code.

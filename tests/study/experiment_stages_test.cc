@@ -1,0 +1,146 @@
+// Experiment files with searches, search spaces, figure panels and probes:
+// parsing, --scale, errors, and the trials of "search:<name>" spaces.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "obspace/study/experiment.h"
+
+namespace obspace {
+namespace {
+
+const char* kBase = R"(
+tasks: [inverted_double_pendulum, hopper]
+searches:
+  main: {steps: {inverted_double_pendulum: 30000, default: 200000}, metric: all}
+  half: {steps: 50000, metric: half, grouping: random, prune: false, dropout: 0.0}
+spaces: [rs, "search:main", "search:half"]
+figures:
+  - {title: "(a) metric", spaces: ["search:main", "search:half"]}
+seeds: 2
+steps: 100000
+sac_preset: paper
+)";
+
+std::string ErrorOf(const std::string& yaml, double scale = 1.0) {
+  try {
+    ParseExperiment(yaml, "t", scale);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExperimentStagesTest, SearchesExpandIntoJobsPerVariantTaskAndSeed) {
+  const Experiment e = ParseExperiment(kBase, "t");
+  ASSERT_EQ(e.searches.size(), 2u);
+  EXPECT_EQ(e.searches[0].name, "main");  // in file order
+  ASSERT_EQ(e.search_jobs.size(), 2u * 2u * 2u);
+  std::set<std::string> dirs;
+  for (const SearchJob& j : e.search_jobs) {
+    dirs.insert(j.dir);
+    const SearchVariant& v = e.searches.at(j.variant);
+    EXPECT_EQ(j.base.total_steps, v.steps.at(j.task));
+    EXPECT_EQ(j.base.space, "rs");
+    EXPECT_EQ(j.base.seed, j.seed);
+    EXPECT_LE(j.base.sac.learning_starts, j.base.total_steps);
+  }
+  EXPECT_EQ(dirs.size(), e.search_jobs.size());
+  // Grid: rs is concrete, the two search spaces wait for their searches.
+  EXPECT_EQ(e.trials.size(), 2u * 2u);
+  EXPECT_EQ(e.pending.size(), 2u * 2u * 2u);
+  for (const PendingTrial& p : e.pending) {
+    const SearchJob& j = e.search_jobs.at(p.job);
+    EXPECT_EQ(j.task, p.proto.config.task);
+    EXPECT_EQ(j.seed, p.proto.config.seed);
+    EXPECT_EQ("search:" + e.searches.at(j.variant).name, p.proto.label);
+    EXPECT_EQ(p.proto.config.total_steps, 100000);
+  }
+  ASSERT_EQ(e.figures.size(), 1u);
+  EXPECT_EQ(e.figures[0].spaces, (std::vector<std::string>{"search:main", "search:half"}));
+}
+
+TEST(ExperimentStagesTest, PerTaskStepsAndVariantSettings) {
+  const Experiment e = ParseExperiment(kBase, "t");
+  for (const SearchVariant& v : e.searches) {
+    if (v.name == "main") {
+      EXPECT_EQ(v.steps.at("inverted_double_pendulum"), 30000);
+      EXPECT_EQ(v.steps.at("hopper"), 200000);
+      EXPECT_EQ(v.metric, "all");
+      EXPECT_TRUE(v.prune);
+      EXPECT_DOUBLE_EQ(v.dropout, 0.1);
+    } else {
+      EXPECT_EQ(v.steps.at("hopper"), 50000);
+      EXPECT_EQ(v.grouping, "random");
+      EXPECT_FALSE(v.prune);
+      EXPECT_DOUBLE_EQ(v.dropout, 0.0);
+    }
+  }
+}
+
+TEST(ExperimentStagesTest, ScaleShortensSearchesAndProbes) {
+  std::string y = kBase;
+  y += "probes:\n  - {task: hopper, space: ours+x, dropout: [0.1, 0.01], steps: 200000}\n";
+  const Experiment e = ParseExperiment(y, "t", 0.1);
+  for (const SearchVariant& v : e.searches) {
+    if (v.name == "main") EXPECT_EQ(v.steps.at("inverted_double_pendulum"), 3000);
+  }
+  for (const SearchJob& j : e.search_jobs) EXPECT_EQ(j.base.total_steps, e.searches[j.variant].steps.at(j.task));
+  ASSERT_EQ(e.probes.size(), 1u);
+  EXPECT_EQ(e.probes[0].base.total_steps, 20000);
+  EXPECT_EQ(e.probes[0].dropouts, (std::vector<double>{0.1, 0.01}));
+}
+
+TEST(ExperimentStagesTest, ResolvedSearchTrialsKeepTheirLabelAndGetDistinctIds) {
+  Experiment e = ParseExperiment(kBase, "t");
+  std::vector<std::string> selected(e.search_jobs.size(), "rs");  // every search kept RS
+  ResolvePendingTrials(e, selected);
+  EXPECT_TRUE(e.pending.empty());
+  ASSERT_EQ(e.trials.size(), 4u + 8u);
+  std::set<std::string> ids;
+  for (const Trial& t : e.trials) {
+    EXPECT_TRUE(ids.insert(t.id).second) << "duplicate id " << t.id;
+    EXPECT_EQ(t.config.space, "rs");
+  }
+  EXPECT_EQ(e.trials.back().label.rfind("search:", 0), 0u);
+  // Same selection, same ids (a resumed run finds its trials).
+  Experiment again = ParseExperiment(kBase, "t");
+  ResolvePendingTrials(again, selected);
+  for (size_t i = 0; i < e.trials.size(); ++i) EXPECT_EQ(e.trials[i].id, again.trials[i].id);
+}
+
+TEST(ExperimentStagesTest, BadSearchInputNamesTheValue) {
+  const std::string head = "tasks: [hopper]\n";
+  EXPECT_NE(ErrorOf(head + "spaces: [\"search:nope\"]\n").find("names no search"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "searches: {a: {stepz: 5}}\nspaces: [rs]\n").find("unknown key 'searches.a.stepz'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head + "searches: {a: {metric: best}}\nspaces: [rs]\n").find("best"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "searches: {a: {grouping: odd}}\nspaces: [rs]\n").find("semantic or random"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head + "searches: {a: {dropout: 1.5}}\nspaces: [rs]\n").find("dropout=1.5"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "searches: {a: {steps: -3}}\nspaces: [rs]\n").find("-3"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "searches: {a: {seeds: [5]}}\nspaces: [\"search:a\"]\nseeds: 2\n").find("no run for seed 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head + "spaces: [rs]\nfigures: [{title: x, spaces: [oai]}]\n").find("not in 'spaces'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head + "probes: [{task: hopper, space: rs, dropout: [1.0]}]\n").find("dropout 1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head + "probes: [{task: hopper, space: rs, color: red}]\n").find("probes.color"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head).find("'spaces' must be a non-empty list"), std::string::npos);
+}
+
+TEST(ExperimentStagesTest, ShippedPaperFilesParse) {
+  for (const char* f : {"fig1", "fig2a", "fig2b", "fig3", "fig4", "fig5"}) {
+    const std::string path = std::string(OBSPACE_SOURCE_DIR) + "/experiments/paper/" + f + ".yaml";
+    EXPECT_NO_THROW(LoadExperiment(path, 0.05)) << path;
+  }
+  const Experiment fig5 = LoadExperiment(std::string(OBSPACE_SOURCE_DIR) + "/experiments/paper/fig5.yaml");
+  EXPECT_EQ(fig5.figures.size(), 4u);
+  EXPECT_EQ(fig5.search_jobs.size(), 7u * 10u);
+}
+
+}  // namespace
+}  // namespace obspace
