@@ -45,6 +45,10 @@ add_custom_command(
 file(GLOB_RECURSE OBSPACE_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/*.cc)
 add_library(obspace_lib STATIC ${OBSPACE_LIB_SOURCES} ${OBSPACE_EMBEDDED_CC})
 target_include_directories(obspace_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# The fused SAC backend's elementwise loops (Adam's sqrt, tanh/exp) vectorize
+# only when math functions need not set errno (nothing in it reads errno).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/rl/fused_sac.cc PROPERTIES COMPILE_OPTIONS
+                            -fno-math-errno)
 target_compile_options(obspace_lib PRIVATE ${OBSPACE_WARNINGS})
 target_compile_definitions(obspace_lib PUBLIC OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt

@@ -666,7 +666,7 @@ int main(int argc, char** argv) {
   train->add_option("--steps", tr_steps, "Total env steps, e.g. 1e6 (default 1e6)");
   train->add_option("--seed", tr_seed, "Seed (default 0)");
   train->add_option("--sac", tr_preset, "SAC preset: sb3 (default), sb3-zoo, paper");
-  train->add_option("--backend", tr_backend, "Learner backend: torch");
+  train->add_option("--backend", tr_backend, "Learner backend: fused (default) or torch");
   train->add_option("--config", tr_config, "YAML config file (keys as in config.yaml of a run)");
   train->add_option("--set", tr_sets, "Override key=value, e.g. --set sac.learning_rate=1e-3 (repeatable)");
   train->add_option("--run", tr_run, "Run folder (default runs/<task>-<space>-s<seed>)");

@@ -1,5 +1,6 @@
-// SAC update throughput against the single-thread sgemm roofline, measured in
-// the same run, and end-to-end training steps/s.
+// SAC update throughput of both learner backends (torch: LibTorch autograd;
+// fused: hand-written update over OpenBLAS) against the single-thread sgemm
+// roofline, measured in the same run, and end-to-end training steps/s.
 //
 //   build/bench/sac_bench [updates=300] [train_steps=3000]
 //
@@ -9,15 +10,20 @@
 // and backward to the action, actor weight and input gradients. "standard"
 // also counts the critic weight gradients of the actor step (what a plain
 // autograd loop computes, and what the 635 / 44 MFLOP count); the
-// obspace update skips them, so "needed" is the smaller count.
+// obspace update skips them, so "needed" is the smaller count (the one the
+// fused backend's targets use).
 #include <cblas.h>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <iterator>
+#include <string>
 #include <vector>
 
+#include "obspace/rl/backend.h"
+#include "obspace/rl/fused_sac.h"
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
 #include "obspace/rl/torch_sac.h"
@@ -77,11 +83,13 @@ Flops UpdateFlops(int B, int obs, int act, const std::vector<int>& hidden) {
   return f;
 }
 
-double UpdatesPerSecond(int obs, int act, const std::vector<int>& hidden, int updates) {
+double UpdatesPerSecond(const std::string& backend, int obs, int act, const std::vector<int>& hidden, int updates) {
   obspace::SacConfig cfg;
+  cfg.backend = backend;
   cfg.hidden = hidden;
   cfg.learning_rate = 3e-4;
-  obspace::TorchSac sac(cfg, obs, act, 1);
+  const auto owned = obspace::MakeSacBackend(cfg, obs, act, 1);
+  obspace::SacBackend& sac = *owned;
   obspace::Batch batch;
   batch.Resize(cfg.batch_size, obs, act);
   obspace::Rng rng(2);
@@ -100,10 +108,12 @@ double UpdatesPerSecond(int obs, int act, const std::vector<int>& hidden, int up
   return best;
 }
 
-double ActLatencyUs(int obs, int act, const std::vector<int>& hidden) {
+double ActLatencyUs(const std::string& backend, int obs, int act, const std::vector<int>& hidden) {
   obspace::SacConfig cfg;
+  cfg.backend = backend;
   cfg.hidden = hidden;
-  obspace::TorchSac sac(cfg, obs, act, 1);
+  const auto owned = obspace::MakeSacBackend(cfg, obs, act, 1);
+  obspace::SacBackend& sac = *owned;
   std::vector<float> o(obs, 0.1f), a(act);
   obspace::Rng rng(1);
   const int n = 20000;
@@ -126,8 +136,10 @@ double TorchActLatencyUs(int obs, int act, const std::vector<int>& hidden) {
   return 1e6 * Seconds(t0) / n;
 }
 
-double TrainStepsPerSecond(const std::string& task, const std::vector<int>& hidden, int steps) {
+double TrainStepsPerSecond(const std::string& backend, const std::string& task, const std::vector<int>& hidden,
+                           int steps) {
   obspace::TrainConfig cfg;
+  cfg.sac.backend = backend;
   cfg.task = task;
   cfg.space = "oai";
   cfg.total_steps = steps + 200;
@@ -136,6 +148,7 @@ double TrainStepsPerSecond(const std::string& task, const std::vector<int>& hidd
   cfg.log_interval = 1000000;
   cfg.sac.hidden = hidden;
   cfg.sac.learning_starts = 100;
+  cfg.sac.backend = backend;
   obspace::SacLearner learner(cfg);
   // Warm up past learning_starts, then time the rest.
   struct Stop : obspace::TrainCallback {
@@ -169,33 +182,56 @@ int main(int argc, char** argv) {
     const char* task;
     int obs, act;
     std::vector<int> hidden;
-    double target;
+    double target;        // torch: fraction of the roofline on the standard FLOPs
+    double fused_target;  // fused: fraction of the roofline on the needed FLOPs
   };
-  const Case cases[] = {{"hopper [256,256]", "hopper", 11, 3, {256, 256}, 0.70},
-                        {"idp [64,64]", "inverted_double_pendulum", 11, 1, {64, 64}, 0.22}};
+  const Case cases[] = {{"hopper [256,256]", "hopper", 11, 3, {256, 256}, 0.70, 0.88},
+                        {"idp [64,64]", "inverted_double_pendulum", 11, 1, {64, 64}, 0.22, 0.68}};
+  // Torch backend (the reference), as before.
   fmt::print("\n{:<18} {:>10} {:>10} {:>11} {:>13} {:>10} {:>9}  {}\n", "networks", "MFLOP std", "updates/s",
              "roofline/s", "frac (std)", "frac need", "target", "");
+  std::vector<double> torch_ups;
   for (const Case& c : cases) {
     const Flops f = UpdateFlops(256, c.obs, c.act, c.hidden);
-    const double ups = UpdatesPerSecond(c.obs, c.act, c.hidden, updates);
+    const double ups = UpdatesPerSecond("torch", c.obs, c.act, c.hidden, updates);
+    torch_ups.push_back(ups);
     const double roof_ups = roof * 1e9 / f.standard;
     const double frac = ups / roof_ups;
     const double frac_needed = ups * f.needed / (roof * 1e9);
     fmt::print("{:<18} {:>10.1f} {:>10.1f} {:>11.1f} {:>13.3f} {:>10.3f} {:>9.2f}  {}\n", c.name, f.standard / 1e6,
                ups, roof_ups, frac, frac_needed, c.target, frac >= c.target ? "ok" : "MISSED");
   }
-  fmt::print("\n{:<18} {:>14} {:>16}\n", "acting (1 obs)", "fast path us", "LibTorch fwd us");
-  for (const Case& c : cases) {
-    fmt::print("{:<18} {:>14.2f} {:>16.2f}\n", c.name, ActLatencyUs(c.obs, c.act, c.hidden),
-               TorchActLatencyUs(c.obs, c.act, c.hidden));
+  // Fused backend: targets on the needed FLOPs (what it computes).
+  fmt::print("\n{:<18} {:>10} {:>10} {:>11} {:>13} {:>10} {:>9}  {}\n", "fused backend", "MFLOP need",
+             "updates/s", "roofline/s", "vs torch", "frac need", "target", "");
+  std::vector<double> fused_ups;
+  for (size_t i = 0; i < std::size(cases); ++i) {
+    const Case& c = cases[i];
+    const Flops f = UpdateFlops(256, c.obs, c.act, c.hidden);
+    const double ups = UpdatesPerSecond("fused", c.obs, c.act, c.hidden, updates);
+    fused_ups.push_back(ups);
+    const double roof_ups = roof * 1e9 / f.needed;
+    const double frac_needed = ups / roof_ups;
+    fmt::print("{:<18} {:>10.1f} {:>10.1f} {:>11.1f} {:>12.2f}x {:>10.3f} {:>9.2f}  {}\n", c.name, f.needed / 1e6, ups,
+               roof_ups, ups / torch_ups[i], frac_needed, c.fused_target,
+               frac_needed >= c.fused_target ? "ok" : "MISSED");
   }
-  fmt::print("\n{:<18} {:>14} {:>12} {:>8}  {}\n", "end to end", "train steps/s", "updates/s", "ratio",
-             "target >= 0.95");
+  fmt::print("\n{:<18} {:>14} {:>16} {:>14}\n", "acting (1 obs)", "fast path us", "LibTorch fwd us", "fused us");
   for (const Case& c : cases) {
-    const double ups = UpdatesPerSecond(c.obs, c.act, c.hidden, updates);
-    const double sps = TrainStepsPerSecond(c.task, c.hidden, train_steps);
-    fmt::print("{:<18} {:>14.1f} {:>12.1f} {:>8.3f}  {}\n", c.name, sps, ups, sps / ups,
-               sps / ups >= 0.95 ? "ok" : "MISSED");
+    fmt::print("{:<18} {:>14.2f} {:>16.2f} {:>14.2f}\n", c.name, ActLatencyUs("torch", c.obs, c.act, c.hidden),
+               TorchActLatencyUs(c.obs, c.act, c.hidden), ActLatencyUs("fused", c.obs, c.act, c.hidden));
+  }
+  // End to end (env step + acting + replay + one update per step) against the
+  // update-only rate of the same backend, measured again right before.
+  for (const char* backend : {"torch", "fused"}) {
+    fmt::print("\n{:<18} {:>14} {:>12} {:>8}  {}\n", std::string("end to end ") + backend, "train steps/s",
+               "updates/s", "ratio", "target >= 0.95");
+    for (const Case& c : cases) {
+      const double ups = UpdatesPerSecond(backend, c.obs, c.act, c.hidden, updates);
+      const double sps = TrainStepsPerSecond(backend, c.task, c.hidden, train_steps);
+      fmt::print("{:<18} {:>14.1f} {:>12.1f} {:>8.3f}  {}\n", c.name, sps, ups, sps / ups,
+                 sps / ups >= 0.95 ? "ok" : "MISSED");
+    }
   }
   return 0;
 }

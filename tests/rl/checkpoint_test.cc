@@ -1,6 +1,7 @@
 // Checkpoints: a run stopped, saved, loaded into a fresh learner and continued
 // is bit-identical to the uninterrupted run (stopped mid-episode, with
-// evaluations and updates on both sides of the stop). Bad checkpoints fail
+// evaluations and updates on both sides of the stop), for each backend.
+// Checkpoints of either backend load into the other. Bad checkpoints fail
 // with std::invalid_argument naming the file.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -27,8 +29,9 @@ namespace {
 
 constexpr int64_t kSteps = 600;
 
-TrainConfig HopperConfig(int64_t steps) {
+TrainConfig HopperConfig(int64_t steps, const std::string& backend = "fused") {
   TrainConfig cfg;
+  cfg.sac.backend = backend;
   cfg.task = "hopper";
   cfg.space = "oai";
   cfg.total_steps = steps;
@@ -41,6 +44,7 @@ TrainConfig HopperConfig(int64_t steps) {
   cfg.sac.hidden = {64, 64};
   cfg.sac.batch_size = 64;
   cfg.sac.learning_starts = 100;
+  cfg.sac.backend = backend;
   return cfg;
 }
 
@@ -74,17 +78,21 @@ std::string InvalidArgumentMessage(F f) {
   return "";
 }
 
-TorchSac& Torch(SacLearner& l) { return dynamic_cast<TorchSac&>(l.backend()); }
-
-// Every parameter of the learner, in a fixed order, with a name for messages.
-std::vector<std::pair<std::string, torch::Tensor>> NamedState(SacLearner& l) {
-  TorchSac& t = Torch(l);
-  std::vector<std::pair<std::string, torch::Tensor>> out;
-  for (const auto& p : t.actor()->named_parameters()) out.emplace_back("actor." + p.key(), p.value());
-  for (const auto& p : t.critic()->named_parameters()) out.emplace_back("critic." + p.key(), p.value());
-  for (const auto& p : t.critic_target()->named_parameters()) out.emplace_back("target." + p.key(), p.value());
-  out.emplace_back("log_alpha", t.log_alpha());
-  return out;
+// Every learned value of the learner (networks, targets, optimizer moments,
+// temperature), in a fixed order, with a name for messages.
+std::vector<std::pair<std::string, std::vector<float>>> NamedState(SacLearner& l) {
+  const SacState s = l.backend().ExportState();
+  return {{"actor", s.actor},
+          {"critic", s.critic},
+          {"target", s.critic_target},
+          {"actor_opt.m", s.actor_opt.m},
+          {"actor_opt.v", s.actor_opt.v},
+          {"critic_opt.m", s.critic_opt.m},
+          {"critic_opt.v", s.critic_opt.v},
+          {"log_alpha", {s.log_alpha}},
+          {"alpha_opt", {s.alpha_opt.m[0], s.alpha_opt.v[0]}},
+          {"steps", {static_cast<float>(s.actor_opt.step), static_cast<float>(s.critic_opt.step),
+                     static_cast<float>(s.alpha_opt.step), static_cast<float>(s.num_updates)}}};
 }
 
 // Bit-exact equality of everything a run records and learns.
@@ -118,24 +126,30 @@ void ExpectSameRun(SacLearner& a, SacLearner& b) {
   const auto sa = NamedState(a), sb = NamedState(b);
   ASSERT_EQ(sa.size(), sb.size());
   for (size_t i = 0; i < sa.size(); ++i)
-    EXPECT_TRUE(torch::equal(sa[i].second, sb[i].second)) << sa[i].first << " differs";
+    EXPECT_TRUE(sa[i].second == sb[i].second) << sa[i].first << " differs";
 }
 
-class HopperCheckpoint : public testing::Test {
+// Parameterized by the backend; the uninterrupted run is trained once per backend.
+class HopperCheckpoint : public testing::TestWithParam<std::string> {
  protected:
-  static void SetUpTestSuite() {
-    full_ = std::make_unique<SacLearner>(HopperConfig(kSteps));
-    full_->Learn();
+  static void TearDownTestSuite() { full_.clear(); }
+  static TrainConfig Config(int64_t steps) { return HopperConfig(steps, GetParam()); }
+  static SacLearner& Full() {
+    auto& l = full_[GetParam()];
+    if (!l) {
+      l = std::make_unique<SacLearner>(Config(kSteps));
+      l->Learn();
+    }
+    return *l;
   }
-  static void TearDownTestSuite() { full_.reset(); }
-  static std::unique_ptr<SacLearner> full_;  // the uninterrupted run
+  static std::map<std::string, std::unique_ptr<SacLearner>> full_;  // the uninterrupted runs
 };
-std::unique_ptr<SacLearner> HopperCheckpoint::full_;
+std::map<std::string, std::unique_ptr<SacLearner>> HopperCheckpoint::full_;
 
-TEST_F(HopperCheckpoint, StopSaveLoadContinueIsBitIdentical) {
-  const std::string path = TempPath("half.pt");
+TEST_P(HopperCheckpoint, StopSaveLoadContinueIsBitIdentical) {
+  const std::string path = TempPath(GetParam() + "_half.pt");
   {
-    SacLearner first(HopperConfig(kSteps));
+    SacLearner first(Config(kSteps));
     StopAt stop(kSteps / 2);
     ASSERT_EQ(first.Learn(&stop), kSteps / 2);
     // The stop must fall inside an episode, so the env and the episode's
@@ -147,28 +161,29 @@ TEST_F(HopperCheckpoint, StopSaveLoadContinueIsBitIdentical) {
   }
   ASSERT_TRUE(std::filesystem::exists(path));
   ASSERT_FALSE(std::filesystem::exists(path + ".tmp"));
-  SacLearner resumed(HopperConfig(kSteps));
+  SacLearner resumed(Config(kSteps));
   resumed.LoadCheckpoint(path);
   EXPECT_EQ(resumed.steps_done(), kSteps / 2);
   EXPECT_EQ(resumed.Learn(), kSteps);
-  ASSERT_EQ(full_->evaluations().size(), 3u);
-  ExpectSameRun(*full_, resumed);
+  ASSERT_EQ(Full().evaluations().size(), 3u);
+  ExpectSameRun(Full(), resumed);
   // Not vacuous: training changed the networks from their initialization.
-  SacLearner fresh(HopperConfig(kSteps));
-  EXPECT_FALSE(torch::equal(Torch(fresh).actor()->parameters()[0], Torch(*full_).actor()->parameters()[0]));
+  SacLearner fresh(Config(kSteps));
+  EXPECT_NE(fresh.backend().ExportState().actor, Full().backend().ExportState().actor);
+  EXPECT_EQ(resumed.backend().name(), GetParam());
   std::filesystem::remove(path);
 }
 
-TEST_F(HopperCheckpoint, LoadingIntoAFreshLearnerRestoresPolicyAndRecords) {
-  const std::string path = TempPath("end.pt");
-  full_->SaveCheckpoint(path);
-  SacLearner loaded(HopperConfig(kSteps));
+TEST_P(HopperCheckpoint, LoadingIntoAFreshLearnerRestoresPolicyAndRecords) {
+  const std::string path = TempPath(GetParam() + "_end.pt");
+  Full().SaveCheckpoint(path);
+  SacLearner loaded(Config(kSteps));
   loaded.LoadCheckpoint(path);
-  ExpectSameRun(*full_, loaded);
+  ExpectSameRun(Full(), loaded);
   // Nothing left to train; the policies act identically.
   EXPECT_EQ(loaded.Learn(), kSteps);
-  std::vector<float> obs(full_->space()->dim(), 0.1f), a(3), b(3);
-  full_->DeterministicPolicy()(obs, a);
+  std::vector<float> obs(Full().space()->dim(), 0.1f), a(3), b(3);
+  Full().DeterministicPolicy()(obs, a);
   loaded.DeterministicPolicy()(obs, b);
   EXPECT_EQ(a, b);
   std::filesystem::remove(path);
@@ -183,30 +198,56 @@ std::vector<int64_t> BufferCursor(const std::string& path) {
   return {t[0].item<int64_t>(), t[1].item<int64_t>()};
 }
 
-TEST_F(HopperCheckpoint, ResumeWithMoreStepsKeepsOnlyRealTransitions) {
+TEST_P(HopperCheckpoint, ResumeWithMoreStepsKeepsOnlyRealTransitions) {
   // `obspace train --resume --steps N` loads a run whose replay buffer was
   // sized to its old total_steps. Continuing must not count unwritten rows as
   // data: the continued run is the same as a run planned for N from the start.
-  const std::string path = TempPath("grow.pt");
-  full_->SaveCheckpoint(path);
+  const std::string path = TempPath(GetParam() + "_grow.pt");
+  Full().SaveCheckpoint(path);
   const std::vector<int64_t> saved = BufferCursor(path);
-  SacLearner longer(HopperConfig(kSteps + 300));
+  SacLearner longer(Config(kSteps + 300));
   longer.LoadCheckpoint(path);
   StopAt stop(kSteps + 1);
   longer.Learn(&stop);
-  const std::string path2 = TempPath("grow2.pt");
+  const std::string path2 = TempPath(GetParam() + "_grow2.pt");
   longer.SaveCheckpoint(path2);
   // Rows written so far: the saved ones plus one (the step is a stable one).
   const int64_t saved_rows = saved[1] ? kSteps : saved[0];
   EXPECT_EQ(BufferCursor(path2), (std::vector<int64_t>{saved_rows + 1, 0}))
       << "saved cursor {" << saved[0] << ", " << saved[1] << "}";
   longer.Learn();
-  SacLearner planned(HopperConfig(kSteps + 300));
+  SacLearner planned(Config(kSteps + 300));
   planned.Learn();
   ExpectSameRun(planned, longer);
   std::filesystem::remove(path);
   std::filesystem::remove(path2);
 }
+
+TEST_P(HopperCheckpoint, LoadsIntoTheOtherBackend) {
+  // Either backend's checkpoint loads into the other: the same networks,
+  // moments, temperature and records; training then continues there (with
+  // that backend's own random stream, so not bit-identical to staying).
+  const std::string other = GetParam() == "fused" ? "torch" : "fused";
+  const std::string path = TempPath(GetParam() + "_cross.pt");
+  Full().SaveCheckpoint(path);
+  TrainConfig cfg = HopperConfig(kSteps + 100, other);
+  SacLearner loaded(cfg);
+  loaded.LoadCheckpoint(path);
+  EXPECT_EQ(loaded.backend().name(), other);
+  const auto sa = NamedState(Full()), sb = NamedState(loaded);
+  ASSERT_EQ(sa.size(), sb.size());
+  for (size_t i = 0; i < sa.size(); ++i) EXPECT_TRUE(sa[i].second == sb[i].second) << sa[i].first << " differs";
+  std::vector<float> obs(Full().space()->dim(), 0.1f), a(3), b(3);
+  Full().DeterministicPolicy()(obs, a);
+  loaded.DeterministicPolicy()(obs, b);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], 1e-5);
+  EXPECT_EQ(loaded.Learn(), kSteps + 100);
+  EXPECT_EQ(loaded.backend().num_updates(), Full().backend().num_updates() + 100);
+  std::filesystem::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, HopperCheckpoint, testing::Values("fused", "torch"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 TEST(Checkpoint, MissingFileThrowsNamingIt) {
   SacLearner l(HopperConfig(10));

@@ -21,6 +21,7 @@ namespace {
 
 TrainConfig SmallConfig(uint64_t seed) {
   TrainConfig cfg = PointMassConfig(600, seed);
+  cfg.sac.backend = "torch";  // the checks below read TorchSac's modules (fused: fused_sac_test.cc)
   cfg.sac.hidden = {32, 32};
   cfg.sac.learning_starts = 100;
   cfg.eval_freq = 200;

@@ -1,6 +1,7 @@
 // TorchSac: the fast single-observation acting path against LibTorch's own
 // forward, dropout train/eval behaviour, the update's bookkeeping (finite
 // losses, Polyak targets, requires_grad) and Save/Load.
+#include "common/backend_io.h"
 #include "obspace/rl/torch_sac.h"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -83,24 +84,8 @@ void ExpectActMatchesForward(TorchSac& sac, Rng& rng, int n = 20) {
   }
 }
 
-std::string SaveToString(const TorchSac& sac) {
-  torch::serialize::OutputArchive ar;
-  sac.Save(ar);
-  std::ostringstream out;
-  ar.save_to(out);
-  return out.str();
-}
-
-void LoadFromString(TorchSac& sac, const std::string& bytes, bool actor_only = false) {
-  std::istringstream in(bytes);
-  torch::serialize::InputArchive ar;
-  ar.load_from(in);
-  if (actor_only) {
-    sac.LoadActor(ar);
-  } else {
-    sac.Load(ar);
-  }
-}
+using testing_util::LoadFromString;
+using testing_util::SaveToString;
 
 class ActMatchesForward : public testing::TestWithParam<std::vector<int>> {};
 
@@ -396,6 +381,8 @@ TEST(MakeSacBackend, UnknownBackendThrows) {
   EXPECT_THROW(MakeSacBackend(cfg, kObsDim, kActDim, 0), std::invalid_argument);
   cfg.backend = "torch";
   EXPECT_EQ(MakeSacBackend(cfg, kObsDim, kActDim, 0)->name(), "torch");
+  cfg.backend = "fused";
+  EXPECT_EQ(MakeSacBackend(cfg, kObsDim, kActDim, 0)->name(), "fused");
 }
 
 }  // namespace

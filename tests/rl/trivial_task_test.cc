@@ -81,16 +81,17 @@ TEST(PointMassTask, FullThrottleMovesAtMostATenthPerStep) {
 
 // Trains SAC on the point mass and returns the deterministic policy's
 // evaluation on kEvalEpisodes fixed starts.
-EvalResult TrainAndEvaluate(double learning_rate, uint64_t seed) {
+EvalResult TrainAndEvaluate(double learning_rate, uint64_t seed, const std::string& backend = "fused") {
   TrainConfig cfg = PointMassConfig(4000, seed);
   cfg.sac.learning_rate = learning_rate;
+  cfg.sac.backend = backend;
   SacLearner learner(cfg, "", PointMassTask());
   learner.Learn();
   Env env(learner.task(), learner.space());
   return EvaluatePolicy(learner.DeterministicPolicy(), env, kEvalEpisodes, kEvalSeed);
 }
 
-class PointMassLearning : public testing::Test {
+class PointMassLearning : public testing::TestWithParam<std::string> {
  protected:
   static void SetUpTestSuite() {
     auto task = PointMassTask();
@@ -118,7 +119,7 @@ EvalResult PointMassLearning::zero_;
 EvalResult PointMassLearning::random_;
 double PointMassLearning::bound_ = 0.0;
 
-TEST_F(PointMassLearning, ThresholdIsMeaningful) {
+TEST_P(PointMassLearning, ThresholdIsMeaningful) {
   // Doing nothing costs x0^2 per step: -50 E[x0^2] = -50/3 in expectation.
   EXPECT_LT(zero_.mean, -5.0);
   EXPECT_LT(random_.mean, Threshold()) << "a random policy must not pass";
@@ -135,10 +136,10 @@ TEST_F(PointMassLearning, ThresholdIsMeaningful) {
   EXPECT_GT(pd.mean, Threshold());
 }
 
-TEST_F(PointMassLearning, SacLearnsToReachTheOrigin) {
-  const EvalResult trained = TrainAndEvaluate(1e-3, 0);
-  std::printf("point mass returns: trained %.3f, zero %.3f, random %.3f, threshold %.3f, optimum <= %.3f\n",
-              trained.mean, zero_.mean, random_.mean, Threshold(), bound_);
+TEST_P(PointMassLearning, SacLearnsToReachTheOrigin) {
+  const EvalResult trained = TrainAndEvaluate(1e-3, 0, GetParam());
+  std::printf("point mass returns (%s): trained %.3f, zero %.3f, random %.3f, threshold %.3f, optimum <= %.3f\n",
+              GetParam().c_str(), trained.mean, zero_.mean, random_.mean, Threshold(), bound_);
   EXPECT_GT(trained.mean, Threshold()) << "zero policy " << zero_.mean << ", random " << random_.mean;
   EXPECT_GT(trained.mean, random_.mean);
   EXPECT_LE(trained.mean, bound_ + 1e-9);
@@ -147,12 +148,15 @@ TEST_F(PointMassLearning, SacLearnsToReachTheOrigin) {
     EXPECT_GT(trained.returns[i], 0.5 * zero_.mean) << "episode " << i;
 }
 
-TEST_F(PointMassLearning, BrokenUpdateDoesNotPassTheThreshold) {
+TEST_P(PointMassLearning, BrokenUpdateDoesNotPassTheThreshold) {
   // A step size of 1e-9 leaves the networks at their initialization: the same
   // loop, data and evaluation must then fail the bar SacLearnsToReachTheOrigin passes.
-  const EvalResult broken = TrainAndEvaluate(1e-9, 0);
+  const EvalResult broken = TrainAndEvaluate(1e-9, 0, GetParam());
   EXPECT_LT(broken.mean, Threshold());
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, PointMassLearning, testing::Values("fused", "torch"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 }  // namespace
 }  // namespace obspace

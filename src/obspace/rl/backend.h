@@ -2,16 +2,20 @@
 //
 // The learn loop (rl/learner.h) owns the env, the replay buffer and all
 // bookkeeping; a backend owns the actor, the twin critics and their targets,
-// the temperature and the optimizers. A faster CPU backend or a CUDA build
-// plugs in here without touching the loop.
+// the temperature and the optimizers. Two backends implement it: "torch"
+// (LibTorch autograd, the reference) and "fused" (the same update written
+// directly over OpenBLAS, rl/fused_sac.h). A CUDA build would plug in here
+// without touching the loop.
 #pragma once
 
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "obspace/rl/config.h"
 #include "obspace/rl/replay_buffer.h"
+#include "obspace/rl/sac_state.h"
 #include "obspace/util/rng.h"
 
 namespace torch::serialize {
@@ -31,6 +35,14 @@ struct UpdateStats {
   double entropy = 0.0;     // -mean log pi on the batch
 };
 
+// The random draws of one update, supplied from outside (equivalence tests):
+// keep masks (0/1) of the actor's input dropout, B x obs_dim, and the
+// reparameterization noise, B x act_dim, for the target step (next_obs) and
+// the actor step (obs). Masks are ignored (and may be empty) when dropout is 0.
+struct UpdateNoise {
+  std::vector<float> mask_next, eps_next, mask_cur, eps_cur;
+};
+
 class SacBackend {
  public:
   virtual ~SacBackend() = default;
@@ -42,6 +54,14 @@ class SacBackend {
 
   // One SAC update on a minibatch.
   virtual UpdateStats Update(const Batch& batch) = 0;
+  // The same update with the given noise instead of the backend's own draws
+  // (the backend's generator is not advanced).
+  virtual UpdateStats UpdateWithNoise(const Batch& batch, const UpdateNoise& noise) = 0;
+
+  // Networks, optimizer moments, temperature and update count as plain data
+  // (not the generator). Import throws std::invalid_argument on other sizes.
+  virtual SacState ExportState() const = 0;
+  virtual void ImportState(const SacState& state) = 0;
 
   // Full learner state (networks, targets, optimizers, temperature, RNG).
   virtual void Save(torch::serialize::OutputArchive& ar) const = 0;
@@ -53,7 +73,8 @@ class SacBackend {
   virtual std::string name() const = 0;
 };
 
-// Builds the backend named by cfg.backend; networks initialized from `seed`.
+// Builds the backend named by cfg.backend ("fused" or "torch"); networks
+// initialized from `seed` (identically for both backends).
 std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed);
 
 }  // namespace obspace

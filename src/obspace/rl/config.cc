@@ -194,7 +194,7 @@ void Validate(const TrainConfig& c, bool check_task) {
   if (c.log_interval < 1) bad("log_interval", std::to_string(c.log_interval), "must be >= 1");
   if (c.checkpoint_freq < 0) bad("checkpoint_freq", std::to_string(c.checkpoint_freq), "must be >= 0");
   const SacConfig& s = c.sac;
-  if (s.backend != "torch") bad("sac.backend", s.backend, "valid backends: torch");
+  if (s.backend != "fused" && s.backend != "torch") bad("sac.backend", s.backend, "valid backends: fused, torch");
   if (!(s.learning_rate > 0)) bad("sac.learning_rate", Num(s.learning_rate), "must be > 0");
   if (s.buffer_size < 1) bad("sac.buffer_size", std::to_string(s.buffer_size), "must be >= 1");
   if (s.batch_size < 1) bad("sac.batch_size", std::to_string(s.batch_size), "must be >= 1");

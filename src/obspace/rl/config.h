@@ -16,7 +16,7 @@ namespace obspace {
 // SAC hyperparameters. Defaults are Stable-Baselines3's SAC defaults
 // (sb3/sac/sac.py, v2.x) unless noted.
 struct SacConfig {
-  std::string backend = "torch";        // learner backend: torch (LibTorch)
+  std::string backend = "fused";        // learner backend: fused (OpenBLAS, hand-written update) or torch (LibTorch)
   double learning_rate = 3e-4;          // Adam step size for actor, critics and temperature (SB3)
   int64_t buffer_size = 1'000'000;      // replay capacity in transitions (SB3); capped at total steps
   int batch_size = 256;                 // minibatch size (SB3)

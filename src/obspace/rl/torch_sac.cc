@@ -46,19 +46,26 @@ ActorImpl::ActorImpl(int obs_dim, const std::vector<int>& hidden, int act_dim, d
 }
 
 std::pair<torch::Tensor, torch::Tensor> ActorImpl::forward(torch::Tensor obs, at::Generator& gen) {
+  torch::Tensor keep;
   if (is_training() && dropout > 0.0) {
     // Inverted dropout on the input layer, drawn from the learner's generator
     // so that runs are reproducible.
-    auto keep = torch::empty_like(obs).bernoulli_(1.0 - dropout, gen);
-    obs = obs * keep / (1.0 - dropout);
+    keep = torch::empty_like(obs).bernoulli_(1.0 - dropout, gen);
   }
+  return ForwardMasked(obs, keep);
+}
+
+std::pair<torch::Tensor, torch::Tensor> ActorImpl::ForwardMasked(torch::Tensor obs, const torch::Tensor& keep) {
+  if (keep.defined()) obs = obs * keep / (1.0 - dropout);
   auto h = trunk->forward(obs);
   return {mu->forward(h), torch::clamp(log_std->forward(h), log_std_min, log_std_max)};
 }
 
-std::pair<torch::Tensor, torch::Tensor> ActorImpl::Sample(torch::Tensor obs, at::Generator& gen) {
-  auto [mean, ls] = forward(obs, gen);
-  auto eps = at::randn(mean.sizes(), gen, mean.options());
+namespace {
+
+// Tanh-squashed reparameterized sample from (mean, log_std) with noise eps.
+std::pair<torch::Tensor, torch::Tensor> Squash(const torch::Tensor& mean, const torch::Tensor& ls,
+                                               const torch::Tensor& eps) {
   auto u = mean + ls.exp() * eps;  // reparameterization: gradients flow through mean and std
   auto a = torch::tanh(u);
   // log N(u; mean, std) summed over action dims, minus log|d tanh/du| written
@@ -66,6 +73,20 @@ std::pair<torch::Tensor, torch::Tensor> ActorImpl::Sample(torch::Tensor obs, at:
   auto logp = (-0.5 * eps.pow(2) - ls - kHalfLog2Pi).sum(-1, true);
   logp = logp - (2.0 * (kLog2 - u - torch::softplus(-2.0 * u))).sum(-1, true);
   return {a, logp};
+}
+
+}  // namespace
+
+std::pair<torch::Tensor, torch::Tensor> ActorImpl::Sample(torch::Tensor obs, at::Generator& gen) {
+  auto [mean, ls] = forward(obs, gen);
+  auto eps = at::randn(mean.sizes(), gen, mean.options());
+  return Squash(mean, ls, eps);
+}
+
+std::pair<torch::Tensor, torch::Tensor> ActorImpl::SampleWithNoise(torch::Tensor obs, const torch::Tensor& keep,
+                                                                   const torch::Tensor& eps) {
+  auto [mean, ls] = ForwardMasked(obs, keep);
+  return Squash(mean, ls, eps);
 }
 
 TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, const std::vector<int>& hidden) {
@@ -162,6 +183,37 @@ std::pair<torch::Tensor, torch::Tensor> TorchSac::ActorForwardEval(torch::Tensor
 }
 
 UpdateStats TorchSac::Update(const Batch& batch) {
+  // The update's random draws, in the order the samples use them: dropout
+  // keep mask (only with dropout) and eps for next_obs, then for obs.
+  const int64_t B = batch.size;
+  const auto opts = torch::TensorOptions().dtype(torch::kFloat32);
+  const bool drop = cfg_.dropout > 0.0;
+  torch::Tensor mask_next, mask_cur;
+  if (drop) mask_next = torch::empty({B, obs_dim_}, opts).bernoulli_(1.0 - cfg_.dropout, gen_);
+  const torch::Tensor eps_next = at::randn({B, act_dim_}, gen_, opts);
+  if (drop) mask_cur = torch::empty({B, obs_dim_}, opts).bernoulli_(1.0 - cfg_.dropout, gen_);
+  const torch::Tensor eps_cur = at::randn({B, act_dim_}, gen_, opts);
+  return UpdateCore(batch, mask_next, eps_next, mask_cur, eps_cur);
+}
+
+UpdateStats TorchSac::UpdateWithNoise(const Batch& batch, const UpdateNoise& noise) {
+  const int64_t B = batch.size;
+  const auto opts = torch::TensorOptions().dtype(torch::kFloat32);
+  auto view = [&](const std::vector<float>& v, int64_t cols, const char* what) {
+    if (static_cast<int64_t>(v.size()) != B * cols)
+      throw std::invalid_argument(std::string("UpdateWithNoise: ") + what + " has " + std::to_string(v.size()) +
+                                  " values, expected " + std::to_string(B * cols));
+    return torch::from_blob(const_cast<float*>(v.data()), {B, cols}, opts);
+  };
+  const bool drop = cfg_.dropout > 0.0;
+  const torch::Tensor mask_next = drop ? view(noise.mask_next, obs_dim_, "mask_next") : torch::Tensor();
+  const torch::Tensor mask_cur = drop ? view(noise.mask_cur, obs_dim_, "mask_cur") : torch::Tensor();
+  return UpdateCore(batch, mask_next, view(noise.eps_next, act_dim_, "eps_next"), mask_cur,
+                    view(noise.eps_cur, act_dim_, "eps_cur"));
+}
+
+UpdateStats TorchSac::UpdateCore(const Batch& batch, const torch::Tensor& mask_next, const torch::Tensor& eps_next,
+                                 const torch::Tensor& mask_cur, const torch::Tensor& eps_cur) {
   const int64_t B = batch.size;
   auto opts = torch::TensorOptions().dtype(torch::kFloat32);
   // Views of the gathered minibatch (no copy).
@@ -181,7 +233,7 @@ UpdateStats TorchSac::Update(const Batch& batch) {
   torch::Tensor target_q;
   {
     torch::NoGradGuard ng;
-    auto [next_a, next_logp] = actor_->Sample(next_obs, gen_);
+    auto [next_a, next_logp] = actor_->SampleWithNoise(next_obs, mask_next, eps_next);
     auto [tq1, tq2] = critic_target_->forward(next_obs, next_a);
     auto next_v = torch::min(tq1, tq2) - alpha * next_logp;
     target_q = rew + (1.0 - term) * cfg_.gamma * next_v;
@@ -197,7 +249,7 @@ UpdateStats TorchSac::Update(const Batch& batch) {
   // 3. Actor loss through the updated critics; their parameters are frozen so
   //    no weight gradients are computed for them (only d/da flows back).
   SetRequiresGrad(*critic_, false);
-  auto [a_pi, logp] = actor_->Sample(obs, gen_);
+  auto [a_pi, logp] = actor_->SampleWithNoise(obs, mask_cur, eps_cur);
   auto [qp1, qp2] = critic_->forward(obs, a_pi);
   auto actor_loss = (alpha * logp - torch::min(qp1, qp2)).mean();
   actor_opt_->zero_grad();
@@ -285,9 +337,117 @@ void TorchSac::LoadActor(torch::serialize::InputArchive& ar) {
   RefreshActorViews();
 }
 
-std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed) {
-  if (cfg.backend == "torch") return std::make_unique<TorchSac>(cfg, obs_dim, act_dim, seed);
-  throw std::invalid_argument("unknown SAC backend '" + cfg.backend + "'; valid backends: torch");
+namespace {
+
+// Parameters flattened in module order.
+std::vector<float> FlatParams(const std::vector<torch::Tensor>& ps) {
+  std::vector<float> out;
+  for (const auto& p : ps) {
+    const torch::Tensor c = p.detach().contiguous();
+    out.insert(out.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+  }
+  return out;
+}
+
+int64_t NumElements(const std::vector<torch::Tensor>& ps) {
+  int64_t n = 0;
+  for (const auto& p : ps) n += p.numel();
+  return n;
+}
+
+void CheckSize(const std::vector<float>& v, int64_t n, const char* what) {
+  if (static_cast<int64_t>(v.size()) != n)
+    throw std::invalid_argument(std::string("SacState.") + what + " has " + std::to_string(v.size()) +
+                                " values; this learner has " + std::to_string(n));
+}
+
+void SetFlatParams(const std::vector<torch::Tensor>& ps, const std::vector<float>& v, const char* what) {
+  CheckSize(v, NumElements(ps), what);
+  torch::NoGradGuard ng;
+  int64_t off = 0;
+  for (const auto& p : ps) {
+    p.view(-1).copy_(torch::from_blob(const_cast<float*>(v.data()) + off, {p.numel()}, torch::kFloat32));
+    off += p.numel();
+  }
+}
+
+std::string StateKey(const torch::Tensor& p) { return c10::guts::to_string(p.unsafeGetTensorImpl()); }
+
+// LibTorch's Adam keeps (step, exp_avg, exp_avg_sq) per parameter, created on
+// its first step; a parameter without state exports as zeros with step 0.
+AdamMoments ExportAdam(const torch::optim::Adam& opt, const std::vector<torch::Tensor>& ps) {
+  AdamMoments a;
+  a.m.reserve(NumElements(ps));
+  a.v.reserve(NumElements(ps));
+  for (const auto& p : ps) {
+    const auto it = opt.state().find(StateKey(p));
+    if (it == opt.state().end()) {
+      a.m.insert(a.m.end(), p.numel(), 0.0f);
+      a.v.insert(a.v.end(), p.numel(), 0.0f);
+      continue;
+    }
+    const auto& st = static_cast<const torch::optim::AdamParamState&>(*it->second);
+    a.step = std::max(a.step, st.step());
+    const torch::Tensor m = st.exp_avg().contiguous(), v = st.exp_avg_sq().contiguous();
+    a.m.insert(a.m.end(), m.data_ptr<float>(), m.data_ptr<float>() + m.numel());
+    a.v.insert(a.v.end(), v.data_ptr<float>(), v.data_ptr<float>() + v.numel());
+  }
+  return a;
+}
+
+void ImportAdam(torch::optim::Adam& opt, const std::vector<torch::Tensor>& ps, const AdamMoments& a,
+                const char* what) {
+  CheckSize(a.m, NumElements(ps), what);
+  CheckSize(a.v, NumElements(ps), what);
+  int64_t off = 0;
+  for (const auto& p : ps) {
+    const std::string key = StateKey(p);
+    if (a.step == 0) {
+      opt.state().erase(key);  // as before the first step
+    } else {
+      auto st = std::make_unique<torch::optim::AdamParamState>();
+      st->step(a.step);
+      auto chunk = [&](const std::vector<float>& v) {
+        return torch::from_blob(const_cast<float*>(v.data()) + off, p.sizes(), torch::kFloat32).clone();
+      };
+      st->exp_avg(chunk(a.m));
+      st->exp_avg_sq(chunk(a.v));
+      opt.state()[key] = std::move(st);
+    }
+    off += p.numel();
+  }
+}
+
+}  // namespace
+
+SacState TorchSac::ExportState() const {
+  SacState s;
+  const auto ap = actor_->parameters(), cp = critic_->parameters();
+  s.actor = FlatParams(ap);
+  s.critic = FlatParams(cp);
+  s.critic_target = FlatParams(critic_target_->parameters());
+  s.actor_opt = ExportAdam(*actor_opt_, ap);
+  s.critic_opt = ExportAdam(*critic_opt_, cp);
+  s.log_alpha = log_alpha_.item<float>();
+  s.alpha_opt = ExportAdam(*alpha_opt_, {log_alpha_});
+  s.num_updates = num_updates_;
+  return s;
+}
+
+void TorchSac::ImportState(const SacState& s) {
+  const auto ap = actor_->parameters(), cp = critic_->parameters();
+  SetFlatParams(ap, s.actor, "actor");
+  SetFlatParams(cp, s.critic, "critic");
+  SetFlatParams(critic_target_->parameters(), s.critic_target, "critic_target");
+  ImportAdam(*actor_opt_, ap, s.actor_opt, "actor_opt");
+  ImportAdam(*critic_opt_, cp, s.critic_opt, "critic_opt");
+  {
+    torch::NoGradGuard ng;
+    log_alpha_.fill_(s.log_alpha);
+  }
+  ImportAdam(*alpha_opt_, {log_alpha_}, s.alpha_opt, "alpha_opt");
+  num_updates_ = s.num_updates;
+  RefreshActorViews();
 }
 
 }  // namespace obspace

@@ -26,8 +26,13 @@ struct ActorImpl : torch::nn::Module {
             double log_std_max);
   // (mean, log_std clamped). `gen` drives the dropout mask in train mode.
   std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs, at::Generator& gen);
+  // The same with a given keep mask (0/1, like obs; undefined = no dropout).
+  std::pair<torch::Tensor, torch::Tensor> ForwardMasked(torch::Tensor obs, const torch::Tensor& keep);
   // Reparameterized sample: (tanh action, log prob with the tanh correction).
   std::pair<torch::Tensor, torch::Tensor> Sample(torch::Tensor obs, at::Generator& gen);
+  // The same with given noise: keep mask (as in ForwardMasked) and eps ~ N(0,1), B x act_dim.
+  std::pair<torch::Tensor, torch::Tensor> SampleWithNoise(torch::Tensor obs, const torch::Tensor& keep,
+                                                          const torch::Tensor& eps);
   Mlp trunk{nullptr};
   torch::nn::Linear mu{nullptr}, log_std{nullptr};
   double dropout, log_std_min, log_std_max;
@@ -48,6 +53,9 @@ class TorchSac final : public SacBackend {
 
   void Act(std::span<const float> obs, bool deterministic, Rng& rng, std::span<float> action) override;
   UpdateStats Update(const Batch& batch) override;
+  UpdateStats UpdateWithNoise(const Batch& batch, const UpdateNoise& noise) override;
+  SacState ExportState() const override;
+  void ImportState(const SacState& state) override;
   void Save(torch::serialize::OutputArchive& ar) const override;
   void Load(torch::serialize::InputArchive& ar) override;
   void LoadActor(torch::serialize::InputArchive& ar) override;
@@ -63,6 +71,9 @@ class TorchSac final : public SacBackend {
 
  private:
   void RefreshActorViews();
+  // The update proper, on noise tensors (keep masks undefined without dropout).
+  UpdateStats UpdateCore(const Batch& batch, const torch::Tensor& mask_next, const torch::Tensor& eps_next,
+                         const torch::Tensor& mask_cur, const torch::Tensor& eps_cur);
 
   SacConfig cfg_;
   int obs_dim_, act_dim_;
