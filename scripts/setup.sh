@@ -41,8 +41,10 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$JOBS"
 
 if [ "${1:-}" != "--no-run" ]; then
-  # The main job: a small benchmark grid on the local pool (a few minutes on
-  # 2 cores), then the path of its report.
+  # The main job: a random-policy summary of every task, then the
+  # observation-space search (Algorithm 1 with Algorithm 2's pruning) on
+  # InvertedDoublePendulum with a short K (a few minutes on 2 cores), ending
+  # with the selected space. Rerunning it resumes from runs/main-search.
   ./build/obspace rollout --episodes 3
-  ./build/obspace run experiments/quick.yaml
+  ./build/obspace search --task inverted_double_pendulum --steps 10000 --out runs/main-search
 fi
