@@ -136,28 +136,40 @@ double TorchActLatencyUs(int obs, int act, const std::vector<int>& hidden) {
   return 1e6 * Seconds(t0) / n;
 }
 
+// Training steps/s after learning_starts: the best of three segments of
+// `steps` steps, the same statistic as UpdatesPerSecond's best of three (a
+// single measurement would compare a VM's slow moments against its fast ones).
 double TrainStepsPerSecond(const std::string& backend, const std::string& task, const std::vector<int>& hidden,
                            int steps) {
   obspace::TrainConfig cfg;
   cfg.sac.backend = backend;
   cfg.task = task;
   cfg.space = "oai";
-  cfg.total_steps = steps + 200;
+  constexpr int kWarm = 200;
+  cfg.total_steps = kWarm + 3 * steps;
   cfg.eval_freq = 0;
   cfg.test_episodes = 0;
   cfg.log_interval = 1000000;
+  cfg.checkpoint_freq = 0;
   cfg.sac.hidden = hidden;
   cfg.sac.learning_starts = 100;
-  cfg.sac.backend = backend;
   obspace::SacLearner learner(cfg);
-  // Warm up past learning_starts, then time the rest.
-  struct Stop : obspace::TrainCallback {
-    bool OnStep(int64_t step) override { return step < 200; }
-  } stop;
-  learner.Learn(&stop);
-  const auto t0 = Clock::now();
-  learner.Learn();
-  return steps / Seconds(t0);
+  struct Segments : obspace::TrainCallback {
+    int warm, steps;
+    std::vector<Clock::time_point> marks;
+    bool OnStep(int64_t step) override {
+      if (step >= warm && (step - warm) % steps == 0) marks.push_back(Clock::now());
+      return true;
+    }
+  } seg;
+  seg.warm = kWarm;
+  seg.steps = steps;
+  learner.Learn(&seg);
+  double best = 0.0;
+  for (size_t i = 1; i < seg.marks.size(); ++i) {
+    best = std::max(best, steps / std::chrono::duration<double>(seg.marks[i] - seg.marks[i - 1]).count());
+  }
+  return best;
 }
 
 }  // namespace
