@@ -39,16 +39,22 @@ std::vector<std::string> Names(const SpaceSpec& s) {
 }
 
 // Expected preset dimensions from the model: the root is body 1 with the three
-// (or, for IDP, one) root joints; every other joint is an encoder.
+// unactuated root joints of a floating base (or, for IDP, the actuated cart
+// slider); every actuated joint, and every joint below the root, is an encoder.
 std::map<std::string, int> ExpectedDims(const std::string& task, const mjModel& m) {
-  int root_joints = 0;
-  for (int j = 0; j < m.njnt; ++j) root_joints += m.jnt_bodyid[j] == 1;
-  const int nj = m.njnt - root_joints;
+  int unactuated_root = 0;
+  for (int j = 0; j < m.njnt; ++j) {
+    bool actuated = false;
+    for (int a = 0; a < m.nu; ++a) actuated = actuated || m.actuator_trnid[2 * a] == j;
+    unactuated_root += m.jnt_bodyid[j] == 1 && !actuated;
+  }
+  const int nj = m.njnt - unactuated_root;
   const int nbodies = m.nbody - 1;
   const int rs = nj + nj + 3 + 3 + 3;  // q_jt, q_jt_dot, theta, theta_dot, c1_ddot
   const int ours = rs + 1 + 3;         // + z, c1_dot
+  const int root_x = unactuated_root > 0 ? 1 : 0;  // a floating base's x is dropped from q
   return {{"rs", rs},
-          {"gc", (m.nq - 1) + m.nv},  // q without the root x, q_dot
+          {"gc", (m.nq - root_x) + m.nv},  // q without a floating root's x, q_dot
           {"mc", 3 * nbodies * 3},    // c_i, c_i_dot, r_i
           {"oai", kOaiDim.at(task)},
           {"rs+c", rs + kTouch.at(task)},

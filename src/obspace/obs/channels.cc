@@ -305,8 +305,22 @@ ObsModelInfo ObsModelInfo::Resolve(const mjModel& m, const Task* task) {
   } else {
     info.root_body = m.nbody > 1 ? 1 : 0;
   }
+  // Joints driven by an actuator have an encoder: an actuated joint of the
+  // root body (InvertedDoublePendulum's cart slider) is a q_jt joint like
+  // any other, while the unactuated root joints of a floating base (Hopper's
+  // rootx/rootz/rooty) are not.
+  std::vector<bool> actuated(static_cast<size_t>(m.njnt), false);
+  for (int a = 0; a < m.nu; ++a) {
+    if (m.actuator_trntype[a] == mjTRN_JOINT && m.actuator_trnid[2 * a] >= 0) {
+      actuated[static_cast<size_t>(m.actuator_trnid[2 * a])] = true;
+    }
+  }
   for (int j = 0; j < m.njnt; ++j) {
-    if (m.jnt_bodyid[j] == info.root_body) {
+    const bool joint_type = m.jnt_type[j] == mjJNT_HINGE || m.jnt_type[j] == mjJNT_SLIDE;
+    if (m.jnt_bodyid[j] == info.root_body && actuated[static_cast<size_t>(j)] && joint_type) {
+      info.root_joints.push_back(j);
+      info.joints.push_back(j);
+    } else if (m.jnt_bodyid[j] == info.root_body) {
       info.root_joints.push_back(j);
       if (m.jnt_type[j] == mjJNT_FREE) {
         info.root_x_qpos = m.jnt_qposadr[j];
@@ -314,7 +328,7 @@ ObsModelInfo ObsModelInfo::Resolve(const mjModel& m, const Task* task) {
                  info.root_x_qpos < 0) {
         info.root_x_qpos = m.jnt_qposadr[j];
       }
-    } else if (m.jnt_type[j] == mjJNT_HINGE || m.jnt_type[j] == mjJNT_SLIDE) {
+    } else if (joint_type) {
       info.joints.push_back(j);
     }
   }
