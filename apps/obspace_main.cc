@@ -414,10 +414,13 @@ int CmdRun(const std::string& file, double scale, int jobs, bool dry_run, std::s
   const bool mpi = obspace::LaunchedUnderMpi();
   int search_failed = 0;
   if (!exp.search_jobs.empty()) {
-    // Stage 1: the searches (on the local pool; under MPI on rank 0's node
-    // while the other ranks wait), then their selected spaces join the grid.
+    // Stage 1: the searches (candidates on the local pool, or under MPI on
+    // the worker ranks), then their selected spaces join the grid.
     obspace::SearchStageSummary st;
-    const bool root = obspace::RunOnMpiRoot([&] { st = obspace::RunSearchStage(exp, opt); });
+    const bool root = !mpi ? (st = obspace::RunSearchStage(exp, opt), true)
+                           : obspace::RunStagesMpi(opt, [&](obspace::StageExecutor* ex) {
+                               st = obspace::RunSearchStage(exp, opt, ex);
+                             });
     if (root) {
       fmt::print("experiment {}: {} searches, {} done before, {} now, {} failed\n", exp.name, st.jobs,
                  st.already_done, st.completed, st.failed);
@@ -443,7 +446,11 @@ int CmdRun(const std::string& file, double scale, int jobs, bool dry_run, std::s
   }
   int probe_failed = 0;
   if (!exp.probes.empty()) {
-    obspace::RunOnMpiRoot([&] { probe_failed = obspace::RunProbeStage(exp, opt); });
+    if (!mpi) {
+      probe_failed = obspace::RunProbeStage(exp, opt);
+    } else {
+      obspace::RunStagesMpi(opt, [&](obspace::StageExecutor* ex) { probe_failed = obspace::RunProbeStage(exp, opt, ex); });
+    }
   }
   const obspace::RunSummary sum = mpi ? obspace::RunMpi(exp, opt) : obspace::RunLocal(exp, opt);
   if (!sum.is_root) return 0;

@@ -61,8 +61,14 @@ bool LaunchedUnderMpi();
 // Call from every rank; returns the summary on rank 0 (empty elsewhere).
 RunSummary RunMpi(const Experiment& exp, const RunOptions& opt);
 
-// Runs `work` on rank 0 only while the other ranks wait without spinning;
-// outside MPI just runs it. Returns true on the rank that ran it.
-bool RunOnMpiRoot(const std::function<void()>& work);
+class StageExecutor;
+
+// The search and probe stages under MPI: `stages` runs on rank 0 with an
+// executor that sends each candidate training and probe to an idle worker
+// rank (workers train in-process, rank 0 stays the only store writer); the
+// other ranks serve until the stages end. With one rank, `stages` gets
+// nullptr (the local pool). Call from every rank before RunMpi. Returns true
+// on rank 0.
+bool RunStagesMpi(const RunOptions& opt, const std::function<void(StageExecutor*)>& stages);
 
 }  // namespace obspace

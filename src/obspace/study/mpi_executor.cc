@@ -5,13 +5,20 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
 #include <deque>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
 #include <exception>
 #include <functional>
 #include <filesystem>
 #include <thread>
 
 #include "obspace/study/executor.h"
+#include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
 
@@ -22,6 +29,9 @@ constexpr int kTagReady = 1;   // worker -> 0: give me work
 constexpr int kTagResult = 2;  // worker -> 0: serialized outcome, then ready again
 constexpr int kTagWork = 3;    // 0 -> worker: "<id>\n<config yaml>"
 constexpr int kTagStop = 4;    // 0 -> worker: no more work
+constexpr int kTagProbe = 5;   // 0 -> worker: run the probe request in folder <payload> (search stage)
+constexpr int kTagProbeDone = 6;  // worker -> 0: "" or why the probe failed, then ready again
+constexpr int kTagStageDone = 7;  // 0 -> worker: the stages are over (the grid follows)
 
 std::string RecvString(int source, int tag, MPI_Status* st_out) {
   MPI_Status st;
@@ -116,7 +126,159 @@ void Worker(const RunOptions& opt) {
   }
 }
 
+// The search and probe stages over MPI. Rank 0 runs the stages in a thread;
+// their candidates and probes become requests that the main thread (the only
+// one calling MPI) hands to idle workers, which train in-process and answer.
+class MpiStageExecutor final : public StageExecutor {
+ public:
+  struct Request {
+    int tag = 0;
+    std::string payload;
+    std::promise<std::string> reply;
+  };
+  explicit MpiStageExecutor(int workers) : workers_(workers) {}
+  int slots() const override { return workers_; }
+  TrialOutcome RunCandidate(const Trial& t) override {
+    std::filesystem::create_directories(TrialDir(exp_dir, t.id));
+    const std::string reply = Submit(kTagWork, t.id + "\n" + t.config_yaml);
+    try {
+      return DeserializeOutcome(reply);
+    } catch (const std::exception& e) {
+      TrialOutcome o;
+      o.id = t.id;
+      o.message = std::string("bad outcome from a worker: ") + e.what();
+      return o;
+    }
+  }
+  std::string RunProbe(const std::string& dir) override { return Submit(kTagProbe, dir); }
+
+  // Main thread: the next request, if any.
+  std::shared_ptr<Request> Next() {
+    std::lock_guard lock(mu_);
+    if (queue_.empty()) return nullptr;
+    auto r = queue_.front();
+    queue_.pop_front();
+    return r;
+  }
+  bool Empty() {
+    std::lock_guard lock(mu_);
+    return queue_.empty();
+  }
+  std::string exp_dir;
+
+ private:
+  std::string Submit(int tag, std::string payload) {
+    auto r = std::make_shared<Request>();
+    r->tag = tag;
+    r->payload = std::move(payload);
+    std::future<std::string> f = r->reply.get_future();
+    {
+      std::lock_guard lock(mu_);
+      queue_.push_back(r);
+    }
+    return f.get();
+  }
+  int workers_;
+  std::mutex mu_;
+  std::deque<std::shared_ptr<Request>> queue_;
+};
+
+void StageService(const RunOptions& opt, int size, const std::function<void(StageExecutor*)>& stages) {
+  MpiStageExecutor exec(size - 1);
+  exec.exp_dir = opt.exp_dir;
+  std::atomic<bool> done{false};
+  std::exception_ptr error;
+  std::thread th([&] {
+    try {
+      stages(&exec);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    done = true;
+  });
+  std::deque<int> idle;
+  std::map<int, std::shared_ptr<MpiStageExecutor::Request>> busy;
+  std::set<int> seen;
+  for (;;) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      const std::string msg = RecvString(st.MPI_SOURCE, st.MPI_TAG, nullptr);
+      if (st.MPI_TAG == kTagReady) {
+        seen.insert(st.MPI_SOURCE);
+      } else if (busy.count(st.MPI_SOURCE)) {
+        busy[st.MPI_SOURCE]->reply.set_value(msg);
+        busy.erase(st.MPI_SOURCE);
+      }
+      idle.push_back(st.MPI_SOURCE);
+      continue;
+    }
+    bool sent = false;
+    while (!idle.empty()) {
+      auto r = exec.Next();
+      if (!r) break;
+      const int w = idle.front();
+      idle.pop_front();
+      SendString(r->payload, w, r->tag);
+      busy[w] = r;
+      sent = true;
+    }
+    if (done && busy.empty() && exec.Empty() && static_cast<int>(seen.size()) == size - 1) break;
+    if (!sent) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  th.join();
+  for (int w = 1; w < size; ++w) SendString("", w, kTagStageDone);
+  if (error) std::rethrow_exception(error);
+}
+
+void StageWorker(const RunOptions& opt) {
+  SendString("", 0, kTagReady);
+  for (;;) {
+    MPI_Status st;
+    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+    const std::string msg = RecvString(0, st.MPI_TAG, nullptr);
+    if (st.MPI_TAG == kTagStageDone) return;
+    if (st.MPI_TAG == kTagProbe) {
+      const int rc = RunProbeChild(msg);
+      SendString(rc == 0 ? "" : fmt::format("probe exited with code {} on a worker (see its stderr)", rc), 0,
+                 kTagProbeDone);
+      continue;
+    }
+    const size_t nl = msg.find('\n');
+    const std::string id = msg.substr(0, nl);
+    TrialOutcome o;
+    try {
+      o = RunTrial(id, FromYaml(msg.substr(nl + 1)), TrialDir(opt.exp_dir, id));
+    } catch (const std::exception& e) {
+      o.id = id;
+      o.ok = false;
+      o.message = e.what();
+    }
+    SendString(SerializeOutcome(o), 0, kTagResult);
+  }
+}
+
 }  // namespace
+
+bool RunStagesMpi(const RunOptions& opt, const std::function<void(StageExecutor*)>& stages) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size < 2) {
+    stages(nullptr);
+    return true;
+  }
+  if (rank == 0) {
+    StageService(opt, size, stages);
+  } else {
+    StageWorker(opt);
+  }
+  return rank == 0;
+}
 
 bool LaunchedUnderMpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
@@ -125,37 +287,6 @@ bool LaunchedUnderMpi() {
   }
   const char* slurm = std::getenv("SLURM_NTASKS");
   return slurm && std::atoi(slurm) > 1 && std::getenv("SLURM_PROCID");
-}
-
-bool RunOnMpiRoot(const std::function<void()>& work) {
-  if (!LaunchedUnderMpi()) {
-    work();
-    return true;
-  }
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (!initialized) MPI_Init(nullptr, nullptr);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  std::exception_ptr error;
-  if (rank == 0) {
-    try {
-      work();
-    } catch (...) {
-      error = std::current_exception();
-    }
-  }
-  // A non-blocking barrier polled with sleeps: waiting ranks leave the cores
-  // to rank 0's pool (a blocking barrier spins in Open MPI).
-  MPI_Request req;
-  MPI_Ibarrier(MPI_COMM_WORLD, &req);
-  int done = 0;
-  while (!done) {
-    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
-    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  if (error) std::rethrow_exception(error);
-  return rank == 0;
 }
 
 RunSummary RunMpi(const Experiment& exp, const RunOptions& opt) {

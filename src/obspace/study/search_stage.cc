@@ -79,6 +79,8 @@ struct StageContext {
   std::unique_ptr<ResultStore> store;
   std::mutex store_mu;
   std::unique_ptr<Slots> slots;
+  StageExecutor* exec = nullptr;
+  std::unique_ptr<StageExecutor> owned_exec;
   std::mutex print_mu;
   std::atomic<int> trained{0}, reused{0}, probes{0};
 
@@ -98,6 +100,45 @@ std::string WaitChild(pid_t pid, const std::string& log) {
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
   if (WIFSIGNALED(status)) return fmt::format("killed by signal {}", WTERMSIG(status));
   return fmt::format("exited with code {} (see {})", WEXITSTATUS(status), log);
+}
+
+class LocalStageExecutor final : public StageExecutor {
+ public:
+  explicit LocalStageExecutor(const RunOptions& opt)
+      : opt_(opt), slots_(opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {}
+  int slots() const override { return slots_; }
+  TrialOutcome RunCandidate(const Trial& t) override {
+    const std::string dir = TrialDir(opt_.exp_dir, t.id);
+    const pid_t pid = SpawnTrial(opt_, t);
+    TrialOutcome o;
+    o.id = t.id;
+    o.message = WaitChild(pid, dir + "/trial.log");
+    if (!o.message.empty()) return o;
+    try {
+      return DeserializeOutcome(ReadTextFile(dir + "/outcome.txt"));
+    } catch (const std::exception& e) {
+      o.message = e.what();
+      return o;
+    }
+  }
+  std::string RunProbe(const std::string& dir) override {
+    const pid_t pid = SpawnBoundChild(opt_.self_exe, {"obspace", "probe-job", "--dir", dir}, dir + "/probe.log");
+    return WaitChild(pid, dir + "/probe.log");
+  }
+
+ private:
+  RunOptions opt_;
+  int slots_;
+};
+
+// Sets the context's executor (the given one or a local pool) and its slots.
+void UseExecutor(StageContext& ctx, StageExecutor* exec) {
+  if (exec == nullptr) {
+    ctx.owned_exec = MakeLocalStageExecutor(ctx.opt);
+    exec = ctx.owned_exec.get();
+  }
+  ctx.exec = exec;
+  ctx.slots = std::make_unique<Slots>(std::max(1, exec->slots()));
 }
 
 double Pick(const Scores& s, ScoreMetric m) {
@@ -169,8 +210,7 @@ ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, 
     WriteFileAtomic(dir + "/probe.yaml", request);
     SlotGuard slot(*ctx.slots, 0);
     ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space, dropout, cfg.total_steps));
-    const pid_t pid = SpawnBoundChild(ctx.opt.self_exe, {"obspace", "probe-job", "--dir", dir}, dir + "/probe.log");
-    const std::string why = WaitChild(pid, dir + "/probe.log");
+    const std::string why = ctx.exec->RunProbe(dir);
     if (!why.empty() || !fs::exists(result)) {
       throw std::runtime_error(fmt::format("probe of '{}' failed: {}", cfg.space, why.empty() ? "no result" : why));
     }
@@ -284,19 +324,8 @@ class StudyTrainer final : public Trainer {
       std::lock_guard lock(ctx_.store_mu);
       ctx_.store->MarkRunning(t.id);
     }
-    RunOptions opt = ctx_.opt;
-    const std::string dir = TrialDir(opt.exp_dir, t.id);
-    const pid_t pid = SpawnTrial(opt, t);
-    std::string why = WaitChild(pid, dir + "/trial.log");
-    std::optional<TrialOutcome> outcome;
-    if (why.empty()) {
-      try {
-        outcome = DeserializeOutcome(ReadTextFile(dir + "/outcome.txt"));
-        if (!outcome->ok) why = outcome->message;
-      } catch (const std::exception& e) {
-        why = e.what();
-      }
-    }
+    std::optional<TrialOutcome> outcome = ctx_.exec->RunCandidate(t);
+    const std::string why = outcome->ok ? "" : (outcome->message.empty() ? "failed" : outcome->message);
     std::lock_guard lock(ctx_.store_mu);
     if (!why.empty()) {
       ctx_.store->MarkFailed(t.id, why);
@@ -370,6 +399,10 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
 
 }  // namespace
 
+std::unique_ptr<StageExecutor> MakeLocalStageExecutor(const RunOptions& opt) {
+  return std::make_unique<LocalStageExecutor>(opt);
+}
+
 std::string SearchCandidatesName(const Experiment& exp) { return exp.name + ".search"; }
 
 ProbeResult ReadProbeResult(const std::string& path) {
@@ -415,7 +448,7 @@ SearchJobResult ReadSearchJobResult(const std::string& job_dir) {
   return r;
 }
 
-SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt) {
+SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt, StageExecutor* exec) {
   SearchStageSummary sum;
   sum.jobs = static_cast<int>(exp.search_jobs.size());
   sum.results.resize(exp.search_jobs.size());
@@ -428,8 +461,8 @@ SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt) 
   ctx.store = ResultStore::Open(StorePath(opt.exp_dir));
   ctx.store->PutExperiment(ctx.candidates, exp.source_yaml);
   ctx.store->RequeueRunning();
-  const int pool = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  ctx.slots = std::make_unique<Slots>(pool);
+  UseExecutor(ctx, exec);
+  const int pool = ctx.exec->slots();
   // Enough jobs at once to keep the pool busy between acceptances.
   const size_t workers = std::min(exp.search_jobs.size(), static_cast<size_t>(4 * pool));
   std::atomic<size_t> next{0};
@@ -551,13 +584,12 @@ std::string ProbeResultPath(const std::string& exp_dir, const ProbeSpec& p, doub
   return exp_dir + "/probes/" + TrialId(ProbeRequest(cfg, dropout, StudyProbeOptions(p))) + "/probe_result.yaml";
 }
 
-int RunProbeStage(const Experiment& exp, const RunOptions& opt) {
+int RunProbeStage(const Experiment& exp, const RunOptions& opt, StageExecutor* exec) {
   if (exp.probes.empty()) return 0;
   StageContext ctx;
   ctx.exp = &exp;
   ctx.opt = opt;
-  const int pool = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  ctx.slots = std::make_unique<Slots>(pool);
+  UseExecutor(ctx, exec);
   std::atomic<int> failed{0};
   std::vector<std::thread> threads;
   for (const ProbeSpec& p : exp.probes) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,29 @@
 #include "obspace/search/search.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
+#include "obspace/study/trial_runner.h"
 
 namespace obspace {
+
+// Where the stage's heavy work runs: one candidate training or one probe at
+// a time per slot. The default runs child processes on this machine; under
+// MPI, rank 0 sends them to the worker ranks (RunStagesMpi in executor.h).
+// Implementations are called from several threads at once.
+class StageExecutor {
+ public:
+  virtual ~StageExecutor() = default;
+  // How many run at once.
+  virtual int slots() const = 0;
+  // Trains trial t (its folder is TrialDir(exp_dir, t.id)); a failure is an
+  // outcome with ok = false and the reason.
+  virtual TrialOutcome RunCandidate(const Trial& t) = 0;
+  // Runs the probe request written in `dir` (probe.yaml -> probe_result.yaml);
+  // returns "" or why it failed.
+  virtual std::string RunProbe(const std::string& dir) = 0;
+};
+
+// Child processes of this machine, opt.jobs at a time (0 = one per core).
+std::unique_ptr<StageExecutor> MakeLocalStageExecutor(const RunOptions& opt);
 
 // Experiment name of the candidate trials in the store.
 std::string SearchCandidatesName(const Experiment& exp);
@@ -43,7 +65,8 @@ struct SearchStageSummary {
 // Runs every unfinished search job of `exp` in the folder opt.exp_dir
 // (results in <exp_dir>/<job.dir>: search.journal, search.csv, result.yaml),
 // `opt.jobs` child processes at a time. Prints one line per search step.
-SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt);
+// `exec` = nullptr: the local pool.
+SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt, StageExecutor* exec = nullptr);
 
 // The job's result from its folder, if it finished.
 SearchJobResult ReadSearchJobResult(const std::string& job_dir);
@@ -69,7 +92,7 @@ std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::s
 
 // Runs every (probe, dropout rate) of exp.probes (per-dimension importances),
 // `opt.jobs` at a time; finished ones are kept. Returns how many failed.
-int RunProbeStage(const Experiment& exp, const RunOptions& opt);
+int RunProbeStage(const Experiment& exp, const RunOptions& opt, StageExecutor* exec = nullptr);
 
 // Where the result of one (probe, dropout rate) lives (it may not exist yet),
 // and the reader of such a file.
