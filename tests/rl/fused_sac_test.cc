@@ -3,7 +3,7 @@
 // moments, temperature and statistics; the acting path equals the LibTorch
 // forward; same seed -> bit-identical runs; checkpoints of either backend
 // load in either.
-#include "common/backend_io.h"
+#include "common/backend_util.h"
 #include "obspace/rl/fused_sac.h"
 
 #include <gtest/gtest.h>
@@ -49,16 +49,7 @@ SacConfig Config(const Case& c) {
   return cfg;
 }
 
-Batch RandomBatch(Rng& rng, int b, int obs, int act) {
-  Batch batch;
-  batch.Resize(b, obs, act);
-  for (float& v : batch.obs) v = static_cast<float>(rng.Normal());
-  for (float& v : batch.next_obs) v = static_cast<float>(rng.Normal());
-  for (float& v : batch.actions) v = static_cast<float>(rng.Uniform(-1.0, 1.0));
-  for (float& v : batch.rewards) v = static_cast<float>(rng.Normal());
-  for (float& v : batch.terminated) v = rng.Uniform01() < 0.1 ? 1.0f : 0.0f;
-  return batch;
-}
+using testing_util::RandomBatch;
 
 UpdateNoise RandomNoise(Rng& rng, int b, int obs, int act, double dropout) {
   UpdateNoise n;

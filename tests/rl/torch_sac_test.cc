@@ -1,7 +1,7 @@
 // TorchSac: the fast single-observation acting path against LibTorch's own
 // forward, dropout train/eval behaviour, the update's bookkeeping (finite
 // losses, Polyak targets, requires_grad) and Save/Load.
-#include "common/backend_io.h"
+#include "common/backend_util.h"
 #include "obspace/rl/torch_sac.h"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -41,16 +41,7 @@ torch::Tensor AsRow(const std::vector<float>& v) {
 }
 
 // A random minibatch with some terminations.
-Batch RandomBatch(Rng& rng, int b = 64) {
-  Batch batch;
-  batch.Resize(b, kObsDim, kActDim);
-  for (float& v : batch.obs) v = static_cast<float>(rng.Normal());
-  for (float& v : batch.next_obs) v = static_cast<float>(rng.Normal());
-  for (float& v : batch.actions) v = static_cast<float>(rng.Uniform(-1.0, 1.0));
-  for (float& v : batch.rewards) v = static_cast<float>(rng.Normal());
-  for (float& v : batch.terminated) v = rng.Uniform01() < 0.1 ? 1.0f : 0.0f;
-  return batch;
-}
+Batch RandomBatch(Rng& rng, int b = 64) { return testing_util::RandomBatch(rng, b, kObsDim, kActDim); }
 
 std::vector<torch::Tensor> Clone(const std::vector<torch::Tensor>& ps) {
   std::vector<torch::Tensor> out;

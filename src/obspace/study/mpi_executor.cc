@@ -48,6 +48,22 @@ void SendString(const std::string& s, int dest, int tag) {
   MPI_Send(s.data(), static_cast<int>(s.size()), MPI_CHAR, dest, tag, MPI_COMM_WORLD);
 }
 
+// A worker's side of a kTagWork message "<id>\n<config yaml>": trains it
+// in-process; exceptions become a failed outcome.
+TrialOutcome RunWork(const RunOptions& opt, const std::string& msg) {
+  const size_t nl = msg.find('\n');
+  const std::string id = msg.substr(0, nl);
+  TrialOutcome o;
+  try {
+    o = RunTrial(id, FromYaml(msg.substr(nl + 1)), TrialDir(opt.exp_dir, id));
+  } catch (const std::exception& e) {
+    o.id = id;
+    o.ok = false;
+    o.message = e.what();
+  }
+  return o;
+}
+
 RunSummary Scheduler(const Experiment& exp, const RunOptions& opt, int size) {
   std::filesystem::create_directories(opt.exp_dir);
   auto store = ResultStore::Open(StorePath(opt.exp_dir));
@@ -112,17 +128,7 @@ void Worker(const RunOptions& opt) {
     MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
     const std::string msg = RecvString(0, st.MPI_TAG, nullptr);
     if (st.MPI_TAG == kTagStop) return;
-    const size_t nl = msg.find('\n');
-    const std::string id = msg.substr(0, nl);
-    TrialOutcome o;
-    try {
-      o = RunTrial(id, FromYaml(msg.substr(nl + 1)), TrialDir(opt.exp_dir, id));
-    } catch (const std::exception& e) {
-      o.id = id;
-      o.ok = false;
-      o.message = e.what();
-    }
-    SendString(SerializeOutcome(o), 0, kTagResult);
+    SendString(SerializeOutcome(RunWork(opt, msg)), 0, kTagResult);
   }
 }
 
@@ -245,17 +251,7 @@ void StageWorker(const RunOptions& opt) {
                  kTagProbeDone);
       continue;
     }
-    const size_t nl = msg.find('\n');
-    const std::string id = msg.substr(0, nl);
-    TrialOutcome o;
-    try {
-      o = RunTrial(id, FromYaml(msg.substr(nl + 1)), TrialDir(opt.exp_dir, id));
-    } catch (const std::exception& e) {
-      o.id = id;
-      o.ok = false;
-      o.message = e.what();
-    }
-    SendString(SerializeOutcome(o), 0, kTagResult);
+    SendString(SerializeOutcome(RunWork(opt, msg)), 0, kTagResult);
   }
 }
 

@@ -1,0 +1,47 @@
+// Test helpers for SAC backends: random minibatches and checkpoint round
+// trips through an in-memory archive.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <sstream>
+#include <string>
+
+#include "obspace/rl/backend.h"
+#include "obspace/rl/replay_buffer.h"
+#include "obspace/util/rng.h"
+
+namespace obspace::testing_util {
+
+// A random minibatch of b rows with about 10% terminations.
+inline Batch RandomBatch(Rng& rng, int b, int obs, int act) {
+  Batch batch;
+  batch.Resize(b, obs, act);
+  for (float& v : batch.obs) v = static_cast<float>(rng.Normal());
+  for (float& v : batch.next_obs) v = static_cast<float>(rng.Normal());
+  for (float& v : batch.actions) v = static_cast<float>(rng.Uniform(-1.0, 1.0));
+  for (float& v : batch.rewards) v = static_cast<float>(rng.Normal());
+  for (float& v : batch.terminated) v = rng.Uniform01() < 0.1 ? 1.0f : 0.0f;
+  return batch;
+}
+
+inline std::string SaveToString(const SacBackend& b) {
+  torch::serialize::OutputArchive ar;
+  b.Save(ar);
+  std::ostringstream out;
+  ar.save_to(out);
+  return out.str();
+}
+
+inline void LoadFromString(SacBackend& b, const std::string& bytes, bool actor_only = false) {
+  std::istringstream in(bytes);
+  torch::serialize::InputArchive ar;
+  ar.load_from(in);
+  if (actor_only) {
+    b.LoadActor(ar);
+  } else {
+    b.Load(ar);
+  }
+}
+
+}  // namespace obspace::testing_util
