@@ -190,6 +190,41 @@ TEST_F(ReportTest, WritesEveryFigureAndTableSelfContained) {
   EXPECT_EQ(Count(csv, "\naggregate,"), kSpaces.size());
 }
 
+TEST_F(ReportTest, PanelsTablesAndPicturesJoinTheReport) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  ReportOptions opt;
+  opt.bootstrap_samples = 50;
+  opt.panels = {{"(a) two spaces", {kSpaces[0], kSpaces[1]}}, {"none here", {"no-such-space"}}};
+  opt.tables = {{"Table 3 <x>", "counts | per group", {"seed", "C_1"}, {{"all", "2"}, {"0", "x"}}}};
+  // A picture made elsewhere: reuse one of the report's own SVGs.
+  WriteReport(SyntheticRuns(), dir_ + "/first", ReportOptions{});
+  const std::string svg = dir_ + "/first/curves_" + kTasks[0] + ".svg";
+  opt.images = {{"Figure 3 heat", "caption & more", svg, ""}};
+  const std::string html = ReadAll(WriteReport(SyntheticRuns(), dir_ + "/out", opt));
+  // One panel figure per task (the panel with no matching space is skipped).
+  for (const std::string& task : kTasks) {
+    EXPECT_TRUE(fs::exists(dir_ + "/out/curves_" + task + "__a__two_spaces.png")) << task;
+    EXPECT_FALSE(fs::exists(dir_ + "/out/curves_" + task + "_none_here.png")) << task;
+  }
+  EXPECT_EQ(Count(html, "<svg"), 2 * kTasks.size() + 1);
+  EXPECT_NE(html.find("<h2>Table 3 &lt;x&gt;</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<td>x</td>"), std::string::npos);
+  EXPECT_NE(html.find("<h2>Figure 3 heat</h2>"), std::string::npos);
+  EXPECT_NE(html.find("caption &amp; more"), std::string::npos);
+  const std::string md = ReadAll(dir_ + "/out/table.md");
+  EXPECT_NE(md.find("## Table 3 &lt;x>"), std::string::npos);
+  EXPECT_NE(md.find("counts \\| per group"), std::string::npos);
+  EXPECT_NE(md.find("| all | 2 |"), std::string::npos);
+  // A row that does not match its header is refused.
+  opt.tables[0].rows.push_back({"only one"});
+  EXPECT_THROW(WriteReport(SyntheticRuns(), dir_ + "/bad", opt), std::invalid_argument);
+  // Tables alone (no runs) make a report; nothing at all does not.
+  ReportOptions only;
+  only.tables = {{"t", "", {"a"}, {{"1"}}}};
+  EXPECT_NO_THROW(WriteReport({}, dir_ + "/only", only));
+  EXPECT_THROW(WriteReport({}, dir_ + "/none", ReportOptions{}), std::invalid_argument);
+}
+
 TEST_F(ReportTest, SameSeedSameTables) {
   if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
   Write("a");
