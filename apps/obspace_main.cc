@@ -801,6 +801,23 @@ int main(int argc, char** argv) {
       if (se_seeds < 1) throw std::invalid_argument(fmt::format("--seeds={} must be >= 1", se_seeds));
       if (se_jobs < 0) throw std::invalid_argument(fmt::format("--jobs={} must be >= 1", se_jobs));
       obspace::ParseScoreMetric(se_metric);
+      if (se_grouping != "semantic" && se_grouping != "random") {
+        throw std::invalid_argument("--grouping '" + se_grouping + "' must be semantic or random");
+      }
+      if (!(se_dropout >= 0 && se_dropout < 1)) {
+        throw std::invalid_argument(fmt::format("--dropout={} must be in [0, 1)", se_dropout));
+      }
+      for (const auto& [flag, text] : {std::pair{"--steps", se_steps}, std::pair{"--probe-steps", se_probe_steps}}) {
+        obspace::TrainConfig probe;
+        try {
+          obspace::SetConfigValue(probe, "total_steps", text);
+        } catch (const std::invalid_argument&) {
+          throw std::invalid_argument(fmt::format("{}='{}' must be a whole number of steps, e.g. 30000 or 3e4", flag, text));
+        }
+        if (probe.total_steps < (std::string(flag) == "--steps" ? 1 : 0)) {
+          throw std::invalid_argument(fmt::format("{}='{}' must be a whole number of steps, e.g. 30000 or 3e4", flag, text));
+        }
+      }
       std::vector<uint64_t> seeds;
       if (se_seeds > 1) {
         for (int i = 0; i < se_seeds; ++i) seeds.push_back(static_cast<uint64_t>(i));

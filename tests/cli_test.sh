@@ -47,5 +47,12 @@ printf 'space:\n  preset: rs\n  add: [z, {name: noise, dim: 3}]\n  history: 2\n'
 check space-yaml 0 'noise +0 +16 +3' -- "$BIN" space --task hopper --space-file "$tmp/space.yaml"
 printf 'space:\n  preset: rs\n  colour: blue\n' > "$tmp/bad.yaml"
 check space-yaml-bad-key 1 "unknown key 'colour'" -- "$BIN" space --task hopper --space-file "$tmp/bad.yaml"
+# obspace search: flag errors name the flag and the value.
+check search-bad-metric 1 "score metric 'best'.*all, half, test" -- "$BIN" search --metric best --out "$tmp/s"
+check search-bad-grouping 1 "grouping 'odd' must be semantic or random" -- "$BIN" search --grouping odd --out "$tmp/s"
+check search-bad-dropout 1 "dropout=1.5" -- "$BIN" search --dropout 1.5 --out "$tmp/s"
+check search-bad-steps 1 "steps='abc'" -- "$BIN" search --steps abc --out "$tmp/s"
+check search-bad-seeds 1 "seeds=0" -- "$BIN" search --seeds 0 --out "$tmp/s"
+one_line_error search-bad-steps "$BIN" search --steps abc --out "$tmp/s"
 rm -rf "$tmp"
 exit $fail
