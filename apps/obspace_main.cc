@@ -567,8 +567,9 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
 // Table 3 over the seeds.
 int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
-              const std::string& grouping, bool prune, double dropout, const std::string& probe_steps,
-              const obspace::ProbeOptions& popt, int jobs, std::string out) {
+              std::string grouping, bool prune, double dropout, const std::string& probe_steps,
+              const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out) {
+  if (!groups.empty()) grouping = "custom";
   const std::string name = obspace::FindTask(task).spec.name;
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "search-" + name;
@@ -590,7 +591,22 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     << YAML::Key << "grouping" << YAML::Value << grouping << YAML::Key << "prune" << YAML::Value << prune << YAML::Key
     << "dropout" << YAML::Value << fmt::format("{}", dropout) << YAML::Key << "threshold" << YAML::Value
     << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
-    << "probe_episodes" << YAML::Value << popt.episodes << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+    << "probe_episodes" << YAML::Value << popt.episodes;
+  if (!groups.empty()) {
+    e << YAML::Key << "groups" << YAML::Value << YAML::BeginMap;
+    for (const std::string& g : groups) {
+      const size_t eq = g.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
+        throw std::invalid_argument("--group '" + g + "' must be NAME=channel[,channel...], e.g. vel=c1_dot,z");
+      }
+      std::vector<std::string> chans;
+      std::stringstream ss(g.substr(eq + 1));
+      for (std::string c; std::getline(ss, c, ',');) chans.push_back(c);
+      e << YAML::Key << g.substr(0, eq) << YAML::Value << YAML::Flow << chans;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap << YAML::EndMap << YAML::EndMap;
   const obspace::Experiment exp = obspace::ParseExperiment(std::string(e.c_str()) + "\n", "search");
   if (out.empty()) {
     out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}-s{}", name, metric, grouping, seeds[0])
@@ -750,6 +766,8 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--steps", se_steps, "K: training steps per candidate (paper: 200k, 30k for IDP)")->capture_default_str();
   search_cmd->add_option("--metric", se_metric, "Score: all, half, test")->capture_default_str();
   search_cmd->add_option("--grouping", se_grouping, "Candidate groups: semantic or random")->capture_default_str();
+  std::vector<std::string> se_groups;
+  search_cmd->add_option("--group", se_groups, "Custom candidate group NAME=ch1,ch2 (repeatable; replaces --grouping)");
   search_cmd->add_option("--dropout", se_dropout, "Dropout of Algorithm 2's policy")->capture_default_str();
   search_cmd->add_option("--threshold", se_opt.threshold, "Importance threshold of Algorithm 2")->capture_default_str();
   search_cmd->add_option("--probe-steps", se_probe_steps, "Training steps of Algorithm 2's policy (0 = K)")->capture_default_str();
@@ -801,7 +819,7 @@ int main(int argc, char** argv) {
       if (se_seeds < 1) throw std::invalid_argument(fmt::format("--seeds={} must be >= 1", se_seeds));
       if (se_jobs < 0) throw std::invalid_argument(fmt::format("--jobs={} must be >= 1", se_jobs));
       obspace::ParseScoreMetric(se_metric);
-      if (se_grouping != "semantic" && se_grouping != "random") {
+      if (se_grouping != "semantic" && se_grouping != "random" && se_groups.empty()) {
         throw std::invalid_argument("--grouping '" + se_grouping + "' must be semantic or random");
       }
       if (!(se_dropout >= 0 && se_dropout < 1)) {
@@ -825,7 +843,7 @@ int main(int argc, char** argv) {
         seeds.push_back(se_seed);
       }
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
-                       se_probe_steps, se_opt, se_jobs, se_out);
+                       se_probe_steps, se_opt, se_groups, se_jobs, se_out);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {

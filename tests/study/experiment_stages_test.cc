@@ -132,6 +132,23 @@ TEST(ExperimentStagesTest, BadSearchInputNamesTheValue) {
   EXPECT_NE(ErrorOf(head).find("'spaces' must be a non-empty list"), std::string::npos);
 }
 
+TEST(ExperimentStagesTest, CustomGroupsReplaceTheSemanticOnes) {
+  const Experiment e = ParseExperiment(
+      "tasks: [hopper]\nsearches: {c: {steps: 100, groups: {vel: [c1_dot, z], feet: contact}}}\nspaces: [rs]\n", "t");
+  ASSERT_EQ(e.searches.size(), 1u);
+  const SearchVariant& v = e.searches[0];
+  EXPECT_EQ(v.grouping, "custom");
+  ASSERT_EQ(v.groups.size(), 2u);
+  EXPECT_EQ(v.groups[0].first, "vel");
+  EXPECT_EQ(v.groups[0].second, (std::vector<std::string>{"c1_dot", "z"}));
+  EXPECT_EQ(v.groups[1].second, (std::vector<std::string>{"contact"}));
+  EXPECT_NE(ErrorOf("tasks: [hopper]\nsearches: {c: {groups: {v: [nochan]}}}\nspaces: [rs]\n").find("'nochan'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("tasks: [hopper]\nsearches: {c: {grouping: random, groups: {v: [z]}}}\nspaces: [rs]\n")
+                .find("grouping: custom"),
+            std::string::npos);
+}
+
 TEST(ExperimentStagesTest, ShippedPaperFilesParse) {
   for (const char* f : {"fig1", "fig2a", "fig2b", "fig3", "fig4", "fig5"}) {
     const std::string path = std::string(OBSPACE_SOURCE_DIR) + "/experiments/paper/" + f + ".yaml";

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "obspace/obs/channel.h"
 #include "obspace/obs/space.h"
 #include "obspace/search/search.h"
 #include "obspace/tasks/registry.h"
@@ -25,7 +26,7 @@ const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps"
                                      "threads", "set", "searches", "figures", "probes"};
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
-                                           "threshold", "probe_steps", "probe_episodes", "seeds"};
+                                           "threshold", "probe_steps", "probe_episodes", "seeds", "groups"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -215,8 +216,31 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
         if (n["metric"]) v.metric = Scalar(n["metric"]);
         ParseScoreMetric(v.metric);
         if (n["grouping"]) v.grouping = Scalar(n["grouping"]);
-        if (v.grouping != "semantic" && v.grouping != "random") {
-          bad(where + ".grouping='" + v.grouping + "' must be semantic or random");
+        if (n["groups"]) {
+          if (!n["groups"].IsMap() || n["groups"].size() == 0) {
+            bad(where + ".groups must be a map of group names to channel lists, e.g. {vel: [c1_dot, z]}");
+          }
+          if (n["grouping"] && v.grouping != "custom") bad(where + ": 'groups' needs grouping: custom (or no grouping)");
+          v.grouping = "custom";
+          for (const auto& g : n["groups"]) {
+            std::vector<std::string> chans;
+            const YAML::Node list = g.second;
+            if (list.IsSequence()) {
+              for (const auto& c : list) chans.push_back(Scalar(c));
+            } else {
+              chans.push_back(Scalar(list));
+            }
+            for (const std::string& c : chans) {
+              if (FindChannel(c) == nullptr) {
+                bad(where + ".groups." + Scalar(g.first) + ": unknown channel '" + c + "' (obspace channels lists them)");
+              }
+            }
+            if (chans.empty()) bad(where + ".groups." + Scalar(g.first) + " lists no channel");
+            v.groups.emplace_back(Scalar(g.first), chans);
+          }
+        }
+        if (v.grouping != "semantic" && v.grouping != "random" && !(v.grouping == "custom" && !v.groups.empty())) {
+          bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
         }
         if (n["start"]) v.start = SpaceText(n["start"]);
         if (n["prune"]) v.prune = n["prune"].as<bool>();

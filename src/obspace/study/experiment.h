@@ -26,7 +26,8 @@ struct SearchVariant {
   std::string name;
   std::map<std::string, int64_t> steps;  // K per task (after --scale); paper: 200k, 30k for IDP
   std::string metric = "all";            // all | half | test (the paper: all)
-  std::string grouping = "semantic";     // semantic | random
+  std::string grouping = "semantic";     // semantic | random | custom (given `groups`)
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // custom groups: name -> channels
   std::string start = "rs";              // start space (the paper: RS)
   bool prune = true;                     // Algorithm 2 after each acceptance
   double dropout = 0.1;                  // Algorithm 2's input dropout (0 = the "no dropout" ablation)
@@ -95,7 +96,8 @@ void ResolvePendingTrials(Experiment& exp, const std::vector<std::string>& selec
 //   set: {sac.learning_rate: 1e-3, ...}          (any train config key)
 //   searches: {default: {steps: 2e5 | {task: K, default: K}, metric: all,
 //              grouping: semantic, start: rs, prune: true, dropout: 0.1,
-//              threshold: 0.05, probe_steps: 0, probe_episodes: 10, seeds: 10}}
+//              threshold: 0.05, probe_steps: 0, probe_episodes: 10, seeds: 10,
+//              groups: {vel: [c1_dot, z], feet: [contact]}}}   (custom groups)
 //             and "search:<name>" in `spaces` trains the space each seed's
 //             search selected (the paper's Figures 4 and 5)
 //   figures: [{title: "(a) metric", spaces: [search:all, search:half]}]

@@ -427,6 +427,11 @@ ProbeResult ReadProbeResult(const std::string& path) {
 }
 
 std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed) {
+  if (v.grouping == "custom") {
+    std::vector<ChannelGroupSpec> out;
+    for (const auto& [name, chans] : v.groups) out.push_back({name, chans});
+    return out;
+  }
   const auto tm = TaskModel::Load(task);
   if (v.grouping == "random") return RandomGroups(tm->model(), &tm->rules(), ParseSpaceSpec(v.start), seed);
   return SemanticGroups(tm->model(), &tm->rules());
@@ -523,7 +528,7 @@ std::vector<SelectionCount> CountSelections(const Experiment& exp, const std::st
       if (job.variant == vi && std::find(tasks.begin(), tasks.end(), job.task) == tasks.end()) tasks.push_back(job.task);
     for (const std::string& task : tasks) {
       SelectionCount c{v.name, task, 0, {}};
-      if (v.grouping == "semantic") {
+      if (v.grouping != "random") {  // fixed names: semantic or custom
         for (const ChannelGroupSpec& g : VariantGroups(v, task, 0)) c.groups.emplace_back(g.name, 0);
       }
       for (const SearchJob& job : exp.search_jobs) {
