@@ -121,17 +121,6 @@ RunSummary Scheduler(const Experiment& exp, const RunOptions& opt, int size) {
   return sum;
 }
 
-void Worker(const RunOptions& opt) {
-  SendString("", 0, kTagReady);
-  for (;;) {
-    MPI_Status st;
-    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
-    const std::string msg = RecvString(0, st.MPI_TAG, nullptr);
-    if (st.MPI_TAG == kTagStop) return;
-    SendString(SerializeOutcome(RunWork(opt, msg)), 0, kTagResult);
-  }
-}
-
 // The search and probe stages over MPI. Rank 0 runs the stages in a thread;
 // their candidates and probes become requests that the main thread (the only
 // one calling MPI) hands to idle workers, which train in-process and answer.
@@ -238,13 +227,15 @@ void StageService(const RunOptions& opt, int size, const std::function<void(Stag
   if (error) std::rethrow_exception(error);
 }
 
-void StageWorker(const RunOptions& opt) {
+// A worker rank: serves rank 0's trials (and, in the stages, probes) until
+// `stop_tag` arrives (kTagStop after the grid, kTagStageDone after the stages).
+void Serve(const RunOptions& opt, int stop_tag) {
   SendString("", 0, kTagReady);
   for (;;) {
     MPI_Status st;
     MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
     const std::string msg = RecvString(0, st.MPI_TAG, nullptr);
-    if (st.MPI_TAG == kTagStageDone) return;
+    if (st.MPI_TAG == stop_tag) return;
     if (st.MPI_TAG == kTagProbe) {
       const int rc = RunProbeChild(msg);
       SendString(rc == 0 ? "" : fmt::format("probe exited with code {} on a worker (see its stderr)", rc), 0,
@@ -271,7 +262,7 @@ bool RunStagesMpi(const RunOptions& opt, const std::function<void(StageExecutor*
   if (rank == 0) {
     StageService(opt, size, stages);
   } else {
-    StageWorker(opt);
+    Serve(opt, kTagStageDone);
   }
   return rank == 0;
 }
@@ -298,7 +289,7 @@ RunSummary RunMpi(const Experiment& exp, const RunOptions& opt) {
   } else if (rank == 0) {
     sum = Scheduler(exp, opt, size);
   } else {
-    Worker(opt);
+    Serve(opt, kTagStop);
     sum.is_root = false;
   }
   MPI_Finalize();
