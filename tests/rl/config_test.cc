@@ -158,6 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
                     BadValue{"sac.gamma", "1.01"}, BadValue{"sac.buffer_size", "0"},
                     BadValue{"sac.train_freq", "0"}, BadValue{"sac.target_update_interval", "0"},
                     BadValue{"sac.init_temperature", "0"}, BadValue{"sac.log_std_min", "3"},
+                    BadValue{"sac.ent_coef", "0"}, BadValue{"sac.ent_coef", "-0.2"},
                     BadValue{"sac.backend", "jax"}, BadValue{"total_steps", "0"}, BadValue{"threads", "0"},
                     BadValue{"eval_episodes", "0"}, BadValue{"log_interval", "0"},
                     BadValue{"eval_freq", "-1"}, BadValue{"task", "nosuch"}),
@@ -211,6 +212,7 @@ TEST(Yaml, RoundTripsEveryField) {
   c.sac.hidden = {400, 300, 7};
   c.sac.init_temperature = 0.2;
   c.sac.target_entropy = -1.5;
+  c.sac.ent_coef = 0.2;
   c.sac.dropout = 0.01;
   c.sac.log_std_min = -5;
   c.sac.log_std_max = 1.25;
@@ -241,6 +243,7 @@ TEST(Yaml, RoundTripsEveryField) {
   EXPECT_EQ(d.sac.hidden, c.sac.hidden);
   EXPECT_EQ(d.sac.init_temperature, c.sac.init_temperature);
   EXPECT_EQ(d.sac.target_entropy, c.sac.target_entropy);
+  EXPECT_EQ(d.sac.ent_coef, c.sac.ent_coef);
   EXPECT_EQ(d.sac.dropout, c.sac.dropout);
   EXPECT_EQ(d.sac.log_std_min, c.sac.log_std_min);
   EXPECT_EQ(d.sac.log_std_max, c.sac.log_std_max);
@@ -249,6 +252,28 @@ TEST(Yaml, RoundTripsEveryField) {
   ASSERT_TRUE(n.IsMap()) << text;
   EXPECT_EQ(n["space"].as<std::string>(), c.space) << text;
   EXPECT_EQ(n["sac"]["tau"].as<double>(), c.sac.tau) << text;
+}
+
+TEST(SetConfigValue, EntCoefIsAutoOrAFixedNumber) {
+  TrainConfig c;
+  EXPECT_FALSE(c.sac.ent_coef.has_value());  // SB3's default: ent_coef="auto"
+  SetConfigValue(c, "sac.ent_coef", "0.2");
+  ASSERT_TRUE(c.sac.ent_coef.has_value());
+  EXPECT_EQ(*c.sac.ent_coef, 0.2);
+  EXPECT_TRUE(Contains(ToYaml(c), "ent_coef: 0.2")) << ToYaml(c);
+  SetConfigValue(c, "sac.ent_coef", "auto");
+  EXPECT_FALSE(c.sac.ent_coef.has_value());
+  const std::string msg = InvalidArgumentMessage([&] { SetConfigValue(c, "sac.ent_coef", "auto_0.1"); });
+  EXPECT_TRUE(Contains(msg, "sac.ent_coef='auto_0.1'")) << msg;
+  EXPECT_TRUE(Contains(msg, "auto or a number")) << msg;
+}
+
+TEST(Yaml, FieldsAddedLaterAreLeftOutAtTheirDefault) {
+  // Trial and probe ids hash ToYaml's text: a key added later must not
+  // appear at its default, or every stored trial would get a new id.
+  TrainConfig c;
+  EXPECT_FALSE(Contains(ToYaml(c), "ent_coef")) << ToYaml(c);
+  EXPECT_FALSE(FromYaml(ToYaml(c)).sac.ent_coef.has_value());
 }
 
 TEST(Yaml, DefaultsRoundTrip) {

@@ -10,6 +10,7 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -33,6 +34,7 @@ struct Case {
   // still match (the split of the tie's gradient is not observable here, as
   // identical twins give the same d/da for any split summing to one).
   bool tied_twins = false;
+  std::optional<double> ent_coef;  // fixed entropy coefficient (unset: learned)
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -45,6 +47,7 @@ SacConfig Config(const Case& c) {
   cfg.log_std_max = c.log_std_max;
   cfg.learning_rate = 1e-3;
   cfg.init_temperature = 0.5;
+  cfg.ent_coef = c.ent_coef;
   cfg.tau = 0.05;
   return cfg;
 }
@@ -156,7 +159,15 @@ TEST_P(FusedMatchesTorch, OneUpdate) {
   EXPECT_GT(MaxAbsDiff(before.actor, t.actor), 1e-4);
   EXPECT_GT(MaxAbsDiff(before.critic, t.critic), 1e-4);
   EXPECT_GT(MaxAbsDiff(before.critic_target, t.critic_target), 1e-6);
-  EXPECT_NE(before.log_alpha, t.log_alpha);
+  if (c.ent_coef) {
+    // A fixed coefficient is never moved, and is the one both updates used.
+    EXPECT_EQ(before.log_alpha, t.log_alpha);
+    EXPECT_EQ(before.log_alpha, f.log_alpha);
+    EXPECT_NEAR(st.alpha, *c.ent_coef, 1e-6);
+    EXPECT_EQ(st.alpha_loss, 0.0);
+  } else {
+    EXPECT_NE(before.log_alpha, t.log_alpha);
+  }
 }
 
 TEST_P(FusedMatchesTorch, SeveralUpdatesStayClose) {
@@ -200,7 +211,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"idp_64", 11, 1, {64, 64}}, Case{"idp_64_dropout", 11, 1, {64, 64}, 0.2},
                     Case{"three_layers", 7, 2, {32, 16, 8}, 0.1}, Case{"one_layer", 5, 2, {16}},
                     Case{"clamped_log_std", 11, 3, {64, 64}, 0.0, -0.02, 0.02},
-                    Case{"tied_twins", 11, 3, {64, 64}, 0.0, -20.0, 2.0, true}),
+                    Case{"tied_twins", 11, 3, {64, 64}, 0.0, -20.0, 2.0, true},
+                    Case{"fixed_ent_coef", 11, 3, {64, 64}, 0.0, -20.0, 2.0, false, 0.2}),
     [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(FusedSac, ComparisonDetectsADifferentUpdate) {

@@ -163,3 +163,33 @@ TEST(ExperimentStagesTest, ShippedPaperFilesParse) {
 
 }  // namespace
 }  // namespace obspace
+
+namespace obspace {
+namespace {
+
+TEST(ExperimentStagesTest, TrialIdsStayThoseOfEarlierVersions) {
+  // Committed results (results/) are found again by id: these ids were
+  // printed by `obspace run experiments/quick.yaml --dry-run` at commit
+  // 4bfff83, before sac.ent_coef existed. A config key added since must not
+  // change them.
+  const Experiment e = ParseExperiment(R"(
+tasks: [inverted_double_pendulum]
+spaces: [rs, gc, oai, ours]
+seeds: 3
+steps: 10000
+sac_preset: paper
+eval_freq: 1000
+eval_episodes: 5
+test_episodes: 5
+log_interval: 1000
+checkpoint_freq: 5000
+)",
+                                       "quick", 1.0);
+  ASSERT_EQ(e.trials.size(), 12u);
+  EXPECT_EQ(e.trials[0].id, "2f0aadaaea919dac");
+  EXPECT_EQ(e.trials[1].id, "5874c965bdc33ba1");
+  EXPECT_EQ(e.trials[3].id, "a958c2bc97029e3f");
+}
+
+}  // namespace
+}  // namespace obspace

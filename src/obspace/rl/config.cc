@@ -13,10 +13,14 @@ namespace obspace {
 namespace {
 
 // One settable field: its key, how to set it from text, how to print it.
+// Fields added after trial ids were first derived from ToYaml's text carry the
+// text of their default in `omit_at`: ToYaml leaves them out at that value, so
+// the ids of existing trials and probes (hashes of that text) stay valid.
 struct Field {
   const char* key;
   std::function<void(TrainConfig&, const std::string&)> set;
   std::function<std::string(const TrainConfig&)> get;
+  const char* omit_at = nullptr;
 };
 
 double ParseDouble(const std::string& key, const std::string& v) {
@@ -105,6 +109,19 @@ const std::vector<Field>& Fields() {
             [](const TrainConfig& c) { return IntList(c.sac.hidden); }},
       DBL_FIELD("sac.init_temperature", sac.init_temperature),
       DBL_FIELD("sac.target_entropy", sac.target_entropy),
+      Field{"sac.ent_coef",
+            [](TrainConfig& c, const std::string& v) {
+              if (v == "auto") {
+                c.sac.ent_coef.reset();
+              } else {
+                try {
+                  c.sac.ent_coef = ParseDouble("sac.ent_coef", v);
+                } catch (const std::invalid_argument&) {
+                  throw std::invalid_argument(fmt::format("sac.ent_coef='{}' must be auto or a number > 0", v));
+                }
+              }
+            },
+            [](const TrainConfig& c) { return c.sac.ent_coef ? Num(*c.sac.ent_coef) : std::string("auto"); }, "auto"},
       DBL_FIELD("sac.dropout", sac.dropout),
       DBL_FIELD("sac.log_std_min", sac.log_std_min),
       DBL_FIELD("sac.log_std_max", sac.log_std_max),
@@ -208,6 +225,7 @@ void Validate(const TrainConfig& c, bool check_task) {
   for (int h : s.hidden)
     if (h < 1 || h > 65536) bad("sac.hidden", IntList(s.hidden), "layer sizes must be in [1, 65536]");
   if (!(s.init_temperature > 0)) bad("sac.init_temperature", Num(s.init_temperature), "must be > 0");
+  if (s.ent_coef && !(*s.ent_coef > 0)) bad("sac.ent_coef", Num(*s.ent_coef), "must be auto or a number > 0");
   if (!(s.dropout >= 0 && s.dropout < 1)) bad("sac.dropout", Num(s.dropout), "must be in [0, 1)");
   if (!(s.log_std_min < s.log_std_max)) bad("sac.log_std_min", Num(s.log_std_min), "must be < sac.log_std_max");
 }
@@ -216,6 +234,7 @@ std::string ToYaml(const TrainConfig& cfg) {
   std::string out;
   std::string section;
   for (const Field& f : Fields()) {
+    if (f.omit_at != nullptr && f.get(cfg) == f.omit_at) continue;
     std::string key = f.key;
     const size_t dot = key.find('.');
     if (dot != std::string::npos) {

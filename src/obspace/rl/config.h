@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,7 @@ struct SacConfig {
   int target_update_interval = 1;       // updates between Polyak steps (SB3)
   std::vector<int> hidden = {256, 256};  // hidden layers of actor and each critic (SB3 [256, 256])
   double init_temperature = 1.0;        // initial entropy coefficient alpha (SB3 "auto" = 1.0)
+  std::optional<double> ent_coef;       // fixed entropy coefficient alpha (SB3 ent_coef=0.2); unset = "auto": learned
   double target_entropy = 0.0;          // entropy target; 0 = auto: -dim(A) (SB3)
   double dropout = 0.0;                 // dropout rate on the actor's input layer, train mode only
   double log_std_min = -20.0;           // clamp of the actor's log std (SB3)

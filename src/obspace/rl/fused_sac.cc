@@ -738,10 +738,11 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
   AdamLoop(actor_.data(), actor_g_.data(), actor_opt_.m.data(), actor_opt_.v.data(), actor_size_,
            MakeAdamCoeffs(actor_opt_.step, cfg_.learning_rate));
 
-  // 4. Temperature: loss -mean(log_alpha (logp + target_entropy)).
-  const double mean_lt = lsum / B + target_entropy_;
-  st.alpha_loss = -static_cast<double>(log_alpha_) * mean_lt;
-  {
+  // 4. Temperature: loss -mean(log_alpha (logp + target_entropy)); a fixed
+  // entropy coefficient (sac.ent_coef) skips it.
+  if (!cfg_.ent_coef) {
+    const double mean_lt = lsum / B + target_entropy_;
+    st.alpha_loss = -static_cast<double>(log_alpha_) * mean_lt;
     const float g = static_cast<float>(-mean_lt);
     ++la_step_;
     float p[1] = {log_alpha_};

@@ -119,7 +119,9 @@ TorchSac::TorchSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed
     for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
   }
   SetRequiresGrad(*critic_target_, false);
-  log_alpha_ = torch::full({1}, std::log(cfg.init_temperature)).set_requires_grad(true);
+  // A fixed entropy coefficient (sac.ent_coef) is never updated.
+  log_alpha_ = torch::full({1}, std::log(cfg.ent_coef ? *cfg.ent_coef : cfg.init_temperature))
+                   .set_requires_grad(!cfg.ent_coef);
   const auto opt = torch::optim::AdamOptions(cfg.learning_rate);
   actor_opt_ = std::make_unique<torch::optim::Adam>(Params(*actor_), opt);
   critic_opt_ = std::make_unique<torch::optim::Adam>(Params(*critic_), opt);
@@ -257,11 +259,15 @@ UpdateStats TorchSac::UpdateCore(const Batch& batch, const torch::Tensor& mask_n
   actor_opt_->step();
   SetRequiresGrad(*critic_, true);
 
-  // 4. Temperature: move log alpha so the policy entropy tracks the target.
-  auto alpha_loss = -(log_alpha_ * (logp.detach() + target_entropy_)).mean();
-  alpha_opt_->zero_grad();
-  alpha_loss.backward();
-  alpha_opt_->step();
+  // 4. Temperature: move log alpha so the policy entropy tracks the target
+  // (skipped for a fixed entropy coefficient, sac.ent_coef).
+  if (!cfg_.ent_coef) {
+    auto alpha_loss = -(log_alpha_ * (logp.detach() + target_entropy_)).mean();
+    alpha_opt_->zero_grad();
+    alpha_loss.backward();
+    alpha_opt_->step();
+    st.alpha_loss = alpha_loss.item<float>();
+  }
 
   // 5. Polyak averaging of the target critics.
   ++num_updates_;
@@ -273,7 +279,6 @@ UpdateStats TorchSac::UpdateCore(const Batch& batch, const torch::Tensor& mask_n
   }
   st.critic_loss = critic_loss.item<float>();
   st.actor_loss = actor_loss.item<float>();
-  st.alpha_loss = alpha_loss.item<float>();
   st.q_mean = q1.mean().item<float>();
   st.entropy = -logp.mean().item<float>();
   return st;
