@@ -14,7 +14,7 @@ PACKAGES=(
   libtorch-dev                          # LibTorch (CPU) for the SAC learner
   libopenblas-dev libopenblas0          # fast BLAS (the reference BLAS is 15-30x slower)
   libgoogle-perftools-dev               # tcmalloc
-  libyaml-cpp-dev libcli11-dev libsqlite3-dev libspdlog-dev libfmt-dev
+  libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin            # cluster execution (mpirun / srun)
   gnuplot-nox                           # report figures (PNG + SVG)
