@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -29,7 +30,9 @@
 #include "obspace/study/experiment.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
+#include "obspace/util/files.h"
 #include "obspace/util/process.h"
+#include "obspace/util/yaml.h"
 #include "obspace/search/probe.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/search/search.h"
@@ -156,18 +159,30 @@ int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollou
   return 0;
 }
 
-int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
-             std::string run_dir, bool resume) {
-  obspace::KeyValues kvs;
-  if (!config_file.empty()) {
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(config_file);
-    } catch (const std::exception& e) {
-      throw std::invalid_argument("cannot read config '" + config_file + "': " + e.what());
-    }
-    kvs = obspace::FlattenYaml(root);
+// The key=value pairs of a YAML config file (refusing duplicate keys).
+obspace::KeyValues ReadConfigFile(const std::string& config_file) {
+  return obspace::FlattenYaml(obspace::LoadYamlFile(config_file, "config"));
+}
+
+// Keys whose values differ between two configs, as "key: old -> new".
+std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspace::TrainConfig& b) {
+  std::map<std::string, std::string> va, vb;
+  for (const auto& [k, v] : obspace::FlattenYaml(YAML::Load(obspace::ToYaml(a)))) va[k] = v;
+  for (const auto& [k, v] : obspace::FlattenYaml(YAML::Load(obspace::ToYaml(b)))) vb[k] = v;
+  for (const auto& [k, v] : vb) va.emplace(k, "(default)");
+  std::vector<std::string> out;
+  for (const auto& [k, v] : va) {
+    const auto it = vb.find(k);
+    const std::string w = it == vb.end() ? "(default)" : it->second;
+    if (v != w) out.push_back(fmt::format("{}: {} -> {}", k, v, w));
   }
+  return out;
+}
+
+int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
+             std::string run_dir, bool resume, bool wait) {
+  obspace::KeyValues kvs;
+  if (!config_file.empty()) kvs = ReadConfigFile(config_file);
   kvs.insert(kvs.end(), flags.begin(), flags.end());
   for (const std::string& s : sets) {
     const size_t eq = s.find('=');
@@ -189,6 +204,54 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
     throw std::invalid_argument("run folder '" + run_dir + "' already has a checkpoint; pass --resume to continue it "
                                 "or --run to choose another folder");
   }
+  // Resume continues the run described by its checkpoint: what the command
+  // line leaves out comes from there; anything it changes is refused, except
+  // a longer total_steps, which extends the run.
+  bool set_aside = false;
+  if (resume && std::filesystem::exists(ckpt)) {
+    obspace::TrainConfig saved;
+    bool known = true;
+    try {
+      saved = obspace::ReadCheckpointConfig(ckpt);
+    } catch (const obspace::UnreadableCheckpoint&) {
+      // Torn: the run restarts from step 0, still as the run folder's
+      // config.yaml describes it.
+      set_aside = true;
+      const std::string text = obspace::ReadTextFile(run_dir + "/config.yaml");
+      known = !text.empty();
+      if (known) saved = obspace::FromYaml(text);
+    }
+    if (known) {
+      obspace::KeyValues given = obspace::FlattenYaml(YAML::Load(obspace::ToYaml(saved)));
+      given.insert(given.end(), kvs.begin(), kvs.end());
+      obspace::TrainConfig wanted = obspace::ResolveTrainConfig(given, /*check_task=*/false);
+      obspace::Validate(wanted);
+      obspace::TrainConfig same_length = wanted;
+      same_length.total_steps = saved.total_steps;
+      const std::vector<std::string> changed = ChangedKeys(saved, same_length);
+      if (!changed.empty()) {
+        throw std::invalid_argument(fmt::format(
+            "--resume of '{}' would change the run it continues ({}); only a longer --steps may be given, "
+            "or use --run for a new folder", run_dir, fmt::join(changed, "; ")));
+      }
+      if (wanted.total_steps < saved.total_steps) {
+        throw std::invalid_argument(fmt::format("--resume of '{}': --steps={} is shorter than the run's {}; "
+                                                "only a longer --steps extends a run",
+                                                run_dir, wanted.total_steps, saved.total_steps));
+      }
+      if (wanted.total_steps > saved.total_steps) {
+        fmt::print(stderr, "obspace: extending {} from {} to {} steps\n", run_dir, saved.total_steps,
+                   wanted.total_steps);
+      }
+      cfg = wanted;
+    }
+  }
+  const obspace::FolderLock lock(run_dir, wait);
+  if (set_aside) {
+    const std::string aside = obspace::SetAsideCheckpoint(ckpt);
+    fmt::print(stderr, "obspace: '{}' is not a readable checkpoint (torn or truncated?); moved it to {} and "
+               "starting {} from step 0\n", ckpt, aside, run_dir);
+  }
   const obspace::RuntimeInfo rt = obspace::ConfigureRuntime(cfg.threads);
   spdlog::info("BLAS: {}; allocator: {}; threads: {}", rt.blas, rt.allocator, rt.torch_threads);
   obspace::SacLearner learner(cfg, run_dir);
@@ -198,15 +261,17 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
   }
   learner.Learn();
   const obspace::Scores s = learner.ComputeScores();
-  std::ofstream(run_dir + "/scores.yaml") << fmt::format(
-      "steps: {}\nepisodes: {}\nall: {:.6g}\nhalf: {:.6g}\ntest: {:.6g}\n", learner.steps_done(), s.episodes, s.all,
-      s.half, s.test);
+  obspace::WriteFileAtomic(run_dir + "/scores.yaml",
+                           fmt::format("steps: {}\nepisodes: {}\nall: {:.6g}\nhalf: {:.6g}\ntest: {:.6g}\n",
+                                       learner.steps_done(), s.episodes, s.all, s.half, s.test));
   {
     torch::serialize::OutputArchive ar, be;
     learner.backend().Save(be);
     ar.write("backend", be);
     ar.write("config", c10::IValue(obspace::ToYaml(cfg)));
-    ar.save_to(run_dir + "/policy.pt");
+    std::ostringstream bytes;  // in memory: LibTorch's file writer aborts on a failed write
+    ar.save_to(bytes);
+    obspace::WriteFileAtomic(run_dir + "/policy.pt", std::move(bytes).str());
   }
   fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner.steps_done(),
              s.episodes, s.all, s.half, s.test);
@@ -261,18 +326,38 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
 
 std::string SelfExe() { return obspace::SelfExecutable(); }
 
+// --history N of rollout and space: 0 (as in the space) up to kMaxHistory.
+void CheckHistoryFlag(int history) {
+  if (history < 0 || history > obspace::kMaxHistory) {
+    throw std::invalid_argument(
+        fmt::format("--history={} must be in 0..{} (0 = as in the space)", history, obspace::kMaxHistory));
+  }
+}
+
+// An option given with an empty value (--steps "") is an error, not the default.
+void RejectEmptyValues(const CLI::App& cmd) {
+  for (const CLI::Option* o : cmd.get_options()) {
+    if (o->count() == 0 || o->get_type_size() == 0) continue;  // not given, or a flag
+    for (const std::string& v : o->results()) {
+      if (v.empty()) throw std::invalid_argument(fmt::format("{}='' needs a value", o->get_name()));
+    }
+  }
+}
+
 // Name of the experiment recorded in an experiment folder by `obspace run`.
 std::string ExperimentNameOf(const std::string& exp_dir) {
   const std::string path = exp_dir + "/run.yaml";
   if (!std::filesystem::exists(path)) {
     throw std::invalid_argument("'" + exp_dir + "' is not an experiment folder (no run.yaml; made by obspace run)");
   }
-  return YAML::LoadFile(path)["name"].as<std::string>();
+  const YAML::Node run = obspace::LoadYamlFile(path, "experiment folder record");
+  if (!run["name"]) throw std::invalid_argument("'" + path + "' has no 'name' (made by obspace run)");
+  return run["name"].as<std::string>();
 }
 
 std::string WriteExperimentReport(const std::string& exp_dir) {
   const std::string name = ExperimentNameOf(exp_dir);
-  auto store = obspace::ResultStore::Open(obspace::StorePath(exp_dir));
+  auto store = obspace::ResultStore::Open(obspace::StorePath(exp_dir), obspace::ResultStore::Mode::kExisting);
   std::vector<obspace::RunCurve> runs;
   for (const obspace::TrialRow& row : store->Trials(name)) {
     if (row.status != obspace::TrialStatus::kDone) continue;
@@ -382,7 +467,8 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
   return obspace::WriteReport(runs, exp_dir + "/report", opt);
 }
 
-int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool dry_run, std::string out, bool no_report) {
+int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool dry_run, std::string out, bool no_report,
+           bool wait) {
   obspace::Experiment exp = obspace::LoadExperiment(file, scale);
   if (out.empty()) out = scale == 1.0 ? "runs/" + exp.name : fmt::format("runs/{}-scale{}", exp.name, scale);
   if (dry_run) {
@@ -404,15 +490,32 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
     }
     return 0;
   }
-  std::filesystem::create_directories(out);
-  std::ofstream(out + "/experiment.yaml") << exp.source_yaml;
-  std::ofstream(out + "/run.yaml") << fmt::format("name: {}\nscale: {}\nsource: {}\n", exp.name, scale, file);
+  const bool mpi = obspace::LaunchedUnderMpi();
+  // Rank 0 (or the local pool) is the folder's only writer.
+  std::unique_ptr<obspace::FolderLock> lock;
+  if (!mpi || obspace::MpiRankFromEnvironment() == 0) {
+    // Nothing is written before the folder is known to be this experiment's.
+    const std::string run_yaml = out + "/run.yaml";
+    if (std::filesystem::exists(run_yaml)) {
+      const YAML::Node prev = obspace::LoadYamlFile(run_yaml, "experiment folder record");
+      const std::string prev_name = prev["name"] ? prev["name"].as<std::string>() : "";
+      const double prev_scale = prev["scale"] ? prev["scale"].as<double>() : 1.0;
+      if (prev_name != exp.name || prev_scale != scale) {
+        throw std::invalid_argument(fmt::format(
+            "folder '{}' holds experiment '{}' (scale {}); '{}' is experiment '{}' (scale {}): "
+            "choose another --out, or rerun the file that made it",
+            out, prev_name, prev_scale, file, exp.name, scale));
+      }
+    }
+    lock = std::make_unique<obspace::FolderLock>(out, wait);
+    obspace::WriteFileAtomic(out + "/experiment.yaml", exp.source_yaml);
+    obspace::WriteFileAtomic(run_yaml, fmt::format("name: {}\nscale: {}\nsource: {}\n", exp.name, scale, file));
+  }
   obspace::RunOptions opt;
   opt.exp_dir = out;
   opt.jobs = jobs;
   opt.lockstep = lockstep;
   opt.self_exe = SelfExe();
-  const bool mpi = obspace::LaunchedUnderMpi();
   if (mpi && lockstep > 1) {
     fmt::print(stderr, "obspace: note: --lockstep={} applies to the local pool; MPI ranks train one trial each\n",
                lockstep);
@@ -511,7 +614,7 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   if (out.empty()) out = fmt::format("runs/probe-{}-{}-s{}", obspace::FindTask(base.task).spec.name, spec.ToString(), base.seed);
   for (char& c : out)
     if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
-  std::filesystem::create_directories(out);
+  const obspace::FolderLock lock(out);
   obspace::ConfigureRuntime(1);
   std::vector<obspace::ProbeResult> results;
   for (double d : rates) {
@@ -523,7 +626,7 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   std::vector<std::string> rows, cols;
   std::vector<std::vector<double>> values;
   for (double d : rates) cols.push_back(fmt::format("{}", d));
-  std::ofstream csv(out + "/importance.csv");
+  std::ostringstream csv;
   csv << "kind,name";
   for (const std::string& c : cols) csv << ",d=" << c;
   csv << "\n";
@@ -555,6 +658,7 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
       values.push_back(row);
     }
   }
+  obspace::WriteFileAtomic(out + "/importance.csv", csv.str());
   fmt::print("* = below the threshold {} (removed by Algorithm 2)\n", popt.threshold);
   for (size_t i = 0; i < results.size(); ++i) {
     std::string rem;
@@ -573,7 +677,8 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
 int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
-              const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out) {
+              const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
+              bool wait) {
   if (!groups.empty()) grouping = "custom";
   const std::string name = obspace::FindTask(task).spec.name;
   YAML::Emitter e;
@@ -617,8 +722,8 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}-s{}", name, metric, grouping, seeds[0])
                             : fmt::format("runs/search-{}-{}-{}", name, metric, grouping);
   }
-  std::filesystem::create_directories(out);
-  std::ofstream(out + "/search.yaml") << exp.source_yaml;
+  const obspace::FolderLock lock(out, wait);
+  obspace::WriteFileAtomic(out + "/search.yaml", exp.source_yaml);
   obspace::RunOptions opt;
   opt.exp_dir = out;
   opt.jobs = jobs;
@@ -637,7 +742,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     fmt::print("        record: {}/search.csv, {}/result.yaml\n", dir, dir);
   }
   const std::string table = obspace::RenderSelectionTable(exp, out);
-  std::ofstream(out + "/table3.md") << "# Table 3: groups selected by the search\n\n" << table;
+  obspace::WriteFileAtomic(out + "/table3.md", "# Table 3: groups selected by the search\n\n" + table);
   if (seeds.size() > 1) fmt::print("\n{}", table);
   fmt::print("{} search(es): {} done before, {} now, {} failed; {} candidates trained, {} reused, {} probes; table: {}/table3.md\n",
              sum.jobs, sum.already_done, sum.completed, sum.failed, sum.candidates_trained, sum.candidates_reused,
@@ -667,7 +772,7 @@ int main(int argc, char** argv) {
   int ro_history = 0;
   rollout->add_option("--space", ro_space, "Observation space: preset or channel list")->capture_default_str();
   rollout->add_option("--space-file", ro_space_file, "YAML file with a space (overrides --space)");
-  rollout->add_option("--history", ro_history, "History length N");
+  rollout->add_option("--history", ro_history, "History length N (0 = as in the space, at most 64)");
 
   auto* channels = app.add_subcommand("channels", "Print the channel table on a task, and the presets");
   std::string ch_task = "hopper";
@@ -699,6 +804,8 @@ int main(int argc, char** argv) {
   train->add_option("--set", tr_sets, "Override key=value, e.g. --set sac.learning_rate=1e-3 (repeatable)");
   train->add_option("--run", tr_run, "Run folder (default runs/<task>-<space>-s<seed>)");
   train->add_flag("--resume", tr_resume, "Continue the run folder's checkpoint");
+  bool tr_wait = false;
+  train->add_flag("--wait", tr_wait, "If another process uses the run folder, wait for it instead of failing");
 
   auto* play = app.add_subcommand("play", "Roll out a trained policy deterministically and print returns");
   std::string pl_run;
@@ -722,6 +829,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run_out, "Experiment folder (default runs/<name>[-scale<F>])");
   run_cmd->add_flag("--dry-run", run_dry, "List the trials and exit");
   run_cmd->add_flag("--no-report", run_no_report, "Do not write the report at the end");
+  bool run_wait = false;
+  run_cmd->add_flag("--wait", run_wait, "If another process uses the experiment folder, wait for it instead of failing");
 
   auto* trial_cmd = app.add_subcommand("trial", "Internal: run one trial of an experiment folder");
   std::string tc_dir;
@@ -785,6 +894,8 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
   search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
+  bool se_wait = false;
+  search_cmd->add_flag("--wait", se_wait, "If another process uses the search folder, wait for it instead of failing");
   int se_seeds = 1, se_jobs = 0;
   search_cmd->add_option("--seeds", se_seeds, "Search seeds 0..N-1 (side by side) and write Table 3")->capture_default_str();
   search_cmd->add_option("--jobs", se_jobs, "Parallel trainings (default: one per core)");
@@ -798,11 +909,12 @@ int main(int argc, char** argv) {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
     if (*rollout) {
-      if (ro_history < 0) throw std::invalid_argument(fmt::format("--history={} must be >= 1", ro_history));
+      CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);
     }
     if (*channels) return CmdChannels(ch_task);
     if (*train) {
+      RejectEmptyValues(*train);
       obspace::KeyValues flags;
       if (!tr_task.empty()) flags.emplace_back("task", tr_task);
       if (!tr_space.empty()) flags.emplace_back("space", tr_space);
@@ -810,26 +922,35 @@ int main(int argc, char** argv) {
       if (!tr_seed.empty()) flags.emplace_back("seed", tr_seed);
       if (!tr_preset.empty()) flags.emplace_back("sac_preset", tr_preset);
       if (!tr_backend.empty()) flags.emplace_back("sac.backend", tr_backend);
-      return CmdTrain(tr_config, tr_sets, flags, tr_run, tr_resume);
+      return CmdTrain(tr_config, tr_sets, flags, tr_run, tr_resume, tr_wait);
     }
     if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed);
     if (*run_cmd) {
-      if (run_jobs < 0) throw std::invalid_argument(fmt::format("--jobs={} must be >= 1", run_jobs));
+      RejectEmptyValues(*run_cmd);
+      if (run_cmd->count("--jobs") && run_jobs < 1)
+        throw std::invalid_argument(fmt::format("--jobs={} must be >= 1 (leave it out for one per core)", run_jobs));
       if (run_lockstep < 1 || run_lockstep > 64)
         throw std::invalid_argument(fmt::format("--lockstep={} must be in 1..64 (1 = off)", run_lockstep));
-      return CmdRun(run_file, run_scale, run_jobs, run_lockstep, run_dry, run_out, run_no_report);
+      return CmdRun(run_file, run_scale, run_jobs, run_lockstep, run_dry, run_out, run_no_report, run_wait);
     }
     if (*trial_cmd) return obspace::RunTrialChild(tc_dir, tc_id);
     if (*probe_cmd) {
+      RejectEmptyValues(*probe_cmd);
       obspace::TrainConfig base = SearchBaseConfig(pb_task, pb_preset, pb_steps, pb_sets);
       base.seed = pb_seed;
+      if (!std::isfinite(pb_opt.threshold))
+        throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", pb_opt.threshold));
       if (pb_opt.episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", pb_opt.episodes));
       return CmdProbe(base, obspace::ParseSpaceSpec(pb_space), ParseRates(pb_rates), pb_opt, pb_out);
     }
     if (*search_cmd) {
       if (se_seeds < 1) throw std::invalid_argument(fmt::format("--seeds={} must be >= 1", se_seeds));
-      if (se_jobs < 0) throw std::invalid_argument(fmt::format("--jobs={} must be >= 1", se_jobs));
+      RejectEmptyValues(*search_cmd);
+      if (search_cmd->count("--jobs") && se_jobs < 1)
+        throw std::invalid_argument(fmt::format("--jobs={} must be >= 1 (leave it out for one per core)", se_jobs));
       obspace::ParseScoreMetric(se_metric);
+      if (!std::isfinite(se_opt.threshold))
+        throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", se_opt.threshold));
       if (se_grouping != "semantic" && se_grouping != "random" && se_groups.empty()) {
         throw std::invalid_argument("--grouping '" + se_grouping + "' must be semantic or random");
       }
@@ -855,7 +976,7 @@ int main(int argc, char** argv) {
         seeds.push_back(se_seed);
       }
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
-                       se_probe_steps, se_opt, se_groups, se_jobs, se_out);
+                       se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {
@@ -865,13 +986,13 @@ int main(int argc, char** argv) {
     if (*export_cmd) {
       const std::string name = ExperimentNameOf(exp_dir_arg);
       if (exp_out.empty()) exp_out = exp_dir_arg + "/csv";
-      std::filesystem::create_directories(exp_out);
-      obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg))->ExportCsv(name, exp_out);
+      obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg), obspace::ResultStore::Mode::kExisting)
+          ->ExportCsv(name, exp_out);
       fmt::print("wrote {}/trials.csv, evaluations.csv, episodes.csv\n", exp_out);
       return 0;
     }
     if (*space_cmd) {
-      if (sp_history < 0) throw std::invalid_argument(fmt::format("--history={} must be >= 1", sp_history));
+      CheckHistoryFlag(sp_history);
       return CmdSpace(sp_task, ResolveSpace(sp_text, sp_file, sp_history), sp_rollout, sp_seed);
     }
   } catch (const std::exception& e) {

@@ -25,3 +25,8 @@ add_test(NAME cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<
 # Experiments end to end: kill -9 and resume, MPI with 3 ranks, report, export.
 add_test(NAME study_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:obspace>)
 set_tests_properties(study_cli_checks PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# Hardening end to end: folder locks, full disks, torn checkpoints, resume checks, bounds.
+add_test(NAME hardening_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:obspace>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(hardening_checks PROPERTIES TIMEOUT 600)

@@ -2,20 +2,7 @@
 # CLI checks: listings, exit codes, and one-line errors naming the bad value.
 set -u
 BIN="$1"; SRC="$2"
-fail=0
-check() {  # check NAME EXPECTED_RC PATTERN -- CMD...
-  local name="$1" want_rc="$2" pattern="$3"; shift 4
-  local out rc
-  out=$("$@" 2>&1); rc=$?
-  if [ "$rc" != "$want_rc" ]; then echo "FAIL $name: exit $rc, wanted $want_rc; output: $out"; fail=1; return; fi
-  if ! grep -qE -- "$pattern" <<<"$out"; then echo "FAIL $name: output lacks /$pattern/: $out"; fail=1; return; fi
-  echo "ok   $name"
-}
-one_line_error() {  # errors are exactly one line on stderr
-  local name="$1"; shift
-  local err; err=$("$@" 2>&1 >/dev/null)
-  if [ "$(printf '%s\n' "$err" | wc -l)" != 1 ]; then echo "FAIL $name: error is not one line: $err"; fail=1; else echo "ok   $name (one line)"; fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 
 check tasks-lists-all 0 'hopper .*Hopper-v4 +11 +3' -- "$BIN" tasks
 for t in walker2d half_cheetah inverted_double_pendulum; do

@@ -2,7 +2,8 @@
 // is bit-identical to the uninterrupted run (stopped mid-episode, with
 // evaluations and updates on both sides of the stop), for each backend.
 // Checkpoints of either backend load into the other. Bad checkpoints fail
-// with std::invalid_argument naming the file.
+// with UnreadableCheckpoint (torn, foreign) or std::invalid_argument (another
+// run's) naming the file; a failed write keeps the last good checkpoint.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -256,12 +257,71 @@ TEST(Checkpoint, MissingFileThrowsNamingIt) {
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
 }
 
-TEST(Checkpoint, GarbageFileThrowsNamingIt) {
+// Expects `f` to throw UnreadableCheckpoint; returns its message.
+template <class F>
+std::string UnreadableMessage(F f) {
+  try {
+    f();
+  } catch (const UnreadableCheckpoint& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "no exception";
+  return "";
+}
+
+TEST(Checkpoint, GarbageFileThrowsUnreadableNamingIt) {
   SacLearner l(HopperConfig(10));
   const std::string path = TempPath("garbage.pt");
   std::ofstream(path) << "this is not a torch archive\n";
-  const std::string msg = InvalidArgumentMessage([&] { l.LoadCheckpoint(path); });
+  const std::string msg = UnreadableMessage([&] { l.LoadCheckpoint(path); });
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, TornFileIsUnreadableAndCanBeSetAside) {
+  SacLearner l(HopperConfig(200));
+  l.Learn();
+  const std::string path = TempPath("torn.pt");
+  l.SaveCheckpoint(path);
+  EXPECT_EQ(ReadCheckpointConfig(path).total_steps, 200);
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  SacLearner fresh(HopperConfig(200));
+  const std::string msg = UnreadableMessage([&] { fresh.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  UnreadableMessage([&] { ReadCheckpointConfig(path); });
+  const std::string aside = SetAsideCheckpoint(path);
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_TRUE(std::filesystem::exists(aside));
+  EXPECT_EQ(aside.rfind(path + ".unreadable-", 0), 0u) << aside;
+  std::filesystem::remove(aside);
+}
+
+TEST(Checkpoint, AFailedWriteNamesTheFileAndKeepsTheLastGoodOne) {
+  // path.tmp points at /dev/full, so every write of the new checkpoint
+  // fails with ENOSPC, as on a full disk.
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
+  SacLearner l(HopperConfig(200));
+  l.Learn();
+  const std::string path = TempPath("full.pt");
+  l.SaveCheckpoint(path);
+  const auto good_size = std::filesystem::file_size(path);
+  std::filesystem::create_symlink("/dev/full", path + ".tmp");
+  try {
+    l.SaveCheckpoint(path);
+    ADD_FAILURE() << "the write to a full disk succeeded";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("cannot write '" + path + "'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("No space left on device"), std::string::npos) << msg;
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_EQ(std::filesystem::file_size(path), good_size);
+  SacLearner back(HopperConfig(200));
+  back.LoadCheckpoint(path);
+  EXPECT_EQ(back.steps_done(), 200);
   std::filesystem::remove(path);
 }
 

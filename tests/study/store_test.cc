@@ -206,15 +206,38 @@ TEST_F(StoreTest, CreateThenReopenKeepsData) {
   }
 }
 
-TEST_F(StoreTest, OpenInitializesAnEmptyFile) {
+TEST_F(StoreTest, OpenRefusesAnEmptyFileAndLeavesIt) {
+  // obspace creates stores by rename, so a 0-byte file is a copy or disk gone
+  // wrong: turning it into a new store would hide the loss.
   { std::ofstream(path_, std::ios::binary); }
   ASSERT_EQ(fs::file_size(path_), 0u);
-  auto store = ResultStore::Open(path_);
-  store->PutExperiment("exp", "");
-  EXPECT_EQ(store->AddTrials({MakeTrial("a", "Hopper", "default", 1)}), 1);
+  const std::string msg = ExpectRejected(path_);
+  EXPECT_NE(msg.find("empty (0 bytes)"), std::string::npos) << msg;
+  EXPECT_EQ(fs::file_size(path_), 0u);
+}
+
+TEST_F(StoreTest, ANewStoreAppearsWholeWithItsSchema) {
+  {
+    auto store = ResultStore::Open(path_);
+    store->PutExperiment("exp", "");
+    EXPECT_EQ(store->AddTrials({MakeTrial("a", "Hopper", "default", 1)}), 1);
+  }
+  EXPECT_FALSE(fs::exists(path_ + ".new"));
   RawDb raw(path_);
   EXPECT_EQ(raw.Query("SELECT value FROM meta WHERE key = 'app'"), "obspace");
   EXPECT_EQ(raw.Query("SELECT value FROM meta WHERE key = 'schema_version'"), "1");
+}
+
+TEST_F(StoreTest, ExistingModeNeverCreatesAStore) {
+  try {
+    ResultStore::Open(path_, ResultStore::Mode::kExisting);
+    ADD_FAILURE() << "opened a store that does not exist";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no results store at '" + path_ + "'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path_));
+  OpenWithTrials();
+  EXPECT_EQ(ResultStore::Open(path_, ResultStore::Mode::kExisting)->Trials("exp").size(), 3u);
 }
 
 TEST_F(StoreTest, OpenRejectsAMissingDirectory) {

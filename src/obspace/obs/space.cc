@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "obspace/tasks/registry.h"
+#include "obspace/util/yaml.h"
 
 namespace obspace {
 namespace {
@@ -134,8 +135,9 @@ int ParseHistory(const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size() || n < 1 || n > 64) {
-    throw std::invalid_argument("history '" + text + "' must be an integer in [1, 64]");
+  if (used == 0 || used != text.size() || n < 1 || n > kMaxHistory) {
+    throw std::invalid_argument("history '" + text + "' must be an integer in [1, " + std::to_string(kMaxHistory) +
+                                "]");
   }
   return n;
 }
@@ -269,19 +271,9 @@ SpaceSpec SpaceSpecFromYaml(const YAML::Node& node) {
 }
 
 SpaceSpec LoadSpaceSpecFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument("cannot read space file '" + path + "'");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("space file '" + path + "': " + e.what());
-  }
-  try {
-    return SpaceSpecFromYaml(root["space"] ? root["space"] : root);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("space file '" + path + "': " + e.what());
-  }
+  const YAML::Node root = LoadYamlFile(path, "space");
+  return WithKeyPaths(root, "space file '" + path + "'",
+                      [&] { return SpaceSpecFromYaml(root["space"] ? root["space"] : root); });
 }
 
 std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const TaskModel& task,
@@ -291,8 +283,9 @@ std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const TaskModel&
 
 std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m, const Task* task,
                                                                 const SpaceSpec& spec) {
-  if (spec.history < 1) {
-    throw std::invalid_argument("history " + std::to_string(spec.history) + " must be >= 1");
+  if (spec.history < 1 || spec.history > kMaxHistory) {
+    throw std::invalid_argument("history " + std::to_string(spec.history) + " must be in [1, " +
+                                std::to_string(kMaxHistory) + "]");
   }
   auto s = std::shared_ptr<ObservationSpace>(new ObservationSpace());
   s->spec_ = spec;

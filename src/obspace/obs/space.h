@@ -29,11 +29,15 @@ struct ChannelRequest {
   bool from_preset = false;  // expanded from a preset: dropped silently where it has no dims
 };
 
+// The longest history (frames) a space may stack, everywhere: @hN, the
+// `history` key of a space, --history and the train config.
+inline constexpr int kMaxHistory = 64;
+
 // What a user asks for: channels in order, and the history length.
 struct SpaceSpec {
   std::string name = "custom";          // preset name or "custom", for display and storage
   std::vector<ChannelRequest> channels;  // in observation order
-  int history = 1;                       // N >= 1 (the paper uses N = 2)
+  int history = 1;                       // N in [1, kMaxHistory] (the paper uses N = 2)
 
   // Canonical text: "q_jt,q_jt_dot,noise(dim=3)@h2" - round-trips through ParseSpaceSpec.
   std::string ToString() const;

@@ -13,6 +13,7 @@
 #include "obspace/report/html.h"
 #include "obspace/report/plots.h"
 #include "obspace/report/stats.h"
+#include "obspace/util/files.h"
 
 namespace obspace {
 namespace {
@@ -27,12 +28,7 @@ std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
-void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("report: cannot write " + path);
-}
+void WriteFile(const std::string& path, const std::string& text) { WriteFileAtomic(path, text); }
 
 std::string RunName(const RunCurve& r) {
   return "(task '" + r.task + "', space '" + r.space + "', seed " + std::to_string(r.seed) + ")";

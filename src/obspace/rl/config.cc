@@ -7,6 +7,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "obspace/obs/space.h"
 #include "obspace/tasks/registry.h"
 
 namespace obspace {
@@ -202,7 +203,8 @@ void Validate(const TrainConfig& c, bool check_task) {
     throw std::invalid_argument(key + "=" + value + " is invalid: " + valid);
   };
   if (check_task) FindTask(c.task);  // throws with the valid task names
-  if (c.history < 0) bad("history", std::to_string(c.history), "must be >= 0 (0 = as in space)");
+  if (c.history < 0 || c.history > kMaxHistory)
+    bad("history", std::to_string(c.history), fmt::format("must be in 0..{} (0 = as in space)", kMaxHistory));
   if (c.total_steps < 1) bad("total_steps", std::to_string(c.total_steps), "must be >= 1");
   if (c.threads < 1 || c.threads > 256) bad("threads", std::to_string(c.threads), "must be in [1, 256]");
   if (c.eval_freq < 0) bad("eval_freq", std::to_string(c.eval_freq), "must be >= 0");

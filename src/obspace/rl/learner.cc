@@ -8,12 +8,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 #include "obspace/rl/runtime.h"
+#include "obspace/util/files.h"
 
 namespace obspace {
 namespace {
@@ -121,7 +124,7 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
   tty_ = isatty(STDERR_FILENO) != 0;
   if (!run_dir_.empty()) {
     std::filesystem::create_directories(run_dir_);
-    std::ofstream(run_dir_ + "/config.yaml") << ToYaml(cfg_);
+    WriteFileAtomic(run_dir_ + "/config.yaml", ToYaml(cfg_));
   }
 }
 
@@ -282,32 +285,27 @@ Scores SacLearner::ComputeScores() {
 
 void SacLearner::WriteFiles() const {
   if (run_dir_.empty()) return;
-  {
-    std::ofstream f(run_dir_ + "/progress.csv");
-    f << "time/total_timesteps,time/time_elapsed,time/fps,time/episodes,rollout/ep_rew_mean,rollout/ep_len_mean,"
-         "train/n_updates,train/critic_loss,train/actor_loss,train/ent_coef,train/ent_coef_loss,train/q_mean,"
-         "train/entropy\n";
-    for (const LogRow& r : log_rows_) {
-      f << fmt::format("{},{:.3f},{:.1f},{},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", r.step,
-                       r.time_s, r.fps, r.episodes, r.ep_rew_mean, r.ep_len_mean, r.n_updates, r.train.critic_loss,
-                       r.train.actor_loss, r.train.alpha, r.train.alpha_loss, r.train.q_mean, r.train.entropy);
-    }
+  std::string f =
+      "time/total_timesteps,time/time_elapsed,time/fps,time/episodes,rollout/ep_rew_mean,rollout/ep_len_mean,"
+      "train/n_updates,train/critic_loss,train/actor_loss,train/ent_coef,train/ent_coef_loss,train/q_mean,"
+      "train/entropy\n";
+  for (const LogRow& r : log_rows_) {
+    f += fmt::format("{},{:.3f},{:.1f},{},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", r.step,
+                     r.time_s, r.fps, r.episodes, r.ep_rew_mean, r.ep_len_mean, r.n_updates, r.train.critic_loss,
+                     r.train.actor_loss, r.train.alpha, r.train.alpha_loss, r.train.q_mean, r.train.entropy);
   }
-  {
-    std::ofstream f(run_dir_ + "/episodes.csv");
-    f << "step,return,length,terminated\n";
-    for (const EpisodeRecord& e : episodes_)
-      f << fmt::format("{},{:.17g},{},{}\n", e.step, e.ret, e.length, e.terminated ? 1 : 0);
+  WriteFileAtomic(run_dir_ + "/progress.csv", f);
+  f = "step,return,length,terminated\n";
+  for (const EpisodeRecord& e : episodes_)
+    f += fmt::format("{},{:.17g},{},{}\n", e.step, e.ret, e.length, e.terminated ? 1 : 0);
+  WriteFileAtomic(run_dir_ + "/episodes.csv", f);
+  f = "step,mean_reward,std_reward,mean_ep_length,returns\n";
+  for (const EvalResult& e : evals_) {
+    std::string rets;
+    for (double r : e.returns) rets += (rets.empty() ? "" : " ") + fmt::format("{:.6g}", r);
+    f += fmt::format("{},{:.6g},{:.6g},{:.1f},{}\n", e.step, e.mean, e.std, e.mean_length, rets);
   }
-  {
-    std::ofstream f(run_dir_ + "/evaluations.csv");
-    f << "step,mean_reward,std_reward,mean_ep_length,returns\n";
-    for (const EvalResult& e : evals_) {
-      std::string rets;
-      for (double r : e.returns) rets += (rets.empty() ? "" : " ") + fmt::format("{:.6g}", r);
-      f << fmt::format("{},{:.6g},{:.6g},{:.1f},{}\n", e.step, e.mean, e.std, e.mean_length, rets);
-    }
-  }
+  WriteFileAtomic(run_dir_ + "/evaluations.csv", f);
 }
 
 void SacLearner::SaveCheckpoint(const std::string& path) const {
@@ -373,23 +371,50 @@ void SacLearner::SaveCheckpoint(const std::string& path) const {
   ar.write("log_rows", DoubleTensor(lr));
   const UpdateStats& u = last_update_;
   ar.write("last_update", DoubleTensor({u.critic_loss, u.actor_loss, u.alpha, u.alpha_loss, u.q_mean, u.entropy}));
-  // Write-then-rename: a kill during the save leaves the previous checkpoint intact.
-  const std::string tmp = path + ".tmp";
-  ar.save_to(tmp);
-  std::filesystem::rename(tmp, path);
+  // Serialized in memory (LibTorch's file writer aborts the process when a
+  // write fails in its destructor), then written whole by rename: a kill or
+  // a full disk during the save leaves the previous checkpoint intact.
+  std::ostringstream bytes;
+  ar.save_to(bytes);
+  WriteFileAtomic(path, std::move(bytes).str());
+}
+
+namespace {
+
+// Opens a checkpoint archive and reads its config; UnreadableCheckpoint on failure.
+TrainConfig OpenCheckpoint(const std::string& path, InputArchive& ar) {
+  if (!std::filesystem::exists(path)) throw std::invalid_argument("no checkpoint at '" + path + "'");
+  try {
+    ar.load_from(path);
+    c10::IValue cfg_text;
+    ar.read("config", cfg_text);
+    return FromYaml(cfg_text.toStringRef());
+  } catch (const std::exception& e) {
+    throw UnreadableCheckpoint("'" + path + "' is not a readable obspace checkpoint (torn or truncated?)");
+  }
+}
+
+}  // namespace
+
+TrainConfig ReadCheckpointConfig(const std::string& path) {
+  InputArchive ar;
+  return OpenCheckpoint(path, ar);
+}
+
+std::string SetAsideCheckpoint(const std::string& path) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+  const std::string aside = path + ".unreadable-" + stamp;
+  std::error_code ec;
+  std::filesystem::rename(path, aside, ec);
+  if (ec) throw std::runtime_error("cannot move '" + path + "' aside to '" + aside + "': " + ec.message());
+  return aside;
 }
 
 void SacLearner::LoadCheckpoint(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::invalid_argument("no checkpoint at '" + path + "'");
   InputArchive ar;
-  try {
-    ar.load_from(path);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument("'" + path + "' is not a readable obspace checkpoint");
-  }
-  c10::IValue cfg_text;
-  ar.read("config", cfg_text);
-  const TrainConfig saved = FromYaml(cfg_text.toStringRef());
+  const TrainConfig saved = OpenCheckpoint(path, ar);
   if (saved.task != cfg_.task || saved.space != cfg_.space || saved.history != cfg_.history ||
       saved.sac.hidden != cfg_.sac.hidden) {
     throw std::invalid_argument("checkpoint '" + path + "' was made for task " + saved.task + ", space " +

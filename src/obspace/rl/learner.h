@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,20 @@ using ObsOverride = std::function<void(std::span<float> obs, Rng& rng)>;
 EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t seed,
                           const ObsOverride& override_obs = nullptr);
 
+// A checkpoint file that cannot be read as one: torn by a crash or a full
+// disk, truncated, or not an obspace checkpoint at all.
+class UnreadableCheckpoint : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The resolved config stored in a checkpoint; throws UnreadableCheckpoint.
+TrainConfig ReadCheckpointConfig(const std::string& path);
+
+// Moves an unreadable checkpoint aside to <path>.unreadable-<UTC time>
+// (kept for inspection) and returns the new path.
+std::string SetAsideCheckpoint(const std::string& path);
+
 class SacLearner {
  public:
   // `run_dir` empty: nothing is written (tests, search candidates in memory).
@@ -102,7 +117,11 @@ class SacLearner {
   // Runs the final test rollouts and computes All / Half / Test.
   Scores ComputeScores();
 
+  // Throws std::runtime_error naming the file and the cause when it cannot
+  // be written (the previous checkpoint is kept).
   void SaveCheckpoint(const std::string& path) const;
+  // Throws UnreadableCheckpoint for a file that is not a readable checkpoint,
+  // std::invalid_argument for one made for another task, space or network.
   void LoadCheckpoint(const std::string& path);
 
   const TrainConfig& config() const { return cfg_; }

@@ -70,6 +70,10 @@ int RunTrialChild(const std::string& exp_dir, const std::vector<std::string>& id
 // True when this process was started by mpirun/srun with more than one rank.
 bool LaunchedUnderMpi();
 
+// This process's rank as the launcher set it in the environment (Open MPI,
+// MPICH/PMI, PMIx, Slurm), before MPI_Init; 0 when none is set.
+int MpiRankFromEnvironment();
+
 // MPI execution: rank 0 schedules trials dynamically to ranks 1..N-1 and is
 // the only store writer; workers train in-process and send outcomes back.
 // Call from every rank; returns the summary on rank 0 (empty elsewhere).

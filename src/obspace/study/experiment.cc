@@ -17,6 +17,7 @@
 #include "obspace/obs/space.h"
 #include "obspace/search/search.h"
 #include "obspace/tasks/registry.h"
+#include "obspace/util/yaml.h"
 
 namespace obspace {
 namespace {
@@ -128,15 +129,11 @@ std::string TrialId(const std::string& config_yaml) {
   return fmt::format("{:016x}", h);
 }
 
-Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale) {
+namespace {
+
+Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_text, const std::string& name,
+                               double scale) {
   auto bad = [&](const std::string& what) { throw std::invalid_argument("experiment '" + name + "': " + what); };
-  if (!(scale > 0.0 && scale <= 1.0)) bad(fmt::format("--scale={} must be in (0, 1]", scale));
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    bad(std::string("not valid YAML: ") + e.what());
-  }
   if (!root.IsMap()) bad("must be a YAML map (tasks, spaces, seeds, steps, ...)");
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
@@ -247,11 +244,10 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
         if (n["dropout"]) v.dropout = n["dropout"].as<double>();
         if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
         if (n["threshold"]) v.threshold = n["threshold"].as<double>();
+        if (!std::isfinite(v.threshold)) bad(fmt::format("{}.threshold={} must be a finite number", where, v.threshold));
         if (n["probe_steps"]) v.probe_steps = Scaled(ParseCount(Scalar(n["probe_steps"]), where + ".probe_steps", bad), scale);
         if (n["probe_episodes"]) v.probe_episodes = n["probe_episodes"].as<int>();
         if (v.probe_episodes < 1) bad(fmt::format("{}.probe_episodes={} must be >= 1", where, v.probe_episodes));
-      } catch (const YAML::Exception& e) {
-        bad(where + ": " + e.what());
       } catch (const std::invalid_argument& e) {
         const std::string msg = e.what();
         if (msg.rfind("experiment '", 0) == 0) throw;
@@ -363,6 +359,7 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
       if (n["episodes"]) p.episodes = n["episodes"].as<int>();
       if (p.episodes < 1) bad(fmt::format("probes '{}': episodes={} must be >= 1", p.name, p.episodes));
       if (n["threshold"]) p.threshold = n["threshold"].as<double>();
+      if (!std::isfinite(p.threshold)) bad(fmt::format("probes '{}': threshold={} must be a finite number", p.name, p.threshold));
       exp.probes.push_back(std::move(p));
     }
   }
@@ -394,6 +391,15 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
   for (const Trial& t : exp.trials)
     if (!ids.insert(t.id).second) bad("two trials have the same configuration (space or seed listed twice?)");
   return exp;
+}
+
+}  // namespace
+
+Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale) {
+  const std::string what = "experiment '" + name + "'";
+  if (!(scale > 0.0 && scale <= 1.0)) throw std::invalid_argument(fmt::format("{}: --scale={} must be in (0, 1]", what, scale));
+  const YAML::Node root = LoadYamlText(yaml_text, what);
+  return WithKeyPaths(root, what, [&] { return ParseExperimentTree(root, yaml_text, name, scale); });
 }
 
 Experiment LoadExperiment(const std::string& path, double scale) {

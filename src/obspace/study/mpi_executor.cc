@@ -276,6 +276,13 @@ bool LaunchedUnderMpi() {
   return slurm && std::atoi(slurm) > 1 && std::getenv("SLURM_PROCID");
 }
 
+int MpiRankFromEnvironment() {
+  for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "SLURM_PROCID"}) {
+    if (const char* s = std::getenv(v)) return std::atoi(s);
+  }
+  return 0;
+}
+
 RunSummary RunMpi(const Experiment& exp, const RunOptions& opt) {
   int initialized = 0;
   MPI_Initialized(&initialized);

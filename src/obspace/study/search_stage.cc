@@ -371,7 +371,7 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
     WriteFileAtomic(jpath, text);
   }
   journal.on_step = [&](const SearchStep& st) {
-    std::ofstream(jpath, std::ios::app) << JournalLine(st);
+    AppendToFile(jpath, JournalLine(st));
     ctx.Print(fmt::format("[{}] step {}: +{} -> {:.2f} {}{}", tag, st.index, st.group.empty() ? "(start)" : st.group,
                           st.score, st.accepted ? "ACCEPTED" : "rejected",
                           st.pruned.empty() ? "" : fmt::format(", pruned {}", fmt::join(st.pruned, ","))));

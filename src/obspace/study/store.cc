@@ -1,10 +1,15 @@
 #include "obspace/study/store.h"
 
+#include "obspace/util/files.h"
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -268,48 +273,33 @@ std::string CsvField(std::string_view v) {
 // Writes the header and every row of `s` to `file`; NULL becomes an empty
 // field (pandas reads NaN). Column `seed_col` holds a uint64 seed.
 void WriteCsv(const std::filesystem::path& file, std::string_view header, Stmt& s, int seed_col) {
-  // Write to a temporary and rename, so a reader never sees half a file.
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
-    out << header << '\n';
-    std::string line;
-    while (s.Step()) {
-      line.clear();
-      for (int c = 0; c < s.Columns(); ++c) {
-        if (c) line += ',';
-        if (c == seed_col) {
-          line += fmt::format("{}", static_cast<uint64_t>(s.Int(c)));
-          continue;
-        }
-        switch (s.Type(c)) {
-          case SQLITE_NULL:
-            break;
-          case SQLITE_INTEGER:
-            line += fmt::format("{}", s.Int(c));
-            break;
-          case SQLITE_FLOAT:
-            line += FormatDouble(s.Real(c));
-            break;
-          default:
-            line += CsvField(s.Text(c));
-            break;
-        }
+  std::string out(header);
+  out += '\n';
+  while (s.Step()) {
+    for (int c = 0; c < s.Columns(); ++c) {
+      if (c) out += ',';
+      if (c == seed_col) {
+        out += fmt::format("{}", static_cast<uint64_t>(s.Int(c)));
+        continue;
       }
-      line += '\n';
-      out << line;
+      switch (s.Type(c)) {
+        case SQLITE_NULL:
+          break;
+        case SQLITE_INTEGER:
+          out += fmt::format("{}", s.Int(c));
+          break;
+        case SQLITE_FLOAT:
+          out += FormatDouble(s.Real(c));
+          break;
+        default:
+          out += CsvField(s.Text(c));
+          break;
+      }
     }
-    out.close();
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
+    out += '\n';
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    throw std::runtime_error(
-        fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), file.string(), ec.message()));
-  }
+  // Whole or not at all: a reader never sees half a file.
+  WriteFileAtomic(file.string(), out);
 }
 
 // Creates the schema when the database has no objects yet. Re-checks inside
@@ -401,9 +391,50 @@ ResultStore::ResultStore(std::string path, std::unique_ptr<sqlite3, SqliteCloser
 
 ResultStore::~ResultStore() = default;
 
-std::unique_ptr<ResultStore> ResultStore::Open(const std::string& path) {
+namespace {
+
+// Creates a new store at `path` without a window in which a crash leaves a
+// half-made file there: the schema is written into path.new, which is then
+// linked into place (link fails if another process made one meanwhile).
+void CreateStore(const std::string& path) {
+  const std::string tmp = path + ".new";
+  std::filesystem::remove(tmp);
+  {
+    sqlite3* raw = nullptr;
+    const int rc = sqlite3_open_v2(tmp.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+    std::unique_ptr<sqlite3, SqliteCloser> db(raw);
+    if (rc != SQLITE_OK) Reject(path, db ? sqlite3_errmsg(db.get()) : sqlite3_errstr(rc));
+    try {
+      InitializeIfEmpty(db.get(), tmp);
+      Stmt wal(db.get(), tmp, "PRAGMA journal_mode = WAL");
+      wal.Step();
+    } catch (const SqliteError& e) {
+      std::filesystem::remove(tmp);
+      Reject(path, "cannot create it: " + e.reason());
+    }
+  }  // closed: the WAL is folded in and removed
+  if (::link(tmp.c_str(), path.c_str()) != 0 && errno != EEXIST) {
+    const int err = errno;
+    std::filesystem::remove(tmp);
+    Reject(path, std::string("cannot create it: ") + std::strerror(err));
+  }
+  std::filesystem::remove(tmp);
+}
+
+}  // namespace
+
+std::unique_ptr<ResultStore> ResultStore::Open(const std::string& path, Mode mode) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    if (mode == Mode::kExisting) {
+      throw std::invalid_argument(fmt::format("no results store at '{}' (made by obspace run)", path));
+    }
+    CreateStore(path);
+  } else if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0 && !ec) {
+    Reject(path, "the file is empty (0 bytes), not an obspace store; move it away to start a new store");
+  }
   sqlite3* raw = nullptr;
-  int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE, nullptr);
   // sqlite3_open_v2 may hand back a handle even when it fails; close it too.
   std::unique_ptr<sqlite3, SqliteCloser> db(raw);
   if (rc != SQLITE_OK) Reject(path, db ? sqlite3_errmsg(db.get()) : sqlite3_errstr(rc));

@@ -61,13 +61,20 @@ struct EvalPoint {
 // The SQLite results store. Not thread-safe: use one instance per thread.
 class ResultStore {
  public:
-  // Opens or creates the store at `path` (SQLite, WAL mode, foreign keys on,
-  // busy timeout). Throws std::invalid_argument with the path and a reason when
-  // the file cannot be opened, is not SQLite, is corrupt, or is an SQLite
-  // database that is not an obspace store (a foreign database with other
-  // tables is rejected and left untouched; an empty or new file is
-  // initialized).
-  static std::unique_ptr<ResultStore> Open(const std::string& path);
+  // What Open may do when there is no store yet.
+  enum class Mode {
+    kCreate,    // create a new store (written whole, then renamed into place)
+    kExisting,  // the store must exist (report, export): nothing is created
+  };
+
+  // Opens (or with kCreate creates) the store at `path` (SQLite, WAL mode,
+  // foreign keys on, busy timeout). Throws std::invalid_argument with the
+  // path and a reason when the file is missing (kExisting), cannot be opened,
+  // is empty (0 bytes: a copy or disk gone wrong, never made by obspace, which
+  // creates stores by rename), is not SQLite, is corrupt, or is an SQLite
+  // database that is not an obspace store (a foreign database is rejected and
+  // left untouched).
+  static std::unique_ptr<ResultStore> Open(const std::string& path, Mode mode = Mode::kCreate);
   ~ResultStore();
 
   ResultStore(const ResultStore&) = delete;

@@ -121,7 +121,16 @@ std::unique_ptr<SacLearner> OpenLearner(const std::string& id, const TrainConfig
   auto learner = std::make_unique<SacLearner>(config, run_dir);
   const std::string ckpt = run_dir + "/checkpoint.pt";
   if (std::filesystem::exists(ckpt)) {
-    learner->LoadCheckpoint(ckpt);
+    try {
+      learner->LoadCheckpoint(ckpt);
+    } catch (const UnreadableCheckpoint& e) {
+      // A torn checkpoint would fail every rerun: keep it, start over.
+      const std::string aside = SetAsideCheckpoint(ckpt);
+      std::fprintf(stderr, "trial %s: %s; moved it to %s and restarting from step 0\n", id.c_str(), e.what(),
+                   aside.c_str());
+      learner = std::make_unique<SacLearner>(config, run_dir);
+      return learner;
+    }
     std::fprintf(stderr, "trial %s: resuming from checkpoint at step %lld\n", id.c_str(),
                  static_cast<long long>(learner->steps_done()));
   }

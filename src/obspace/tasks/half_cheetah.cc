@@ -17,7 +17,11 @@ constexpr double kResetNoise = 0.1;
 
 class HalfCheetah final : public Task {
  public:
-  explicit HalfCheetah(const mjModel& m) { RequirePlanarRoot(m, "half_cheetah"); }
+  explicit HalfCheetah(const mjModel& m) {
+    RequirePlanarRoot(m, "half_cheetah");
+    RequireJoints(m, "half_cheetah", {"bthigh", "bshin", "bfoot", "fthigh", "fshin", "ffoot"});
+    RequireActuators(m, "half_cheetah", 6);
+  }
 
   void ApplyResetNoise(const mjModel& m, mjData& d, Rng& rng) const override {
     AddUniformNormalNoise(m, d, rng, kResetNoise, kResetNoise);

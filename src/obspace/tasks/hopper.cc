@@ -25,7 +25,11 @@ constexpr double kResetNoise = 5e-3;
 
 class Hopper final : public Task {
  public:
-  explicit Hopper(const mjModel& m) { RequirePlanarRoot(m, "hopper"); }
+  explicit Hopper(const mjModel& m) {
+    RequirePlanarRoot(m, "hopper");
+    RequireJoints(m, "hopper", {"thigh_joint", "leg_joint", "foot_joint"});
+    RequireActuators(m, "hopper", 3);
+  }
 
   void ApplyResetNoise(const mjModel& m, mjData& d, Rng& rng) const override {
     AddUniformNoise(m, d, rng, kResetNoise);

@@ -31,6 +31,7 @@ class InvertedDoublePendulum final : public Task {
     RequireJointAt(m, "inverted_double_pendulum", "slider", 0);
     RequireJointAt(m, "inverted_double_pendulum", "hinge", 1);
     RequireJointAt(m, "inverted_double_pendulum", "hinge2", 2);
+    RequireActuators(m, "inverted_double_pendulum", 1);
   }
 
   void ApplyResetNoise(const mjModel& m, mjData& d, Rng& rng) const override {

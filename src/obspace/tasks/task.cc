@@ -31,4 +31,15 @@ void RequireJointAt(const mjModel& m, std::string_view task, const char* name, i
   }
 }
 
+void RequireJoints(const mjModel& m, std::string_view task, std::initializer_list<const char*> names) {
+  for (const char* n : names) RequireId(m, mjOBJ_JOINT, task, n);
+}
+
+void RequireActuators(const mjModel& m, std::string_view task, int nu) {
+  if (m.nu != nu) {
+    throw std::runtime_error("task '" + std::string(task) + "' needs " + std::to_string(nu) +
+                             " actuators in its model, which has " + std::to_string(m.nu));
+  }
+}
+
 }  // namespace obspace

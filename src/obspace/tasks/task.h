@@ -11,6 +11,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <initializer_list>
 #include <string_view>
 #include <vector>
 
@@ -126,5 +127,12 @@ void AppendDofLabels(const mjModel& m, const char* prefix, int first_dof, std::v
 
 // Resolves a named object id, throwing "task 'x' needs site 'tip' in its model".
 int RequireId(const mjModel& m, mjtObj type, std::string_view task, const char* name);
+
+// Throws std::runtime_error naming the first of `names` the model has no
+// joint of (a --model of another robot fails here, not in training).
+void RequireJoints(const mjModel& m, std::string_view task, std::initializer_list<const char*> names);
+
+// Throws std::runtime_error unless the model has exactly `nu` actuators.
+void RequireActuators(const mjModel& m, std::string_view task, int nu);
 
 }  // namespace obspace

@@ -24,7 +24,11 @@ constexpr double kResetNoise = 5e-3;
 
 class Walker2d final : public Task {
  public:
-  explicit Walker2d(const mjModel& m) { RequirePlanarRoot(m, "walker2d"); }
+  explicit Walker2d(const mjModel& m) {
+    RequirePlanarRoot(m, "walker2d");
+    RequireJoints(m, "walker2d", {"thigh_joint", "leg_joint", "foot_joint", "thigh_left_joint", "leg_left_joint", "foot_left_joint"});
+    RequireActuators(m, "walker2d", 6);
+  }
 
   void ApplyResetNoise(const mjModel& m, mjData& d, Rng& rng) const override {
     AddUniformNoise(m, d, rng, kResetNoise);

@@ -1,4 +1,6 @@
-// Small file helpers shared by the executors and the search stage.
+// Small file helpers shared by the learner, the executors, the search stage,
+// the report and the CLI: every record is written whole or not at all, and
+// any I/O error becomes one line naming the file and the cause.
 #pragma once
 
 #include <string>
@@ -8,9 +10,32 @@ namespace obspace {
 // The whole file as text ("" when it cannot be read).
 std::string ReadTextFile(const std::string& path);
 
-// Writes `text` to path.tmp, then renames it over `path`: a reader sees the
-// old or the new file, never half of one. Throws std::runtime_error naming
-// the path when the file cannot be written.
-void WriteFileAtomic(const std::string& path, const std::string& text);
+// Writes `bytes` to path.tmp, flushes it to disk (fsync) and renames it over
+// `path`: a reader sees the old or the new file, never half of one, and a
+// full disk keeps the last good file. On any error (ENOSPC, EROFS, EIO, ...)
+// the temporary file is removed and std::runtime_error says
+// "cannot write 'path': <cause>".
+void WriteFileAtomic(const std::string& path, const std::string& bytes);
+
+// Appends `text` to `path` (created if missing), flushed; throws like
+// WriteFileAtomic on any error.
+void AppendToFile(const std::string& path, const std::string& text);
+
+// An exclusive lock on a folder (an OS file lock on <dir>/.obspace.lock,
+// released by the kernel when the holder exits or is killed, so no stale
+// lock survives kill -9). The holder's pid is written into the lock file.
+class FolderLock {
+ public:
+  // Takes the lock, creating the folder if needed. If another process holds
+  // it: with `wait`, blocks until it is free; without, throws
+  // std::runtime_error naming the folder and the holder's pid.
+  FolderLock(const std::string& dir, bool wait = false);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 }  // namespace obspace
