@@ -1,0 +1,3 @@
+name: repro-idp
+scale: 1
+source: experiments/repro/idp.yaml

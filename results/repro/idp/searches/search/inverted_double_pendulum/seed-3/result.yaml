@@ -1,0 +1,9 @@
+search: search
+task: inverted_double_pendulum
+seed: 3
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [cartesian, C_1_dot]
+selected_space: "q_jt,q_jt_dot,c1_ddot,c_i,c1_dot"
+score: 895.90009900932193

@@ -1,0 +1,9 @@
+search: search
+task: inverted_double_pendulum
+seed: 8
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [cartesian, C_1]
+selected_space: "q_jt,q_jt_dot,c1_ddot,c_i"
+score: 857.90224949154458
