@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "obspace/rl/sac_init.h"
 #include "obspace/rl/torch_sac.h"
 
 namespace obspace {
@@ -305,9 +306,8 @@ FusedSac::FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed
   act_heads_ = AlignedFloats(2 * act_dim_);
   Reserve(cfg.batch_size);
   // The same initial weights as TorchSac for this seed (LibTorch's default
-  // initialization, drawn after torch::manual_seed(seed) as TorchSac does).
-  TorchSac init(cfg, obs_dim, act_dim, seed);
-  ImportState(init.ExportState());
+  // initialization, reproduced without LibTorch: rl/sac_init.h).
+  ImportState(InitialSacState(cfg, obs_dim, act_dim, seed));
 }
 
 void FusedSac::BuildLayout() {
