@@ -25,6 +25,7 @@
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
 #include "obspace/report/plots.h"
+#include "obspace/report/experiment_report.h"
 #include "obspace/report/report.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
@@ -344,129 +345,6 @@ void RejectEmptyValues(const CLI::App& cmd) {
   }
 }
 
-// Name of the experiment recorded in an experiment folder by `obspace run`.
-std::string ExperimentNameOf(const std::string& exp_dir) {
-  const std::string path = exp_dir + "/run.yaml";
-  if (!std::filesystem::exists(path)) {
-    throw std::invalid_argument("'" + exp_dir + "' is not an experiment folder (no run.yaml; made by obspace run)");
-  }
-  const YAML::Node run = obspace::LoadYamlFile(path, "experiment folder record");
-  if (!run["name"]) throw std::invalid_argument("'" + path + "' has no 'name' (made by obspace run)");
-  return run["name"].as<std::string>();
-}
-
-std::string WriteExperimentReport(const std::string& exp_dir) {
-  const std::string name = ExperimentNameOf(exp_dir);
-  auto store = obspace::ResultStore::Open(obspace::StorePath(exp_dir), obspace::ResultStore::Mode::kExisting);
-  std::vector<obspace::RunCurve> runs;
-  for (const obspace::TrialRow& row : store->Trials(name)) {
-    if (row.status != obspace::TrialStatus::kDone) continue;
-    obspace::RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}};
-    for (const obspace::EvalPoint& e : store->Evaluations(row.spec.id)) c.points.push_back({e.step, e.mean});
-    if (!c.points.empty()) runs.push_back(std::move(c));
-  }
-  obspace::ReportOptions opt;
-  opt.title = "obspace: " + name;
-  // Figures and searches of the experiment file: panels and Table 3.
-  const std::string source = exp_dir + "/experiment.yaml";
-  if (std::filesystem::exists(source)) {
-    const YAML::Node run = YAML::LoadFile(exp_dir + "/run.yaml");
-    const double scale = run["scale"] ? run["scale"].as<double>() : 1.0;
-    std::ifstream f(source);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    const obspace::Experiment exp = obspace::ParseExperiment(ss.str(), name, scale);
-    for (const obspace::FigurePanel& p : exp.figures) opt.panels.push_back({p.title, p.spaces});
-    for (const obspace::SelectionCount& c : obspace::CountSelections(exp, exp_dir)) {
-      const obspace::SearchVariant* v = nullptr;
-      for (const obspace::SearchVariant& sv : exp.searches)
-        if (sv.name == c.variant) v = &sv;
-      obspace::ReportTable t;
-      t.title = fmt::format("Table 3, search:{} on {}: groups selected", c.variant, c.task);
-      t.note = fmt::format("How many of the {} finished searches (seeds) ended with each group in the selected space "
-                           "(accepted and not pruned; metric {}, {} grouping, K {}, "
-                           "dropout {}, pruning {}), then each seed's selected space and its score.",
-                           c.runs, v->metric, v->grouping, v->steps.at(c.task), v->dropout, v->prune ? "on" : "off");
-      t.header = {"seed"};
-      for (const auto& [g, n] : c.groups) t.header.push_back(g);
-      t.header.push_back("selected space");
-      t.header.push_back("score");
-      std::vector<std::string> total = {"all"};
-      for (const auto& [g, n] : c.groups) total.push_back(std::to_string(n));
-      total.push_back(fmt::format("{} runs", c.runs));
-      total.push_back("");
-      t.rows.push_back(total);
-      for (const obspace::SearchJob& job : exp.search_jobs) {
-        if (exp.searches[job.variant].name != c.variant || job.task != c.task) continue;
-        const obspace::SearchJobResult r = obspace::ReadSearchJobResult(exp_dir + "/" + job.dir);
-        if (!r.ok) continue;
-        std::vector<std::string> row = {std::to_string(job.seed)};
-        const std::vector<std::string> in_final = obspace::GroupsInFinalSpace(exp, job, r);
-        for (const auto& [g, n] : c.groups) {
-          const bool sel = std::find(in_final.begin(), in_final.end(), g) != in_final.end();
-          row.push_back(sel ? "x" : "");
-        }
-        row.push_back(r.selected_space);
-        row.push_back(fmt::format("{:.1f}", r.score));
-        t.rows.push_back(row);
-      }
-      opt.tables.push_back(std::move(t));
-    }
-    // Figure 3: importance per dimension (rows) by dropout rate (columns).
-    std::filesystem::create_directories(exp_dir + "/report");
-    for (const obspace::ProbeSpec& p : exp.probes) {
-      std::vector<obspace::ProbeResult> res;
-      std::vector<std::string> cols;
-      for (double d : p.dropouts) {
-        const std::string path = obspace::ProbeResultPath(exp_dir, p, d);
-        if (!std::filesystem::exists(path)) continue;
-        res.push_back(obspace::ReadProbeResult(path));
-        cols.push_back(fmt::format("d={}", d));
-      }
-      if (res.empty()) continue;
-      std::vector<std::string> rows;
-      std::vector<std::vector<double>> values;
-      obspace::ReportTable t;
-      t.title = "Figure 3, " + p.name + ": channel importance by dropout rate";
-      t.note = fmt::format("importance = (base - score) / |base| with the channel randomized over its observed range, "
-                           "{} episodes on common seeds, {} training steps per rate; (standard error of the paired "
-                           "differences); * = below the threshold {} (removed by Algorithm 2).",
-                           p.episodes, p.base.total_steps, p.threshold);
-      t.header = {"channel"};
-      for (const std::string& c : cols) t.header.push_back(c);
-      std::vector<std::string> base_row = {"base score"};
-      for (const auto& r : res) base_row.push_back(fmt::format("{:.1f} +- {:.1f}", r.base_score, r.base_std));
-      t.rows.push_back(base_row);
-      const auto& chans = res.front().channels;
-      for (size_t c = 0; c < chans.size(); ++c) {
-        std::vector<std::string> row = {chans[c].channel};
-        for (const auto& r : res) {
-          const auto& ci = r.channels.at(c);
-          row.push_back(fmt::format("{:+.3f} ({:.3f}){}", ci.importance, ci.diff_stderr,
-                                    ci.importance < p.threshold ? " *" : ""));
-        }
-        t.rows.push_back(row);
-        for (size_t k = 0; k < chans[c].dim_labels.size(); ++k) {
-          rows.push_back(chans[c].dim_labels[k]);
-          std::vector<double> v;
-          for (const auto& r : res) v.push_back(r.channels.at(c).dim_importance.at(k));
-          values.push_back(v);
-        }
-      }
-      opt.tables.push_back(std::move(t));
-      const std::string base =
-          exp_dir + "/report/importance_" + obspace::SanitizeFileName(p.name);
-      const std::string png = obspace::WriteImportanceHeatmap(rows, cols, values, p.name + ": importance per dimension", base);
-      opt.images.push_back({"Figure 3, " + p.name, "Importance per observation dimension (rows) by dropout rate "
-                            "(columns): green = essential, red = unnecessary or malicious.", base + ".svg", png});
-    }
-  }
-  if (runs.empty() && opt.tables.empty()) {
-    throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");
-  }
-  return obspace::WriteReport(runs, exp_dir + "/report", opt);
-}
-
 int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool dry_run, std::string out, bool no_report,
            bool wait) {
   obspace::Experiment exp = obspace::LoadExperiment(file, scale);
@@ -566,7 +444,7 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
              sum.already_done, sum.completed, sum.failed, obspace::StorePath(out));
   const bool has_stages = !exp.search_jobs.empty() || !exp.probes.empty();
   if (!no_report && (sum.already_done + sum.completed > 0 || has_stages)) {
-    fmt::print("report: {}\n", WriteExperimentReport(out));
+    fmt::print("report: {}\n", obspace::WriteExperimentReport(out));
   }
   return sum.failed > 0 || search_failed > 0 || probe_failed > 0 ? 1 : 0;
 }
@@ -747,6 +625,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   fmt::print("{} search(es): {} done before, {} now, {} failed; {} candidates trained, {} reused, {} probes; table: {}/table3.md\n",
              sum.jobs, sum.already_done, sum.completed, sum.failed, sum.candidates_trained, sum.candidates_reused,
              sum.probes, out);
+  if (sum.already_done + sum.completed > 0) fmt::print("report: {}\n", obspace::WriteExperimentReport(out));
   return sum.failed > 0 ? 1 : 0;
 }
 
@@ -980,11 +859,11 @@ int main(int argc, char** argv) {
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {
-      fmt::print("report: {}\n", WriteExperimentReport(rep_dir));
+      fmt::print("report: {}\n", obspace::WriteExperimentReport(rep_dir));
       return 0;
     }
     if (*export_cmd) {
-      const std::string name = ExperimentNameOf(exp_dir_arg);
+      const std::string name = obspace::ExperimentNameOf(exp_dir_arg);
       if (exp_out.empty()) exp_out = exp_dir_arg + "/csv";
       obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg), obspace::ResultStore::Mode::kExisting)
           ->ExportCsv(name, exp_out);

@@ -44,7 +44,8 @@ if [ "${1:-}" != "--no-run" ]; then
   # The main job: a random-policy summary of every task, then the
   # observation-space search (Algorithm 1 with Algorithm 2's pruning) on
   # InvertedDoublePendulum with a short K (a few minutes on 2 cores), ending
-  # with the selected space. Rerunning it resumes from runs/main-search.
+  # with the selected space and its report (runs/main-search/report/report.html).
+  # Rerunning it resumes from runs/main-search.
   ./build/obspace rollout --episodes 3
   ./build/obspace search --task inverted_double_pendulum --steps 10000 --out runs/main-search
 fi

@@ -131,6 +131,17 @@ grep -q "Figure 3, " "$tmp/sa/report/report.html" 2>/dev/null && [ -f "$tmp/sa/r
   && ok report-has-figure3 || bad "no Figure 3 in the report: $(ls "$tmp/sa/report" 2>/dev/null)"
 [ -f "$tmp/sa/report/curves_inverted_double_pendulum_selected_vs_rs.png" ] && ok report-has-panel || bad "no panel figure"
 grep -q "search:s" "$tmp/sa/report/table.md" && ok search-space-in-grid || bad "search:s not in the grid table"
+grep -q "Search decisions, search:s on inverted_double_pendulum, seed 0" "$tmp/sa/report/table.md" \
+  && grep -q "| 0 | (start) | rs | " "$tmp/sa/report/table.md" && ok report-has-search-decisions || bad "no decision table"
+# obspace search ends with a report of its folder: candidates' curves, decisions, selected space.
+"$BIN" search --task inverted_double_pendulum --steps 600 --set sac.learning_starts=100 --no-prune --out "$tmp/ss" > "$tmp/ss.log" 2>&1
+rc=$?
+grep -q "^report: $tmp/ss/report/report.html" "$tmp/ss.log" && [ $rc = 0 ] && ok search-prints-report || bad "search report: rc $rc $(tail -3 "$tmp/ss.log")"
+sel_s=$(grep -o 'selected_space: .*' "$tmp/ss/searches/search/inverted_double_pendulum/seed-0/result.yaml" | sed 's/selected_space: //; s/"//g')
+grep -q "Selected space: $sel_s " "$tmp/ss/report/table.md" && grep -q "training episode return" "$tmp/ss/report/report.html" \
+  && [ -f "$tmp/ss/report/curves_inverted_double_pendulum.png" ] && ok search-report-contents || bad "search report contents: $(head -20 "$tmp/ss/report/table.md")"
+rm -rf "$tmp/ss/report"
+"$BIN" report "$tmp/ss" > /dev/null 2>&1 && [ -f "$tmp/ss/report/report.html" ] && ok report-of-a-search-folder || bad "obspace report on a search folder"
 # Kill the stage after its first finished candidate, then resume: the same
 # result, finished candidates reused, not retrained.
 "$BIN" run "$tmp/search.yaml" --out "$tmp/sb" --jobs 2 --no-report > "$tmp/sb1.log" 2>&1 &

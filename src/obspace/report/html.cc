@@ -259,7 +259,7 @@ std::string RenderHtml(const HtmlPage& page) {
                              : "<img alt=\"learning curves: " + title + "\" src=\"data:image/png;base64," +
                                    Base64Encode(fig.png) + "\">") +
            "\n";
-      h += "<figcaption>" + title + ": mean evaluation return over seeds and &plusmn;1 standard deviation; "
+      h += "<figcaption>" + title + ": mean " + HtmlEscape(page.value_label) + " over seeds and &plusmn;1 standard deviation; "
            "statistics in the task's table above.</figcaption>\n</figure>\n</section>\n";
       continue;
     }
@@ -270,8 +270,8 @@ std::string RenderHtml(const HtmlPage& page) {
       h += "<img alt=\"learning curves: " + task + "\" src=\"data:image/png;base64," +
            Base64Encode(fig.png) + "\">\n";
     }
-    h += "<figcaption>" + task +
-         ": mean evaluation return over seeds (line) and &plusmn;1 sample standard deviation "
+    h += "<figcaption>" + task + ": mean " + HtmlEscape(page.value_label) +
+         " over seeds (line) and &plusmn;1 sample standard deviation "
          "(band) against environment steps.</figcaption>\n</figure>\n";
     h += "<table class=\"cells\">\n<thead><tr><th>space</th><th>n seeds</th>"
          "<th>final return mean [95% CI]</th><th>final return IQM [95% CI]</th>"

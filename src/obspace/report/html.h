@@ -48,6 +48,7 @@ struct TaskFigure {
 struct HtmlPage {
   std::string title;
   int bootstrap_samples = 0;            // stated in the methods note
+  std::string value_label = "evaluation return";  // what the curves show (captions)
   std::vector<std::string> all_spaces;  // sorted; gives each space's colour swatch
   std::vector<TaskFigure> figures;      // one section per figure, in this order
   std::vector<CellStats> cells;         // shown in their task's section

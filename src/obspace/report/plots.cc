@@ -187,7 +187,7 @@ std::string FindProgram(std::string_view program) {
 
 FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>& runs,
                            const std::vector<std::string>& all_spaces, const std::string& out_dir,
-                           const std::string& figure) {
+                           const std::string& figure, const std::string& y_label) {
   // space -> seeds' curves; std::map draws spaces in name order.
   std::map<std::string, std::vector<std::vector<CurvePoint>>> by_space;
   int64_t max_step = 0;
@@ -244,7 +244,7 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
   std::string script = data;
   script += "set title " + GnuplotQuote(title) + "\n";
   script += "set xlabel " + GnuplotQuote(xlabel) + "\n";
-  script += "set ylabel 'evaluation return'\n";
+  script += "set ylabel '" + y_label + "'\n";
   script += "set grid\nset key top left opaque box\n";
   script += "set style fill transparent solid 0.2 noborder\n";
   // noenhanced everywhere: space names like proprio_vel must not become subscripts.

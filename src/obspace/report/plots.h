@@ -66,6 +66,6 @@ struct FigureFiles {
 // "<task>: <figure>" and its files curves_<task>_<figure>.* (sanitized).
 FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>& runs,
                            const std::vector<std::string>& all_spaces, const std::string& out_dir,
-                           const std::string& figure = "");
+                           const std::string& figure = "", const std::string& y_label = "evaluation return");
 
 }  // namespace obspace

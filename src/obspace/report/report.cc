@@ -80,11 +80,12 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
   HtmlPage page;
   page.title = opt.title;
   page.bootstrap_samples = opt.bootstrap_samples;
+  page.value_label = opt.value_label;
   page.all_spaces.assign(spaces.begin(), spaces.end());
   page.cells = ComputeCellStats(runs, opt.bootstrap_samples, opt.seed);
   page.aggregates = ComputeSpaceAggregates(runs, opt.bootstrap_samples, opt.seed);
   for (const std::string& task : tasks) {
-    const FigureFiles files = PlotTaskCurves(task, runs, page.all_spaces, out_dir);
+    const FigureFiles files = PlotTaskCurves(task, runs, page.all_spaces, out_dir, "", opt.value_label);
     page.figures.push_back({task, "", ReadFile(files.svg), ReadFile(files.png)});
     for (const ReportPanel& panel : opt.panels) {
       std::vector<RunCurve> sel;
@@ -94,7 +95,7 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
         }
       }
       if (sel.empty()) continue;
-      const FigureFiles pf = PlotTaskCurves(task, sel, page.all_spaces, out_dir, panel.title);
+      const FigureFiles pf = PlotTaskCurves(task, sel, page.all_spaces, out_dir, panel.title, opt.value_label);
       page.figures.push_back({task, panel.title, ReadFile(pf.svg), ReadFile(pf.png)});
     }
   }

@@ -54,6 +54,7 @@ struct ReportOptions {
   std::vector<ReportPanel> panels;       // extra figures: curves_<task>_<title>.png/.svg
   std::vector<ReportTable> tables;       // extra tables, also appended to table.md
   std::vector<ReportImage> images;       // extra pictures, after the tables
+  std::string value_label = "evaluation return";  // what the curves' y values are (axis and captions)
 };
 
 // Writes into out_dir (created if missing):

@@ -437,6 +437,8 @@ std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::s
   return SemanticGroups(tm->model(), &tm->rules());
 }
 
+std::vector<SearchStep> ReadSearchSteps(const std::string& job_dir) { return ReadJournal(job_dir + "/search.journal"); }
+
 SearchJobResult ReadSearchJobResult(const std::string& job_dir) {
   SearchJobResult r;
   const std::string path = job_dir + "/result.yaml";

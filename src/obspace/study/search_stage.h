@@ -71,6 +71,9 @@ SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt, 
 // The job's result from its folder, if it finished.
 SearchJobResult ReadSearchJobResult(const std::string& job_dir);
 
+// The job's decisions so far, in order (its search.journal).
+std::vector<SearchStep> ReadSearchSteps(const std::string& job_dir);
+
 // The candidate groups with a channel in the job's final space (accepted and
 // not pruned away): what Table 3 counts.
 std::vector<std::string> GroupsInFinalSpace(const Experiment& exp, const SearchJob& job, const SearchJobResult& r);

@@ -1,0 +1,211 @@
+#include "obspace/report/experiment_report.h"
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "obspace/report/plots.h"
+#include "obspace/report/report.h"
+#include "obspace/search/sac_trainer.h"
+#include "obspace/study/executor.h"
+#include "obspace/study/experiment.h"
+#include "obspace/study/search_stage.h"
+#include "obspace/study/store.h"
+#include "obspace/util/files.h"
+#include "obspace/util/yaml.h"
+
+namespace obspace {
+namespace {
+
+// Training-episode returns of each finished search candidate as a curve:
+// the mean return of the episodes ending in each of 50 equal step bins
+// (candidates are trained without evaluations).
+void AddCandidateCurves(const ResultStore& store, const std::string& candidates, std::vector<RunCurve>& runs) {
+  constexpr int kBins = 50;
+  for (const TrialRow& row : store.Trials(candidates)) {
+    if (row.status != TrialStatus::kDone) continue;
+    const int64_t width = std::max<int64_t>(1, row.spec.steps / kBins);
+    std::map<int64_t, std::pair<double, int>> bins;  // bin end step -> (sum, count)
+    for (const EpisodeRecord& e : store.Episodes(row.spec.id)) {
+      auto& b = bins[std::min<int64_t>(row.spec.steps, (e.step + width - 1) / width * width)];
+      b.first += e.ret;
+      ++b.second;
+    }
+    RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}};
+    for (const auto& [step, b] : bins) c.points.push_back({step, b.first / b.second});
+    if (!c.points.empty()) runs.push_back(std::move(c));
+  }
+}
+
+// Each search job's decisions in order: the group tried, the candidate, its
+// score, accepted or rejected, what Algorithm 2 pruned, and the space after.
+void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOptions& opt) {
+  for (const SearchJob& job : exp.search_jobs) {
+    const std::vector<SearchStep> steps = ReadSearchSteps(dir + "/" + job.dir);
+    if (steps.empty()) continue;
+    const SearchVariant& v = exp.searches[job.variant];
+    const SearchJobResult r = ReadSearchJobResult(dir + "/" + job.dir);
+    ReportTable t;
+    t.title = fmt::format("Search decisions, search:{} on {}, seed {}", v.name, job.task, job.seed);
+    t.note = r.ok ? fmt::format("Selected space: {} (score {:.1f}; groups added: {}).", r.selected_space, r.score,
+                                r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")))
+                  : "Still running: the decisions so far.";
+    t.header = {"step", "group tried", "candidate space", fmt::format("score ({})", v.metric), "decision",
+                "pruned by Algorithm 2", "space after"};
+    for (const SearchStep& st : steps) {
+      t.rows.push_back({std::to_string(st.index), st.group.empty() ? "(start)" : st.group, st.space,
+                        fmt::format("{:.1f}", st.score), st.accepted ? "accepted" : "rejected",
+                        fmt::format("{}", fmt::join(st.pruned, ", ")), st.best_after});
+    }
+    opt.tables.push_back(std::move(t));
+  }
+}
+
+}  // namespace
+
+ResultFolder ReadResultFolder(const std::string& dir) {
+  ResultFolder f;
+  const std::string run = dir + "/run.yaml", search = dir + "/search.yaml";
+  if (std::filesystem::exists(run)) {
+    const YAML::Node n = LoadYamlFile(run, "experiment folder record");
+    if (!n["name"]) throw std::invalid_argument("'" + run + "' has no 'name' (made by obspace run)");
+    f.name = n["name"].as<std::string>();
+    f.scale = n["scale"] ? n["scale"].as<double>() : 1.0;
+    f.source_file = "experiment.yaml";
+  } else if (std::filesystem::exists(search)) {
+    const YAML::Node n = LoadYamlFile(search, "search folder record");
+    if (!n["name"]) throw std::invalid_argument("'" + search + "' has no 'name' (made by obspace search)");
+    f.name = n["name"].as<std::string>();
+    f.source_file = "search.yaml";
+    f.search_folder = true;
+  } else {
+    throw std::invalid_argument("'" + dir + "' is not an experiment folder (no run.yaml; made by obspace run) "
+                                "nor a search folder (no search.yaml; made by obspace search)");
+  }
+  return f;
+}
+
+std::string ExperimentNameOf(const std::string& dir) { return ReadResultFolder(dir).name; }
+
+std::string WriteExperimentReport(const std::string& exp_dir) {
+  const ResultFolder folder = ReadResultFolder(exp_dir);
+  const std::string& name = folder.name;
+  auto store = ResultStore::Open(StorePath(exp_dir), ResultStore::Mode::kExisting);
+  std::vector<RunCurve> runs;
+  for (const TrialRow& row : store->Trials(name)) {
+    if (row.status != TrialStatus::kDone) continue;
+    RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}};
+    for (const EvalPoint& e : store->Evaluations(row.spec.id)) c.points.push_back({e.step, e.mean});
+    if (!c.points.empty()) runs.push_back(std::move(c));
+  }
+  ReportOptions opt;
+  opt.title = "obspace: " + name;
+  // Figures and searches of the experiment file: panels and Table 3.
+  const std::string source = exp_dir + "/" + folder.source_file;
+  if (std::filesystem::exists(source)) {
+    const Experiment exp = ParseExperiment(ReadTextFile(source), name, folder.scale);
+    if (folder.search_folder) {
+      AddCandidateCurves(*store, SearchCandidatesName(exp), runs);
+      opt.value_label = "training episode return";
+    }
+    for (const FigurePanel& p : exp.figures) opt.panels.push_back({p.title, p.spaces});
+    for (const SelectionCount& c : CountSelections(exp, exp_dir)) {
+      const SearchVariant* v = nullptr;
+      for (const SearchVariant& sv : exp.searches)
+        if (sv.name == c.variant) v = &sv;
+      ReportTable t;
+      t.title = fmt::format("Table 3, search:{} on {}: groups selected", c.variant, c.task);
+      t.note = fmt::format("How many of the {} finished searches (seeds) ended with each group in the selected space "
+                           "(accepted and not pruned; metric {}, {} grouping, K {}, "
+                           "dropout {}, pruning {}), then each seed's selected space and its score.",
+                           c.runs, v->metric, v->grouping, v->steps.at(c.task), v->dropout, v->prune ? "on" : "off");
+      t.header = {"seed"};
+      for (const auto& [g, n] : c.groups) t.header.push_back(g);
+      t.header.push_back("selected space");
+      t.header.push_back("score");
+      std::vector<std::string> total = {"all"};
+      for (const auto& [g, n] : c.groups) total.push_back(std::to_string(n));
+      total.push_back(fmt::format("{} runs", c.runs));
+      total.push_back("");
+      t.rows.push_back(total);
+      for (const SearchJob& job : exp.search_jobs) {
+        if (exp.searches[job.variant].name != c.variant || job.task != c.task) continue;
+        const SearchJobResult r = ReadSearchJobResult(exp_dir + "/" + job.dir);
+        if (!r.ok) continue;
+        std::vector<std::string> row = {std::to_string(job.seed)};
+        const std::vector<std::string> in_final = GroupsInFinalSpace(exp, job, r);
+        for (const auto& [g, n] : c.groups) {
+          const bool sel = std::find(in_final.begin(), in_final.end(), g) != in_final.end();
+          row.push_back(sel ? "x" : "");
+        }
+        row.push_back(r.selected_space);
+        row.push_back(fmt::format("{:.1f}", r.score));
+        t.rows.push_back(row);
+      }
+      opt.tables.push_back(std::move(t));
+    }
+    AddDecisionTables(exp, exp_dir, opt);
+    // Figure 3: importance per dimension (rows) by dropout rate (columns).
+    std::filesystem::create_directories(exp_dir + "/report");
+    for (const ProbeSpec& p : exp.probes) {
+      std::vector<ProbeResult> res;
+      std::vector<std::string> cols;
+      for (double d : p.dropouts) {
+        const std::string path = ProbeResultPath(exp_dir, p, d);
+        if (!std::filesystem::exists(path)) continue;
+        res.push_back(ReadProbeResult(path));
+        cols.push_back(fmt::format("d={}", d));
+      }
+      if (res.empty()) continue;
+      std::vector<std::string> rows;
+      std::vector<std::vector<double>> values;
+      ReportTable t;
+      t.title = "Figure 3, " + p.name + ": channel importance by dropout rate";
+      t.note = fmt::format("importance = (base - score) / |base| with the channel randomized over its observed range, "
+                           "{} episodes on common seeds, {} training steps per rate; (standard error of the paired "
+                           "differences); * = below the threshold {} (removed by Algorithm 2).",
+                           p.episodes, p.base.total_steps, p.threshold);
+      t.header = {"channel"};
+      for (const std::string& c : cols) t.header.push_back(c);
+      std::vector<std::string> base_row = {"base score"};
+      for (const auto& r : res) base_row.push_back(fmt::format("{:.1f} +- {:.1f}", r.base_score, r.base_std));
+      t.rows.push_back(base_row);
+      const auto& chans = res.front().channels;
+      for (size_t c = 0; c < chans.size(); ++c) {
+        std::vector<std::string> row = {chans[c].channel};
+        for (const auto& r : res) {
+          const auto& ci = r.channels.at(c);
+          row.push_back(fmt::format("{:+.3f} ({:.3f}){}", ci.importance, ci.diff_stderr,
+                                    ci.importance < p.threshold ? " *" : ""));
+        }
+        t.rows.push_back(row);
+        for (size_t k = 0; k < chans[c].dim_labels.size(); ++k) {
+          rows.push_back(chans[c].dim_labels[k]);
+          std::vector<double> v;
+          for (const auto& r : res) v.push_back(r.channels.at(c).dim_importance.at(k));
+          values.push_back(v);
+        }
+      }
+      opt.tables.push_back(std::move(t));
+      const std::string base =
+          exp_dir + "/report/importance_" + SanitizeFileName(p.name);
+      const std::string png = WriteImportanceHeatmap(rows, cols, values, p.name + ": importance per dimension", base);
+      opt.images.push_back({"Figure 3, " + p.name, "Importance per observation dimension (rows) by dropout rate "
+                            "(columns): green = essential, red = unnecessary or malicious.", base + ".svg", png});
+    }
+  }
+  if (runs.empty() && opt.tables.empty()) {
+    throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");
+  }
+  return WriteReport(runs, exp_dir + "/report", opt);
+}
+
+
+}  // namespace obspace
