@@ -51,6 +51,22 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/rl/fused_sac.cc PR
                             -fno-math-errno)
 target_compile_options(obspace_lib PRIVATE ${OBSPACE_WARNINGS})
 target_compile_definitions(obspace_lib PUBLIC OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Provenance of checkpoints and records: the commit when the build was
+# configured (scripts/setup.sh reconfigures on every run), "+dirty" when the
+# tree had uncommitted changes to tracked files.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE OBSPACE_GIT_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
+if(NOT git_rc EQUAL 0 OR OBSPACE_GIT_COMMIT STREQUAL "")
+  set(OBSPACE_GIT_COMMIT "unknown")
+else()
+  execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} diff --quiet HEAD -- src apps CMakeLists.txt models
+                  RESULT_VARIABLE dirty_rc)
+  if(NOT dirty_rc EQUAL 0)
+    string(APPEND OBSPACE_GIT_COMMIT "+dirty")
+  endif()
+endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/util/provenance.cc PROPERTIES COMPILE_DEFINITIONS
+                            "OBSPACE_GIT_COMMIT=\"${OBSPACE_GIT_COMMIT}\";OBSPACE_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
                                          SQLite::SQLite3 Threads::Threads ${TORCH_LIBRARIES}
                                          ${BLAS_LIBRARIES} PkgConfig::TCMALLOC ${CMAKE_DL_LIBS}

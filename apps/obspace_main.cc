@@ -5,7 +5,6 @@
 #include <spdlog/spdlog.h>
 
 #include <yaml-cpp/yaml.h>
-#include <torch/torch.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +23,7 @@
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
+#include "obspace/rl/sac_archive.h"
 #include "obspace/report/plots.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/report/report.h"
@@ -33,6 +33,8 @@
 #include "obspace/study/store.h"
 #include "obspace/util/files.h"
 #include "obspace/util/process.h"
+#include "obspace/util/provenance.h"
+#include "obspace/util/tensor_archive.h"
 #include "obspace/util/yaml.h"
 #include "obspace/search/probe.h"
 #include "obspace/search/sac_trainer.h"
@@ -200,7 +202,7 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
       if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
     run_dir = fmt::format("runs/{}-{}-s{}", obspace::FindTask(cfg.task).spec.name, space, cfg.seed);
   }
-  const std::string ckpt = run_dir + "/checkpoint.pt";
+  const std::string ckpt = run_dir + "/checkpoint.ckpt";
   if (!resume && std::filesystem::exists(ckpt)) {
     throw std::invalid_argument("run folder '" + run_dir + "' already has a checkpoint; pass --resume to continue it "
                                 "or --run to choose another folder");
@@ -266,13 +268,12 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
                            fmt::format("steps: {}\nepisodes: {}\nall: {:.6g}\nhalf: {:.6g}\ntest: {:.6g}\n",
                                        learner.steps_done(), s.episodes, s.all, s.half, s.test));
   {
-    torch::serialize::OutputArchive ar, be;
-    learner.backend().Save(be);
-    ar.write("backend", be);
-    ar.write("config", c10::IValue(obspace::ToYaml(cfg)));
-    std::ostringstream bytes;  // in memory: LibTorch's file writer aborts on a failed write
-    ar.save_to(bytes);
-    obspace::WriteFileAtomic(run_dir + "/policy.pt", std::move(bytes).str());
+    // The policy: the backend's state and the config (no replay buffer).
+    obspace::TensorArchive ar("policy");
+    obspace::PutBackend(ar, learner.backend());
+    ar.PutText("config", obspace::ToYaml(cfg));
+    ar.PutText("provenance", obspace::ProvenanceYaml(obspace::CurrentProvenance()));
+    obspace::WriteFileAtomic(run_dir + "/policy.ckpt", ar.Serialize());
   }
   fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner.steps_done(),
              s.episodes, s.all, s.half, s.test);
@@ -281,20 +282,19 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
 
 int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
   if (episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", episodes));
-  std::string path = run_dir + "/policy.pt";
-  if (!std::filesystem::exists(path)) path = run_dir + "/checkpoint.pt";
+  std::string path = run_dir + "/policy.ckpt";
+  if (!std::filesystem::exists(path)) path = run_dir + "/checkpoint.ckpt";
   if (!std::filesystem::exists(path)) {
-    throw std::invalid_argument("run folder '" + run_dir + "' has no policy.pt or checkpoint.pt");
+    throw std::invalid_argument("run folder '" + run_dir + "' has no policy.ckpt or checkpoint.ckpt");
   }
-  torch::serialize::InputArchive ar;
+  obspace::TensorArchive ar;
+  obspace::TrainConfig cfg;
   try {
-    ar.load_from(path);
-  } catch (const std::exception&) {
-    throw std::invalid_argument("'" + path + "' is not a readable obspace policy");
+    ar = obspace::TensorArchive::ReadFile(path);
+    cfg = obspace::FromYaml(ar.Text("config"));
+  } catch (const obspace::ArchiveError& e) {
+    throw std::invalid_argument(std::string(e.what()) + "; not a readable obspace policy");
   }
-  c10::IValue text;
-  ar.read("config", text);
-  obspace::TrainConfig cfg = obspace::FromYaml(text.toStringRef());
   cfg.total_steps = 1;
   obspace::ConfigureRuntime(1);
   const auto task = TaskModel::Load(cfg.task);
@@ -302,9 +302,7 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
   if (cfg.history > 0) spec.history = cfg.history;
   const auto space = obspace::ObservationSpace::Build(*task, spec);
   auto backend = obspace::MakeSacBackend(cfg.sac, space->dim(), task->action_dim(), cfg.seed);
-  torch::serialize::InputArchive be;
-  ar.read("backend", be);
-  backend->LoadActor(be);
+  obspace::GetBackend(ar, *backend);
   obspace::Env env(task, space);
   obspace::Rng unused(0);
   std::vector<float> sq(task->action_dim());

@@ -79,12 +79,12 @@ check report-after-refusal 0 "report: " -- "$BIN" report "$tmp/two"
 "$BIN" run "$tmp/exp.yaml" --out "$tmp/torn" --jobs 1 --no-report >/dev/null 2>&1 &
 pool=$!
 ckpt=""
-for _ in $(seq 300); do ckpt=$(ls "$tmp"/torn/trials/*/checkpoint.pt 2>/dev/null | head -1); [ -n "$ckpt" ] && break; sleep 0.1; done
+for _ in $(seq 300); do ckpt=$(ls "$tmp"/torn/trials/*/checkpoint.ckpt 2>/dev/null | head -1); [ -n "$ckpt" ] && break; sleep 0.1; done
 kill -9 "$pool"; wait "$pool" 2>/dev/null
 if [ -n "$ckpt" ]; then
   truncate -s 3000 "$ckpt"
   check torn-checkpoint-restarts 0 "1 completed now, 0 failed" -- "$BIN" run "$tmp/exp.yaml" --out "$tmp/torn" --jobs 1 --no-report
-  grep -q "is not a readable obspace checkpoint.*moved it to .*unreadable-.* restarting from step 0" "$(dirname "$ckpt")/trial.log" \
+  grep -q "is not a readable obspace archive.*moved it to .*unreadable-.* restarting from step 0" "$(dirname "$ckpt")/trial.log" \
     && echo "ok   torn-checkpoint line in trial.log" || { echo "FAIL no restart line: $(cat "$(dirname "$ckpt")/trial.log")"; fail=1; }
   ls "$ckpt".unreadable-* >/dev/null 2>&1 && echo "ok   torn checkpoint kept aside" || { echo "FAIL torn checkpoint not kept"; fail=1; }
 else
@@ -105,8 +105,8 @@ grep -q "total_steps: 2000" "$tmp/r/config.yaml" && grep -q "steps: 2000" "$tmp/
 # good checkpoint kept. Injected with /dev/full (always), and on a real
 # small tmpfs where mounting is permitted.
 "$BIN" train "${small[@]}" --steps 1000 --set checkpoint_freq=500 --run "$tmp/full" >/dev/null 2>&1
-ln -s /dev/full "$tmp/full/checkpoint.pt.tmp"
-check full-disk-injected 1 "^obspace: error: cannot write '$tmp/full/checkpoint.pt': No space left on device$" -- "$BIN" train "${small[@]}" --steps 2000 --set checkpoint_freq=500 --run "$tmp/full" --resume
+ln -s /dev/full "$tmp/full/checkpoint.ckpt.tmp"
+check full-disk-injected 1 "^obspace: error: cannot write '$tmp/full/checkpoint.ckpt': No space left on device$" -- "$BIN" train "${small[@]}" --steps 2000 --set checkpoint_freq=500 --run "$tmp/full" --resume
 "$BIN" play --run "$tmp/full" --episodes 1 >/dev/null 2>&1 && echo "ok   last good checkpoint still loads" || { echo "FAIL checkpoint lost"; fail=1; }
 mkdir -p "$tmp/mnt"
 if mount -t tmpfs -o size=300k tmpfs "$tmp/mnt" 2>/dev/null; then

@@ -40,7 +40,7 @@ for _ in $(seq 1 600); do
   # A trial still running (no outcome yet) that already has a checkpoint.
   ck=0
   for d in "$tmp"/k/trials/*/; do
-    [ -f "$d/checkpoint.pt" ] && [ ! -f "$d/outcome.txt" ] && ck=$((ck + 1))
+    [ -f "$d/checkpoint.ckpt" ] && [ ! -f "$d/outcome.txt" ] && ck=$((ck + 1))
   done
   [ "$done_n" -ge 1 ] && [ "$ck" -ge 1 ] && break
   sleep 0.2
@@ -70,7 +70,7 @@ grep -q "4 already done, 0 completed now" "$tmp/run3.log" && ok third-run-does-n
 "$BIN" run "$tmp/exp.yaml" --out "$tmp/l" --jobs 1 --lockstep 4 --no-report > "$tmp/lock0.log" 2>&1 &
 pool=$!
 for _ in $(seq 1 600); do
-  [ "$(ls "$tmp"/l/trials/*/checkpoint.pt 2>/dev/null | wc -l)" = 4 ] && break
+  [ "$(ls "$tmp"/l/trials/*/checkpoint.ckpt 2>/dev/null | wc -l)" = 4 ] && break
   sleep 0.1
 done
 kill -9 $pool 2>/dev/null; wait $pool 2>/dev/null

@@ -1,14 +1,13 @@
 // Test helpers for SAC backends: random minibatches and checkpoint round
-// trips through an in-memory archive.
+// trips through an in-memory obspace archive.
 #pragma once
 
-#include <torch/torch.h>
-
-#include <sstream>
 #include <string>
 
 #include "obspace/rl/backend.h"
 #include "obspace/rl/replay_buffer.h"
+#include "obspace/rl/sac_archive.h"
+#include "obspace/util/tensor_archive.h"
 #include "obspace/util/rng.h"
 
 namespace obspace::testing_util {
@@ -26,22 +25,13 @@ inline Batch RandomBatch(Rng& rng, int b, int obs, int act) {
 }
 
 inline std::string SaveToString(const SacBackend& b) {
-  torch::serialize::OutputArchive ar;
-  b.Save(ar);
-  std::ostringstream out;
-  ar.save_to(out);
-  return out.str();
+  TensorArchive ar("checkpoint");
+  PutBackend(ar, b);
+  return ar.Serialize();
 }
 
-inline void LoadFromString(SacBackend& b, const std::string& bytes, bool actor_only = false) {
-  std::istringstream in(bytes);
-  torch::serialize::InputArchive ar;
-  ar.load_from(in);
-  if (actor_only) {
-    b.LoadActor(ar);
-  } else {
-    b.Load(ar);
-  }
+inline void LoadFromString(SacBackend& b, const std::string& bytes) {
+  GetBackend(TensorArchive::Parse(bytes, "(in memory)"), b);
 }
 
 }  // namespace obspace::testing_util

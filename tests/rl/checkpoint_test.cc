@@ -20,6 +20,7 @@
 #include "obspace/rl/learner.h"
 #include "obspace/rl/torch_sac.h"
 #include "obspace/tasks/registry.h"
+#include "obspace/util/tensor_archive.h"
 #include "common/point_mass.h"
 
 namespace obspace {
@@ -191,13 +192,7 @@ TEST_P(HopperCheckpoint, LoadingIntoAFreshLearnerRestoresPolicyAndRecords) {
 }
 
 // Reads the replay-buffer cursor {pos, full} stored in a checkpoint.
-std::vector<int64_t> BufferCursor(const std::string& path) {
-  torch::serialize::InputArchive ar;
-  ar.load_from(path);
-  torch::Tensor t;
-  ar.read("rb_cursor", t);
-  return {t[0].item<int64_t>(), t[1].item<int64_t>()};
-}
+std::vector<int64_t> BufferCursor(const std::string& path) { return TensorArchive::ReadFile(path).I64("rb_cursor"); }
 
 TEST_P(HopperCheckpoint, ResumeWithMoreStepsKeepsOnlyRealTransitions) {
   // `obspace train --resume --steps N` loads a run whose replay buffer was

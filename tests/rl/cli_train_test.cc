@@ -95,7 +95,7 @@ TEST_F(CliTrain, TrainPlayRefuseResume) {
   Result r = Obspace(TrainArgs(600));
   ASSERT_EQ(r.rc, 0) << r.out;
   for (const char* f : {"config.yaml", "progress.csv", "episodes.csv", "evaluations.csv", "scores.yaml",
-                        "policy.pt", "checkpoint.pt"})
+                        "policy.ckpt", "checkpoint.ckpt"})
     EXPECT_TRUE(std::filesystem::exists(dir_ + "/" + f)) << f;
 
   // config.yaml is the resolved config: preset, then overrides.

@@ -353,13 +353,6 @@ TEST(FusedSac, CheckpointsLoadInEitherBackend) {
   FusedSac fused_from_torch(cfg, 11, 3, 98);
   LoadFromString(fused_from_torch, SaveToString(torch));
   ExpectEqualState(fused_from_torch.ExportState(), torch.ExportState());
-
-  // Actor only.
-  FusedSac actor_only(cfg, 11, 3, 97);
-  const SacState fresh = actor_only.ExportState();
-  LoadFromString(actor_only, SaveToString(torch), /*actor_only=*/true);
-  EXPECT_EQ(actor_only.ExportState().actor, torch.ExportState().actor);
-  EXPECT_EQ(actor_only.ExportState().critic, fresh.critic);
 }
 
 TEST(FusedSac, SaveLoadResumeIsBitIdentical) {

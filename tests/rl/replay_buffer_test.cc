@@ -15,6 +15,7 @@
 
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
+#include "obspace/util/tensor_archive.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
 #include "common/point_mass.h"
@@ -148,13 +149,9 @@ TEST(ReplayBuffer, BadUse) {
 std::vector<float> StoredTerminated(const SacLearner& learner, const std::string& name) {
   const std::string path = testing::TempDir() + "obspace_rl_rb_" + name;
   learner.SaveCheckpoint(path);
-  torch::serialize::InputArchive ar;
-  ar.load_from(path);
-  torch::Tensor t;
-  ar.read("rb_terminated", t);
+  std::vector<float> t = TensorArchive::ReadFile(path).F32("rb_terminated");
   std::filesystem::remove(path);
-  t = t.contiguous();
-  return std::vector<float>(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
+  return t;
 }
 
 TEST(LearnerReplay, TimeLimitTruncationIsStoredAsNotTerminated) {

@@ -181,18 +181,6 @@ TEST(TorchSac, SaveLoadIntoAFreshLearner) {
   for (const auto& p : b.critic_target()->parameters()) EXPECT_FALSE(p.requires_grad());
 }
 
-TEST(TorchSac, LoadActorOnlyReplacesTheActor) {
-  TorchSac a(Config({32, 32}), kObsDim, kActDim, 1);
-  Rng rng(2);
-  a.Update(RandomBatch(rng));
-  TorchSac b(Config({32, 32}), kObsDim, kActDim, 50);
-  const auto critic_before = Clone(b.critic()->parameters());
-  LoadFromString(b, SaveToString(a), /*actor_only=*/true);
-  EXPECT_TRUE(AllEqual(Clone(a.actor()->parameters()), Clone(b.actor()->parameters())));
-  EXPECT_TRUE(AllEqual(critic_before, Clone(b.critic()->parameters())));
-  ExpectActMatchesForward(b, rng);
-}
-
 TEST(TorchSac, DropoutOnlyInTrainMode) {
   SacConfig with = Config({64, 64});
   with.dropout = 0.5;

@@ -49,7 +49,7 @@ TEST(RunTrialGroup, MembersEqualTheirSingleRunsAndABadMemberFailsAlone) {
               SerializeOutcome(single).substr(SerializeOutcome(single).find("message")))
         << "everything but the id line and the wall time";
     EXPECT_EQ(group[i].evals.size(), 2u);
-    EXPECT_TRUE(std::filesystem::exists(dirs[i] + "/checkpoint.pt"));
+    EXPECT_TRUE(std::filesystem::exists(dirs[i] + "/checkpoint.ckpt"));
   }
   EXPECT_NE(group[0].episodes.front().ret, group[2].episodes.front().ret);
   std::filesystem::remove_all(root);

@@ -18,11 +18,6 @@
 #include "obspace/rl/sac_state.h"
 #include "obspace/util/rng.h"
 
-namespace torch::serialize {
-class OutputArchive;
-class InputArchive;
-}  // namespace torch::serialize
-
 namespace obspace {
 
 // Losses and temperature after one update.
@@ -63,11 +58,11 @@ class SacBackend {
   virtual SacState ExportState() const = 0;
   virtual void ImportState(const SacState& state) = 0;
 
-  // Full learner state (networks, targets, optimizers, temperature, RNG).
-  virtual void Save(torch::serialize::OutputArchive& ar) const = 0;
-  virtual void Load(torch::serialize::InputArchive& ar) = 0;
-  // Actor only (what `obspace play` needs).
-  virtual void LoadActor(torch::serialize::InputArchive& ar) = 0;
+  // The backend's own random stream (update noise, dropout masks) as opaque
+  // bytes, for checkpoints; Set throws std::invalid_argument on bytes of
+  // another size. Checkpoints: rl/sac_archive.h.
+  virtual std::string GeneratorState() const = 0;
+  virtual void SetGeneratorState(const std::string& bytes) = 0;
 
   virtual int64_t num_updates() const = 0;
   virtual std::string name() const = 0;

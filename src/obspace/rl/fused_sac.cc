@@ -1,11 +1,9 @@
 #include "obspace/rl/fused_sac.h"
 
-#include <ATen/CPUGeneratorImpl.h>
 #include <cblas.h>
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
-#include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +12,6 @@
 #include <string>
 
 #include "obspace/rl/sac_init.h"
-#include "obspace/rl/torch_sac.h"
 
 namespace obspace {
 namespace {
@@ -263,11 +260,6 @@ void FillKeep(Rng& rng, float* out, size_t n, double keep) {
     out[i] = (x & 0xFFFFFFFFULL) < threshold ? 1.0f : 0.0f;
     if (i + 1 < n) out[i + 1] = (x >> 32) < threshold ? 1.0f : 0.0f;
   }
-}
-
-torch::Tensor RngTensor(const Rng::State& s) {
-  std::vector<int64_t> w(s.begin(), s.end());
-  return torch::tensor(w, torch::kInt64);
 }
 
 }  // namespace
@@ -803,45 +795,19 @@ void FusedSac::ImportState(const SacState& s) {
   num_updates_ = s.num_updates;
 }
 
-std::unique_ptr<TorchSac> FusedSac::MakeTwin() const {
-  // A TorchSac of the same shape, to read and write its archive layout. Its
-  // construction seeds LibTorch's default generator; restore that afterwards
-  // so that a checkpoint has no side effect on it.
-  auto gen = at::detail::getDefaultCPUGenerator();
-  const torch::Tensor saved = gen.get_state();
-  SacConfig cfg = cfg_;
-  cfg.backend = "torch";
-  auto twin = std::make_unique<TorchSac>(cfg, obs_dim_, act_dim_, seed_);
-  gen.set_state(saved);
-  return twin;
+std::string FusedSac::GeneratorState() const {
+  const Rng::State st = rng_.state();
+  return std::string(reinterpret_cast<const char*>(st.data()), sizeof(st));
 }
 
-void FusedSac::Save(torch::serialize::OutputArchive& ar) const {
-  auto twin = MakeTwin();
-  twin->ImportState(ExportState());
-  twin->Save(ar);
-  ar.write("fused_rng", RngTensor(rng_.state()));
-}
-
-void FusedSac::Load(torch::serialize::InputArchive& ar) {
-  auto twin = MakeTwin();
-  twin->Load(ar);
-  ImportState(twin->ExportState());
-  // A checkpoint of this backend restores its noise stream; one of the torch
-  // backend has none and continues with the current one.
-  torch::Tensor r;
-  if (ar.try_read("fused_rng", r)) {
-    if (r.numel() != 4) throw std::invalid_argument("fused_rng must hold 4 words");
-    Rng::State s;
-    for (int i = 0; i < 4; ++i) s[i] = static_cast<uint64_t>(r[i].item<int64_t>());
-    rng_.set_state(s);
+void FusedSac::SetGeneratorState(const std::string& bytes) {
+  Rng::State st;
+  if (bytes.size() != sizeof(st)) {
+    throw std::invalid_argument("fused generator state must be " + std::to_string(sizeof(st)) + " bytes, got " +
+                                std::to_string(bytes.size()));
   }
-}
-
-void FusedSac::LoadActor(torch::serialize::InputArchive& ar) {
-  auto twin = MakeTwin();
-  twin->LoadActor(ar);
-  FromTorch(twin->ExportState().actor, actor_segs_, actor_torch_size_, actor_.data(), "actor");
+  std::memcpy(st.data(), bytes.data(), sizeof(st));
+  rng_.set_state(st);
 }
 
 }  // namespace obspace

@@ -11,10 +11,9 @@
 //           GEMMs on the column blocks (lda = 2H), twin biases side by side.
 // Each network's parameters live in one 64-byte aligned array, so an Adam
 // step or a Polyak step is one loop. ExportState/ImportState translate to
-// LibTorch's parameter order (SacState), which is also how checkpoints are
-// written: Save produces TorchSac's archive layout (plus "fused_rng"), and
-// Load/LoadActor read TorchSac's archives, so checkpoints of either backend
-// load in either.
+// LibTorch's parameter order (SacState), which is also how checkpoints store
+// them (rl/sac_archive.h), so checkpoints of either backend load in either.
+// Nothing here needs LibTorch.
 //
 // Random numbers: the fused backend draws its dropout masks and eps from its
 // own obspace::Rng (seeded from `seed`), not from LibTorch's generator. A run
@@ -32,7 +31,6 @@
 
 namespace obspace {
 
-class TorchSac;
 
 // A fixed-size float array, 64-byte aligned and zero-initialized.
 class AlignedFloats {
@@ -61,9 +59,8 @@ class FusedSac final : public SacBackend {
   UpdateStats UpdateWithNoise(const Batch& batch, const UpdateNoise& noise) override;
   SacState ExportState() const override;
   void ImportState(const SacState& state) override;
-  void Save(torch::serialize::OutputArchive& ar) const override;
-  void Load(torch::serialize::InputArchive& ar) override;
-  void LoadActor(torch::serialize::InputArchive& ar) override;
+  std::string GeneratorState() const override;
+  void SetGeneratorState(const std::string& bytes) override;
   int64_t num_updates() const override { return num_updates_; }
   std::string name() const override { return "fused"; }
 
@@ -83,7 +80,6 @@ class FusedSac final : public SacBackend {
 
   void BuildLayout();
   void Reserve(int rows);  // (re)sizes the batch buffers; only when a larger batch arrives
-  std::unique_ptr<TorchSac> MakeTwin() const;  // same shape, for the archive layout
   std::vector<float> ToTorch(const float* fused, const std::vector<Segment>& segs, size_t n) const;
   void FromTorch(const std::vector<float>& torch_order, const std::vector<Segment>& segs, size_t n, float* fused,
                  const char* what) const;

@@ -2,7 +2,6 @@
 
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
-#include <torch/torch.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -16,45 +15,21 @@
 #include <stdexcept>
 
 #include "obspace/rl/runtime.h"
+#include "obspace/rl/sac_archive.h"
+#include "obspace/util/provenance.h"
+#include "obspace/util/tensor_archive.h"
 #include "obspace/util/files.h"
 
 namespace obspace {
 namespace {
 
-using torch::serialize::InputArchive;
-using torch::serialize::OutputArchive;
-
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// --- checkpoint helpers: plain vectors <-> tensors (copies) ---------------
-torch::Tensor FloatTensor(const std::vector<float>& v, int64_t n = -1) {
-  const int64_t len = n < 0 ? static_cast<int64_t>(v.size()) : n;
-  return torch::from_blob(const_cast<float*>(v.data()), {len}, torch::kFloat32).clone();
-}
-torch::Tensor DoubleTensor(const std::vector<double>& v) {
-  return torch::from_blob(const_cast<double*>(v.data()), {static_cast<int64_t>(v.size())}, torch::kFloat64).clone();
-}
-torch::Tensor Int64Tensor(const std::vector<int64_t>& v) {
-  return torch::from_blob(const_cast<int64_t*>(v.data()), {static_cast<int64_t>(v.size())}, torch::kInt64).clone();
-}
-torch::Tensor RngTensor(const Rng::State& s) {
-  std::vector<int64_t> v(s.begin(), s.end());
-  return Int64Tensor(v);
-}
-torch::Tensor Read(InputArchive& ar, const char* key) {
-  torch::Tensor t;
-  ar.read(key, t);
-  return t.contiguous();
-}
-template <typename T>
-std::vector<T> ToVector(const torch::Tensor& t) {
-  return std::vector<T>(t.data_ptr<T>(), t.data_ptr<T>() + t.numel());
-}
-Rng::State ToRng(const torch::Tensor& t) {
+std::vector<int64_t> RngWords(const Rng::State& s) { return std::vector<int64_t>(s.begin(), s.end()); }
+Rng::State ToRng(const std::vector<int64_t>& v) {
   Rng::State s{};
-  auto v = ToVector<int64_t>(t);
   for (size_t i = 0; i < 4; ++i) s[i] = static_cast<uint64_t>(v.at(i));
   return s;
 }
@@ -230,7 +205,7 @@ bool SacLearner::Step(TrainCallback* cb) {
     if (cb) cb->OnEvaluation(evals_.back());
   }
   if (!run_dir_.empty() && cfg_.checkpoint_freq > 0 && t_ % cfg_.checkpoint_freq == 0) {
-    SaveCheckpoint(run_dir_ + "/checkpoint.pt");
+    SaveCheckpoint(run_dir_ + "/checkpoint.ckpt");
     WriteFiles();
   }
   if (tty_ && (t_ & 127) == 0) PrintProgress(false);
@@ -244,7 +219,7 @@ void SacLearner::EndLearn() {
     std::fputc('\n', stderr);
   }
   if (!run_dir_.empty()) {
-    SaveCheckpoint(run_dir_ + "/checkpoint.pt");
+    SaveCheckpoint(run_dir_ + "/checkpoint.ckpt");
     WriteFiles();
   }
 }
@@ -309,38 +284,37 @@ void SacLearner::WriteFiles() const {
 }
 
 void SacLearner::SaveCheckpoint(const std::string& path) const {
-  OutputArchive ar;
-  OutputArchive be;
-  backend_->Save(be);
-  ar.write("backend", be);
-  ar.write("config", c10::IValue(ToYaml(cfg_)));
+  TensorArchive ar("checkpoint");
+  PutBackend(ar, *backend_);
+  ar.PutText("config", ToYaml(cfg_));
+  ar.PutText("provenance", ProvenanceYaml(CurrentProvenance()));
   // Replay buffer (only the filled rows).
   const int64_t n = buffer_->size();
   auto& rb = const_cast<ReplayBuffer&>(*buffer_);
-  ar.write("rb_obs", FloatTensor(rb.obs(), n * rb.obs_dim()));
-  ar.write("rb_next_obs", FloatTensor(rb.next_obs(), n * rb.obs_dim()));
-  ar.write("rb_actions", FloatTensor(rb.actions(), n * rb.act_dim()));
-  ar.write("rb_rewards", FloatTensor(rb.rewards(), n));
-  ar.write("rb_terminated", FloatTensor(rb.terminated(), n));
-  ar.write("rb_cursor", Int64Tensor({rb.pos(), rb.full() ? 1 : 0}));
+  ar.PutF32("rb_obs", std::span<const float>(rb.obs().data(), n * rb.obs_dim()));
+  ar.PutF32("rb_next_obs", std::span<const float>(rb.next_obs().data(), n * rb.obs_dim()));
+  ar.PutF32("rb_actions", std::span<const float>(rb.actions().data(), n * rb.act_dim()));
+  ar.PutF32("rb_rewards", std::span<const float>(rb.rewards().data(), n));
+  ar.PutF32("rb_terminated", std::span<const float>(rb.terminated().data(), n));
+  ar.PutI64("rb_cursor", std::vector<int64_t>{rb.pos(), rb.full() ? 1 : 0});
   // Env state and loop state.
   const EnvState es = env_->SaveState();
-  ar.write("env_qpos", DoubleTensor(es.qpos));
-  ar.write("env_qvel", DoubleTensor(es.qvel));
-  ar.write("env_act", DoubleTensor(es.act));
-  ar.write("env_warmstart", DoubleTensor(es.qacc_warmstart));
-  ar.write("env_time", DoubleTensor({es.time}));
-  ar.write("env_rng", RngTensor(es.rng));
-  ar.write("env_counters", Int64Tensor({es.elapsed_steps, es.needs_reset ? 1 : 0, es.frame}));
-  ar.write("env_obs", FloatTensor(es.observation));
-  ar.write("env_prev_action", FloatTensor(es.prev_action));
-  ar.write("env_contact_count", FloatTensor(es.contact_count));
-  ar.write("env_noise_rng", RngTensor(es.noise_rng));
-  ar.write("loop", Int64Tensor({t_, ep_length_}));
-  ar.write("loop_return", DoubleTensor({ep_return_}));
-  ar.write("loop_obs", FloatTensor(obs_));
-  ar.write("action_rng", RngTensor(action_rng_.state()));
-  ar.write("sample_rng", RngTensor(sample_rng_.state()));
+  ar.PutF64("env_qpos", es.qpos);
+  ar.PutF64("env_qvel", es.qvel);
+  ar.PutF64("env_act", es.act);
+  ar.PutF64("env_warmstart", es.qacc_warmstart);
+  ar.PutF64("env_time", std::vector<double>{es.time});
+  ar.PutI64("env_rng", RngWords(es.rng));
+  ar.PutI64("env_counters", std::vector<int64_t>{es.elapsed_steps, es.needs_reset ? 1 : 0, es.frame});
+  ar.PutF32("env_obs", es.observation);
+  ar.PutF32("env_prev_action", es.prev_action);
+  ar.PutF32("env_contact_count", es.contact_count);
+  ar.PutI64("env_noise_rng", RngWords(es.noise_rng));
+  ar.PutI64("loop", std::vector<int64_t>{t_, ep_length_});
+  ar.PutF64("loop_return", std::vector<double>{ep_return_});
+  ar.PutF32("loop_obs", obs_);
+  ar.PutI64("action_rng", RngWords(action_rng_.state()));
+  ar.PutI64("sample_rng", RngWords(sample_rng_.state()));
   // Records.
   std::vector<int64_t> ep_i;
   std::vector<double> ep_r;
@@ -348,8 +322,8 @@ void SacLearner::SaveCheckpoint(const std::string& path) const {
     ep_i.insert(ep_i.end(), {e.step, e.length, e.terminated ? 1 : 0});
     ep_r.push_back(e.ret);
   }
-  ar.write("episodes_i", Int64Tensor(ep_i));
-  ar.write("episodes_r", DoubleTensor(ep_r));
+  ar.PutI64("episodes_i", ep_i);
+  ar.PutF64("episodes_r", ep_r);
   std::vector<int64_t> ev_i;
   std::vector<double> ev_r;
   for (const EvalResult& e : evals_) {
@@ -360,44 +334,42 @@ void SacLearner::SaveCheckpoint(const std::string& path) const {
       ev_r.push_back(e.returns[k]);
     }
   }
-  ar.write("evals_i", Int64Tensor(ev_i));
-  ar.write("evals_r", DoubleTensor(ev_r));
+  ar.PutI64("evals_i", ev_i);
+  ar.PutF64("evals_r", ev_r);
   std::vector<double> lr;
   for (const LogRow& r : log_rows_) {
     lr.insert(lr.end(), {static_cast<double>(r.step), r.time_s, r.fps, static_cast<double>(r.episodes), r.ep_rew_mean,
                          r.ep_len_mean, static_cast<double>(r.n_updates), r.train.critic_loss, r.train.actor_loss,
                          r.train.alpha, r.train.alpha_loss, r.train.q_mean, r.train.entropy});
   }
-  ar.write("log_rows", DoubleTensor(lr));
+  ar.PutF64("log_rows", lr);
   const UpdateStats& u = last_update_;
-  ar.write("last_update", DoubleTensor({u.critic_loss, u.actor_loss, u.alpha, u.alpha_loss, u.q_mean, u.entropy}));
-  // Serialized in memory (LibTorch's file writer aborts the process when a
-  // write fails in its destructor), then written whole by rename: a kill or
-  // a full disk during the save leaves the previous checkpoint intact.
-  std::ostringstream bytes;
-  ar.save_to(bytes);
-  WriteFileAtomic(path, std::move(bytes).str());
+  ar.PutF64("last_update", std::vector<double>{u.critic_loss, u.actor_loss, u.alpha, u.alpha_loss, u.q_mean, u.entropy});
+  // Written whole by rename: a kill or a full disk during the save leaves
+  // the previous checkpoint intact.
+  WriteFileAtomic(path, ar.Serialize());
 }
 
 namespace {
 
-// Opens a checkpoint archive and reads its config; UnreadableCheckpoint on failure.
-TrainConfig OpenCheckpoint(const std::string& path, InputArchive& ar) {
+// Reads a checkpoint archive and its config; UnreadableCheckpoint on failure.
+TrainConfig OpenCheckpoint(const std::string& path, TensorArchive& ar) {
   if (!std::filesystem::exists(path)) throw std::invalid_argument("no checkpoint at '" + path + "'");
   try {
-    ar.load_from(path);
-    c10::IValue cfg_text;
-    ar.read("config", cfg_text);
-    return FromYaml(cfg_text.toStringRef());
+    ar = TensorArchive::ReadFile(path);
+    if (ar.kind() != "checkpoint") throw ArchiveError("'" + path + "' is an obspace " + ar.kind() + ", not a checkpoint");
+    return FromYaml(ar.Text("config"));
+  } catch (const ArchiveError& e) {
+    throw UnreadableCheckpoint(e.what());
   } catch (const std::exception& e) {
-    throw UnreadableCheckpoint("'" + path + "' is not a readable obspace checkpoint (torn or truncated?)");
+    throw UnreadableCheckpoint("'" + path + "' has an unreadable config: " + e.what());
   }
 }
 
 }  // namespace
 
 TrainConfig ReadCheckpointConfig(const std::string& path) {
-  InputArchive ar;
+  TensorArchive ar;
   return OpenCheckpoint(path, ar);
 }
 
@@ -413,26 +385,32 @@ std::string SetAsideCheckpoint(const std::string& path) {
 }
 
 void SacLearner::LoadCheckpoint(const std::string& path) {
-  InputArchive ar;
+  TensorArchive ar;
   const TrainConfig saved = OpenCheckpoint(path, ar);
   if (saved.task != cfg_.task || saved.space != cfg_.space || saved.history != cfg_.history ||
       saved.sac.hidden != cfg_.sac.hidden) {
     throw std::invalid_argument("checkpoint '" + path + "' was made for task " + saved.task + ", space " +
                                 saved.space + "; this run is task " + cfg_.task + ", space " + cfg_.space);
   }
-  InputArchive be;
-  ar.read("backend", be);
-  backend_->Load(be);
+  try {
+    RestoreFrom(ar, path);
+  } catch (const ArchiveError& e) {
+    throw UnreadableCheckpoint("'" + path + "' lacks part of a checkpoint (" + e.what() + ")");
+  }
+}
+
+void SacLearner::RestoreFrom(const TensorArchive& ar, const std::string& path) {
+  GetBackend(ar, *backend_);
   // Replay buffer: put the rows rows back in time order. The capacity may
   // differ from the rows run's (it is min(buffer_size, total_steps), and a
   // resumed run may train longer): keep the newest rows that fit.
   auto& rb = *buffer_;
-  const auto cursor = ToVector<int64_t>(Read(ar, "rb_cursor"));
-  const auto r_obs = ToVector<float>(Read(ar, "rb_obs"));
-  const auto r_next = ToVector<float>(Read(ar, "rb_next_obs"));
-  const auto r_act = ToVector<float>(Read(ar, "rb_actions"));
-  const auto r_rew = ToVector<float>(Read(ar, "rb_rewards"));
-  const auto r_term = ToVector<float>(Read(ar, "rb_terminated"));
+  const auto cursor = ar.I64("rb_cursor");
+  const auto r_obs = ar.F32("rb_obs");
+  const auto r_next = ar.F32("rb_next_obs");
+  const auto r_act = ar.F32("rb_actions");
+  const auto r_rew = ar.F32("rb_rewards");
+  const auto r_term = ar.F32("rb_terminated");
   const int64_t rows = static_cast<int64_t>(r_rew.size());
   const int64_t od = rb.obs_dim(), ad = rb.act_dim();
   if (static_cast<int64_t>(r_obs.size()) != rows * od || static_cast<int64_t>(r_act.size()) != rows * ad) {
@@ -460,35 +438,35 @@ void SacLearner::LoadCheckpoint(const std::string& path) {
     rb.set_cursor(keep % rb.capacity(), keep == rb.capacity());
   }
   EnvState es;
-  es.qpos = ToVector<double>(Read(ar, "env_qpos"));
-  es.qvel = ToVector<double>(Read(ar, "env_qvel"));
-  es.act = ToVector<double>(Read(ar, "env_act"));
-  es.qacc_warmstart = ToVector<double>(Read(ar, "env_warmstart"));
-  es.time = ToVector<double>(Read(ar, "env_time")).at(0);
-  es.rng = ToRng(Read(ar, "env_rng"));
-  auto counters = ToVector<int64_t>(Read(ar, "env_counters"));
+  es.qpos = ar.F64("env_qpos");
+  es.qvel = ar.F64("env_qvel");
+  es.act = ar.F64("env_act");
+  es.qacc_warmstart = ar.F64("env_warmstart");
+  es.time = ar.F64("env_time").at(0);
+  es.rng = ToRng(ar.I64("env_rng"));
+  auto counters = ar.I64("env_counters");
   es.elapsed_steps = counters.at(0);
   es.needs_reset = counters.at(1) != 0;
   es.frame = counters.at(2);
-  es.observation = ToVector<float>(Read(ar, "env_obs"));
-  es.prev_action = ToVector<float>(Read(ar, "env_prev_action"));
-  es.contact_count = ToVector<float>(Read(ar, "env_contact_count"));
-  es.noise_rng = ToRng(Read(ar, "env_noise_rng"));
+  es.observation = ar.F32("env_obs");
+  es.prev_action = ar.F32("env_prev_action");
+  es.contact_count = ar.F32("env_contact_count");
+  es.noise_rng = ToRng(ar.I64("env_noise_rng"));
   env_->RestoreState(es);
-  auto loop = ToVector<int64_t>(Read(ar, "loop"));
+  auto loop = ar.I64("loop");
   t_ = loop.at(0);
   ep_length_ = loop.at(1);
-  ep_return_ = ToVector<double>(Read(ar, "loop_return")).at(0);
-  obs_ = ToVector<float>(Read(ar, "loop_obs"));
-  action_rng_.set_state(ToRng(Read(ar, "action_rng")));
-  sample_rng_.set_state(ToRng(Read(ar, "sample_rng")));
+  ep_return_ = ar.F64("loop_return").at(0);
+  obs_ = ar.F32("loop_obs");
+  action_rng_.set_state(ToRng(ar.I64("action_rng")));
+  sample_rng_.set_state(ToRng(ar.I64("sample_rng")));
   episodes_.clear();
-  auto ep_i = ToVector<int64_t>(Read(ar, "episodes_i"));
-  auto ep_r = ToVector<double>(Read(ar, "episodes_r"));
+  auto ep_i = ar.I64("episodes_i");
+  auto ep_r = ar.F64("episodes_r");
   for (size_t k = 0; k < ep_r.size(); ++k) episodes_.push_back({ep_i[3 * k], ep_r[k], ep_i[3 * k + 1], ep_i[3 * k + 2] != 0});
   evals_.clear();
-  auto ev_i = ToVector<int64_t>(Read(ar, "evals_i"));
-  auto ev_r = ToVector<double>(Read(ar, "evals_r"));
+  auto ev_i = ar.I64("evals_i");
+  auto ev_r = ar.F64("evals_r");
   size_t pi = 0, pr = 0;
   while (pi < ev_i.size()) {
     EvalResult e;
@@ -503,7 +481,7 @@ void SacLearner::LoadCheckpoint(const std::string& path) {
     evals_.push_back(std::move(e));
   }
   log_rows_.clear();
-  auto lr = ToVector<double>(Read(ar, "log_rows"));
+  auto lr = ar.F64("log_rows");
   for (size_t k = 0; k + 13 <= lr.size(); k += 13) {
     LogRow r;
     r.step = static_cast<int64_t>(lr[k]);
@@ -516,7 +494,7 @@ void SacLearner::LoadCheckpoint(const std::string& path) {
     r.train = {lr[k + 7], lr[k + 8], lr[k + 9], lr[k + 10], lr[k + 11], lr[k + 12]};
     log_rows_.push_back(r);
   }
-  auto u = ToVector<double>(Read(ar, "last_update"));
+  auto u = ar.F64("last_update");
   last_update_ = {u.at(0), u.at(1), u.at(2), u.at(3), u.at(4), u.at(5)};
 }
 

@@ -18,6 +18,8 @@
 
 namespace obspace {
 
+class TensorArchive;
+
 // One finished training episode.
 struct EpisodeRecord {
   int64_t step = 0;  // env steps when it ended
@@ -122,6 +124,7 @@ class SacLearner {
   void SaveCheckpoint(const std::string& path) const;
   // Throws UnreadableCheckpoint for a file that is not a readable checkpoint,
   // std::invalid_argument for one made for another task, space or network.
+  // The format: an obspace archive (util/tensor_archive.h, docs/checkpoint.md).
   void LoadCheckpoint(const std::string& path);
 
   const TrainConfig& config() const { return cfg_; }
@@ -135,6 +138,7 @@ class SacLearner {
   const std::shared_ptr<const ObservationSpace>& space() const { return space_; }
 
  private:
+  void RestoreFrom(const TensorArchive& ar, const std::string& path);
   void ToEnvAction(std::span<const float> squashed, std::span<float> env_action) const;
   EvalResult RunEvaluation(int episodes, uint64_t seed);
   void WriteFiles() const;  // rewrites the CSV files from the in-memory records

@@ -4,6 +4,7 @@
 #include <cblas.h>
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace obspace {
@@ -284,62 +285,20 @@ UpdateStats TorchSac::UpdateCore(const Batch& batch, const torch::Tensor& mask_n
   return st;
 }
 
-void TorchSac::Save(torch::serialize::OutputArchive& ar) const {
-  torch::serialize::OutputArchive actor, critic, target, aopt, copt, lopt;
-  actor_->save(actor);
-  critic_->save(critic);
-  critic_target_->save(target);
-  actor_opt_->save(aopt);
-  critic_opt_->save(copt);
-  alpha_opt_->save(lopt);
-  ar.write("actor", actor);
-  ar.write("critic", critic);
-  ar.write("critic_target", target);
-  ar.write("actor_opt", aopt);
-  ar.write("critic_opt", copt);
-  ar.write("alpha_opt", lopt);
-  ar.write("log_alpha", log_alpha_.detach().clone());
-  ar.write("generator", gen_.get_state());
-  ar.write("num_updates", torch::tensor({num_updates_}, torch::kInt64));
+std::string TorchSac::GeneratorState() const {
+  const torch::Tensor st = gen_.get_state().contiguous();  // uint8
+  return std::string(reinterpret_cast<const char*>(st.data_ptr<uint8_t>()), st.numel());
 }
 
-void TorchSac::Load(torch::serialize::InputArchive& ar) {
-  torch::serialize::InputArchive actor, critic, target, aopt, copt, lopt;
-  ar.read("actor", actor);
-  ar.read("critic", critic);
-  ar.read("critic_target", target);
-  ar.read("actor_opt", aopt);
-  ar.read("critic_opt", copt);
-  ar.read("alpha_opt", lopt);
-  actor_->load(actor);
-  critic_->load(critic);
-  critic_target_->load(target);
-  SetRequiresGrad(*critic_target_, false);
-  // Optimizers refer to parameter tensors by position; the modules were
-  // loaded in place, so the same tensors are reused.
-  actor_opt_->load(aopt);
-  critic_opt_->load(copt);
-  torch::Tensor la;
-  ar.read("log_alpha", la);
-  {
-    torch::NoGradGuard ng;
-    log_alpha_.copy_(la);
+void TorchSac::SetGeneratorState(const std::string& bytes) {
+  const int64_t want = gen_.get_state().numel();
+  if (static_cast<int64_t>(bytes.size()) != want) {
+    throw std::invalid_argument("torch generator state must be " + std::to_string(want) + " bytes, got " +
+                                std::to_string(bytes.size()));
   }
-  alpha_opt_->load(lopt);
-  torch::Tensor g;
-  ar.read("generator", g);
-  gen_.set_state(g);
-  torch::Tensor n;
-  ar.read("num_updates", n);
-  num_updates_ = n.item<int64_t>();
-  RefreshActorViews();
-}
-
-void TorchSac::LoadActor(torch::serialize::InputArchive& ar) {
-  torch::serialize::InputArchive actor;
-  ar.read("actor", actor);
-  actor_->load(actor);
-  RefreshActorViews();
+  auto t = torch::empty({want}, torch::kUInt8);
+  std::memcpy(t.data_ptr<uint8_t>(), bytes.data(), bytes.size());
+  gen_.set_state(t);
 }
 
 namespace {

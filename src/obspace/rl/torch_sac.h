@@ -56,9 +56,8 @@ class TorchSac final : public SacBackend {
   UpdateStats UpdateWithNoise(const Batch& batch, const UpdateNoise& noise) override;
   SacState ExportState() const override;
   void ImportState(const SacState& state) override;
-  void Save(torch::serialize::OutputArchive& ar) const override;
-  void Load(torch::serialize::InputArchive& ar) override;
-  void LoadActor(torch::serialize::InputArchive& ar) override;
+  std::string GeneratorState() const override;
+  void SetGeneratorState(const std::string& bytes) override;
   int64_t num_updates() const override { return num_updates_; }
   std::string name() const override { return "torch"; }
 

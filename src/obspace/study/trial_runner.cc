@@ -119,7 +119,11 @@ namespace {
 std::unique_ptr<SacLearner> OpenLearner(const std::string& id, const TrainConfig& config, const std::string& run_dir) {
   std::filesystem::create_directories(run_dir);
   auto learner = std::make_unique<SacLearner>(config, run_dir);
-  const std::string ckpt = run_dir + "/checkpoint.pt";
+  const std::string ckpt = run_dir + "/checkpoint.ckpt";
+  if (!std::filesystem::exists(ckpt) && std::filesystem::exists(run_dir + "/checkpoint.pt")) {
+    std::fprintf(stderr, "trial %s: %s/checkpoint.pt is a LibTorch checkpoint of an older obspace, which this version "
+                 "does not read; it is kept and the trial starts from step 0\n", id.c_str(), run_dir.c_str());
+  }
   if (std::filesystem::exists(ckpt)) {
     try {
       learner->LoadCheckpoint(ckpt);

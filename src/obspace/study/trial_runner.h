@@ -26,7 +26,7 @@ std::string SerializeOutcome(const TrialOutcome& o);
 TrialOutcome DeserializeOutcome(const std::string& text);
 
 // Trains `config` in this process with run folder `run_dir` (checkpoints
-// there; resumes from run_dir/checkpoint.pt when present). Every ~second,
+// there; resumes from run_dir/checkpoint.ckpt when present). Every ~second,
 // writes run_dir/progress ("<step> <total>") for the live overview.
 // Exceptions become a failed outcome.
 TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const std::string& run_dir);

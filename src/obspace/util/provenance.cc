@@ -1,0 +1,35 @@
+#include "obspace/util/provenance.h"
+
+#include <dlfcn.h>
+#include <mujoco/mujoco.h>
+#include <yaml-cpp/yaml.h>
+
+#ifndef OBSPACE_GIT_COMMIT
+#define OBSPACE_GIT_COMMIT "unknown"
+#endif
+#ifndef OBSPACE_VERSION
+#define OBSPACE_VERSION "unknown"
+#endif
+
+namespace obspace {
+
+Provenance CurrentProvenance() {
+  Provenance p;
+  p.obspace = OBSPACE_VERSION;
+  p.commit = OBSPACE_GIT_COMMIT;
+  p.mujoco = mj_versionString();
+  using ConfigFn = char* (*)();
+  auto get_config = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
+  p.blas = get_config ? std::string("OpenBLAS ") + get_config() : "unknown";
+  return p;
+}
+
+std::string ProvenanceYaml(const Provenance& p) {
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "obspace" << YAML::Value << p.obspace << YAML::Key << "commit" << YAML::Value
+    << p.commit << YAML::Key << "mujoco" << YAML::Value << p.mujoco << YAML::Key << "blas" << YAML::Value << p.blas
+    << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace obspace
