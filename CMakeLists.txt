@@ -11,6 +11,10 @@ endif()
 
 option(OBSPACE_BUILD_TESTS "Build the test suite" ON)
 option(OBSPACE_BUILD_BENCH "Build the benchmark programs" ON)
+# The LibTorch SAC backend (reference of the fused engine): a library of its
+# own and the obspace-torch binary; the default obspace binary never loads
+# LibTorch. The tests and sac_bench need it (scripts/setup.sh builds it).
+option(OBSPACE_WITH_TORCH "Build the LibTorch backend, obspace-torch, the tests and sac_bench" ON)
 
 # Dependencies: all from Debian packages (scripts/setup.sh installs them).
 find_package(mujoco REQUIRED)
@@ -20,12 +24,17 @@ find_package(SQLite3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-find_package(Torch REQUIRED)
+if(OBSPACE_WITH_TORCH)
+  find_package(Torch REQUIRED)
+else()
+  set(OBSPACE_BUILD_TESTS OFF)
+  set(OBSPACE_BUILD_BENCH OFF)
+endif()
 find_package(BLAS REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
-# tcmalloc keeps LibTorch's large blocks instead of returning them to the OS
-# after every update (glibc's default costs 2.5-3.3x on SAC updates here).
+# tcmalloc keeps large blocks instead of returning them to the OS after every
+# update (glibc's default cost LibTorch updates 2.5-3.3x here).
 pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
 
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
@@ -43,6 +52,7 @@ add_custom_command(
   VERBATIM)
 
 file(GLOB_RECURSE OBSPACE_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/*.cc)
+list(FILTER OBSPACE_LIB_SOURCES EXCLUDE REGEX "/src/obspace/torch/")
 add_library(obspace_lib STATIC ${OBSPACE_LIB_SOURCES} ${OBSPACE_EMBEDDED_CC})
 target_include_directories(obspace_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The fused SAC backend's elementwise loops (Adam's sqrt, tanh/exp) vectorize
@@ -68,13 +78,25 @@ endif()
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/util/provenance.cc PROPERTIES COMPILE_DEFINITIONS
                             "OBSPACE_GIT_COMMIT=\"${OBSPACE_GIT_COMMIT}\";OBSPACE_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
-                                         SQLite::SQLite3 Threads::Threads ${TORCH_LIBRARIES}
+                                         SQLite::SQLite3 Threads::Threads
                                          ${BLAS_LIBRARIES} PkgConfig::TCMALLOC ${CMAKE_DL_LIBS}
                                          MPI::MPI_CXX)
 
 add_executable(obspace apps/obspace_main.cc)
 target_compile_options(obspace PRIVATE ${OBSPACE_WARNINGS})
 target_link_libraries(obspace PRIVATE obspace_lib CLI11::CLI11)
+
+if(OBSPACE_WITH_TORCH)
+  file(GLOB OBSPACE_TORCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/torch/*.cc)
+  add_library(obspace_torch STATIC ${OBSPACE_TORCH_SOURCES})
+  target_compile_options(obspace_torch PRIVATE ${OBSPACE_WARNINGS})
+  target_link_libraries(obspace_torch PUBLIC obspace_lib ${TORCH_LIBRARIES})
+  # The same CLI with the LibTorch backend registered (--backend torch).
+  add_executable(obspace-torch apps/obspace_main.cc)
+  target_compile_options(obspace-torch PRIVATE ${OBSPACE_WARNINGS})
+  target_compile_definitions(obspace-torch PRIVATE OBSPACE_WITH_TORCH)
+  target_link_libraries(obspace-torch PRIVATE obspace_torch CLI11::CLI11)
+endif()
 
 if(OBSPACE_BUILD_TESTS)
   enable_testing()

@@ -36,6 +36,9 @@
 #include "obspace/util/provenance.h"
 #include "obspace/util/tensor_archive.h"
 #include "obspace/util/yaml.h"
+#ifdef OBSPACE_WITH_TORCH
+#include "obspace/torch/torch_backend.h"
+#endif
 #include "obspace/search/probe.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/search/search.h"
@@ -630,6 +633,9 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef OBSPACE_WITH_TORCH
+  obspace::RegisterTorchBackend();
+#endif
   CLI::App app{"obspace: find the observation space a deep-RL policy should see"};
   app.set_version_flag("--version", std::string("obspace 0.1.0 (MuJoCo ") +
                                         obspace::MujocoVersion() + ")");

@@ -8,4 +8,4 @@ target_link_libraries(obs_bench PRIVATE obspace_lib)
 
 add_executable(sac_bench sac_bench.cc)
 target_compile_options(sac_bench PRIVATE ${OBSPACE_WARNINGS})
-target_link_libraries(sac_bench PRIVATE obspace_lib)
+target_link_libraries(sac_bench PRIVATE obspace_torch)

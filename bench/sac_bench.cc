@@ -33,7 +33,8 @@
 #include "obspace/rl/learner.h"
 #include "obspace/rl/lockstep.h"
 #include "obspace/rl/runtime.h"
-#include "obspace/rl/torch_sac.h"
+#include "obspace/torch/torch_backend.h"
+#include "obspace/torch/torch_sac.h"
 
 namespace {
 
@@ -226,6 +227,7 @@ double TrainStepsPerSecond(const std::string& backend, const std::string& task, 
 }  // namespace
 
 int main(int argc, char** argv) {
+  obspace::RegisterTorchBackend();
   // --both: after this run, run again with OPENBLAS_CORETYPE and
   // OPENBLAS_L2_SIZE unset (OpenBLAS reads them when it loads, so that is a
   // second process: this program re-executed).

@@ -8,10 +8,11 @@ foreach(room ${OBSPACE_TEST_ROOMS})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${room})
     file(GLOB room_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*_test.cc)
     if(room_sources)
-      add_executable(${room}_tests ${room_sources})
+      # Every test binary has the LibTorch backend (the equivalence tests compare the two).
+      add_executable(${room}_tests ${room_sources} ${CMAKE_CURRENT_SOURCE_DIR}/common/register_torch_backend.cc)
       target_compile_options(${room}_tests PRIVATE ${OBSPACE_WARNINGS})
       target_include_directories(${room}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      target_link_libraries(${room}_tests PRIVATE obspace_lib GTest::gtest GTest::gtest_main)
+      target_link_libraries(${room}_tests PRIVATE obspace_torch GTest::gtest GTest::gtest_main)
       gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60
                            PROPERTIES ENVIRONMENT "OBSPACE_BIN=$<TARGET_FILE:obspace>")
     endif()

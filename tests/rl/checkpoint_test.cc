@@ -18,7 +18,7 @@
 
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
-#include "obspace/rl/torch_sac.h"
+#include "obspace/torch/torch_sac.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/tensor_archive.h"
 #include "common/point_mass.h"

@@ -18,7 +18,7 @@
 
 #include "obspace/rl/config.h"
 #include "obspace/rl/replay_buffer.h"
-#include "obspace/rl/torch_sac.h"
+#include "obspace/torch/torch_sac.h"
 #include "obspace/util/rng.h"
 
 namespace obspace {

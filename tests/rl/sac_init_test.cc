@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "obspace/rl/torch_sac.h"
+#include "obspace/torch/torch_sac.h"
 
 namespace obspace {
 namespace {

@@ -2,7 +2,7 @@
 // forward, dropout train/eval behaviour, the update's bookkeeping (finite
 // losses, Polyak targets, requires_grad) and Save/Load.
 #include "common/backend_util.h"
-#include "obspace/rl/torch_sac.h"
+#include "obspace/torch/torch_sac.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>

@@ -8,6 +8,7 @@
 // without touching the loop.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -69,7 +70,18 @@ class SacBackend {
 };
 
 // Builds the backend named by cfg.backend ("fused" or "torch"); networks
-// initialized from `seed` (identically for both backends).
+// initialized from `seed` (identically for both backends). "fused" is always
+// there; "torch" only in programs built with LibTorch that registered it
+// (torch/torch_backend.h: the obspace-torch binary, the tests). Throws
+// std::invalid_argument naming the backend and what to run instead.
 std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed);
+
+// Makes a backend available to MakeSacBackend under `name`.
+using SacBackendFactory =
+    std::function<std::unique_ptr<SacBackend>(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed)>;
+void RegisterSacBackend(const std::string& name, SacBackendFactory factory);
+
+// Whether MakeSacBackend can build `name` in this program.
+bool SacBackendAvailable(const std::string& name);
 
 }  // namespace obspace

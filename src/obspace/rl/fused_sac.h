@@ -1,5 +1,5 @@
 // SAC with automatic entropy adjustment written directly over OpenBLAS: the
-// update of TorchSac (rl/torch_sac.h, the reference) with hand-written
+// update of TorchSac (torch/torch_sac.h, the reference) with hand-written
 // backward passes, fused elementwise loops and every buffer preallocated.
 // No allocation, no dispatch and no autograd inside Update or Act.
 //

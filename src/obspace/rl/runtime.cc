@@ -3,12 +3,25 @@
 #include <dlfcn.h>
 #include <malloc.h>
 #include <spdlog/spdlog.h>
-#include <torch/torch.h>
 
 #include <cstdlib>
+#include <vector>
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 #include <mutex>
 
 namespace obspace {
+namespace {
+
+std::vector<std::function<void(int)>>& Hooks() {
+  static std::vector<std::function<void(int)>> hooks;
+  return hooks;
+}
+
+}  // namespace
+
+void AddRuntimeHook(std::function<void(int threads)> hook) { Hooks().push_back(std::move(hook)); }
 
 RuntimeInfo ConfigureRuntime(int threads) {
   static std::once_flag once;
@@ -32,16 +45,18 @@ RuntimeInfo ConfigureRuntime(int threads) {
       info.fast_blas = true;
     } else {
       info.blas = "reference BLAS (15-30x slower matmuls: install libopenblas0)";
-      spdlog::warn("LibTorch is using the {}", info.blas);
+      spdlog::warn("the matmuls use the {}", info.blas);
     }
   });
   using SetThreadsFn = void (*)(int);
   if (auto set = reinterpret_cast<SetThreadsFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
-  at::set_num_threads(threads);
   // Flush denormals to zero (FTZ/DAZ): Adam's second moments and small
   // gradients drift into the denormal range during training, where x86
-  // arithmetic is many times slower.
-  at::globalContext().setFlushDenormal(true);
+  // arithmetic is many times slower. (What LibTorch's setFlushDenormal does.)
+#if defined(__x86_64__)
+  _mm_setcsr(_mm_getcsr() | 0x8040);
+#endif
+  for (const auto& hook : Hooks()) hook(threads);
   info.torch_threads = threads;
   return info;
 }

@@ -1,6 +1,7 @@
 // Process-wide numeric runtime settings for training: threads, BLAS, allocator.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace obspace {
@@ -12,9 +13,13 @@ struct RuntimeInfo {
   std::string allocator;  // "tcmalloc" or "glibc (mallopt tuned)"
 };
 
-// Configures one trial per process: `threads` LibTorch intra-op threads and
-// OpenBLAS threads (1 by default: one trial per core), and reports which BLAS
-// is loaded. Warns through the logger when the reference BLAS is in use.
+// Configures one trial per process: `threads` OpenBLAS threads (1 by
+// default: one trial per core), denormals flushed to zero, and every hook
+// (the LibTorch backend adds its intra-op threads); reports which BLAS is
+// loaded. Warns through the logger when the reference BLAS is in use.
 RuntimeInfo ConfigureRuntime(int threads = 1);
+
+// Called by every ConfigureRuntime with its thread count.
+void AddRuntimeHook(std::function<void(int threads)> hook);
 
 }  // namespace obspace

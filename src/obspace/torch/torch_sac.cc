@@ -1,4 +1,4 @@
-#include "obspace/rl/torch_sac.h"
+#include "obspace/torch/torch_sac.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <cblas.h>
