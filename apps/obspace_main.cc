@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <thread>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "obspace/obs/space.h"
+#include "obspace/rl/backend.h"
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
@@ -170,11 +172,24 @@ obspace::KeyValues ReadConfigFile(const std::string& config_file) {
   return obspace::FlattenYaml(obspace::LoadYamlFile(config_file, "config"));
 }
 
+// A config as the key=value pairs of its config.yaml.
+obspace::KeyValues FlatConfig(const obspace::TrainConfig& c) {
+  return obspace::FlattenYaml(YAML::Load(obspace::ToYaml(c)));
+}
+
+// Refuses a backend this program does not have, before anything is written.
+void RequireBackend(const obspace::TrainConfig& c) {
+  if (!obspace::SacBackendAvailable(c.sac.backend)) {
+    throw std::invalid_argument("sac.backend=" + c.sac.backend +
+                                ": the LibTorch backend is not in this program; run obspace-torch, built beside obspace");
+  }
+}
+
 // Keys whose values differ between two configs, as "key: old -> new".
 std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspace::TrainConfig& b) {
   std::map<std::string, std::string> va, vb;
-  for (const auto& [k, v] : obspace::FlattenYaml(YAML::Load(obspace::ToYaml(a)))) va[k] = v;
-  for (const auto& [k, v] : obspace::FlattenYaml(YAML::Load(obspace::ToYaml(b)))) vb[k] = v;
+  for (const auto& [k, v] : FlatConfig(a)) va[k] = v;
+  for (const auto& [k, v] : FlatConfig(b)) vb[k] = v;
   for (const auto& [k, v] : vb) va.emplace(k, "(default)");
   std::vector<std::string> out;
   for (const auto& [k, v] : va) {
@@ -205,54 +220,60 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
       if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
     run_dir = fmt::format("runs/{}-{}-s{}", obspace::FindTask(cfg.task).spec.name, space, cfg.seed);
   }
+  RequireBackend(cfg);
+  // Every check of the folder below is made while holding it.
+  const obspace::FolderLock lock(run_dir, wait);
   const std::string ckpt = run_dir + "/checkpoint.ckpt";
   if (!resume && std::filesystem::exists(ckpt)) {
     throw std::invalid_argument("run folder '" + run_dir + "' already has a checkpoint; pass --resume to continue it "
                                 "or --run to choose another folder");
   }
-  // Resume continues the run described by its checkpoint: what the command
-  // line leaves out comes from there; anything it changes is refused, except
-  // a longer total_steps, which extends the run.
+  // Resume continues the run the folder describes (its checkpoint's config,
+  // or config.yaml when the checkpoint is torn or not written yet): what the
+  // command line leaves out comes from there; anything it changes is
+  // refused, except a longer total_steps, which extends the run.
   bool set_aside = false;
-  if (resume && std::filesystem::exists(ckpt)) {
-    obspace::TrainConfig saved;
-    bool known = true;
-    try {
-      saved = obspace::ReadCheckpointConfig(ckpt);
-    } catch (const obspace::UnreadableCheckpoint&) {
-      // Torn: the run restarts from step 0, still as the run folder's
-      // config.yaml describes it.
-      set_aside = true;
-      const std::string text = obspace::ReadTextFile(run_dir + "/config.yaml");
-      known = !text.empty();
-      if (known) saved = obspace::FromYaml(text);
+  if (resume) {
+    std::optional<obspace::TrainConfig> saved;
+    if (std::filesystem::exists(ckpt)) {
+      try {
+        saved = obspace::ReadCheckpointConfig(ckpt);
+      } catch (const obspace::UnreadableCheckpoint&) {
+        set_aside = true;  // torn: the run restarts from step 0
+      }
+    } else if (std::filesystem::exists(run_dir + "/checkpoint.pt")) {
+      fmt::print(stderr, "obspace: {}/checkpoint.pt is a LibTorch checkpoint of an older obspace, which this version "
+                 "does not read; it is kept and {} starts from step 0\n", run_dir, run_dir);
     }
-    if (known) {
-      obspace::KeyValues given = obspace::FlattenYaml(YAML::Load(obspace::ToYaml(saved)));
+    if (!saved) {
+      const std::string text = obspace::ReadTextFile(run_dir + "/config.yaml");
+      if (!text.empty()) saved = obspace::FromYaml(text);
+    }
+    if (saved) {
+      obspace::KeyValues given = FlatConfig(*saved);
       given.insert(given.end(), kvs.begin(), kvs.end());
       obspace::TrainConfig wanted = obspace::ResolveTrainConfig(given, /*check_task=*/false);
       obspace::Validate(wanted);
       obspace::TrainConfig same_length = wanted;
-      same_length.total_steps = saved.total_steps;
-      const std::vector<std::string> changed = ChangedKeys(saved, same_length);
+      same_length.total_steps = saved->total_steps;
+      const std::vector<std::string> changed = ChangedKeys(*saved, same_length);
       if (!changed.empty()) {
         throw std::invalid_argument(fmt::format(
             "--resume of '{}' would change the run it continues ({}); only a longer --steps may be given, "
             "or use --run for a new folder", run_dir, fmt::join(changed, "; ")));
       }
-      if (wanted.total_steps < saved.total_steps) {
+      if (wanted.total_steps < saved->total_steps) {
         throw std::invalid_argument(fmt::format("--resume of '{}': --steps={} is shorter than the run's {}; "
                                                 "only a longer --steps extends a run",
-                                                run_dir, wanted.total_steps, saved.total_steps));
+                                                run_dir, wanted.total_steps, saved->total_steps));
       }
-      if (wanted.total_steps > saved.total_steps) {
-        fmt::print(stderr, "obspace: extending {} from {} to {} steps\n", run_dir, saved.total_steps,
+      if (wanted.total_steps > saved->total_steps) {
+        fmt::print(stderr, "obspace: extending {} from {} to {} steps\n", run_dir, saved->total_steps,
                    wanted.total_steps);
       }
       cfg = wanted;
     }
   }
-  const obspace::FolderLock lock(run_dir, wait);
   if (set_aside) {
     const std::string aside = obspace::SetAsideCheckpoint(ckpt);
     fmt::print(stderr, "obspace: '{}' is not a readable checkpoint (torn or truncated?); moved it to {} and "
@@ -299,6 +320,7 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
     throw std::invalid_argument(std::string(e.what()) + "; not a readable obspace policy");
   }
   cfg.total_steps = 1;
+  cfg.sac.backend = "fused";  // archives of either backend load into either; acting needs no LibTorch
   obspace::ConfigureRuntime(1);
   const auto task = TaskModel::Load(cfg.task);
   obspace::SpaceSpec spec = obspace::ParseSpaceSpec(cfg.space);
@@ -369,26 +391,31 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
     }
     return 0;
   }
+  for (const obspace::Trial& t : exp.trials) RequireBackend(t.config);
+  for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
+  for (const obspace::ProbeSpec& p : exp.probes) RequireBackend(p.base);
   const bool mpi = obspace::LaunchedUnderMpi();
-  // Rank 0 (or the local pool) is the folder's only writer.
+  // Rank 0 (or the local pool) is the folder's only writer; it checks the
+  // folder while holding it, and writes nothing before the folder is known
+  // to be this experiment's.
   std::unique_ptr<obspace::FolderLock> lock;
   if (!mpi || obspace::MpiRankFromEnvironment() == 0) {
-    // Nothing is written before the folder is known to be this experiment's.
+    lock = std::make_unique<obspace::FolderLock>(out, wait);
     const std::string run_yaml = out + "/run.yaml";
     if (std::filesystem::exists(run_yaml)) {
-      const YAML::Node prev = obspace::LoadYamlFile(run_yaml, "experiment folder record");
-      const std::string prev_name = prev["name"] ? prev["name"].as<std::string>() : "";
-      const double prev_scale = prev["scale"] ? prev["scale"].as<double>() : 1.0;
-      if (prev_name != exp.name || prev_scale != scale) {
+      const obspace::ResultFolder prev = obspace::ReadResultFolder(out);
+      if (prev.name != exp.name || prev.scale != scale) {
         throw std::invalid_argument(fmt::format(
             "folder '{}' holds experiment '{}' (scale {}); '{}' is experiment '{}' (scale {}): "
             "choose another --out, or rerun the file that made it",
-            out, prev_name, prev_scale, file, exp.name, scale));
+            out, prev.name, prev.scale, file, exp.name, scale));
       }
     }
-    lock = std::make_unique<obspace::FolderLock>(out, wait);
     obspace::WriteFileAtomic(out + "/experiment.yaml", exp.source_yaml);
-    obspace::WriteFileAtomic(run_yaml, fmt::format("name: {}\nscale: {}\nsource: {}\n", exp.name, scale, file));
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << exp.name << YAML::Key << "scale" << YAML::Value
+      << fmt::format("{}", scale) << YAML::Key << "source" << YAML::Value << file << YAML::EndMap;
+    obspace::WriteFileAtomic(run_yaml, std::string(e.c_str()) + "\n");
   }
   obspace::RunOptions opt;
   opt.exp_dir = out;
@@ -493,6 +520,7 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   if (out.empty()) out = fmt::format("runs/probe-{}-{}-s{}", obspace::FindTask(base.task).spec.name, spec.ToString(), base.seed);
   for (char& c : out)
     if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
+  RequireBackend(base);
   const obspace::FolderLock lock(out);
   obspace::ConfigureRuntime(1);
   std::vector<obspace::ProbeResult> results;
@@ -601,6 +629,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}-s{}", name, metric, grouping, seeds[0])
                             : fmt::format("runs/search-{}-{}-{}", name, metric, grouping);
   }
+  for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
   const obspace::FolderLock lock(out, wait);
   obspace::WriteFileAtomic(out + "/search.yaml", exp.source_yaml);
   obspace::RunOptions opt;

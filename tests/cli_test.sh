@@ -45,8 +45,9 @@ check run-bad-lockstep 1 "lockstep=0 must be in 1..64" -- "$BIN" run "$SRC/exper
 one_line_error run-bad-lockstep "$BIN" run "$SRC/experiments/search_idp.yaml" --lockstep 0 --dry-run
 # The default binary has no LibTorch; obspace-torch (beside it) has the torch backend.
 if ldd "$BIN" | grep -qi torch; then echo "FAIL default-binary-without-libtorch: $(ldd "$BIN" | grep -i torch | head -2)"; fail=1; else echo "ok   default-binary-without-libtorch ($(ldd "$BIN" | wc -l) libraries)"; fi
-check torch-needs-obspace-torch 1 "sac.backend=torch is invalid: the LibTorch backend is not in this program; run obspace-torch" -- "$BIN" train --task inverted_double_pendulum --backend torch --run "$tmp/t"
+check torch-needs-obspace-torch 1 "sac.backend=torch: the LibTorch backend is not in this program; run obspace-torch" -- "$BIN" train --task inverted_double_pendulum --backend torch --run "$tmp/t"
 [ ! -e "$tmp/t" ] && echo "ok   torch refusal wrote nothing" || { echo "FAIL torch refusal made $tmp/t"; fail=1; }
 check obspace-torch-trains 0 "$tmp/t2: 300 steps" -- "$(dirname "$BIN")/obspace-torch" train --task inverted_double_pendulum --backend torch --sac paper --steps 300 --set eval_freq=0 --set test_episodes=1 --run "$tmp/t2"
+check play-torch-policy-without-libtorch 0 "mean return" -- "$BIN" play --run "$tmp/t2" --episodes 1
 rm -rf "$tmp"
 exit $fail

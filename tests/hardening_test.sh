@@ -68,6 +68,14 @@ one_line_error second-writer "$BIN" run "$tmp/exp.yaml" --out "$tmp/two" --jobs 
 check second-writer-waits 0 "1 already done, 0 completed now" -- "$BIN" run "$tmp/exp.yaml" --out "$tmp/two" --jobs 1 --no-report --wait
 wait "$first" && echo "ok   first writer finished" || { echo "FAIL first writer: $(cat "$tmp/first.log")"; fail=1; }
 
+# A queued train --wait checks the folder once it holds it: the run the
+# first one finished is not trained again.
+"$BIN" train "${small[@]}" --steps 3000 --run "$tmp/tw" >/dev/null 2>&1 &
+first=$!
+for _ in $(seq 100); do [ -s "$tmp/tw/.obspace.lock" ] && break; sleep 0.1; done
+check train-wait-sees-the-finished-run 1 "run folder '$tmp/tw' already has a checkpoint" -- "$BIN" train "${small[@]}" --steps 3000 --run "$tmp/tw" --wait
+wait "$first"
+
 # Another experiment into that folder is refused before anything is written.
 cp "$tmp/two/run.yaml" "$tmp/run.before"; cp "$tmp/two/experiment.yaml" "$tmp/exp.before"
 check other-experiment 1 "folder '$tmp/two' holds experiment 'hard' \(scale 1\); .* is experiment 'quick'" -- "$BIN" run "$SRC/experiments/quick.yaml" --out "$tmp/two"
@@ -102,11 +110,11 @@ grep -q "total_steps: 2000" "$tmp/r/config.yaml" && grep -q "steps: 2000" "$tmp/
   && echo "ok   resume-longer recorded" || { echo "FAIL resume-longer records"; fail=1; }
 
 # A full disk: one line naming the file and the cause, no crash, the last
-# good checkpoint kept. Injected with /dev/full (always), and on a real
-# small tmpfs where mounting is permitted.
+# good checkpoint kept. Injected (OBSPACE_INJECT_ENOSPC, always), and on a
+# real small tmpfs where mounting is permitted.
 "$BIN" train "${small[@]}" --steps 1000 --set checkpoint_freq=500 --run "$tmp/full" >/dev/null 2>&1
-ln -s /dev/full "$tmp/full/checkpoint.ckpt.tmp"
-check full-disk-injected 1 "^obspace: error: cannot write '$tmp/full/checkpoint.ckpt': No space left on device$" -- "$BIN" train "${small[@]}" --steps 2000 --set checkpoint_freq=500 --run "$tmp/full" --resume
+check full-disk-injected 1 "^obspace: error: cannot write '$tmp/full/checkpoint.ckpt': No space left on device$" -- env OBSPACE_INJECT_ENOSPC=/checkpoint.ckpt "$BIN" train "${small[@]}" --steps 2000 --set checkpoint_freq=500 --run "$tmp/full" --resume
+ls "$tmp"/full/*.tmp* >/dev/null 2>&1 && { echo "FAIL full-disk left a temporary file"; fail=1; } || echo "ok   full-disk left no temporary file"
 "$BIN" play --run "$tmp/full" --episodes 1 >/dev/null 2>&1 && echo "ok   last good checkpoint still loads" || { echo "FAIL checkpoint lost"; fail=1; }
 mkdir -p "$tmp/mnt"
 if mount -t tmpfs -o size=300k tmpfs "$tmp/mnt" 2>/dev/null; then

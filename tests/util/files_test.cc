@@ -47,16 +47,25 @@ TEST(WriteFileAtomic, WritesWholeAndReplaces) {
 }
 
 TEST(WriteFileAtomic, AFullDiskNamesTheFileAndKeepsTheOldOne) {
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
   const std::string dir = TempDir("full");
   const std::string path = dir + "/record.yaml";
   WriteFileAtomic(path, "good\n");
-  fs::create_symlink("/dev/full", path + ".tmp");  // every write there fails with ENOSPC
+  ::setenv("OBSPACE_INJECT_ENOSPC", "/record.yaml", 1);  // fails as on a full disk
   const std::string msg = ErrorOf([&] { WriteFileAtomic(path, "new\n"); });
+  ::unsetenv("OBSPACE_INJECT_ENOSPC");
   EXPECT_EQ(msg, "cannot write '" + path + "': No space left on device");
   EXPECT_EQ(ReadTextFile(path), "good\n");
-  EXPECT_FALSE(fs::exists(fs::symlink_status(path + ".tmp")));
+  // No temporary file is left behind.
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path().filename() == "record.yaml" ? 0 : 1;
+  EXPECT_EQ(files, 0u);
   fs::remove_all(dir);
+}
+
+TEST(WriteFileAtomic, AFullDeviceGivesTheSameLine) {
+  // The real error path of write(2): /dev/full fails every write with ENOSPC.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
+  EXPECT_EQ(ErrorOf([] { AppendToFile("/dev/full", "x"); }), "cannot write '/dev/full': No space left on device");
 }
 
 TEST(WriteFileAtomic, AMissingFolderIsNamed) {

@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "obspace/obs/space.h"
-#include "obspace/rl/backend.h"
 #include "obspace/tasks/registry.h"
 
 namespace obspace {
@@ -215,9 +214,6 @@ void Validate(const TrainConfig& c, bool check_task) {
   if (c.checkpoint_freq < 0) bad("checkpoint_freq", std::to_string(c.checkpoint_freq), "must be >= 0");
   const SacConfig& s = c.sac;
   if (s.backend != "fused" && s.backend != "torch") bad("sac.backend", s.backend, "valid backends: fused, torch");
-  if (!SacBackendAvailable(s.backend)) {
-    bad("sac.backend", s.backend, "the LibTorch backend is not in this program; run obspace-torch, built beside obspace");
-  }
   if (!(s.learning_rate > 0)) bad("sac.learning_rate", Num(s.learning_rate), "must be > 0");
   if (s.buffer_size < 1) bad("sac.buffer_size", std::to_string(s.buffer_size), "must be >= 1");
   if (s.batch_size < 1) bad("sac.batch_size", std::to_string(s.batch_size), "must be >= 1");

@@ -394,8 +394,10 @@ void SacLearner::LoadCheckpoint(const std::string& path) {
   }
   try {
     RestoreFrom(ar, path);
-  } catch (const ArchiveError& e) {
-    throw UnreadableCheckpoint("'" + path + "' lacks part of a checkpoint (" + e.what() + ")");
+  } catch (const std::exception& e) {
+    // Missing or inconsistent entries in an intact archive of this very run
+    // (its config matched above): as good as torn.
+    throw UnreadableCheckpoint("'" + path + "' is not a whole obspace checkpoint (" + e.what() + ")");
   }
 }
 
@@ -463,6 +465,7 @@ void SacLearner::RestoreFrom(const TensorArchive& ar, const std::string& path) {
   episodes_.clear();
   auto ep_i = ar.I64("episodes_i");
   auto ep_r = ar.F64("episodes_r");
+  if (ep_i.size() != 3 * ep_r.size()) throw ArchiveError("episodes_i and episodes_r disagree in length");
   for (size_t k = 0; k < ep_r.size(); ++k) episodes_.push_back({ep_i[3 * k], ep_r[k], ep_i[3 * k + 1], ep_i[3 * k + 2] != 0});
   evals_.clear();
   auto ev_i = ar.I64("evals_i");

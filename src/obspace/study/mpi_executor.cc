@@ -277,8 +277,16 @@ bool LaunchedUnderMpi() {
 }
 
 int MpiRankFromEnvironment() {
-  for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "SLURM_PROCID"}) {
-    if (const char* s = std::getenv(v)) return std::atoi(s);
+  // The rank of the launcher whose size variable LaunchedUnderMpi saw (an
+  // outer launcher's stale variables must not decide who writes).
+  const std::pair<const char*, const char*> kinds[] = {{"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK"},
+                                                        {"PMI_SIZE", "PMI_RANK"},
+                                                        {"PMIX_SIZE", "PMIX_RANK"},
+                                                        {"SLURM_NTASKS", "SLURM_PROCID"}};
+  for (const auto& [size, rank] : kinds) {
+    const char* n = std::getenv(size);
+    const char* r = std::getenv(rank);
+    if (n && std::atoi(n) > 1 && r) return std::atoi(r);
   }
   return 0;
 }

@@ -397,7 +397,7 @@ namespace {
 // half-made file there: the schema is written into path.new, which is then
 // linked into place (link fails if another process made one meanwhile).
 void CreateStore(const std::string& path) {
-  const std::string tmp = path + ".new";
+  const std::string tmp = path + ".new." + std::to_string(::getpid());
   std::filesystem::remove(tmp);
   {
     sqlite3* raw = nullptr;

@@ -10,7 +10,7 @@ namespace obspace {
 // The whole file as text ("" when it cannot be read).
 std::string ReadTextFile(const std::string& path);
 
-// Writes `bytes` to path.tmp, flushes it to disk (fsync) and renames it over
+// Writes `bytes` to path.tmp.<pid>.<n>, flushes it to disk (fsync) and renames it over
 // `path`: a reader sees the old or the new file, never half of one, and a
 // full disk keeps the last good file. On any error (ENOSPC, EROFS, EIO, ...)
 // the temporary file is removed and std::runtime_error says

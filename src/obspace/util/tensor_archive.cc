@@ -145,6 +145,7 @@ TensorArchive TensorArchive::Parse(const std::string& b, const std::string& path
   try {
     if (h["format"].as<std::string>() != "obspace-archive") throw bad("not an obspace archive");
     const int version = h["version"].as<int>();
+    if (version < 1) throw bad(fmt::format("bad format version {}", version));
     if (version > kVersion) throw bad(fmt::format("format version {} is newer than this build reads ({})", version, kVersion));
     ar.kind_ = h["kind"].as<std::string>();
     const uint64_t dbytes = h["data_bytes"].as<uint64_t>();
