@@ -33,8 +33,11 @@ done
 
 # Fold the WAL into the store so the committed file is complete, then the
 # CSV export and the report.
+# Export and report with this checkout's build when there is one (they read
+# the store only; the trials were trained by the binary in binary_commit.txt).
 snapshot_of() {
   local out="results/repro/$1" bin="build-repro/$(cat "results/repro/$1/binary_commit.txt")/obspace"
+  [ -x build/obspace ] && bin=build/obspace
   sqlite3 "$out/store.sqlite" "PRAGMA wal_checkpoint(TRUNCATE);" >/dev/null
   "$bin" export "$out" --csv >/dev/null
   "$bin" report "$out" >/dev/null || echo "repro.sh: report of $1 failed (see $bin report $out)" >&2
