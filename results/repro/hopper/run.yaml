@@ -1,0 +1,3 @@
+name: repro-hopper
+scale: 1
+source: experiments/repro/hopper.yaml
