@@ -82,8 +82,11 @@ target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog 
                                          ${BLAS_LIBRARIES} PkgConfig::TCMALLOC ${CMAKE_DL_LIBS}
                                          MPI::MPI_CXX)
 
-add_executable(obspace apps/obspace_main.cc)
+# The CLI: main.cc and one file per command.
+file(GLOB OBSPACE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cc)
+add_executable(obspace ${OBSPACE_APP_SOURCES})
 target_compile_options(obspace PRIVATE ${OBSPACE_WARNINGS})
+target_include_directories(obspace PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(obspace PRIVATE obspace_lib CLI11::CLI11)
 
 if(OBSPACE_WITH_TORCH)
@@ -92,8 +95,9 @@ if(OBSPACE_WITH_TORCH)
   target_compile_options(obspace_torch PRIVATE ${OBSPACE_WARNINGS})
   target_link_libraries(obspace_torch PUBLIC obspace_lib ${TORCH_LIBRARIES})
   # The same CLI with the LibTorch backend registered (--backend torch).
-  add_executable(obspace-torch apps/obspace_main.cc)
+  add_executable(obspace-torch ${OBSPACE_APP_SOURCES})
   target_compile_options(obspace-torch PRIVATE ${OBSPACE_WARNINGS})
+  target_include_directories(obspace-torch PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(obspace-torch PRIVATE OBSPACE_WITH_TORCH)
   target_link_libraries(obspace-torch PRIVATE obspace_torch CLI11::CLI11)
 endif()

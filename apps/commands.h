@@ -1,0 +1,78 @@
+// The obspace CLI's commands, one file each under apps/; main.cc parses the
+// command line and calls them. Each returns the process's exit code and
+// throws std::exception subclasses for errors (main prints one line).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "obspace/obs/space.h"
+#include "obspace/rl/config.h"
+#include "obspace/search/probe.h"
+
+namespace CLI {
+class App;
+}
+
+namespace obspace::cli {
+
+int CmdTasks();
+
+int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
+               int episodes, uint64_t seed);
+
+int CmdChannels(const std::string& task);
+
+// --space text or --space-file YAML, plus --history.
+obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file, int history);
+
+int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollout, uint64_t seed);
+
+// The key=value pairs of a YAML config file (refusing duplicate keys).
+obspace::KeyValues ReadConfigFile(const std::string& config_file);
+
+// A config as the key=value pairs of its config.yaml.
+obspace::KeyValues FlatConfig(const obspace::TrainConfig& c);
+
+// Keys whose values differ between two configs, as "key: old -> new".
+std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspace::TrainConfig& b);
+
+int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
+             std::string run_dir, bool resume, bool wait);
+
+int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed);
+
+int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool dry_run, std::string out, bool no_report,
+           bool wait);
+
+// Base training config of search / probe from the common flags.
+obspace::TrainConfig SearchBaseConfig(const std::string& task, const std::string& preset, const std::string& steps,
+                                      const std::vector<std::string>& sets);
+
+std::vector<double> ParseRates(const std::string& text);
+
+int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
+             const obspace::ProbeOptions& popt, std::string out);
+
+// `obspace search`: one search variant as a small experiment in the folder
+// `out` (candidates in its store, run by the local pool; resumable), then
+// Table 3 over the seeds.
+int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
+              const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
+              std::string grouping, bool prune, double dropout, const std::string& probe_steps,
+              const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
+              bool wait);
+
+std::string SelfExe();
+
+// --history N of rollout and space: 0 (as in the space) up to kMaxHistory.
+void CheckHistoryFlag(int history);
+
+// An option given with an empty value (--steps "") is an error, not the default.
+void RejectEmptyValues(const CLI::App& cmd);
+
+// Refuses a backend this program does not have, before anything is written.
+void RequireBackend(const obspace::TrainConfig& c);
+
+}  // namespace obspace::cli

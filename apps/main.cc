@@ -1,0 +1,277 @@
+// The obspace command line: parse, validate, call the command (apps/<command>.cc).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "apps/commands.h"
+#include "obspace/rl/config.h"
+#include "obspace/sim/model.h"
+#include "obspace/study/executor.h"
+#include "obspace/study/search_stage.h"
+#include "obspace/report/experiment_report.h"
+#include "obspace/study/store.h"
+#include "obspace/search/search.h"
+#ifdef OBSPACE_WITH_TORCH
+#include "obspace/torch/torch_backend.h"
+#endif
+
+using namespace obspace::cli;  // NOLINT: the commands
+
+int main(int argc, char** argv) {
+#ifdef OBSPACE_WITH_TORCH
+  obspace::RegisterTorchBackend();
+#endif
+  CLI::App app{"obspace: find the observation space a deep-RL policy should see"};
+  app.set_version_flag("--version", std::string("obspace 0.1.0 (MuJoCo ") +
+                                        obspace::MujocoVersion() + ")");
+  app.require_subcommand(1);
+
+  auto* tasks = app.add_subcommand("tasks", "List the registered tasks with their dimensions");
+
+  auto* rollout = app.add_subcommand("rollout", "Roll out a uniform random policy and summarize");
+  std::string task = "all", model;
+  int episodes = 5;
+  uint64_t seed = 0;
+  rollout->add_option("--task", task, "Task name or Gymnasium id, or 'all'")->capture_default_str();
+  rollout->add_option("--model", model, "MJCF file replacing the task's built-in model");
+  rollout->add_option("--episodes", episodes, "Episodes per task")->capture_default_str();
+  rollout->add_option("--seed", seed, "Seed of the first episode")->capture_default_str();
+  std::string ro_space = "oai", ro_space_file;
+  int ro_history = 0;
+  rollout->add_option("--space", ro_space, "Observation space: preset or channel list")->capture_default_str();
+  rollout->add_option("--space-file", ro_space_file, "YAML file with a space (overrides --space)");
+  rollout->add_option("--history", ro_history, "History length N (0 = as in the space, at most 64)");
+
+  auto* channels = app.add_subcommand("channels", "Print the channel table on a task, and the presets");
+  std::string ch_task = "hopper";
+  channels->add_option("--task", ch_task, "Task name or Gymnasium id")->capture_default_str();
+
+  auto* space_cmd = app.add_subcommand("space", "Print an observation space's layout (and observations)");
+  std::string sp_task = "hopper", sp_text = "ours", sp_file;
+  int sp_history = 0, sp_rollout = 0;
+  uint64_t sp_seed = 0;
+  space_cmd->add_option("--task", sp_task, "Task name or Gymnasium id")->capture_default_str();
+  space_cmd->add_option("--space", sp_text, "Preset (rs, gc, mc, oai, rs+c, rs+cp, ours, ours+x) or channel list")
+      ->capture_default_str();
+  space_cmd->add_option("--space-file", sp_file, "YAML file with a space (overrides --space)");
+  space_cmd->add_option("--history", sp_history, "History length N (o_t..o_{t-N+1}, a_{t-1}..)");
+  space_cmd->add_option("--rollout", sp_rollout, "Print this many observations of a random rollout");
+  space_cmd->add_option("--seed", sp_seed, "Seed of the rollout")->capture_default_str();
+
+  auto* train = app.add_subcommand("train", "Train one SAC agent");
+  std::string tr_config, tr_run, tr_task, tr_space, tr_steps, tr_seed, tr_preset, tr_backend;
+  std::vector<std::string> tr_sets;
+  bool tr_resume = false;
+  train->add_option("--task", tr_task, "Task name or Gymnasium id (default hopper)");
+  train->add_option("--space", tr_space, "Observation space (default oai)");
+  train->add_option("--steps", tr_steps, "Total env steps, e.g. 1e6 (default 1e6)");
+  train->add_option("--seed", tr_seed, "Seed (default 0)");
+  train->add_option("--sac", tr_preset, "SAC preset: sb3 (default), sb3-zoo, paper");
+  train->add_option("--backend", tr_backend, "Learner backend: fused (default) or torch");
+  train->add_option("--config", tr_config, "YAML config file (keys as in config.yaml of a run)");
+  train->add_option("--set", tr_sets, "Override key=value, e.g. --set sac.learning_rate=1e-3 (repeatable)");
+  train->add_option("--run", tr_run, "Run folder (default runs/<task>-<space>-s<seed>)");
+  train->add_flag("--resume", tr_resume, "Continue the run folder's checkpoint");
+  bool tr_wait = false;
+  train->add_flag("--wait", tr_wait, "If another process uses the run folder, wait for it instead of failing");
+
+  auto* play = app.add_subcommand("play", "Roll out a trained policy deterministically and print returns");
+  std::string pl_run;
+  int pl_episodes = 5;
+  uint64_t pl_seed = 12345;
+  play->add_option("--run", pl_run, "Run folder written by obspace train")->required();
+  play->add_option("--episodes", pl_episodes, "Episodes")->capture_default_str();
+  play->add_option("--seed", pl_seed, "Seed of the first episode")->capture_default_str();
+
+  auto* run_cmd = app.add_subcommand("run", "Run an experiment file (local pool, or MPI under mpirun)");
+  std::string run_file, run_out;
+  double run_scale = 1.0;
+  int run_jobs = 0, run_lockstep = 1;
+  bool run_dry = false, run_no_report = false;
+  run_cmd->add_option("experiment", run_file, "Experiment YAML (see experiments/)")->required();
+  run_cmd->add_option("--scale", run_scale, "Shorten every run by this factor in (0, 1]")->capture_default_str();
+  run_cmd->add_option("--jobs", run_jobs, "Parallel trials (default: one per core)");
+  run_cmd->add_option("--lockstep", run_lockstep,
+                      "Train up to N compatible grid trials per pool slot in lockstep, one process each (local pool)")
+      ->capture_default_str();
+  run_cmd->add_option("--out", run_out, "Experiment folder (default runs/<name>[-scale<F>])");
+  run_cmd->add_flag("--dry-run", run_dry, "List the trials and exit");
+  run_cmd->add_flag("--no-report", run_no_report, "Do not write the report at the end");
+  bool run_wait = false;
+  run_cmd->add_flag("--wait", run_wait, "If another process uses the experiment folder, wait for it instead of failing");
+
+  auto* trial_cmd = app.add_subcommand("trial", "Internal: run one trial of an experiment folder");
+  std::string tc_dir;
+  std::vector<std::string> tc_id;
+  trial_cmd->add_option("--exp-dir", tc_dir)->required();
+  trial_cmd->add_option("--id", tc_id)->required();
+  trial_cmd->group("");
+
+  auto* probe_job_cmd = app.add_subcommand("probe-job", "Internal: run one probe of a search stage");
+  std::string pj_dir;
+  probe_job_cmd->add_option("--dir", pj_dir)->required();
+  probe_job_cmd->group("");
+
+  auto* report_cmd = app.add_subcommand("report", "Write figures, tables and report.html of an experiment folder");
+  std::string rep_dir;
+  report_cmd->add_option("exp_dir", rep_dir, "Experiment folder (made by obspace run)")->required();
+
+  auto* export_cmd = app.add_subcommand("export", "Export an experiment's store as flat CSV files");
+  std::string exp_dir_arg, exp_out;
+  bool exp_csv = true;
+  export_cmd->add_option("exp_dir", exp_dir_arg, "Experiment folder")->required();
+  export_cmd->add_flag("--csv", exp_csv, "CSV (the only format)");
+  export_cmd->add_option("--out", exp_out, "Output folder (default <exp_dir>/csv)");
+
+  auto* probe_cmd = app.add_subcommand("probe", "Dropout-Permutation test (Algorithm 2): importance of each channel");
+  std::string pb_task = "hopper", pb_space = "ours+x", pb_rates = "0.1", pb_steps = "200000", pb_preset = "paper", pb_out;
+  uint64_t pb_seed = 0;
+  std::vector<std::string> pb_sets;
+  obspace::ProbeOptions pb_opt;
+  pb_opt.per_dimension = true;
+  probe_cmd->add_option("--task", pb_task, "Task")->capture_default_str();
+  probe_cmd->add_option("--space", pb_space, "Observation space to test")->capture_default_str();
+  probe_cmd->add_option("--dropout", pb_rates, "Dropout rates, comma-separated (paper: 0.3,0.1,0.05,0.01)")->capture_default_str();
+  probe_cmd->add_option("--steps", pb_steps, "Training steps of each dropout policy")->capture_default_str();
+  probe_cmd->add_option("--episodes", pb_opt.episodes, "Evaluation episodes per score")->capture_default_str();
+  probe_cmd->add_option("--threshold", pb_opt.threshold, "Remove channels with importance below this")->capture_default_str();
+  probe_cmd->add_option("--seed", pb_seed, "Seed")->capture_default_str();
+  probe_cmd->add_option("--sac", pb_preset, "SAC preset")->capture_default_str();
+  probe_cmd->add_option("--set", pb_sets, "Training override key=value (repeatable)");
+  probe_cmd->add_option("--out", pb_out, "Output folder");
+
+  auto* search_cmd = app.add_subcommand("search", "Observation-space search (Algorithm 1) from RS");
+  std::string se_task = "inverted_double_pendulum", se_steps = "30000", se_preset = "paper", se_metric = "all",
+              se_grouping = "semantic", se_out, se_probe_steps = "0";
+  uint64_t se_seed = 0;
+  double se_dropout = 0.1;
+  bool se_no_prune = false;
+  std::vector<std::string> se_sets;
+  obspace::ProbeOptions se_opt;
+  search_cmd->add_option("--task", se_task, "Task")->capture_default_str();
+  search_cmd->add_option("--steps", se_steps, "K: training steps per candidate (paper: 200k, 30k for IDP)")->capture_default_str();
+  search_cmd->add_option("--metric", se_metric, "Score: all, half, test")->capture_default_str();
+  search_cmd->add_option("--grouping", se_grouping, "Candidate groups: semantic or random")->capture_default_str();
+  std::vector<std::string> se_groups;
+  search_cmd->add_option("--group", se_groups, "Custom candidate group NAME=ch1,ch2 (repeatable; replaces --grouping)");
+  search_cmd->add_option("--dropout", se_dropout, "Dropout of Algorithm 2's policy")->capture_default_str();
+  search_cmd->add_option("--threshold", se_opt.threshold, "Importance threshold of Algorithm 2")->capture_default_str();
+  search_cmd->add_option("--probe-steps", se_probe_steps, "Training steps of Algorithm 2's policy (0 = K)")->capture_default_str();
+  search_cmd->add_flag("--no-prune", se_no_prune, "Skip Algorithm 2 (ablation)");
+  search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->capture_default_str();
+  search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
+  search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
+  search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
+  bool se_wait = false;
+  search_cmd->add_flag("--wait", se_wait, "If another process uses the search folder, wait for it instead of failing");
+  int se_seeds = 1, se_jobs = 0;
+  search_cmd->add_option("--seeds", se_seeds, "Search seeds 0..N-1 (side by side) and write Table 3")->capture_default_str();
+  search_cmd->add_option("--jobs", se_jobs, "Parallel trainings (default: one per core)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    obspace::InstallMujocoHandlers();
+    if (*tasks) return CmdTasks();
+    if (*rollout) {
+      CheckHistoryFlag(ro_history);
+      return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);
+    }
+    if (*channels) return CmdChannels(ch_task);
+    if (*train) {
+      RejectEmptyValues(*train);
+      obspace::KeyValues flags;
+      if (!tr_task.empty()) flags.emplace_back("task", tr_task);
+      if (!tr_space.empty()) flags.emplace_back("space", tr_space);
+      if (!tr_steps.empty()) flags.emplace_back("total_steps", tr_steps);
+      if (!tr_seed.empty()) flags.emplace_back("seed", tr_seed);
+      if (!tr_preset.empty()) flags.emplace_back("sac_preset", tr_preset);
+      if (!tr_backend.empty()) flags.emplace_back("sac.backend", tr_backend);
+      return CmdTrain(tr_config, tr_sets, flags, tr_run, tr_resume, tr_wait);
+    }
+    if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed);
+    if (*run_cmd) {
+      RejectEmptyValues(*run_cmd);
+      if (run_cmd->count("--jobs") && run_jobs < 1)
+        throw std::invalid_argument(fmt::format("--jobs={} must be >= 1 (leave it out for one per core)", run_jobs));
+      if (run_lockstep < 1 || run_lockstep > 64)
+        throw std::invalid_argument(fmt::format("--lockstep={} must be in 1..64 (1 = off)", run_lockstep));
+      return CmdRun(run_file, run_scale, run_jobs, run_lockstep, run_dry, run_out, run_no_report, run_wait);
+    }
+    if (*trial_cmd) return obspace::RunTrialChild(tc_dir, tc_id);
+    if (*probe_cmd) {
+      RejectEmptyValues(*probe_cmd);
+      obspace::TrainConfig base = SearchBaseConfig(pb_task, pb_preset, pb_steps, pb_sets);
+      base.seed = pb_seed;
+      if (!std::isfinite(pb_opt.threshold))
+        throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", pb_opt.threshold));
+      if (pb_opt.episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", pb_opt.episodes));
+      return CmdProbe(base, obspace::ParseSpaceSpec(pb_space), ParseRates(pb_rates), pb_opt, pb_out);
+    }
+    if (*search_cmd) {
+      if (se_seeds < 1) throw std::invalid_argument(fmt::format("--seeds={} must be >= 1", se_seeds));
+      RejectEmptyValues(*search_cmd);
+      if (search_cmd->count("--jobs") && se_jobs < 1)
+        throw std::invalid_argument(fmt::format("--jobs={} must be >= 1 (leave it out for one per core)", se_jobs));
+      obspace::ParseScoreMetric(se_metric);
+      if (!std::isfinite(se_opt.threshold))
+        throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", se_opt.threshold));
+      if (se_grouping != "semantic" && se_grouping != "random" && se_groups.empty()) {
+        throw std::invalid_argument("--grouping '" + se_grouping + "' must be semantic or random");
+      }
+      if (!(se_dropout >= 0 && se_dropout < 1)) {
+        throw std::invalid_argument(fmt::format("--dropout={} must be in [0, 1)", se_dropout));
+      }
+      for (const auto& [flag, text] : {std::pair{"--steps", se_steps}, std::pair{"--probe-steps", se_probe_steps}}) {
+        obspace::TrainConfig probe;
+        bool ok = true;
+        try {
+          obspace::SetConfigValue(probe, "total_steps", text);
+        } catch (const std::invalid_argument&) {
+          ok = false;
+        }
+        if (!ok || probe.total_steps < (std::string(flag) == "--steps" ? 1 : 0)) {
+          throw std::invalid_argument(fmt::format("{}='{}' must be a whole number of steps, e.g. 30000 or 3e4", flag, text));
+        }
+      }
+      std::vector<uint64_t> seeds;
+      if (se_seeds > 1) {
+        for (int i = 0; i < se_seeds; ++i) seeds.push_back(static_cast<uint64_t>(i));
+      } else {
+        seeds.push_back(se_seed);
+      }
+      return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
+                       se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait);
+    }
+    if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
+    if (*report_cmd) {
+      fmt::print("report: {}\n", obspace::WriteExperimentReport(rep_dir));
+      return 0;
+    }
+    if (*export_cmd) {
+      const std::string name = obspace::ExperimentNameOf(exp_dir_arg);
+      if (exp_out.empty()) exp_out = exp_dir_arg + "/csv";
+      obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg), obspace::ResultStore::Mode::kExisting)
+          ->ExportCsv(name, exp_out);
+      fmt::print("wrote {}/trials.csv, evaluations.csv, episodes.csv\n", exp_out);
+      return 0;
+    }
+    if (*space_cmd) {
+      CheckHistoryFlag(sp_history);
+      return CmdSpace(sp_task, ResolveSpace(sp_text, sp_file, sp_history), sp_rollout, sp_seed);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "obspace: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

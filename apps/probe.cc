@@ -1,0 +1,149 @@
+// `obspace probe`: the Dropout-Permutation test (Algorithm 2) on one space.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/commands.h"
+#include "obspace/obs/space.h"
+#include "obspace/report/experiment_report.h"
+#include "obspace/report/plots.h"
+#include "obspace/rl/backend.h"
+#include "obspace/rl/config.h"
+#include "obspace/rl/learner.h"
+#include "obspace/rl/runtime.h"
+#include "obspace/rl/sac_archive.h"
+#include "obspace/search/probe.h"
+#include "obspace/search/sac_trainer.h"
+#include "obspace/search/search.h"
+#include "obspace/sim/env.h"
+#include "obspace/sim/model.h"
+#include "obspace/sim/rollout.h"
+#include "obspace/study/executor.h"
+#include "obspace/study/experiment.h"
+#include "obspace/study/search_stage.h"
+#include "obspace/study/store.h"
+#include "obspace/tasks/registry.h"
+#include "obspace/util/files.h"
+#include "obspace/util/process.h"
+#include "obspace/util/provenance.h"
+#include "obspace/util/tensor_archive.h"
+#include "obspace/util/yaml.h"
+
+namespace obspace::cli {
+
+using obspace::TaskModel;
+
+// Base training config of search / probe from the common flags.
+obspace::TrainConfig SearchBaseConfig(const std::string& task, const std::string& preset, const std::string& steps,
+                                      const std::vector<std::string>& sets) {
+  obspace::KeyValues kvs = {{"task", task}, {"sac_preset", preset}, {"total_steps", steps},
+                            {"eval_freq", "0"}, {"checkpoint_freq", "0"}, {"test_episodes", "10"}};
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
+    kvs.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
+  obspace::Validate(cfg);
+  return cfg;
+}
+
+std::vector<double> ParseRates(const std::string& text) {
+  std::vector<double> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(start, end - start);
+    size_t used = 0;
+    double v = -1;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !(v >= 0.0 && v < 1.0)) {
+      throw std::invalid_argument("--dropout item '" + item + "' must be a rate in [0, 1), e.g. 0.3,0.1,0.05,0.01");
+    }
+    out.push_back(v);
+    start = end + 1;
+  }
+  return out;
+}
+
+int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
+             const obspace::ProbeOptions& popt, std::string out) {
+  if (out.empty()) out = fmt::format("runs/probe-{}-{}-s{}", obspace::FindTask(base.task).spec.name, spec.ToString(), base.seed);
+  for (char& c : out)
+    if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
+  RequireBackend(base);
+  const obspace::FolderLock lock(out);
+  obspace::ConfigureRuntime(1);
+  std::vector<obspace::ProbeResult> results;
+  for (double d : rates) {
+    fmt::print(stderr, "probe: training {} on {} with dropout {} for {} steps\n", spec.ToString(), base.task, d,
+               base.total_steps);
+    results.push_back(obspace::TrainAndProbe(base, spec, base.seed, d, base.total_steps, popt));
+  }
+  // Tables: per channel and per dimension, one column per dropout rate.
+  std::vector<std::string> rows, cols;
+  std::vector<std::vector<double>> values;
+  for (double d : rates) cols.push_back(fmt::format("{}", d));
+  std::ostringstream csv;
+  csv << "kind,name";
+  for (const std::string& c : cols) csv << ",d=" << c;
+  csv << "\n";
+  fmt::print("{:<32}", "channel (importance; stderr)");
+  for (const std::string& c : cols) fmt::print(" {:>18}", "d=" + c);
+  fmt::print("\n{:<32}", "base score");
+  for (const auto& r : results) fmt::print(" {:>10.1f} +-{:<6.1f}", r.base_score, r.base_std);
+  fmt::print("\n");
+  const auto& chans = results.front().channels;
+  for (size_t c = 0; c < chans.size(); ++c) {
+    fmt::print("{:<32}", chans[c].channel);
+    csv << "channel," << chans[c].channel;
+    for (const auto& r : results) {
+      fmt::print(" {:>+10.3f} ({:.3f}){}", r.channels[c].importance, r.channels[c].diff_stderr,
+                 r.channels[c].importance < popt.threshold ? "*" : " ");
+      csv << "," << fmt::format("{:.6g}", r.channels[c].importance);
+    }
+    fmt::print("\n");
+    csv << "\n";
+    for (size_t k = 0; k < chans[c].dim_labels.size(); ++k) {
+      rows.push_back(chans[c].dim_labels[k]);
+      std::vector<double> row;
+      csv << "dimension," << chans[c].dim_labels[k];
+      for (const auto& r : results) {
+        row.push_back(r.channels[c].dim_importance[k]);
+        csv << "," << fmt::format("{:.6g}", r.channels[c].dim_importance[k]);
+      }
+      csv << "\n";
+      values.push_back(row);
+    }
+  }
+  obspace::WriteFileAtomic(out + "/importance.csv", csv.str());
+  fmt::print("* = below the threshold {} (removed by Algorithm 2)\n", popt.threshold);
+  for (size_t i = 0; i < results.size(); ++i) {
+    std::string rem;
+    for (const std::string& r : results[i].removed) rem += (rem.empty() ? "" : ", ") + r;
+    fmt::print("dropout {}: remove {{{}}}\n", rates[i], rem);
+  }
+  const std::string png = obspace::WriteImportanceHeatmap(
+      rows, cols, values, fmt::format("{} {}: importance per dimension", base.task, spec.ToString()), out + "/heatmap");
+  fmt::print("heatmap: {} (and .svg); table: {}/importance.csv\n", png, out);
+  return 0;
+}
+
+}  // namespace obspace::cli

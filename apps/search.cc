@@ -1,0 +1,129 @@
+// `obspace search`: Algorithm 1 as a small experiment in its own folder, then its report.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/commands.h"
+#include "obspace/obs/space.h"
+#include "obspace/report/experiment_report.h"
+#include "obspace/report/plots.h"
+#include "obspace/rl/backend.h"
+#include "obspace/rl/config.h"
+#include "obspace/rl/learner.h"
+#include "obspace/rl/runtime.h"
+#include "obspace/rl/sac_archive.h"
+#include "obspace/search/probe.h"
+#include "obspace/search/sac_trainer.h"
+#include "obspace/search/search.h"
+#include "obspace/sim/env.h"
+#include "obspace/sim/model.h"
+#include "obspace/sim/rollout.h"
+#include "obspace/study/executor.h"
+#include "obspace/study/experiment.h"
+#include "obspace/study/search_stage.h"
+#include "obspace/study/store.h"
+#include "obspace/tasks/registry.h"
+#include "obspace/util/files.h"
+#include "obspace/util/process.h"
+#include "obspace/util/provenance.h"
+#include "obspace/util/tensor_archive.h"
+#include "obspace/util/yaml.h"
+
+namespace obspace::cli {
+
+using obspace::TaskModel;
+
+// `obspace search`: one search variant as a small experiment in the folder
+// `out` (candidates in its store, run by the local pool; resumable), then
+// Table 3 over the seeds.
+int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
+              const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
+              std::string grouping, bool prune, double dropout, const std::string& probe_steps,
+              const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
+              bool wait) {
+  if (!groups.empty()) grouping = "custom";
+  const std::string name = obspace::FindTask(task).spec.name;
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "search-" + name;
+  e << YAML::Key << "tasks" << YAML::Value << YAML::Flow << std::vector<std::string>{name};
+  e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << seeds;
+  e << YAML::Key << "sac_preset" << YAML::Value << preset << YAML::Key << "eval_freq" << YAML::Value << 0;
+  e << YAML::Key << "checkpoint_freq" << YAML::Value << 0 << YAML::Key << "test_episodes" << YAML::Value << 10;
+  if (!sets.empty()) {
+    e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
+    for (const std::string& s : sets) {
+      const size_t eq = s.find('=');
+      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
+      e << YAML::Key << s.substr(0, eq) << YAML::Value << s.substr(eq + 1);
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::Key << "searches" << YAML::Value << YAML::BeginMap << YAML::Key << "search" << YAML::Value
+    << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << steps << YAML::Key << "metric" << YAML::Value << metric
+    << YAML::Key << "grouping" << YAML::Value << grouping << YAML::Key << "prune" << YAML::Value << prune << YAML::Key
+    << "dropout" << YAML::Value << fmt::format("{}", dropout) << YAML::Key << "threshold" << YAML::Value
+    << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
+    << "probe_episodes" << YAML::Value << popt.episodes;
+  if (!groups.empty()) {
+    e << YAML::Key << "groups" << YAML::Value << YAML::BeginMap;
+    for (const std::string& g : groups) {
+      const size_t eq = g.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
+        throw std::invalid_argument("--group '" + g + "' must be NAME=channel[,channel...], e.g. vel=c1_dot,z");
+      }
+      std::vector<std::string> chans;
+      std::stringstream ss(g.substr(eq + 1));
+      for (std::string c; std::getline(ss, c, ',');) chans.push_back(c);
+      e << YAML::Key << g.substr(0, eq) << YAML::Value << YAML::Flow << chans;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+  const obspace::Experiment exp = obspace::ParseExperiment(std::string(e.c_str()) + "\n", "search");
+  if (out.empty()) {
+    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}-s{}", name, metric, grouping, seeds[0])
+                            : fmt::format("runs/search-{}-{}-{}", name, metric, grouping);
+  }
+  for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
+  const obspace::FolderLock lock(out, wait);
+  obspace::WriteFileAtomic(out + "/search.yaml", exp.source_yaml);
+  obspace::RunOptions opt;
+  opt.exp_dir = out;
+  opt.jobs = jobs;
+  opt.self_exe = SelfExe();
+  fmt::print(stderr, "search {} in {}: {} seed(s), K {}, metric {}, {} grouping, {} parallel trainings\n", name, out,
+             seeds.size(), exp.searches[0].steps.at(name), metric, grouping,
+             jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const obspace::SearchStageSummary sum = obspace::RunSearchStage(exp, opt);
+  for (size_t i = 0; i < exp.search_jobs.size(); ++i) {
+    const obspace::SearchJob& job = exp.search_jobs[i];
+    const obspace::SearchJobResult& r = sum.results[i];
+    if (!r.ok) continue;
+    const std::string dir = out + "/" + job.dir;
+    fmt::print("seed {}: selected space {} (score {:.2f}; groups added: {})\n", job.seed, r.selected_space, r.score,
+               r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")));
+    fmt::print("        record: {}/search.csv, {}/result.yaml\n", dir, dir);
+  }
+  const std::string table = obspace::RenderSelectionTable(exp, out);
+  obspace::WriteFileAtomic(out + "/table3.md", "# Table 3: groups selected by the search\n\n" + table);
+  if (seeds.size() > 1) fmt::print("\n{}", table);
+  fmt::print("{} search(es): {} done before, {} now, {} failed; {} candidates trained, {} reused, {} probes; table: {}/table3.md\n",
+             sum.jobs, sum.already_done, sum.completed, sum.failed, sum.candidates_trained, sum.candidates_reused,
+             sum.probes, out);
+  if (sum.already_done + sum.completed > 0) fmt::print("report: {}\n", obspace::WriteExperimentReport(out));
+  return sum.failed > 0 ? 1 : 0;
+}
+
+}  // namespace obspace::cli

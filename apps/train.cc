@@ -1,0 +1,177 @@
+// `obspace train`: one SAC run, resumable (only a longer --steps may change on resume).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/commands.h"
+#include "obspace/obs/space.h"
+#include "obspace/report/experiment_report.h"
+#include "obspace/report/plots.h"
+#include "obspace/rl/backend.h"
+#include "obspace/rl/config.h"
+#include "obspace/rl/learner.h"
+#include "obspace/rl/runtime.h"
+#include "obspace/rl/sac_archive.h"
+#include "obspace/search/probe.h"
+#include "obspace/search/sac_trainer.h"
+#include "obspace/search/search.h"
+#include "obspace/sim/env.h"
+#include "obspace/sim/model.h"
+#include "obspace/sim/rollout.h"
+#include "obspace/study/executor.h"
+#include "obspace/study/experiment.h"
+#include "obspace/study/search_stage.h"
+#include "obspace/study/store.h"
+#include "obspace/tasks/registry.h"
+#include "obspace/util/files.h"
+#include "obspace/util/process.h"
+#include "obspace/util/provenance.h"
+#include "obspace/util/tensor_archive.h"
+#include "obspace/util/yaml.h"
+
+namespace obspace::cli {
+
+using obspace::TaskModel;
+
+// The key=value pairs of a YAML config file (refusing duplicate keys).
+obspace::KeyValues ReadConfigFile(const std::string& config_file) {
+  return obspace::FlattenYaml(obspace::LoadYamlFile(config_file, "config"));
+}
+
+// A config as the key=value pairs of its config.yaml.
+obspace::KeyValues FlatConfig(const obspace::TrainConfig& c) {
+  return obspace::FlattenYaml(YAML::Load(obspace::ToYaml(c)));
+}
+
+// Keys whose values differ between two configs, as "key: old -> new".
+std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspace::TrainConfig& b) {
+  std::map<std::string, std::string> va, vb;
+  for (const auto& [k, v] : FlatConfig(a)) va[k] = v;
+  for (const auto& [k, v] : FlatConfig(b)) vb[k] = v;
+  for (const auto& [k, v] : vb) va.emplace(k, "(default)");
+  std::vector<std::string> out;
+  for (const auto& [k, v] : va) {
+    const auto it = vb.find(k);
+    const std::string w = it == vb.end() ? "(default)" : it->second;
+    if (v != w) out.push_back(fmt::format("{}: {} -> {}", k, v, w));
+  }
+  return out;
+}
+
+int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
+             std::string run_dir, bool resume, bool wait) {
+  obspace::KeyValues kvs;
+  if (!config_file.empty()) kvs = ReadConfigFile(config_file);
+  kvs.insert(kvs.end(), flags.begin(), flags.end());
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("--set '" + s + "' must be key=value (e.g. sac.learning_rate=1e-3)");
+    }
+    kvs.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
+  obspace::Validate(cfg);
+  if (run_dir.empty()) {
+    std::string space = cfg.space;
+    for (char& c : space)
+      if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
+    run_dir = fmt::format("runs/{}-{}-s{}", obspace::FindTask(cfg.task).spec.name, space, cfg.seed);
+  }
+  RequireBackend(cfg);
+  // Every check of the folder below is made while holding it.
+  const obspace::FolderLock lock(run_dir, wait);
+  const std::string ckpt = run_dir + "/checkpoint.ckpt";
+  if (!resume && std::filesystem::exists(ckpt)) {
+    throw std::invalid_argument("run folder '" + run_dir + "' already has a checkpoint; pass --resume to continue it "
+                                "or --run to choose another folder");
+  }
+  // Resume continues the run the folder describes (its checkpoint's config,
+  // or config.yaml when the checkpoint is torn or not written yet): what the
+  // command line leaves out comes from there; anything it changes is
+  // refused, except a longer total_steps, which extends the run.
+  bool set_aside = false;
+  if (resume) {
+    std::optional<obspace::TrainConfig> saved;
+    if (std::filesystem::exists(ckpt)) {
+      try {
+        saved = obspace::ReadCheckpointConfig(ckpt);
+      } catch (const obspace::UnreadableCheckpoint&) {
+        set_aside = true;  // torn: the run restarts from step 0
+      }
+    } else if (std::filesystem::exists(run_dir + "/checkpoint.pt")) {
+      fmt::print(stderr, "obspace: {}/checkpoint.pt is a LibTorch checkpoint of an older obspace, which this version "
+                 "does not read; it is kept and {} starts from step 0\n", run_dir, run_dir);
+    }
+    if (!saved) {
+      const std::string text = obspace::ReadTextFile(run_dir + "/config.yaml");
+      if (!text.empty()) saved = obspace::FromYaml(text);
+    }
+    if (saved) {
+      obspace::KeyValues given = FlatConfig(*saved);
+      given.insert(given.end(), kvs.begin(), kvs.end());
+      obspace::TrainConfig wanted = obspace::ResolveTrainConfig(given, /*check_task=*/false);
+      obspace::Validate(wanted);
+      obspace::TrainConfig same_length = wanted;
+      same_length.total_steps = saved->total_steps;
+      const std::vector<std::string> changed = ChangedKeys(*saved, same_length);
+      if (!changed.empty()) {
+        throw std::invalid_argument(fmt::format(
+            "--resume of '{}' would change the run it continues ({}); only a longer --steps may be given, "
+            "or use --run for a new folder", run_dir, fmt::join(changed, "; ")));
+      }
+      if (wanted.total_steps < saved->total_steps) {
+        throw std::invalid_argument(fmt::format("--resume of '{}': --steps={} is shorter than the run's {}; "
+                                                "only a longer --steps extends a run",
+                                                run_dir, wanted.total_steps, saved->total_steps));
+      }
+      if (wanted.total_steps > saved->total_steps) {
+        fmt::print(stderr, "obspace: extending {} from {} to {} steps\n", run_dir, saved->total_steps,
+                   wanted.total_steps);
+      }
+      cfg = wanted;
+    }
+  }
+  if (set_aside) {
+    const std::string aside = obspace::SetAsideCheckpoint(ckpt);
+    fmt::print(stderr, "obspace: '{}' is not a readable checkpoint (torn or truncated?); moved it to {} and "
+               "starting {} from step 0\n", ckpt, aside, run_dir);
+  }
+  const obspace::RuntimeInfo rt = obspace::ConfigureRuntime(cfg.threads);
+  spdlog::info("BLAS: {}; allocator: {}; threads: {}", rt.blas, rt.allocator, rt.torch_threads);
+  obspace::SacLearner learner(cfg, run_dir);
+  if (resume && std::filesystem::exists(ckpt)) {
+    learner.LoadCheckpoint(ckpt);
+    spdlog::info("resumed {} at step {}", run_dir, learner.steps_done());
+  }
+  learner.Learn();
+  const obspace::Scores s = learner.ComputeScores();
+  obspace::WriteFileAtomic(run_dir + "/scores.yaml",
+                           fmt::format("steps: {}\nepisodes: {}\nall: {:.6g}\nhalf: {:.6g}\ntest: {:.6g}\n",
+                                       learner.steps_done(), s.episodes, s.all, s.half, s.test));
+  {
+    // The policy: the backend's state and the config (no replay buffer).
+    obspace::TensorArchive ar("policy");
+    obspace::PutBackend(ar, learner.backend());
+    ar.PutText("config", obspace::ToYaml(cfg));
+    ar.PutText("provenance", obspace::ProvenanceYaml(obspace::CurrentProvenance()));
+    obspace::WriteFileAtomic(run_dir + "/policy.ckpt", ar.Serialize());
+  }
+  fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner.steps_done(),
+             s.episodes, s.all, s.half, s.test);
+  return 0;
+}
+
+}  // namespace obspace::cli
