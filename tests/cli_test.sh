@@ -48,6 +48,8 @@ if ldd "$BIN" | grep -qi torch; then echo "FAIL default-binary-without-libtorch:
 check torch-needs-obspace-torch 1 "sac.backend=torch: the LibTorch backend is not in this program; run obspace-torch" -- "$BIN" train --task inverted_double_pendulum --backend torch --run "$tmp/t"
 [ ! -e "$tmp/t" ] && echo "ok   torch refusal wrote nothing" || { echo "FAIL torch refusal made $tmp/t"; fail=1; }
 check obspace-torch-trains 0 "$tmp/t2: 300 steps" -- "$(dirname "$BIN")/obspace-torch" train --task inverted_double_pendulum --backend torch --sac paper --steps 300 --set eval_freq=0 --set test_episodes=1 --run "$tmp/t2"
+check probe-writes-heatmap 0 "heatmap: $tmp/pb/heatmap.png" -- "$BIN" probe --task inverted_double_pendulum --space "oai,noise(dim=2)" --dropout 0.1,0.05 --steps 300 --set sac.learning_starts=100 --episodes 2 --out "$tmp/pb"
+[ -s "$tmp/pb/heatmap.png" ] && [ -s "$tmp/pb/heatmap.svg" ] && grep -q "^dimension,noise" "$tmp/pb/importance.csv" && echo "ok   probe-heatmap-files" || { echo "FAIL probe heatmap files: $(ls "$tmp/pb")"; fail=1; }
 check play-torch-policy-without-libtorch 0 "mean return" -- "$BIN" play --run "$tmp/t2" --episodes 1
 rm -rf "$tmp"
 exit $fail

@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "obspace/report/stats.h"
+#include "obspace/util/files.h"
 
 namespace obspace {
 namespace {
@@ -267,6 +268,46 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
     }
   }
   return files;
+}
+
+std::string WriteImportanceHeatmap(const std::vector<std::string>& rows, const std::vector<std::string>& cols,
+                                   const std::vector<std::vector<double>>& values, const std::string& title,
+                                   const std::string& out_base) {
+  const std::string data = out_base + ".dat";
+  {
+    std::string f;
+    for (size_t r = 0; r < rows.size(); ++r) {
+      for (size_t c = 0; c < cols.size(); ++c) f += fmt::format("{} {} {}\n", c, r, values[r][c]);
+      f += "\n";
+    }
+    WriteFileAtomic(data, f);
+  }
+  double lim = 0.05;
+  for (const auto& row : values)
+    for (double v : row) lim = std::max(lim, std::min(1.0, std::abs(v)));
+  auto quote = [](const std::string& s) {
+    std::string o;
+    for (char ch : s) {
+      if (ch == '"' || ch == '\\') o += '\\';
+      o += (ch == '_') ? ' ' : ch;  // gnuplot's enhanced text would subscript after '_'
+    }
+    return o;
+  };
+  std::string tics_y, tics_x;
+  for (size_t r = 0; r < rows.size(); ++r) tics_y += fmt::format("{}\"{}\" {}", r ? ", " : "", quote(rows[r]), r);
+  for (size_t c = 0; c < cols.size(); ++c) tics_x += fmt::format("{}\"{}\" {}", c ? ", " : "", quote(cols[c]), c);
+  const int height = std::max(300, 24 * static_cast<int>(rows.size()) + 120);
+  std::string body = fmt::format(
+      "set title \"{}\"\nset xlabel \"dropout rate\"\nset ytics ({})\nset xtics ({})\n"
+      "set xrange [-0.5:{}]\nset yrange [{}:-0.5]\nset cbrange [{}:{}]\nset cblabel \"importance\"\n"
+      "set palette defined (0 \"#c0392b\", 1 \"#f7f7f7\", 2 \"#1e8449\")\nunset key\n"
+      "plot \"{}\" using 1:2:3 with image, \"{}\" using 1:2:(sprintf(\"%.2f\",$3)) with labels font \",8\"\n",
+      quote(title), tics_y, tics_x, cols.size() - 0.5, rows.size() - 0.5, -lim, lim, data, data);
+  RunGnuplot(fmt::format("set terminal pngcairo size 720,{}\nset output \"{}.png\"\n{}set terminal svg size 720,{}\n"
+                         "set output \"{}.svg\"\nreplot\n",
+                         height, out_base, body, height, out_base),
+             "the heatmap " + out_base);
+  return out_base + ".png";
 }
 
 }  // namespace obspace

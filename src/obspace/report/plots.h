@@ -68,4 +68,12 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
                            const std::vector<std::string>& all_spaces, const std::string& out_dir,
                            const std::string& figure = "", const std::string& y_label = "evaluation return");
 
+// Writes a heatmap (PNG + SVG via gnuplot) of importance per dimension (rows)
+// by column (e.g. dropout rate): green = essential, red = unnecessary or
+// malicious. Returns the PNG path.
+std::string WriteImportanceHeatmap(const std::vector<std::string>& row_labels,
+                                   const std::vector<std::string>& col_labels,
+                                   const std::vector<std::vector<double>>& values,  // [row][col]
+                                   const std::string& title, const std::string& out_base);
+
 }  // namespace obspace

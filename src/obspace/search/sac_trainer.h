@@ -32,12 +32,4 @@ class SacTrainer final : public Trainer {
 ProbeResult TrainAndProbe(const TrainConfig& base, const SpaceSpec& space, uint64_t seed, double dropout,
                           int64_t steps, const ProbeOptions& probe);
 
-// Writes a heatmap (PNG + SVG via gnuplot) of importance per dimension (rows)
-// by column (e.g. dropout rate): green = essential, red = unnecessary or
-// malicious. Returns the PNG path.
-std::string WriteImportanceHeatmap(const std::vector<std::string>& row_labels,
-                                   const std::vector<std::string>& col_labels,
-                                   const std::vector<std::vector<double>>& values,  // [row][col]
-                                   const std::string& title, const std::string& out_base);
-
 }  // namespace obspace
