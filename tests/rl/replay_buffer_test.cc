@@ -126,6 +126,44 @@ TEST(ReplayBuffer, SameRngSameBatch) {
   EXPECT_NE(a.obs, c.obs) << "the stream advances";
 }
 
+// The buffer's own checkpoint entries: with the same capacity the ring comes
+// back as it was (the same minibatches from the same RNG state); with a
+// smaller one the newest rows are kept, in time order.
+TEST(ReplayBuffer, SaveLoadKeepsTheRingOrTheNewestRows) {
+  ReplayBuffer rb(6, kObs, kAct);
+  for (int i = 0; i < 9; ++i) AddNumbered(rb, i);  // wrapped: rows 6,7,8,3,4,5
+  TensorArchive ar("test");
+  rb.Save(ar);
+  const TensorArchive back = TensorArchive::Parse(ar.Serialize(), "rb.test");
+
+  ReplayBuffer same(6, kObs, kAct);
+  same.Load(back);
+  EXPECT_EQ(same.pos(), rb.pos());
+  EXPECT_EQ(same.full(), rb.full());
+  Batch a, c;
+  a.Resize(64, kObs, kAct);
+  c.Resize(64, kObs, kAct);
+  Rng r1(9), r2(9);
+  rb.Sample(r1, a);
+  same.Sample(r2, c);
+  EXPECT_EQ(a.obs, c.obs);
+  EXPECT_EQ(a.rewards, c.rewards);
+
+  ReplayBuffer small(4, kObs, kAct);
+  small.Load(back);
+  EXPECT_TRUE(small.full());
+  EXPECT_EQ(small.pos(), 0);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(small.obs()[k * kObs], 5.0f + k) << "row " << k;  // 5,6,7,8
+
+  ReplayBuffer larger(10, kObs, kAct);
+  larger.Load(back);
+  EXPECT_EQ(larger.size(), 6);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(larger.obs()[k * kObs], 3.0f + k) << "row " << k;  // 3..8
+
+  ReplayBuffer other(6, kObs + 1, kAct);
+  EXPECT_THROW(other.Load(back), std::invalid_argument);
+}
+
 TEST(ReplayBuffer, StoresTheGivenTerminatedFlag) {
   ReplayBuffer rb(2, 1, 1);
   const std::vector<float> o = {1.0f}, a = {0.0f};

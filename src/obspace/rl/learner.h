@@ -1,9 +1,9 @@
-// The SAC learn loop (Stable-Baselines3's learn(total_timesteps) semantics),
-// evaluation, the paper's scores, metrics files and checkpoints.
+// The SAC learn loop (Stable-Baselines3's learn(total_timesteps) semantics):
+// env steps, replay, updates, and a list of parts (rl/callbacks.h) that log,
+// evaluate and checkpoint; the paper's scores; the checkpoint as a whole.
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -12,6 +12,7 @@
 
 #include "obspace/obs/space.h"
 #include "obspace/rl/backend.h"
+#include "obspace/rl/callbacks.h"
 #include "obspace/rl/config.h"
 #include "obspace/rl/replay_buffer.h"
 #include "obspace/sim/env.h"
@@ -20,62 +21,10 @@ namespace obspace {
 
 class TensorArchive;
 
-// One finished training episode.
-struct EpisodeRecord {
-  int64_t step = 0;  // env steps when it ended
-  double ret = 0.0;
-  int64_t length = 0;
-  bool terminated = false;
-};
-
-// One evaluation: deterministic episodes on fixed seeds.
-struct EvalResult {
-  int64_t step = 0;
-  std::vector<double> returns;
-  std::vector<int64_t> lengths;
-  double mean = 0.0, std = 0.0;
-  double mean_length = 0.0;
-};
-
-// A progress.csv row (SB3 logger keys).
-struct LogRow {
-  int64_t step = 0;
-  double time_s = 0.0, fps = 0.0;
-  int64_t episodes = 0;
-  double ep_rew_mean = 0.0, ep_len_mean = 0.0;  // last 100 episodes (SB3)
-  int64_t n_updates = 0;
-  UpdateStats train;                             // the latest update
-};
-
-// The paper's three scores of a run.
-struct Scores {
-  double all = 0.0;   // mean return of all training episodes
-  double half = 0.0;  // mean return of the training episodes ending in the second half
-  double test = 0.0;  // mean return of test_episodes deterministic rollouts at the end
-  int64_t episodes = 0;
-};
-
-// Hooks into training. OnStep returning false stops training (like SB3's
-// callbacks); the others observe.
-class TrainCallback {
- public:
-  virtual ~TrainCallback() = default;
-  virtual bool OnStep(int64_t /*step*/) { return true; }
-  virtual void OnEpisode(const EpisodeRecord&) {}
-  virtual void OnEvaluation(const EvalResult&) {}
-  virtual void OnLog(const LogRow&) {}
-};
-
-// A policy: observation -> action in the env's action box.
-using Policy = std::function<void(std::span<const float> obs, std::span<float> action)>;
-// Optional change to each observation before the policy sees it (Algorithm 2
-// substitutes channels); gets the episode's own RNG.
-using ObsOverride = std::function<void(std::span<float> obs, Rng& rng)>;
-
-// Rolls out `episodes` episodes of `policy` on `env`, episode i reset with
-// seed + i (common random numbers across calls with the same seed).
-EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t seed,
-                          const ObsOverride& override_obs = nullptr);
+// Seeds of the evaluations: eval_freq's at seed + kEvalSeedOffset + i, the
+// final test rollouts at seed + kTestSeedOffset + i.
+inline constexpr uint64_t kEvalSeedOffset = 1'000'000;
+inline constexpr uint64_t kTestSeedOffset = 2'000'000;
 
 // A checkpoint file that cannot be read as one: torn by a crash or a full
 // disk, truncated, or not an obspace checkpoint at all.
@@ -112,10 +61,13 @@ class SacLearner {
   void EndLearn();
   // The live console progress line on a terminal (on by default; lockstep
   // groups turn it off). Log lines to a file or pipe are written either way.
-  void set_progress(bool on) { progress_ = on; }
+  void set_progress(bool on) { progress_->set_console(on); }
 
   // Deterministic policy of the current actor.
   Policy DeterministicPolicy();
+  // Deterministic episodes on the evaluation env (its own, never the
+  // training env), episode i seeded seed + i; `step` is steps_done().
+  EvalResult Evaluate(int episodes, uint64_t seed);
   // Runs the final test rollouts and computes All / Half / Test.
   Scores ComputeScores();
 
@@ -127,10 +79,15 @@ class SacLearner {
   // The format: an obspace archive (util/tensor_archive.h, docs/checkpoint.md).
   void LoadCheckpoint(const std::string& path);
 
+  // Rewrites every part's file in the run folder (nothing without one).
+  void WriteFiles() const;
+
   const TrainConfig& config() const { return cfg_; }
-  const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
-  const std::vector<EvalResult>& evaluations() const { return evals_; }
-  const std::vector<LogRow>& log_rows() const { return log_rows_; }
+  const std::string& run_dir() const { return run_dir_; }
+  const std::vector<EpisodeRecord>& episodes() const { return episodes_->episodes(); }
+  const std::vector<EvalResult>& evaluations() const { return evals_->evaluations(); }
+  const std::vector<LogRow>& log_rows() const { return progress_->rows(); }
+  const UpdateStats& last_update() const { return last_update_; }
   int64_t steps_done() const { return t_; }
   SacBackend& backend() { return *backend_; }
   const ReplayBuffer& buffer() const { return *buffer_; }
@@ -138,11 +95,8 @@ class SacLearner {
   const std::shared_ptr<const ObservationSpace>& space() const { return space_; }
 
  private:
-  void RestoreFrom(const TensorArchive& ar, const std::string& path);
+  void RestoreFrom(const TensorArchive& ar);
   void ToEnvAction(std::span<const float> squashed, std::span<float> env_action) const;
-  EvalResult RunEvaluation(int episodes, uint64_t seed);
-  void WriteFiles() const;  // rewrites the CSV files from the in-memory records
-  void PrintProgress(bool force);
 
   TrainConfig cfg_;
   std::string run_dir_;
@@ -153,20 +107,17 @@ class SacLearner {
   std::unique_ptr<ReplayBuffer> buffer_;
   Batch batch_;
   Rng action_rng_, sample_rng_;
-  // Loop state (all in the checkpoint).
+  // Loop state (in the checkpoint with the parts' records).
   int64_t t_ = 0;
   double ep_return_ = 0.0;
   int64_t ep_length_ = 0;
   std::vector<float> obs_, next_obs_, squashed_, env_action_;
-  std::vector<EpisodeRecord> episodes_;
-  std::vector<EvalResult> evals_;
-  std::vector<LogRow> log_rows_;
   UpdateStats last_update_;
-  // Progress display.
-  double wall_start_ = 0.0, last_print_ = 0.0;
-  int64_t steps_at_start_ = 0;
-  bool tty_ = false;
-  bool progress_ = true;
+  // The parts, called in this order: episodes, progress, evaluation, checkpoint.
+  std::vector<std::unique_ptr<LearnerPart>> parts_;
+  EpisodeLog* episodes_ = nullptr;
+  ProgressLog* progress_ = nullptr;
+  EvaluationLog* evals_ = nullptr;
 };
 
 }  // namespace obspace

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "obspace/util/tensor_archive.h"
+
 namespace obspace {
 
 void Batch::Resize(int b, int obs_d, int act_d) {
@@ -52,6 +54,54 @@ void ReplayBuffer::Sample(Rng& rng, Batch& batch) const {
     std::copy_n(actions_.begin() + i * act_dim_, act_dim_, batch.actions.begin() + b * act_dim_);
     batch.rewards[b] = rewards_[i];
     batch.terminated[b] = terminated_[i];
+  }
+}
+
+void ReplayBuffer::Save(TensorArchive& ar) const {
+  const int64_t n = size();
+  ar.PutF32("rb_obs", std::span<const float>(obs_.data(), n * obs_dim_));
+  ar.PutF32("rb_next_obs", std::span<const float>(next_obs_.data(), n * obs_dim_));
+  ar.PutF32("rb_actions", std::span<const float>(actions_.data(), n * act_dim_));
+  ar.PutF32("rb_rewards", std::span<const float>(rewards_.data(), n));
+  ar.PutF32("rb_terminated", std::span<const float>(terminated_.data(), n));
+  ar.PutI64("rb_cursor", std::vector<int64_t>{pos_, full_ ? 1 : 0});
+}
+
+void ReplayBuffer::Load(const TensorArchive& ar) {
+  const auto cursor = ar.I64("rb_cursor");
+  const auto r_obs = ar.F32("rb_obs");
+  const auto r_next = ar.F32("rb_next_obs");
+  const auto r_act = ar.F32("rb_actions");
+  const auto r_rew = ar.F32("rb_rewards");
+  const auto r_term = ar.F32("rb_terminated");
+  const int64_t rows = static_cast<int64_t>(r_rew.size());
+  const int64_t od = obs_dim_, ad = act_dim_;
+  if (static_cast<int64_t>(r_obs.size()) != rows * od || static_cast<int64_t>(r_next.size()) != rows * od ||
+      static_cast<int64_t>(r_act.size()) != rows * ad || static_cast<int64_t>(r_term.size()) != rows) {
+    throw std::invalid_argument("the saved replay buffer has other dimensions (" + std::to_string(rows) +
+                                " rows) than this one (obs " + std::to_string(od) + ", action " +
+                                std::to_string(ad) + ")");
+  }
+  const int64_t saved_pos = cursor.at(0);
+  const bool saved_full = cursor.at(1) != 0;
+  const bool same_layout = rows <= capacity_ && (!saved_full || rows == capacity_);
+  const int64_t keep = std::min<int64_t>(rows, capacity_);
+  for (int64_t k = 0; k < keep; ++k) {
+    // k-th oldest kept row; the oldest saved row is at saved_pos when the ring was full.
+    const int64_t age = rows - keep + k;
+    const int64_t src = same_layout ? k : (saved_full ? (saved_pos + age) % rows : age);
+    std::copy_n(r_obs.begin() + src * od, od, obs_.begin() + k * od);
+    std::copy_n(r_next.begin() + src * od, od, next_obs_.begin() + k * od);
+    std::copy_n(r_act.begin() + src * ad, ad, actions_.begin() + k * ad);
+    rewards_[k] = r_rew[src];
+    terminated_[k] = r_term[src];
+  }
+  if (same_layout) {
+    pos_ = saved_pos;
+    full_ = saved_full;
+  } else {
+    pos_ = keep % capacity_;
+    full_ = keep == capacity_;
   }
 }
 

@@ -9,6 +9,8 @@
 
 namespace obspace {
 
+class TensorArchive;
+
 // A minibatch gathered into contiguous row-major arrays (B rows each).
 struct Batch {
   int size = 0;
@@ -34,15 +36,21 @@ class ReplayBuffer {
   int obs_dim() const { return obs_dim_; }
   int act_dim() const { return act_dim_; }
 
-  // Raw storage, for checkpoints (only the first size() rows are meaningful).
-  std::vector<float>& obs() { return obs_; }
-  std::vector<float>& next_obs() { return next_obs_; }
-  std::vector<float>& actions() { return actions_; }
-  std::vector<float>& rewards() { return rewards_; }
-  std::vector<float>& terminated() { return terminated_; }
+  // Checkpoint entries rb_obs, rb_next_obs, rb_actions, rb_rewards,
+  // rb_terminated (the filled rows) and rb_cursor {pos, full}.
+  void Save(TensorArchive& ar) const;
+  // Puts saved rows back in time order. With the same capacity the physical
+  // layout and cursor are the saved ones, so minibatch indices (and the whole
+  // run) match an uninterrupted one exactly; with another capacity (a resumed
+  // run that trains longer) the newest rows that fit are kept. Throws
+  // std::invalid_argument for rows of other dimensions.
+  void Load(const TensorArchive& ar);
+
+  // Raw storage (only the first size() rows are meaningful).
+  const std::vector<float>& obs() const { return obs_; }
+  const std::vector<float>& terminated() const { return terminated_; }
   int64_t pos() const { return pos_; }
   bool full() const { return full_; }
-  void set_cursor(int64_t pos, bool full) { pos_ = pos; full_ = full; }
 
  private:
   int64_t capacity_;

@@ -42,10 +42,9 @@ ObservedRange RangeOf(const ReplayBuffer& buffer) {
   const int d = buffer.obs_dim();
   r.lo.assign(d, std::numeric_limits<float>::infinity());
   r.hi.assign(d, -std::numeric_limits<float>::infinity());
-  auto& rb = const_cast<ReplayBuffer&>(buffer);
   for (int64_t i = 0; i < buffer.size(); ++i) {
     for (int k = 0; k < d; ++k) {
-      const float v = rb.obs()[i * d + k];
+      const float v = buffer.obs()[i * d + k];
       r.lo[k] = std::min(r.lo[k], v);
       r.hi[k] = std::max(r.hi[k], v);
     }

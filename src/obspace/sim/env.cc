@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "obspace/util/tensor_archive.h"
+
 namespace obspace {
 namespace {
 
@@ -169,6 +171,40 @@ void Env::RestoreState(const EnvState& s) {
   obs_rt_.contact_count = s.contact_count;
   obs_rt_.frame = s.frame;
   obs_rt_.noise_rng.set_state(s.noise_rng);
+}
+
+void Env::Save(TensorArchive& ar) const {
+  const EnvState es = SaveState();
+  ar.PutF64("env_qpos", es.qpos);
+  ar.PutF64("env_qvel", es.qvel);
+  ar.PutF64("env_act", es.act);
+  ar.PutF64("env_warmstart", es.qacc_warmstart);
+  ar.PutF64("env_time", std::vector<double>{es.time});
+  ar.PutI64("env_rng", RngWords(es.rng));
+  ar.PutI64("env_counters", std::vector<int64_t>{es.elapsed_steps, es.needs_reset ? 1 : 0, es.frame});
+  ar.PutF32("env_obs", es.observation);
+  ar.PutF32("env_prev_action", es.prev_action);
+  ar.PutF32("env_contact_count", es.contact_count);
+  ar.PutI64("env_noise_rng", RngWords(es.noise_rng));
+}
+
+void Env::Load(const TensorArchive& ar) {
+  EnvState es;
+  es.qpos = ar.F64("env_qpos");
+  es.qvel = ar.F64("env_qvel");
+  es.act = ar.F64("env_act");
+  es.qacc_warmstart = ar.F64("env_warmstart");
+  es.time = ar.F64("env_time").at(0);
+  es.rng = RngFromWords(ar.I64("env_rng"));
+  const auto counters = ar.I64("env_counters");
+  es.elapsed_steps = counters.at(0);
+  es.needs_reset = counters.at(1) != 0;
+  es.frame = counters.at(2);
+  es.observation = ar.F32("env_obs");
+  es.prev_action = ar.F32("env_prev_action");
+  es.contact_count = ar.F32("env_contact_count");
+  es.noise_rng = RngFromWords(ar.I64("env_noise_rng"));
+  RestoreState(es);
 }
 
 }  // namespace obspace

@@ -18,6 +18,9 @@
 
 namespace obspace {
 
+class TensorArchive;
+
+
 // Result of one Env::Step.
 struct StepResult {
   std::span<const float> observation;  // view of the env's buffer, valid until the next call
@@ -64,6 +67,9 @@ class Env {
   // Restores a state saved from an env of the same task; the next Step is
   // bit-identical to the one the saved env would have taken.
   void RestoreState(const EnvState& s);
+  // The same state as checkpoint entries (env_qpos, env_qvel, ..., env_noise_rng).
+  void Save(TensorArchive& ar) const;
+  void Load(const TensorArchive& ar);
 
   const TaskModel& task() const { return *task_; }
   const mjModel& model() const { return task_->model(); }

@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <vector>
 
 namespace obspace {
 
@@ -65,5 +67,14 @@ class Rng {
   static uint64_t Rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   State s_{};
 };
+
+// A generator state as the four int64 words a checkpoint stores, and back
+// (throws std::out_of_range for fewer than four words).
+inline std::vector<int64_t> RngWords(const Rng::State& s) { return std::vector<int64_t>(s.begin(), s.end()); }
+inline Rng::State RngFromWords(const std::vector<int64_t>& v) {
+  Rng::State s{};
+  for (size_t i = 0; i < s.size(); ++i) s[i] = static_cast<uint64_t>(v.at(i));
+  return s;
+}
 
 }  // namespace obspace
