@@ -64,9 +64,7 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
   cfg.sac.backend = "fused";  // archives of either backend load into either; acting needs no LibTorch
   obspace::ConfigureRuntime(1);
   const auto task = TaskModel::Load(cfg.task);
-  obspace::SpaceSpec spec = obspace::ParseSpaceSpec(cfg.space);
-  if (cfg.history > 0) spec.history = cfg.history;
-  const auto space = obspace::ObservationSpace::Build(*task, spec);
+  const auto space = obspace::ObservationSpace::Build(*task, cfg.space.Canonical());
   auto backend = obspace::MakeSacBackend(cfg.sac, space->dim(), task->action_dim(), cfg.seed);
   obspace::GetBackend(ar, *backend);
   obspace::Env env(task, space);

@@ -59,7 +59,7 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
     }
     fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", "id", "task", "space", "seed", "steps");
     for (const obspace::Trial& t : exp.trials) {
-      fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", t.id, t.config.task, t.config.space, t.config.seed,
+      fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", t.id, t.config.task, t.SpaceLabel(), t.config.seed,
                  t.config.total_steps);
     }
     for (const obspace::PendingTrial& p : exp.pending) {
@@ -117,13 +117,16 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
                  st.already_done, st.completed, st.failed);
     }
     // Every rank needs the selected spaces: they are read back from the files.
-    std::vector<std::string> selected;
+    std::vector<obspace::SpaceSpec> selected;
+    std::vector<bool> found;
     std::vector<obspace::PendingTrial> ok;
     for (const obspace::SearchJob& j : exp.search_jobs) {
-      selected.push_back(obspace::ReadSearchJobResult(out + "/" + j.dir).selected_space);
+      const obspace::SearchJobResult r = obspace::ReadSearchJobResult(out + "/" + j.dir);
+      selected.push_back(r.selected_space);
+      found.push_back(r.ok);
     }
     for (const obspace::PendingTrial& p : exp.pending) {
-      if (selected[p.job].empty()) {
+      if (!found[p.job]) {
         ++search_failed;
       } else {
         ok.push_back(p);

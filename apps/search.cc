@@ -112,7 +112,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     const obspace::SearchJobResult& r = sum.results[i];
     if (!r.ok) continue;
     const std::string dir = out + "/" + job.dir;
-    fmt::print("seed {}: selected space {} (score {:.2f}; groups added: {})\n", job.seed, r.selected_space, r.score,
+    fmt::print("seed {}: selected space {} (score {:.2f}; groups added: {})\n", job.seed, r.selected_space.ToString(), r.score,
                r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")));
     fmt::print("        record: {}/search.csv, {}/result.yaml\n", dir, dir);
   }

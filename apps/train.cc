@@ -85,7 +85,7 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
   obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
   obspace::Validate(cfg);
   if (run_dir.empty()) {
-    std::string space = cfg.space;
+    std::string space = cfg.space.ToString();
     for (char& c : space)
       if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
     run_dir = fmt::format("runs/{}-{}-s{}", obspace::FindTask(cfg.task).spec.name, space, cfg.seed);

@@ -192,7 +192,7 @@ double TrainStepsPerSecond(const std::string& backend, const std::string& task, 
     obspace::TrainConfig cfg;
     cfg.sac.backend = backend;
     cfg.task = task;
-    cfg.space = "oai";
+    cfg.space = obspace::ParseSpaceSpec("oai");
     cfg.seed = s;
     cfg.total_steps = kWarm + 3 * steps;
     cfg.eval_freq = 0;

@@ -90,7 +90,7 @@ inline std::shared_ptr<const TaskModel> PointMassTask() {
 // A small, fast SAC config for the point mass.
 inline TrainConfig PointMassConfig(int64_t steps, uint64_t seed) {
   TrainConfig cfg;
-  cfg.space = "oai";
+  cfg.space = ParseSpaceSpec("oai");
   cfg.total_steps = steps;
   cfg.seed = seed;
   cfg.eval_freq = 0;

@@ -270,5 +270,29 @@ TEST(YamlSpec, FileWithRemove) {
   EXPECT_EQ(s.history, 3);
 }
 
+// Canonical() is the spec its text parses to, built without the text: the
+// form a training run builds, so the space trained is the one recorded.
+TEST(SpaceSpec, CanonicalIsWhatItsTextParsesTo) {
+  std::vector<SpaceSpec> specs = {
+      ParseSpaceSpec("q_jt,q_jt_dot,theta,theta_dot,c1_ddot"),  // spelled-out RS
+      ParseSpaceSpec("rs+c"),
+      ParseSpaceSpec("ours,noise(dim=3)@h2"),
+      ParseSpaceSpec("z,rs"),
+      ParseSpaceSpec("contact(contact_threshold=2.5),q"),
+      SpaceSpecFromYaml(YAML::Load("{preset: rs, add: [contact]}")),
+      SpaceSpecFromYaml(YAML::Load("{preset: ours, remove: [c1_ddot], history: 3}")),
+  };
+  SpaceSpec manual;
+  manual.channels = {{"q_jt", {}, false}, {"q_jt_dot", {}, true}, {"z", {}, false}};
+  specs.push_back(manual);
+  for (const SpaceSpec& s : specs) {
+    const SpaceSpec parsed = ParseSpaceSpec(s.ToString());
+    const SpaceSpec canon = s.Canonical();
+    EXPECT_EQ(canon, parsed) << s.ToString();
+    EXPECT_EQ(canon.ToString(), s.ToString());
+    EXPECT_EQ(canon.Canonical(), canon) << "idempotent: " << s.ToString();
+  }
+}
+
 }  // namespace
 }  // namespace obspace

@@ -36,7 +36,7 @@ TrainConfig HopperConfig(int64_t steps, const std::string& backend = "fused") {
   TrainConfig cfg;
   cfg.sac.backend = backend;
   cfg.task = "hopper";
-  cfg.space = "oai";
+  cfg.space = ParseSpaceSpec("oai");
   cfg.total_steps = steps;
   cfg.seed = 3;
   cfg.eval_freq = 200;
@@ -327,7 +327,7 @@ TEST(Checkpoint, OtherSpaceOrNetworkThrows) {
   oai.SaveCheckpoint(path);
 
   TrainConfig rs_cfg = HopperConfig(10);
-  rs_cfg.space = "rs";
+  rs_cfg.space = ParseSpaceSpec("rs");
   SacLearner rs(rs_cfg);
   std::string msg = InvalidArgumentMessage([&] { rs.LoadCheckpoint(path); });
   EXPECT_NE(msg.find(path), std::string::npos) << msg;

@@ -189,8 +189,7 @@ TEST(Validate, UnregisteredTaskOnlyWithCheckTask) {
 TEST(Yaml, RoundTripsEveryField) {
   TrainConfig c;
   c.task = "walker2d";
-  c.space = "q_jt,noise(dim=3)@h2";
-  c.history = 3;
+  c.space = ParseSpaceSpec("q_jt,noise(dim=3)@h3");
   c.total_steps = 123'456;
   c.seed = 42;
   c.threads = 2;
@@ -221,7 +220,6 @@ TEST(Yaml, RoundTripsEveryField) {
   EXPECT_EQ(ToYaml(d), text);
   EXPECT_EQ(d.task, c.task);
   EXPECT_EQ(d.space, c.space);
-  EXPECT_EQ(d.history, c.history);
   EXPECT_EQ(d.total_steps, c.total_steps);
   EXPECT_EQ(d.seed, c.seed);
   EXPECT_EQ(d.threads, c.threads);
@@ -250,7 +248,7 @@ TEST(Yaml, RoundTripsEveryField) {
   // And the text is a plain YAML map with a nested sac section.
   const YAML::Node n = YAML::Load(text);
   ASSERT_TRUE(n.IsMap()) << text;
-  EXPECT_EQ(n["space"].as<std::string>(), c.space) << text;
+  EXPECT_EQ(n["space"].as<std::string>(), c.space.ToString()) << text;
   EXPECT_EQ(n["sac"]["tau"].as<double>(), c.sac.tau) << text;
 }
 
@@ -274,6 +272,34 @@ TEST(Yaml, FieldsAddedLaterAreLeftOutAtTheirDefault) {
   TrainConfig c;
   EXPECT_FALSE(Contains(ToYaml(c), "ent_coef")) << ToYaml(c);
   EXPECT_FALSE(FromYaml(ToYaml(c)).sac.ent_coef.has_value());
+}
+
+// The space carries its history; `history` is only an input (the --history
+// flag, old configs), applied after `space` whatever the order given.
+TEST(ResolveTrainConfig, HistoryIsTheSpacesWhateverTheOrder) {
+  const TrainConfig a = ResolveTrainConfig({{"history", "3"}, {"space", "rs@h2"}});
+  EXPECT_EQ(a.space.history, 3);
+  EXPECT_EQ(a.space.ToString(), "rs@h3");
+  const TrainConfig b = ResolveTrainConfig({{"space", "rs@h2"}, {"history", "0"}});
+  EXPECT_EQ(b.space.history, 2) << "0 keeps the space's own";
+  EXPECT_FALSE(Contains(ToYaml(a), "history")) << ToYaml(a);
+  const std::string msg = InvalidArgumentMessage([] { ResolveTrainConfig({{"history", "65"}}); });
+  EXPECT_TRUE(Contains(msg, "history=65")) << msg;
+  const std::string bad_space = InvalidArgumentMessage([] { ResolveTrainConfig({{"space", "rs,nope"}}); });
+  EXPECT_TRUE(Contains(bad_space, "space='rs,nope'")) << bad_space;
+}
+
+// Ids hash IdentityText: ToYaml's text plus the `history: 0` line the old
+// history field wrote, at its old place, so stored trials keep their ids.
+TEST(Yaml, IdentityTextIsTheOldRecordText) {
+  TrainConfig c;
+  c.space = ParseSpaceSpec("ours@h2");
+  const std::string rec = ToYaml(c), id = IdentityText(c);
+  EXPECT_TRUE(Contains(id, "space: ours@h2\nhistory: 0\ntotal_steps:")) << id;
+  std::string without = id;
+  without.erase(without.find("history: 0\n"), std::string("history: 0\n").size());
+  EXPECT_EQ(without, rec);
+  EXPECT_EQ(ToYaml(FromYaml(id)), rec);
 }
 
 TEST(Yaml, DefaultsRoundTrip) {

@@ -46,7 +46,7 @@ std::unique_ptr<SacLearner> Make(const TrainConfig& cfg) {
 TEST(Lockstep, EveryMemberEqualsItsSingleRun) {
   std::vector<TrainConfig> cfgs = {Small(1, "fused"), Small(2, "fused"), Small(3, "fused"), Small(4, "torch")};
   cfgs[1].sac.hidden = {16, 24};  // other networks
-  cfgs[2].space = "oai,noise(dim=2)@h2";  // another observation space of the same task
+  cfgs[2].space = ParseSpaceSpec("oai,noise(dim=2)@h2");  // another observation space of the same task
   cfgs[2].sac.dropout = 0.1;
   std::vector<std::unique_ptr<SacLearner>> single, group;
   std::vector<LockstepMember> members;
@@ -105,7 +105,7 @@ TEST(Lockstep, ResumedMemberContinuesItsOwnRun) {
 TEST(Lockstep, CompatibilityIsTaskStepsAndBackend) {
   const TrainConfig a = Small(1, "fused");
   TrainConfig b = Small(2, "fused");
-  b.space = "oai,noise(dim=2)";
+  b.space = ParseSpaceSpec("oai,noise(dim=2)");
   b.sac.hidden = {8};
   EXPECT_TRUE(LockstepCompatible(a, b));
   TrainConfig c = a;

@@ -35,7 +35,7 @@ namespace {
 // Small SAC for the point mass, with Algorithm 2's input dropout.
 TrainConfig ProbeConfig(int64_t steps, uint64_t seed) {
   TrainConfig cfg = PointMassConfig(steps, seed);
-  cfg.space = "oai,noise(dim=2)";
+  cfg.space = ParseSpaceSpec("oai,noise(dim=2)");
   cfg.sac.dropout = 0.1;  // the paper's rate
   return cfg;
 }

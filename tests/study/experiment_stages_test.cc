@@ -43,7 +43,7 @@ TEST(ExperimentStagesTest, SearchesExpandIntoJobsPerVariantTaskAndSeed) {
     dirs.insert(j.dir);
     const SearchVariant& v = e.searches.at(j.variant);
     EXPECT_EQ(j.base.total_steps, v.steps.at(j.task));
-    EXPECT_EQ(j.base.space, "rs");
+    EXPECT_EQ(j.base.space.ToString(), "rs");
     EXPECT_EQ(j.base.seed, j.seed);
     EXPECT_LE(j.base.sac.learning_starts, j.base.total_steps);
   }
@@ -97,14 +97,14 @@ TEST(ExperimentStagesTest, ScaleShortensSearchesAndProbes) {
 
 TEST(ExperimentStagesTest, ResolvedSearchTrialsKeepTheirLabelAndGetDistinctIds) {
   Experiment e = ParseExperiment(kBase, "t");
-  std::vector<std::string> selected(e.search_jobs.size(), "rs");  // every search kept RS
+  std::vector<SpaceSpec> selected(e.search_jobs.size(), ParseSpaceSpec("rs"));  // every search kept RS
   ResolvePendingTrials(e, selected);
   EXPECT_TRUE(e.pending.empty());
   ASSERT_EQ(e.trials.size(), 4u + 8u);
   std::set<std::string> ids;
   for (const Trial& t : e.trials) {
     EXPECT_TRUE(ids.insert(t.id).second) << "duplicate id " << t.id;
-    EXPECT_EQ(t.config.space, "rs");
+    EXPECT_EQ(t.config.space.ToString(), "rs");
   }
   EXPECT_EQ(e.trials.back().label.rfind("search:", 0), 0u);
   // Same selection, same ids (a resumed run finds its trials).

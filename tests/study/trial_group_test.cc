@@ -14,7 +14,7 @@ namespace {
 TrainConfig Tiny(uint64_t seed) {
   TrainConfig cfg;
   cfg.task = "inverted_double_pendulum";
-  cfg.space = "oai";
+  cfg.space = ParseSpaceSpec("oai");
   cfg.seed = seed;
   cfg.total_steps = 400;
   cfg.sac.hidden = {16, 16};
@@ -32,14 +32,14 @@ TEST(RunTrialGroup, MembersEqualTheirSingleRunsAndABadMemberFailsAlone) {
   const std::string root = ::testing::TempDir() + "/trial_group_test";
   std::filesystem::remove_all(root);
   TrainConfig bad = Tiny(3);
-  bad.space = "q_jt,no_such_channel";
+  bad.space = ParseSpaceSpec("q_jt,contact");  // IDP has no foot contacts: the member fails to start
   const std::vector<std::string> ids = {"a", "bad", "b"};
   const std::vector<TrainConfig> cfgs = {Tiny(1), bad, Tiny(2)};
   const std::vector<std::string> dirs = {root + "/g/a", root + "/g/bad", root + "/g/b"};
   const std::vector<TrialOutcome> group = RunTrialGroup(ids, cfgs, dirs);
   ASSERT_EQ(group.size(), 3u);
   EXPECT_FALSE(group[1].ok);
-  EXPECT_NE(group[1].message.find("no_such_channel"), std::string::npos) << group[1].message;
+  EXPECT_NE(group[1].message.find("contact"), std::string::npos) << group[1].message;
   for (size_t i : {0u, 2u}) {
     SCOPED_TRACE(ids[i]);
     ASSERT_TRUE(group[i].ok) << group[i].message;

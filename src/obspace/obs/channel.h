@@ -65,6 +65,7 @@ struct ObsModelInfo {
 struct ChannelOptions {
   int dim = 0;                  // size for sized probes (noise); 0 = the channel's default
   double contact_threshold = 0.0;  // touch force (N) above which a contact flag is on
+  bool operator==(const ChannelOptions&) const = default;
 };
 
 // Dynamic, per-env inputs of the channels that are not in mjData.

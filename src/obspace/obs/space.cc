@@ -151,10 +151,10 @@ bool SpaceSpec::Has(std::string_view channel) const {
                      [&](const ChannelRequest& r) { return r.name == channel; });
 }
 
-std::string SpaceSpec::ToString() const {
-  // Name the longest preset the channel list starts with ("rs", "ours+x",
-  // "ours,noise(dim=3)@h2"): readable in stores and legends, and it parses
-  // back to the same channels.
+namespace {
+
+// The longest preset the channel list starts with (plain channels, no options).
+const Preset* PresetPrefix(const std::vector<ChannelRequest>& channels) {
   const Preset* best = nullptr;
   for (const Preset& p : PresetTable()) {
     if (p.channels.size() > channels.size() || (best && p.channels.size() <= best->channels.size())) continue;
@@ -165,6 +165,25 @@ std::string SpaceSpec::ToString() const {
     }
     if (prefix) best = &p;
   }
+  return best;
+}
+
+}  // namespace
+
+SpaceSpec SpaceSpec::Canonical() const {
+  SpaceSpec out = *this;
+  const Preset* best = PresetPrefix(channels);
+  const size_t k = best ? best->channels.size() : 0;
+  for (size_t i = 0; i < out.channels.size(); ++i) out.channels[i].from_preset = i < k;
+  out.name = best && k == channels.size() ? std::string(best->name) : "custom";
+  return out;
+}
+
+std::string SpaceSpec::ToString() const {
+  // Name the longest preset the channel list starts with ("rs", "ours+x",
+  // "ours,noise(dim=3)@h2"): readable in stores and legends, and it parses
+  // back to the same channels.
+  const Preset* best = PresetPrefix(channels);
   std::string out = best ? best->name : "";
   for (size_t c = best ? best->channels.size() : 0; c < channels.size(); ++c) {
     const ChannelRequest& r = channels[c];

@@ -27,6 +27,7 @@ struct ChannelRequest {
   std::string name;
   ChannelOptions options;
   bool from_preset = false;  // expanded from a preset: dropped silently where it has no dims
+  bool operator==(const ChannelRequest&) const = default;
 };
 
 // The longest history (frames) a space may stack, everywhere: @hN, the
@@ -42,6 +43,13 @@ struct SpaceSpec {
   // Canonical text: "q_jt,q_jt_dot,noise(dim=3)@h2" - round-trips through ParseSpaceSpec.
   std::string ToString() const;
   bool Has(std::string_view channel) const;
+  // The spec ToString's text parses to: the channels of the preset that
+  // ToString names are marked from_preset (dropped where a task lacks them),
+  // the others not; `name` is that preset's when the text is just the preset
+  // (with any @hN), else "custom". A training run builds this form, so the
+  // space it trains is the one its record names.
+  SpaceSpec Canonical() const;
+  bool operator==(const SpaceSpec&) const = default;
 };
 
 // A named preset of the paper.

@@ -54,7 +54,7 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
     const SearchJobResult r = ReadSearchJobResult(dir + "/" + job.dir);
     ReportTable t;
     t.title = fmt::format("Search decisions, search:{} on {}, seed {}", v.name, job.task, job.seed);
-    t.note = r.ok ? fmt::format("Selected space: {} (score {:.1f}; groups added: {}).", r.selected_space, r.score,
+    t.note = r.ok ? fmt::format("Selected space: {} (score {:.1f}; groups added: {}).", r.selected_space.ToString(), r.score,
                                 r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")))
                   : "Still running: the decisions so far.";
     t.header = {"step", "group tried", "candidate space", fmt::format("score ({})", v.metric), "decision",
@@ -145,7 +145,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
           const bool sel = std::find(in_final.begin(), in_final.end(), g) != in_final.end();
           row.push_back(sel ? "x" : "");
         }
-        row.push_back(r.selected_space);
+        row.push_back(r.selected_space.ToString());
         row.push_back(fmt::format("{:.1f}", r.score));
         t.rows.push_back(row);
       }

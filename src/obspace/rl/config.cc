@@ -22,6 +22,7 @@ struct Field {
   std::function<void(TrainConfig&, const std::string&)> set;
   std::function<std::string(const TrainConfig&)> get;
   const char* omit_at = nullptr;
+  bool identity_only = false;  // written by IdentityText only (a key kept for old ids and as input)
 };
 
 double ParseDouble(const std::string& key, const std::string& v) {
@@ -85,8 +86,27 @@ std::string IntList(const std::vector<int>& v) {
 const std::vector<Field>& Fields() {
   static const std::vector<Field> kFields = {
       STR_FIELD("task", task),
-      STR_FIELD("space", space),
-      INT_FIELD("history", history),
+      Field{"space",
+            [](TrainConfig& c, const std::string& v) {
+              try {
+                c.space = ParseSpaceSpec(v);
+              } catch (const std::invalid_argument& e) {
+                throw std::invalid_argument(fmt::format("space='{}': {}", v, e.what()));
+              }
+            },
+            [](const TrainConfig& c) { return c.space.ToString(); }},
+      // Input only: history=N (N > 0) sets the space's history (applied after
+      // `space` by ResolveTrainConfig); 0 keeps the space's own.
+      Field{"history",
+            [](TrainConfig& c, const std::string& v) {
+              const int64_t n = ParseInt("history", v);
+              if (n < 0 || n > kMaxHistory) {
+                throw std::invalid_argument(
+                    fmt::format("history={} is invalid: must be in 0..{} (0 = as in space)", v, kMaxHistory));
+              }
+              if (n > 0) c.space.history = static_cast<int>(n);
+            },
+            [](const TrainConfig&) { return std::string("0"); }, nullptr, /*identity_only=*/true},
       INT_FIELD("total_steps", total_steps),
       INT_FIELD("seed", seed),
       INT_FIELD("threads", threads),
@@ -194,7 +214,10 @@ TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task) {
     if (k == "task" || k == "sac_preset") SetConfigValue(cfg, k, v);
   if (check_task) FindTask(cfg.task);  // throws listing the valid tasks
   ApplySacPreset(cfg.sac_preset, cfg.task, cfg.sac);
-  for (const auto& [k, v] : kvs) SetConfigValue(cfg, k, v);
+  for (const auto& [k, v] : kvs)
+    if (k != "history") SetConfigValue(cfg, k, v);
+  for (const auto& [k, v] : kvs)
+    if (k == "history") SetConfigValue(cfg, k, v);  // after `space`, whatever the order given
   return cfg;
 }
 
@@ -203,8 +226,9 @@ void Validate(const TrainConfig& c, bool check_task) {
     throw std::invalid_argument(key + "=" + value + " is invalid: " + valid);
   };
   if (check_task) FindTask(c.task);  // throws with the valid task names
-  if (c.history < 0 || c.history > kMaxHistory)
-    bad("history", std::to_string(c.history), fmt::format("must be in 0..{} (0 = as in space)", kMaxHistory));
+  if (c.space.channels.empty()) bad("space", "''", "needs at least one channel");
+  if (c.space.history < 1 || c.space.history > kMaxHistory)
+    bad("space", c.space.ToString(), fmt::format("history must be in 1..{}", kMaxHistory));
   if (c.total_steps < 1) bad("total_steps", std::to_string(c.total_steps), "must be >= 1");
   if (c.threads < 1 || c.threads > 256) bad("threads", std::to_string(c.threads), "must be in [1, 256]");
   if (c.eval_freq < 0) bad("eval_freq", std::to_string(c.eval_freq), "must be >= 0");
@@ -232,11 +256,14 @@ void Validate(const TrainConfig& c, bool check_task) {
   if (!(s.log_std_min < s.log_std_max)) bad("sac.log_std_min", Num(s.log_std_min), "must be < sac.log_std_max");
 }
 
-std::string ToYaml(const TrainConfig& cfg) {
+namespace {
+
+std::string WriteFields(const TrainConfig& cfg, bool identity) {
   std::string out;
   std::string section;
   for (const Field& f : Fields()) {
     if (f.omit_at != nullptr && f.get(cfg) == f.omit_at) continue;
+    if (f.identity_only && !identity) continue;
     std::string key = f.key;
     const size_t dot = key.find('.');
     if (dot != std::string::npos) {
@@ -253,6 +280,11 @@ std::string ToYaml(const TrainConfig& cfg) {
   }
   return out;
 }
+
+}  // namespace
+
+std::string ToYaml(const TrainConfig& cfg) { return WriteFields(cfg, /*identity=*/false); }
+std::string IdentityText(const TrainConfig& cfg) { return WriteFields(cfg, /*identity=*/true); }
 
 TrainConfig FromYaml(const std::string& text) {
   // Stored configs may name tasks built outside the registry (checkpoints of custom tasks).

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "obspace/obs/space.h"
+
 namespace YAML {
 class Node;
 }
@@ -39,8 +41,7 @@ struct SacConfig {
 // One training run.
 struct TrainConfig {
   std::string task = "hopper";          // task name or Gymnasium id
-  std::string space = "oai";            // observation space (preset or channel list, @hN for history)
-  int history = 0;                      // history length override (0 = as in `space`)
+  SpaceSpec space = ParseSpaceSpec("oai");  // observation space, its history included (text: "ours@h2")
   int64_t total_steps = 1'000'000;      // env steps to train
   uint64_t seed = 0;                    // seeds env, actions, minibatches and network init
   int threads = 1;                      // LibTorch / OpenBLAS threads (one trial per core)
@@ -78,6 +79,11 @@ void Validate(const TrainConfig& cfg, bool check_task = true);
 
 // The resolved config as YAML text (stored with every result).
 std::string ToYaml(const TrainConfig& cfg);
+
+// The text trial and probe ids hash: ToYaml's, plus the line `history: 0`
+// where the history field stood before the space carried its history (ids
+// of stored trials stay valid). Parses back like ToYaml's text.
+std::string IdentityText(const TrainConfig& cfg);
 
 // Parses YAML text written by ToYaml.
 TrainConfig FromYaml(const std::string& text);

@@ -18,9 +18,7 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
   Validate(cfg_, /*check_task=*/task == nullptr);
   ConfigureRuntime(cfg_.threads);
   task_ = task ? std::move(task) : TaskModel::Load(cfg_.task);
-  SpaceSpec spec = ParseSpaceSpec(cfg_.space);
-  if (cfg_.history > 0) spec.history = cfg_.history;
-  space_ = ObservationSpace::Build(*task_, spec);
+  space_ = ObservationSpace::Build(*task_, cfg_.space.Canonical());
   env_ = std::make_unique<Env>(task_, space_);
   eval_env_ = std::make_unique<Env>(task_, space_);
   const int od = space_->dim(), ad = task_->action_dim();
@@ -215,10 +213,10 @@ std::string SetAsideCheckpoint(const std::string& path) {
 void SacLearner::LoadCheckpoint(const std::string& path) {
   TensorArchive ar;
   const TrainConfig saved = OpenCheckpoint(path, ar);
-  if (saved.task != cfg_.task || saved.space != cfg_.space || saved.history != cfg_.history ||
-      saved.sac.hidden != cfg_.sac.hidden) {
+  const std::string saved_space = saved.space.ToString(), space = cfg_.space.ToString();
+  if (saved.task != cfg_.task || saved_space != space || saved.sac.hidden != cfg_.sac.hidden) {
     throw std::invalid_argument("checkpoint '" + path + "' was made for task " + saved.task + ", space " +
-                                saved.space + "; this run is task " + cfg_.task + ", space " + cfg_.space);
+                                saved_space + "; this run is task " + cfg_.task + ", space " + space);
   }
   try {
     RestoreFrom(ar);

@@ -14,8 +14,7 @@ SacTrainer::SacTrainer(SacTrainerOptions opt) : opt_(std::move(opt)) {}
 
 double SacTrainer::TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) {
   TrainConfig cfg = opt_.base;
-  cfg.space = space.ToString();
-  cfg.history = 0;
+  cfg.space = space;
   cfg.seed = seed;
   cfg.sac.dropout = 0.0;
   if (metric != ScoreMetric::kTest) cfg.test_episodes = 0;  // not needed for All / Half
@@ -24,7 +23,7 @@ double SacTrainer::TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMet
   const Scores s = learner.ComputeScores();
   const double score = metric == ScoreMetric::kAll ? s.all : (metric == ScoreMetric::kHalf ? s.half : s.test);
   if (opt_.verbose) {
-    std::fprintf(stderr, "  candidate %s: %s score %.2f (all %.1f, half %.1f)\n", cfg.space.c_str(),
+    std::fprintf(stderr, "  candidate %s: %s score %.2f (all %.1f, half %.1f)\n", cfg.space.ToString().c_str(),
                  ScoreMetricName(metric), score, s.all, s.half);
   }
   return score;
@@ -44,8 +43,7 @@ ProbeResult SacTrainer::Probe(const SpaceSpec& space, uint64_t seed) {
 ProbeResult TrainAndProbe(const TrainConfig& base, const SpaceSpec& space, uint64_t seed, double dropout,
                           int64_t steps, const ProbeOptions& probe) {
   TrainConfig cfg = base;
-  cfg.space = space.ToString();
-  cfg.history = 0;
+  cfg.space = space;
   cfg.seed = seed;
   cfg.total_steps = steps;
   cfg.sac.dropout = dropout;

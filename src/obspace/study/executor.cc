@@ -123,7 +123,7 @@ std::vector<std::vector<const Trial*>> LockstepGroups(const std::vector<const Tr
 std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum) {
   std::vector<TrialSpec> specs;
   for (const Trial& t : exp.trials) {
-    specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.label.empty() ? t.config.space : t.label, t.config.seed, t.config.total_steps,
+    specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.SpaceLabel(), t.config.seed, t.config.total_steps,
                               t.config_yaml});
   }
   store.PutExperiment(exp.name, exp.source_yaml);
@@ -172,7 +172,7 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
       for (size_t k = 0; k < r.trials.size(); ++k) {
         const Trial* t = r.trials[k];
         const std::string dir = TrialDir(opt.exp_dir, t->id);
-        const std::string tag = fmt::format("{} {} seed {}", t->config.task, t->config.space, t->config.seed);
+        const std::string tag = fmt::format("{} {} seed {}", t->config.task, t->SpaceLabel(), t->config.seed);
         std::string why;
         // A group's child exits 1 when any member failed; each member's own
         // outcome file says which.

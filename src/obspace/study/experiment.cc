@@ -34,11 +34,12 @@ const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_ep
 
 std::string Scalar(const YAML::Node& n) { return n.as<std::string>(); }
 
-// A space entry as canonical text (YAML maps go through the space parser).
-std::string SpaceText(const YAML::Node& n) {
-  const SpaceSpec spec = SpaceSpecFromYaml(n);
-  return spec.ToString();
-}
+// One entry of `spaces`: a space, or "search:<name>" (the space that search selects).
+struct SpaceEntry {
+  SpaceSpec spec;
+  std::string search;  // the variant's name for "search:<name>"; empty for a space
+  std::string label() const { return search.empty() ? spec.ToString() : kSearchPrefix + search; }
+};
 
 int64_t Scaled(int64_t v, double scale) {
   if (v <= 0) return v;  // 0 keeps its meaning ("never")
@@ -102,7 +103,7 @@ void ScaleConfig(TrainConfig& c, double scale) {
 
 }  // namespace
 
-void ResolvePendingTrials(Experiment& exp, const std::vector<std::string>& selected) {
+void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selected) {
   if (selected.size() != exp.search_jobs.size()) {
     throw std::invalid_argument("ResolvePendingTrials: one selected space per search job is needed");
   }
@@ -113,7 +114,7 @@ void ResolvePendingTrials(Experiment& exp, const std::vector<std::string>& selec
     t.config.space = selected.at(p.job);
     Validate(t.config);
     t.config_yaml = ToYaml(t.config);
-    t.id = TrialId(t.config_yaml + "label: " + t.label + "\n");
+    t.id = TrialId(IdentityText(t.config) + "label: " + t.label + "\n");
     if (ids.insert(t.id).second) exp.trials.push_back(std::move(t));
   }
   exp.pending.clear();
@@ -148,7 +149,8 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
   if (!root["searches"] && !root["probes"] && (!root["spaces"] || root["spaces"].size() == 0)) {
     bad("'spaces' must be a non-empty list (or give 'searches' or 'probes')");
   }
-  std::vector<std::string> tasks, spaces;
+  std::vector<std::string> tasks;
+  std::vector<SpaceEntry> spaces;
   for (const auto& t : root["tasks"]) {
     try {
       tasks.push_back(FindTask(Scalar(t)).spec.name);
@@ -158,11 +160,11 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
   }
   for (const auto& s : root["spaces"]) {
     if (s.IsScalar() && Scalar(s).rfind(kSearchPrefix, 0) == 0) {
-      spaces.push_back(Scalar(s));  // resolved after the search stage
+      spaces.push_back({{}, Scalar(s).substr(std::string(kSearchPrefix).size())});  // resolved after the search stage
       continue;
     }
     try {
-      spaces.push_back(SpaceText(s));
+      spaces.push_back({SpaceSpecFromYaml(s), ""});
     } catch (const std::exception& e) {
       bad(std::string("space: ") + e.what());
     }
@@ -174,15 +176,21 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
   if (root["set"]) {
     if (!root["set"].IsMap()) bad("'set' must be a map of train config keys");
     const KeyValues s = FlattenYaml(root["set"]);
+    for (const auto& [k, v] : s) {
+      if (k == "task" || k == "space" || k == "seed" || k == "history" || k == "total_steps") {
+        bad("set." + k + " is the grid's; give it with 'tasks', 'spaces' (@hN for history), 'seeds' or 'steps'");
+      }
+    }
     common.insert(common.end(), s.begin(), s.end());
   }
   // A resolved, scaled training config.
-  auto resolve = [&](const std::string& task, const std::string& space, uint64_t seed, const std::string& steps) {
-    KeyValues kvs = {{"task", task}, {"space", space}, {"seed", std::to_string(seed)}, {"total_steps", steps}};
+  auto resolve = [&](const std::string& task, const SpaceSpec& space, uint64_t seed, const std::string& steps) {
+    KeyValues kvs = {{"task", task}, {"seed", std::to_string(seed)}, {"total_steps", steps}};
     kvs.insert(kvs.end(), common.begin(), common.end());
     TrainConfig c;
     try {
       c = ResolveTrainConfig(kvs);
+      c.space = space;
       ScaleConfig(c, scale);
       Validate(c);
     } catch (const std::invalid_argument& e) {
@@ -239,7 +247,7 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
         if (v.grouping != "semantic" && v.grouping != "random" && !(v.grouping == "custom" && !v.groups.empty())) {
           bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
         }
-        if (n["start"]) v.start = SpaceText(n["start"]);
+        if (n["start"]) v.start = SpaceSpecFromYaml(n["start"]);
         if (n["prune"]) v.prune = n["prune"].as<bool>();
         if (n["dropout"]) v.dropout = n["dropout"].as<double>();
         if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
@@ -292,28 +300,27 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
 
   for (const std::string& task : tasks) {
     const std::string steps_text = StepsText(root["steps"], task, "1000000", bad, "steps");
-    for (const std::string& space : spaces) {
-      const bool from_search = space.rfind(kSearchPrefix, 0) == 0;
+    for (const SpaceEntry& space : spaces) {
+      const bool from_search = !space.search.empty();
       size_t vi = 0;
       if (from_search) {
-        const std::string vname = space.substr(std::string(kSearchPrefix).size());
-        if (!variant_index.count(vname)) {
+        if (!variant_index.count(space.search)) {
           std::set<std::string> names;
           for (const auto& [k, i] : variant_index) names.insert(k);
-          bad("space '" + space + "' names no search; searches: " + (names.empty() ? "(none: add a 'searches:' map)" : Join(names)));
+          bad("space '" + space.label() + "' names no search; searches: " + (names.empty() ? "(none: add a 'searches:' map)" : Join(names)));
         }
-        vi = variant_index[vname];
+        vi = variant_index[space.search];
       }
       for (uint64_t seed : seeds) {
         Trial t;
-        t.config = resolve(task, from_search ? exp.searches[vi].start : space, seed, steps_text);
+        t.config = resolve(task, from_search ? exp.searches[vi].start : space.spec, seed, steps_text);
         if (from_search) {
-          t.label = space;
+          t.label = space.label();
           exp.pending.push_back(PendingTrial{find_job(vi, task, seed), std::move(t)});
           continue;
         }
         t.config_yaml = ToYaml(t.config);
-        t.id = TrialId(t.config_yaml);
+        t.id = TrialId(IdentityText(t.config));
         exp.trials.push_back(std::move(t));
       }
     }
@@ -333,9 +340,9 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
       } catch (const std::invalid_argument& e) {
         bad(std::string("probes: ") + e.what());
       }
-      std::string space;
+      SpaceSpec space;
       try {
-        space = SpaceText(n["space"]);
+        space = SpaceSpecFromYaml(n["space"]);
       } catch (const std::exception& e) {
         bad(std::string("probes: space: ") + e.what());
       }
@@ -343,7 +350,7 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
       const std::string steps = n["steps"] ? Scalar(n["steps"]) : "200000";
       ParseCount(steps, "probes.steps", bad);
       p.base = resolve(task, space, seed, steps);
-      p.name = n["name"] ? Scalar(n["name"]) : task + " " + space;
+      p.name = n["name"] ? Scalar(n["name"]) : task + " " + space.ToString();
       if (n["dropout"]) {
         p.dropouts.clear();
         const YAML::Node d = n["dropout"];
@@ -365,7 +372,8 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
   }
   if (root["figures"]) {
     if (!root["figures"].IsSequence()) bad("'figures' must be a list of {title, spaces}");
-    std::set<std::string> known(spaces.begin(), spaces.end());
+    std::set<std::string> known;
+    for (const SpaceEntry& s : spaces) known.insert(s.label());
     for (const auto& f : root["figures"]) {
       FigurePanel p;
       if (!f.IsMap() || !f["title"] || !f["spaces"] || !f["spaces"].IsSequence()) {
@@ -376,7 +384,7 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
         std::string text = Scalar(sp);
         if (text.rfind(kSearchPrefix, 0) != 0) {
           try {
-            text = SpaceText(sp);
+            text = SpaceSpecFromYaml(sp).ToString();
           } catch (const std::exception& e) {
             bad(std::string("figures: ") + e.what());
           }

@@ -16,7 +16,8 @@ struct Trial {
   std::string id;  // 16 hex digits of a hash of the resolved config: same content, same id
   TrainConfig config;
   std::string config_yaml;
-  std::string label;  // space name in the store and report ("" = config.space), e.g. "search:default"
+  std::string label;  // space name in the store and report ("" = config.space's text), e.g. "search:default"
+  std::string SpaceLabel() const { return label.empty() ? config.space.ToString() : label; }
 };
 
 // One search variant of an experiment file (`searches:`): Algorithm 1 with
@@ -28,7 +29,7 @@ struct SearchVariant {
   std::string metric = "all";            // all | half | test (the paper: all)
   std::string grouping = "semantic";     // semantic | random | custom (given `groups`)
   std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // custom groups: name -> channels
-  std::string start = "rs";              // start space (the paper: RS)
+  SpaceSpec start = ParseSpaceSpec("rs");  // start space (the paper: RS)
   bool prune = true;                     // Algorithm 2 after each acceptance
   double dropout = 0.1;                  // Algorithm 2's input dropout (0 = the "no dropout" ablation)
   double threshold = 0.05;               // Algorithm 2's importance threshold
@@ -84,7 +85,7 @@ struct Experiment {
 
 // After the search stage: turns every pending trial into a trial on the
 // space its search selected (`selected[i]` for search_jobs[i]).
-void ResolvePendingTrials(Experiment& exp, const std::vector<std::string>& selected);
+void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selected);
 
 // Reads and expands an experiment file. Keys:
 //   name: fig1

@@ -183,7 +183,6 @@ std::vector<SearchStep> ReadJournal(const std::string& path) {
 // The probe.yaml text of a request (cfg normalized for the probe's training);
 // its hash names the request's folder.
 std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& popt) {
-  cfg.history = 0;
   cfg.sac.learning_starts = std::min(cfg.sac.learning_starts, cfg.total_steps);
   cfg.sac.dropout = dropout;
   cfg.test_episodes = 0;
@@ -191,7 +190,7 @@ std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& p
   cfg.checkpoint_freq = 0;
   Validate(cfg);
   YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "config" << YAML::Value << YAML::Literal << ToYaml(cfg) << YAML::Key
+  e << YAML::BeginMap << YAML::Key << "config" << YAML::Value << YAML::Literal << IdentityText(cfg) << YAML::Key
     << "episodes" << YAML::Value << popt.episodes << YAML::Key << "threshold" << YAML::Value
     << fmt::format("{:.17g}", popt.threshold) << YAML::Key << "per_dimension" << YAML::Value << popt.per_dimension
     << YAML::EndMap;
@@ -209,10 +208,10 @@ ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, 
     fs::create_directories(dir);
     WriteFileAtomic(dir + "/probe.yaml", request);
     SlotGuard slot(*ctx.slots, 0);
-    ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space, dropout, cfg.total_steps));
+    ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space.ToString(), dropout, cfg.total_steps));
     const std::string why = ctx.exec->RunProbe(dir);
     if (!why.empty() || !fs::exists(result)) {
-      throw std::runtime_error(fmt::format("probe of '{}' failed: {}", cfg.space, why.empty() ? "no result" : why));
+      throw std::runtime_error(fmt::format("probe of '{}' failed: {}", cfg.space.ToString(), why.empty() ? "no result" : why));
     }
     ++ctx.probes;
   }
@@ -247,7 +246,7 @@ class StudyTrainer final : public Trainer {
       if (s) {
         const double score = Pick(*s, metric);
         ctx_.Print(fmt::format("[{}]   candidate {}: {} {:.2f} (all {:.1f}, half {:.1f}, test {:.1f})", tag_,
-                               t.config.space, ScoreMetricName(metric), score, s->all, s->half, s->test));
+                               t.config.space.ToString(), ScoreMetricName(metric), score, s->all, s->half, s->test));
         return score;
       }
       std::lock_guard lock(mu_);  // dropped before it started: run it now
@@ -267,7 +266,7 @@ class StudyTrainer final : public Trainer {
 
   ProbeResult Probe(const SpaceSpec& space, uint64_t seed) override {
     TrainConfig cfg = job_.base;
-    cfg.space = space.ToString();
+    cfg.space = space;
     cfg.seed = seed;
     cfg.total_steps = v_.probe_steps > 0 ? v_.probe_steps : job_.base.total_steps;
     ProbeOptions popt;
@@ -284,14 +283,13 @@ class StudyTrainer final : public Trainer {
   Trial MakeTrial(const SpaceSpec& space, uint64_t seed) const {
     Trial t;
     t.config = job_.base;
-    t.config.space = space.ToString();
-    t.config.history = 0;
+    t.config.space = space;
     t.config.seed = seed;
     t.config.sac.dropout = 0.0;
     t.config_yaml = ToYaml(t.config);
     // Salted: a candidate never shares an id with a grid trial of the same
     // config (ids belong to one experiment of the store).
-    t.id = TrialId(t.config_yaml + "role: search candidate\n");
+    t.id = TrialId(IdentityText(t.config) + "role: search candidate\n");
     return t;
   }
 
@@ -309,7 +307,7 @@ class StudyTrainer final : public Trainer {
   std::optional<Scores> RunCandidate(const Trial& t, int64_t priority) {
     {
       std::lock_guard lock(ctx_.store_mu);
-      ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space, t.config.seed,
+      ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space.ToString(), t.config.seed,
                                        t.config.total_steps, t.config_yaml}});
       const auto row = ctx_.store->Trial(t.id);
       if (row && row->status == TrialStatus::kDone) {
@@ -329,7 +327,7 @@ class StudyTrainer final : public Trainer {
     std::lock_guard lock(ctx_.store_mu);
     if (!why.empty()) {
       ctx_.store->MarkFailed(t.id, why);
-      throw std::runtime_error(fmt::format("candidate '{}' (trial {}) failed: {}", t.config.space, t.id, why));
+      throw std::runtime_error(fmt::format("candidate '{}' (trial {}) failed: {}", t.config.space.ToString(), t.id, why));
     }
     ctx_.store->CompleteTrial(t.id, outcome->episodes, outcome->evals, outcome->scores, outcome->wall_seconds);
     ++ctx_.trained;
@@ -355,7 +353,7 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
   fs::create_directories(dir);
   const std::string tag = fmt::format("{} {} s{}", v.name, job.task, job.seed);
   SearchOptions so;
-  so.start = ParseSpaceSpec(v.start);
+  so.start = v.start.Canonical();
   so.groups = VariantGroups(v, job.task, job.seed);
   so.metric = ParseScoreMetric(v.metric);
   so.prune = v.prune;
@@ -433,7 +431,7 @@ std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::s
     return out;
   }
   const auto tm = TaskModel::Load(task);
-  if (v.grouping == "random") return RandomGroups(tm->model(), &tm->rules(), ParseSpaceSpec(v.start), seed);
+  if (v.grouping == "random") return RandomGroups(tm->model(), &tm->rules(), v.start.Canonical(), seed);
   return SemanticGroups(tm->model(), &tm->rules());
 }
 
@@ -445,12 +443,14 @@ SearchJobResult ReadSearchJobResult(const std::string& job_dir) {
   if (!fs::exists(path)) return r;
   try {
     const YAML::Node n = YAML::LoadFile(path);
-    r.selected_space = n["selected_space"].as<std::string>();
+    r.selected_space = ParseSpaceSpec(n["selected_space"].as<std::string>());
     r.score = n["score"].as<double>();
     for (const auto& g : n["selected_groups"]) r.selected_groups.push_back(g.as<std::string>());
     r.ok = true;
   } catch (const YAML::Exception& e) {
     r.message = "unreadable " + path + ": " + e.what();
+  } catch (const std::invalid_argument& e) {
+    r.message = path + " names no valid space: " + e.what();
   }
   return r;
 }
@@ -512,7 +512,7 @@ SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt, 
 std::vector<std::string> GroupsInFinalSpace(const Experiment& exp, const SearchJob& job, const SearchJobResult& r) {
   std::vector<std::string> out;
   if (!r.ok) return out;
-  const SpaceSpec final_space = ParseSpaceSpec(r.selected_space);
+  const SpaceSpec& final_space = r.selected_space;
   for (const ChannelGroupSpec& g : VariantGroups(exp.searches.at(job.variant), job.task, job.seed)) {
     if (std::any_of(g.channels.begin(), g.channels.end(), [&](const std::string& c) { return final_space.Has(c); })) {
       out.push_back(g.name);
@@ -571,7 +571,7 @@ std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_d
     for (const SearchJob& job : exp.search_jobs) {
       if (exp.searches[job.variant].name != c.variant || job.task != c.task) continue;
       const SearchJobResult r = ReadSearchJobResult(exp_dir + "/" + job.dir);
-      if (r.ok) md += fmt::format("| {} | {} | {:.1f} |\n", job.seed, r.selected_space, r.score);
+      if (r.ok) md += fmt::format("| {} | {} | {:.1f} |\n", job.seed, r.selected_space.ToString(), r.score);
     }
     md += "\n";
   }
@@ -630,7 +630,7 @@ int RunProbeChild(const std::string& dir) {
     popt.threshold = n["threshold"].as<double>();
     popt.per_dimension = n["per_dimension"] && n["per_dimension"].as<bool>();
     const ProbeResult r =
-        TrainAndProbe(cfg, ParseSpaceSpec(cfg.space), cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
+        TrainAndProbe(cfg, cfg.space, cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
     YAML::Emitter e;
     e << YAML::BeginMap << YAML::Key << "base_score" << YAML::Value << fmt::format("{:.17g}", r.base_score)
       << YAML::Key << "base_std" << YAML::Value << fmt::format("{:.17g}", r.base_std) << YAML::Key << "removed"

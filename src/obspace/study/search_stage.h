@@ -51,7 +51,7 @@ std::string SearchCandidatesName(const Experiment& exp);
 struct SearchJobResult {
   bool ok = false;
   std::string message;                  // why it failed
-  std::string selected_space;
+  SpaceSpec selected_space;             // read from result.yaml (valid when ok)
   double score = 0.0;
   std::vector<std::string> selected_groups;
 };
