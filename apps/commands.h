@@ -19,6 +19,9 @@ namespace obspace::cli {
 
 int CmdTasks();
 
+// Lists the training config keys (--markdown: the table of docs/sac.md).
+int CmdConfig(bool markdown);
+
 int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
                int episodes, uint64_t seed);
 

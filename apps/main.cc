@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   auto* tasks = app.add_subcommand("tasks", "List the registered tasks with their dimensions");
+  auto* config_cmd = app.add_subcommand("config", "List the training config keys: type, default, valid values, meaning");
+  bool cf_markdown = false;
+  config_cmd->add_flag("--markdown", cf_markdown, "Print them as the Markdown table of docs/sac.md");
 
   auto* rollout = app.add_subcommand("rollout", "Roll out a uniform random policy and summarize");
   std::string task = "all", model;
@@ -182,6 +185,7 @@ int main(int argc, char** argv) {
   try {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
+    if (*config_cmd) return CmdConfig(cf_markdown);
     if (*rollout) {
       CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);

@@ -51,5 +51,9 @@ check obspace-torch-trains 0 "$tmp/t2: 300 steps" -- "$(dirname "$BIN")/obspace-
 check probe-writes-heatmap 0 "heatmap: $tmp/pb/heatmap.png" -- "$BIN" probe --task inverted_double_pendulum --space "oai,noise(dim=2)" --dropout 0.1,0.05 --steps 300 --set sac.learning_starts=100 --episodes 2 --out "$tmp/pb"
 [ -s "$tmp/pb/heatmap.png" ] && [ -s "$tmp/pb/heatmap.svg" ] && grep -q "^dimension,noise" "$tmp/pb/importance.csv" && echo "ok   probe-heatmap-files" || { echo "FAIL probe heatmap files: $(ls "$tmp/pb")"; fail=1; }
 check play-torch-policy-without-libtorch 0 "mean return" -- "$BIN" play --run "$tmp/t2" --episodes 1
+# docs/sac.md's key table is obspace config --markdown, verbatim.
+doc_table=$(sed -n '/<!-- obspace config --markdown: begin -->/,/<!-- obspace config --markdown: end -->/p' "$SRC/docs/sac.md" | sed '1d;$d')
+if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --markdown)" ]; then echo "ok   docs-config-table"; else echo "FAIL docs/sac.md's key table differs from obspace config --markdown"; fail=1; fi
+check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: > 0' -- "$BIN" config
 rm -rf "$tmp"
 exit $fail

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -13,14 +14,21 @@
 namespace obspace {
 namespace {
 
-// One settable field: its key, how to set it from text, how to print it.
+// One config key: its text type, the values it may take, what it means, how
+// to set it from text and print it, and the check Validate() applies. This
+// table is the only list of keys: YAML in and out, --set, Validate and the
+// docs table (ConfigKeys) all read it.
 // Fields added after trial ids were first derived from ToYaml's text carry the
 // text of their default in `omit_at`: ToYaml leaves them out at that value, so
 // the ids of existing trials and probes (hashes of that text) stay valid.
 struct Field {
   const char* key;
+  const char* type;
+  const char* valid;  // the values it may take, in words (used in errors: "must be ...")
+  const char* doc;
   std::function<void(TrainConfig&, const std::string&)> set;
   std::function<std::string(const TrainConfig&)> get;
+  std::function<bool(const TrainConfig&)> ok;  // null: any value that parses
   const char* omit_at = nullptr;
   bool identity_only = false;  // written by IdentityText only (a key kept for old ids and as input)
 };
@@ -75,18 +83,23 @@ std::string IntList(const std::vector<int>& v) {
   return out + "]";
 }
 
-#define STR_FIELD(key, member) \
-  Field{key, [](TrainConfig& c, const std::string& v) { c.member = v; }, [](const TrainConfig& c) { return c.member; }}
-#define INT_FIELD(key, member)                                                                          \
-  Field{key, [](TrainConfig& c, const std::string& v) { c.member = static_cast<decltype(c.member)>(ParseInt(key, v)); }, \
-        [](const TrainConfig& c) { return std::to_string(c.member); }}
-#define DBL_FIELD(key, member) \
-  Field{key, [](TrainConfig& c, const std::string& v) { c.member = ParseDouble(key, v); }, [](const TrainConfig& c) { return Num(c.member); }}
+#define STR_FIELD(key, member, valid, doc, ok) \
+  Field{key, "text", valid, doc, [](TrainConfig& c, const std::string& v) { c.member = v; }, \
+        [](const TrainConfig& c) { return c.member; }, ok}
+#define INT_FIELD(key, member, valid, doc, ok)                                                                   \
+  Field{key, "integer", valid, doc,                                                                           \
+        [](TrainConfig& c, const std::string& v) { c.member = static_cast<decltype(c.member)>(ParseInt(key, v)); }, \
+        [](const TrainConfig& c) { return std::to_string(c.member); }, ok}
+#define DBL_FIELD(key, member, valid, doc, ok) \
+  Field{key, "number", valid, doc, [](TrainConfig& c, const std::string& v) { c.member = ParseDouble(key, v); }, \
+        [](const TrainConfig& c) { return Num(c.member); }, ok}
+#define CHECK(expr) [](const TrainConfig& c) { return static_cast<bool>(expr); }
 
 const std::vector<Field>& Fields() {
   static const std::vector<Field> kFields = {
-      STR_FIELD("task", task),
-      Field{"space",
+      STR_FIELD("task", task, "a task name or Gymnasium id (obspace tasks)", "the task to train on", nullptr),
+      Field{"space", "space", "a preset, a channel list and @hN (docs/observations.md)",
+            "observation space, its history included, e.g. ours@h2",
             [](TrainConfig& c, const std::string& v) {
               try {
                 c.space = ParseSpaceSpec(v);
@@ -94,10 +107,13 @@ const std::vector<Field>& Fields() {
                 throw std::invalid_argument(fmt::format("space='{}': {}", v, e.what()));
               }
             },
-            [](const TrainConfig& c) { return c.space.ToString(); }},
+            [](const TrainConfig& c) { return c.space.ToString(); },
+            CHECK(!c.space.channels.empty() && c.space.history >= 1 && c.space.history <= kMaxHistory)},
       // Input only: history=N (N > 0) sets the space's history (applied after
       // `space` by ResolveTrainConfig); 0 keeps the space's own.
-      Field{"history",
+      Field{"history", "integer", "0..64 (input only)",
+            "sets the space's history N (o_t..o_{t-N+1}, a_{t-1}..); 0 keeps the space's own; "
+            "never written (config.yaml has it in `space`)",
             [](TrainConfig& c, const std::string& v) {
               const int64_t n = ParseInt("history", v);
               if (n < 0 || n > kMaxHistory) {
@@ -106,31 +122,52 @@ const std::vector<Field>& Fields() {
               }
               if (n > 0) c.space.history = static_cast<int>(n);
             },
-            [](const TrainConfig&) { return std::string("0"); }, nullptr, /*identity_only=*/true},
-      INT_FIELD("total_steps", total_steps),
-      INT_FIELD("seed", seed),
-      INT_FIELD("threads", threads),
-      INT_FIELD("eval_freq", eval_freq),
-      INT_FIELD("eval_episodes", eval_episodes),
-      INT_FIELD("test_episodes", test_episodes),
-      INT_FIELD("log_interval", log_interval),
-      INT_FIELD("checkpoint_freq", checkpoint_freq),
-      STR_FIELD("sac_preset", sac_preset),
-      STR_FIELD("sac.backend", sac.backend),
-      DBL_FIELD("sac.learning_rate", sac.learning_rate),
-      INT_FIELD("sac.buffer_size", sac.buffer_size),
-      INT_FIELD("sac.batch_size", sac.batch_size),
-      DBL_FIELD("sac.tau", sac.tau),
-      DBL_FIELD("sac.gamma", sac.gamma),
-      INT_FIELD("sac.learning_starts", sac.learning_starts),
-      INT_FIELD("sac.train_freq", sac.train_freq),
-      INT_FIELD("sac.gradient_steps", sac.gradient_steps),
-      INT_FIELD("sac.target_update_interval", sac.target_update_interval),
-      Field{"sac.hidden", [](TrainConfig& c, const std::string& v) { c.sac.hidden = ParseIntList("sac.hidden", v); },
-            [](const TrainConfig& c) { return IntList(c.sac.hidden); }},
-      DBL_FIELD("sac.init_temperature", sac.init_temperature),
-      DBL_FIELD("sac.target_entropy", sac.target_entropy),
-      Field{"sac.ent_coef",
+            [](const TrainConfig&) { return std::string("0"); }, nullptr, nullptr, /*identity_only=*/true},
+      INT_FIELD("total_steps", total_steps, ">= 1", "env steps to train", CHECK(c.total_steps >= 1)),
+      INT_FIELD("seed", seed, ">= 0", "seeds env, actions, minibatches and network init", nullptr),
+      INT_FIELD("threads", threads, "in [1, 256]", "OpenBLAS / LibTorch threads (one trial per core: 1)",
+                CHECK(c.threads >= 1 && c.threads <= 256)),
+      INT_FIELD("eval_freq", eval_freq, ">= 0", "env steps between deterministic evaluations (0 = never)",
+                CHECK(c.eval_freq >= 0)),
+      INT_FIELD("eval_episodes", eval_episodes, ">= 1", "episodes per evaluation (fixed seeds)",
+                CHECK(c.eval_episodes >= 1)),
+      INT_FIELD("test_episodes", test_episodes, ">= 0", "episodes of the final Test score (the paper's)",
+                CHECK(c.test_episodes >= 0)),
+      INT_FIELD("log_interval", log_interval, ">= 1", "env steps between progress.csv rows",
+                CHECK(c.log_interval >= 1)),
+      INT_FIELD("checkpoint_freq", checkpoint_freq, ">= 0", "env steps between checkpoints (0 = only at the end)",
+                CHECK(c.checkpoint_freq >= 0)),
+      STR_FIELD("sac_preset", sac_preset, "sb3, sb3-zoo, paper",
+                "base hyperparameters, applied before every sac.* key (docs/sac.md)",
+                CHECK(c.sac_preset == "sb3" || c.sac_preset == "sb3-zoo" || c.sac_preset == "paper")),
+      STR_FIELD("sac.backend", sac.backend, "fused, torch",
+                "fused: OpenBLAS engine; torch: LibTorch (the obspace-torch binary)",
+                CHECK(c.sac.backend == "fused" || c.sac.backend == "torch")),
+      DBL_FIELD("sac.learning_rate", sac.learning_rate, "> 0", "Adam step size of actor, critics and temperature",
+                CHECK(c.sac.learning_rate > 0)),
+      INT_FIELD("sac.buffer_size", sac.buffer_size, ">= 1", "replay capacity in transitions (capped at total_steps)",
+                CHECK(c.sac.buffer_size >= 1)),
+      INT_FIELD("sac.batch_size", sac.batch_size, ">= 1", "minibatch size", CHECK(c.sac.batch_size >= 1)),
+      DBL_FIELD("sac.tau", sac.tau, "in (0, 1]", "Polyak coefficient of the target critics",
+                CHECK(c.sac.tau > 0 && c.sac.tau <= 1)),
+      DBL_FIELD("sac.gamma", sac.gamma, "in [0, 1]", "discount", CHECK(c.sac.gamma >= 0 && c.sac.gamma <= 1)),
+      INT_FIELD("sac.learning_starts", sac.learning_starts, ">= 0", "uniform random actions before learning",
+                CHECK(c.sac.learning_starts >= 0)),
+      INT_FIELD("sac.train_freq", sac.train_freq, ">= 1", "env steps between updates", CHECK(c.sac.train_freq >= 1)),
+      INT_FIELD("sac.gradient_steps", sac.gradient_steps, ">= 0", "updates per train_freq",
+                CHECK(c.sac.gradient_steps >= 0)),
+      INT_FIELD("sac.target_update_interval", sac.target_update_interval, ">= 1", "updates between Polyak steps",
+                CHECK(c.sac.target_update_interval >= 1)),
+      Field{"sac.hidden", "list", "one or more layer sizes in [1, 65536]", "hidden layers of actor and each critic",
+            [](TrainConfig& c, const std::string& v) { c.sac.hidden = ParseIntList("sac.hidden", v); },
+            [](const TrainConfig& c) { return IntList(c.sac.hidden); },
+            CHECK(!c.sac.hidden.empty() && std::all_of(c.sac.hidden.begin(), c.sac.hidden.end(),
+                                                       [](int h) { return h >= 1 && h <= 65536; }))},
+      DBL_FIELD("sac.init_temperature", sac.init_temperature, "> 0", "initial entropy coefficient alpha (auto)",
+                CHECK(c.sac.init_temperature > 0)),
+      DBL_FIELD("sac.target_entropy", sac.target_entropy, "any number", "entropy target; 0 = -dim(A)", nullptr),
+      Field{"sac.ent_coef", "auto or number", "auto or a number > 0",
+            "auto: alpha learned towards target_entropy; a number: alpha fixed, no temperature update",
             [](TrainConfig& c, const std::string& v) {
               if (v == "auto") {
                 c.sac.ent_coef.reset();
@@ -142,10 +179,13 @@ const std::vector<Field>& Fields() {
                 }
               }
             },
-            [](const TrainConfig& c) { return c.sac.ent_coef ? Num(*c.sac.ent_coef) : std::string("auto"); }, "auto"},
-      DBL_FIELD("sac.dropout", sac.dropout),
-      DBL_FIELD("sac.log_std_min", sac.log_std_min),
-      DBL_FIELD("sac.log_std_max", sac.log_std_max),
+            [](const TrainConfig& c) { return c.sac.ent_coef ? Num(*c.sac.ent_coef) : std::string("auto"); },
+            CHECK(!c.sac.ent_coef || *c.sac.ent_coef > 0), "auto"},
+      DBL_FIELD("sac.dropout", sac.dropout, "in [0, 1)", "dropout on the actor's input layer (Algorithm 2)",
+                CHECK(c.sac.dropout >= 0 && c.sac.dropout < 1)),
+      DBL_FIELD("sac.log_std_min", sac.log_std_min, "< sac.log_std_max", "clamp of the actor's log std",
+                CHECK(c.sac.log_std_min < c.sac.log_std_max)),
+      DBL_FIELD("sac.log_std_max", sac.log_std_max, "> sac.log_std_min", "clamp of the actor's log std", nullptr),
   };
   return kFields;
 }
@@ -222,38 +262,25 @@ TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task) {
 }
 
 void Validate(const TrainConfig& c, bool check_task) {
-  auto bad = [](const std::string& key, const std::string& value, const std::string& valid) {
-    throw std::invalid_argument(key + "=" + value + " is invalid: " + valid);
-  };
   if (check_task) FindTask(c.task);  // throws with the valid task names
-  if (c.space.channels.empty()) bad("space", "''", "needs at least one channel");
-  if (c.space.history < 1 || c.space.history > kMaxHistory)
-    bad("space", c.space.ToString(), fmt::format("history must be in 1..{}", kMaxHistory));
-  if (c.total_steps < 1) bad("total_steps", std::to_string(c.total_steps), "must be >= 1");
-  if (c.threads < 1 || c.threads > 256) bad("threads", std::to_string(c.threads), "must be in [1, 256]");
-  if (c.eval_freq < 0) bad("eval_freq", std::to_string(c.eval_freq), "must be >= 0");
-  if (c.eval_episodes < 1) bad("eval_episodes", std::to_string(c.eval_episodes), "must be >= 1");
-  if (c.test_episodes < 0) bad("test_episodes", std::to_string(c.test_episodes), "must be >= 0");
-  if (c.log_interval < 1) bad("log_interval", std::to_string(c.log_interval), "must be >= 1");
-  if (c.checkpoint_freq < 0) bad("checkpoint_freq", std::to_string(c.checkpoint_freq), "must be >= 0");
-  const SacConfig& s = c.sac;
-  if (s.backend != "fused" && s.backend != "torch") bad("sac.backend", s.backend, "valid backends: fused, torch");
-  if (!(s.learning_rate > 0)) bad("sac.learning_rate", Num(s.learning_rate), "must be > 0");
-  if (s.buffer_size < 1) bad("sac.buffer_size", std::to_string(s.buffer_size), "must be >= 1");
-  if (s.batch_size < 1) bad("sac.batch_size", std::to_string(s.batch_size), "must be >= 1");
-  if (!(s.tau > 0 && s.tau <= 1)) bad("sac.tau", Num(s.tau), "must be in (0, 1]");
-  if (!(s.gamma >= 0 && s.gamma <= 1)) bad("sac.gamma", Num(s.gamma), "must be in [0, 1]");
-  if (s.learning_starts < 0) bad("sac.learning_starts", std::to_string(s.learning_starts), "must be >= 0");
-  if (s.train_freq < 1) bad("sac.train_freq", std::to_string(s.train_freq), "must be >= 1");
-  if (s.gradient_steps < 0) bad("sac.gradient_steps", std::to_string(s.gradient_steps), "must be >= 0");
-  if (s.target_update_interval < 1) bad("sac.target_update_interval", std::to_string(s.target_update_interval), "must be >= 1");
-  if (s.hidden.empty()) bad("sac.hidden", "[]", "needs at least one layer");
-  for (int h : s.hidden)
-    if (h < 1 || h > 65536) bad("sac.hidden", IntList(s.hidden), "layer sizes must be in [1, 65536]");
-  if (!(s.init_temperature > 0)) bad("sac.init_temperature", Num(s.init_temperature), "must be > 0");
-  if (s.ent_coef && !(*s.ent_coef > 0)) bad("sac.ent_coef", Num(*s.ent_coef), "must be auto or a number > 0");
-  if (!(s.dropout >= 0 && s.dropout < 1)) bad("sac.dropout", Num(s.dropout), "must be in [0, 1)");
-  if (!(s.log_std_min < s.log_std_max)) bad("sac.log_std_min", Num(s.log_std_min), "must be < sac.log_std_max");
+  for (const Field& f : Fields()) {
+    if (f.ok && !f.ok(c)) throw std::invalid_argument(fmt::format("{}={} is invalid: must be {}", f.key, f.get(c), f.valid));
+  }
+}
+
+std::vector<ConfigKey> ConfigKeys() {
+  const TrainConfig defaults;
+  std::vector<ConfigKey> out;
+  for (const Field& f : Fields()) out.push_back({f.key, f.type, f.get(defaults), f.valid, f.doc});
+  return out;
+}
+
+std::string ConfigKeysMarkdown() {
+  std::string md = "| key | type | default | valid | meaning |\n|---|---|---|---|---|\n";
+  for (const ConfigKey& k : ConfigKeys()) {
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", k.key, k.type, k.default_text, k.valid, k.doc);
+  }
+  return md;
 }
 
 namespace {

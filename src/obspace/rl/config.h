@@ -73,6 +73,15 @@ KeyValues FlattenYaml(const YAML::Node& node, const std::string& prefix = "");
 // Throws for an unknown task unless `check_task` is false.
 TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task = true);
 
+// One config key as the docs show it (the table in config.cc is the only list).
+struct ConfigKey {
+  std::string key, type, default_text, valid, doc;
+};
+// Every key in order, with its default in a default TrainConfig (the sb3
+// preset; `obspace config` prints them; docs/sac.md has ConfigKeysMarkdown()).
+std::vector<ConfigKey> ConfigKeys();
+std::string ConfigKeysMarkdown();
+
 // Checks every field; throws std::invalid_argument naming the field and value.
 // `check_task` = false for tasks built outside the registry.
 void Validate(const TrainConfig& cfg, bool check_task = true);
