@@ -45,11 +45,32 @@ namespace obspace::cli {
 
 using obspace::TaskModel;
 
-int CmdChannels(const std::string& task) {
+// The channel table as Markdown (docs/observations.md has it verbatim).
+int ChannelsMarkdown() {
+  std::string md = "| name | paper | group | search group | hardware | stage | bounds | what |\n"
+                   "|---|---|---|---|---|---|---|---|\n";
+  auto bound = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : fmt::format("{:.4g}", v); };
+  for (const obspace::ChannelDef& c : obspace::Channels()) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | [{}, {}] | {} |\n", c.name, c.paper, obspace::GroupName(c.group),
+                      c.search_group ? c.search_group : "-", c.hardware ? "yes" : "no", obspace::StageName(c.stage),
+                      bound(c.lo), bound(c.hi), c.description);
+  }
+  md += "\n| preset | channels | what |\n|---|---|---|\n";
+  for (const obspace::Preset& p : obspace::Presets()) {
+    std::string chans;
+    for (const char* c : p.channels) chans += (chans.empty() ? "" : ", ") + std::string(c);
+    md += fmt::format("| {} | {} | {} |\n", p.name, chans, p.description);
+  }
+  fmt::print("{}", md);
+  return 0;
+}
+
+int CmdChannels(const std::string& task, bool markdown) {
+  if (markdown) return ChannelsMarkdown();
   const auto tm = TaskModel::Load(task);
   const obspace::ObsModelInfo info = obspace::ObsModelInfo::Resolve(tm->model(), &tm->rules());
   fmt::print("channels on {} ({}):\n", tm->spec().name, tm->spec().gym_id);
-  fmt::print("{:<14} {:<12} {:<16} {:>4} {:<8} {:<12} {}\n", "name", "paper", "group", "dims",
+  fmt::print("{:<14} {:<12} {:<16} {:<12} {:>4} {:<8} {:<12} {}\n", "name", "paper", "group", "search group", "dims",
              "hardware", "stage", "labels");
   const obspace::ChannelOptions opt;
   for (const obspace::ChannelDef& c : obspace::Channels()) {
@@ -58,8 +79,8 @@ int CmdChannels(const std::string& task) {
     c.labels(tm->model(), info, opt, labels);
     std::string joined;
     for (const std::string& l : labels) joined += (joined.empty() ? "" : " ") + l;
-    fmt::print("{:<14} {:<12} {:<16} {:>4} {:<8} {:<12} {}\n", c.name, c.paper, obspace::GroupName(c.group),
-               n, c.hardware ? "yes" : "no", obspace::StageName(c.stage), n ? joined : "(not on this model)");
+    fmt::print("{:<14} {:<12} {:<16} {:<12} {:>4} {:<8} {:<12} {}\n", c.name, c.paper, obspace::GroupName(c.group),
+               c.search_group ? c.search_group : "-", n, c.hardware ? "yes" : "no", obspace::StageName(c.stage), n ? joined : "(not on this model)");
   }
   fmt::print("\npresets:\n");
   for (const obspace::Preset& p : obspace::Presets()) {

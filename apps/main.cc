@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
   auto* channels = app.add_subcommand("channels", "Print the channel table on a task, and the presets");
   std::string ch_task = "hopper";
   channels->add_option("--task", ch_task, "Task name or Gymnasium id")->capture_default_str();
+  bool ch_markdown = false;
+  channels->add_flag("--markdown", ch_markdown, "Print the table (no task) as Markdown, as in docs/observations.md");
 
   auto* space_cmd = app.add_subcommand("space", "Print an observation space's layout (and observations)");
   std::string sp_task = "hopper", sp_text = "ours", sp_file;
@@ -190,7 +192,7 @@ int main(int argc, char** argv) {
       CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);
     }
-    if (*channels) return CmdChannels(ch_task);
+    if (*channels) return CmdChannels(ch_task, ch_markdown);
     if (*train) {
       RejectEmptyValues(*train);
       obspace::KeyValues flags;

@@ -21,8 +21,8 @@ one_line_error broken-model "$BIN" rollout --task hopper --model "$tmp/broken.xm
 check user-model-file 0 '^hopper ' -- "$BIN" rollout --task hopper --model "$SRC/models/hopper.xml" --episodes 1
 check bad-episodes 1 'episodes=0' -- "$BIN" rollout --episodes 0
 check bad-flag 109 'nosuchflag' -- "$BIN" rollout --nosuchflag
-check channels-table 0 'c1_ddot +C_1 ddot +imu +3 yes +acceleration' -- "$BIN" channels --task hopper
-check channels-contact 0 'contact +c_i +contact +4 ' -- "$BIN" channels --task walker2d
+check channels-table 0 'c1_ddot +C_1 ddot +imu +- +3 yes +acceleration' -- "$BIN" channels --task hopper
+check channels-contact 0 'contact +c_i +contact +contact +4 ' -- "$BIN" channels --task walker2d
 check space-ours 0 "space 'ours' = q_jt,q_jt_dot,theta,theta_dot,c1_ddot,z,c1_dot on hopper: 19 dims" -- "$BIN" space --task hopper --space ours
 check space-history 0 'action_history +1 +40 +3' -- "$BIN" space --task hopper --space ours+x --history 2
 check space-rollout 0 '^o\[3\]' -- "$BIN" space --task half_cheetah --space q_jt,z --rollout 3
@@ -54,6 +54,8 @@ check play-torch-policy-without-libtorch 0 "mean return" -- "$BIN" play --run "$
 # docs/sac.md's key table is obspace config --markdown, verbatim.
 doc_table=$(sed -n '/<!-- obspace config --markdown: begin -->/,/<!-- obspace config --markdown: end -->/p' "$SRC/docs/sac.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --markdown)" ]; then echo "ok   docs-config-table"; else echo "FAIL docs/sac.md's key table differs from obspace config --markdown"; fail=1; fi
+doc_table=$(sed -n '/<!-- obspace channels --markdown: begin -->/,/<!-- obspace channels --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
+if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; then echo "ok   docs-channel-table"; else echo "FAIL docs/observations.md's channel table differs from obspace channels --markdown"; fail=1; fi
 check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: > 0' -- "$BIN" config
 rm -rf "$tmp"
 exit $fail

@@ -98,6 +98,10 @@ struct ChannelDef {
   void (*labels)(const mjModel& m, const ObsModelInfo& info, const ChannelOptions& opt,
                  std::vector<std::string>& out);
   void (*compute)(const ChannelInput& in, float* out);
+  // The search candidate group (Algorithm 1's semantic grouping) this channel
+  // is proposed in, named as in the paper's Table 3; null: not proposed. The
+  // search's groups are read from this column (SemanticGroups).
+  const char* search_group = nullptr;
 };
 
 // The channel table.

@@ -207,13 +207,13 @@ void ApplySacPreset(const std::string& preset, const std::string& task, SacConfi
   } else if (preset == "paper") {
     sac = SacConfig{};
     sac.learning_rate = 3e-3;
-    // Tasks outside the registry (user or test tasks) get the locomotion size.
-    bool idp = false;
+    // The network size is the task's (TaskSpec::paper_hidden); tasks outside
+    // the registry (user or test tasks) get the locomotion size.
+    sac.hidden = TaskSpec{}.paper_hidden;
     try {
-      idp = FindTask(task).spec.name == "inverted_double_pendulum";
+      sac.hidden = FindTask(task).spec.paper_hidden;
     } catch (const std::invalid_argument&) {
     }
-    sac.hidden = idp ? std::vector<int>{64, 64} : std::vector<int>{256, 256};
   } else {
     throw std::invalid_argument("unknown SAC preset '" + preset + "'; valid presets: sb3, sb3-zoo, paper");
   }

@@ -39,14 +39,18 @@ const char* ScoreMetricName(ScoreMetric m) {
 }
 
 std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const Task* task) {
-  // The paper's candidate groups (section "Optimization of Observation Spaces").
-  const std::vector<ChannelGroupSpec> all = {
-      {"C_1", {"c1"}},
-      {"C_1_dot", {"c1_dot"}},
-      {"cartesian", {"c_i"}},
-      {"contact", {"contact"}},
-      {"prev_action", {"prev_action"}},
-  };
+  // The paper's candidate groups (section "Optimization of Observation
+  // Spaces"): the channel table's search_group column, in table order.
+  std::vector<ChannelGroupSpec> all;
+  for (const ChannelDef& c : Channels()) {
+    if (c.search_group == nullptr) continue;
+    auto g = std::find_if(all.begin(), all.end(), [&](const ChannelGroupSpec& x) { return x.name == c.search_group; });
+    if (g == all.end()) {
+      all.push_back({c.search_group, {c.name}});
+    } else {
+      g->channels.push_back(c.name);
+    }
+  }
   const ObsModelInfo info = ObsModelInfo::Resolve(m, task);
   std::vector<ChannelGroupSpec> out;
   for (const ChannelGroupSpec& g : all) {

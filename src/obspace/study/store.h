@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "obspace/rl/learner.h"
+#include "obspace/rl/evaluation.h"
 
 struct sqlite3;
 

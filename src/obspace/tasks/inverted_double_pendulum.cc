@@ -84,7 +84,8 @@ class InvertedDoublePendulum final : public Task {
 const TaskDefinition& InvertedDoublePendulumDefinition() {
   static const TaskDefinition def{
       TaskSpec{"inverted_double_pendulum", "InvertedDoublePendulum-v4",
-               "inverted_double_pendulum.xml", /*frame_skip=*/5, /*max_episode_steps=*/1000},
+               "inverted_double_pendulum.xml", /*frame_skip=*/5, /*max_episode_steps=*/1000,
+               /*paper_hidden=*/{64, 64}},
       [](const mjModel& m) -> std::unique_ptr<Task> {
         return std::make_unique<InvertedDoublePendulum>(m);
       }};

@@ -26,6 +26,9 @@ struct TaskSpec {
   std::string model_file;      // built-in MJCF file under models/
   int frame_skip = 1;          // mj_step calls per env step
   int max_episode_steps = 1000;  // truncation (TimeLimit) horizon
+  // SAC network of the `paper` preset on this task (the paper: [64, 64] for
+  // InvertedDoublePendulum, [256, 256] for the locomotion tasks).
+  std::vector<int> paper_hidden = {256, 256};
 };
 
 // One named reward term, e.g. {"ctrl_cost", 0.0012}. Names are static strings.
