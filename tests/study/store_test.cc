@@ -312,6 +312,22 @@ TEST_F(StoreTest, MarkRunningIncrementsAttempts) {
   EXPECT_FALSE(store->Trial("zzz").has_value());
 }
 
+// Which program trained a trial: kept per trial, optional (stores whose
+// trials were trained before provenance was recorded read as "").
+TEST_F(StoreTest, ProvenanceIsKeptPerTrialAndOptional) {
+  auto store = OpenWithTrials();
+  store->MarkRunning("a");
+  store->CompleteTrial("a", MakeEpisodes(3), MakeEvals(), Scores{1, 2, 3, 3}, 1.0);
+  EXPECT_EQ(store->Trial("a")->provenance, "") << "no table yet";
+  store->MarkRunning("b");
+  store->CompleteTrial("b", MakeEpisodes(3), MakeEvals(), Scores{1, 2, 3, 3}, 1.0, "obspace 0.1.0 (abc)");
+  store.reset();
+  store = ResultStore::Open(path_);
+  EXPECT_EQ(store->Trial("b")->provenance, "obspace 0.1.0 (abc)");
+  EXPECT_EQ(store->Trial("a")->provenance, "");
+  for (const TrialRow& r : store->Trials("exp")) EXPECT_EQ(r.provenance, r.spec.id == "b" ? "obspace 0.1.0 (abc)" : "");
+}
+
 TEST_F(StoreTest, CompleteTrialRoundTripsExactly) {
   auto store = OpenWithTrials();
   const std::vector<EpisodeRecord> episodes = MakeEpisodes(40);
@@ -529,7 +545,8 @@ TEST_F(StoreTest, ExportCsvWritesThreeFlatFiles) {
   std::vector<EpisodeRecord> episodes = {
       {100, 0.1, 100, true}, {250, -2.5, 150, false}, {300, 1.0 / 3.0, 50, false}};
   store->MarkRunning("b");
-  store->CompleteTrial("b", episodes, MakeEvals(), Scores{0.5, 0.25, 0.125, 3}, 2.5);
+  store->CompleteTrial("b", episodes, MakeEvals(), Scores{0.5, 0.25, 0.125, 3}, 2.5,
+                       "obspace 0.1.0 (abc); MuJoCo 2.2.2; OpenBLAS 0.3.21");
   store->MarkRunning("c");
   store->MarkFailed("c", "diverged, \"NaN\" in Q");
 
@@ -540,11 +557,11 @@ TEST_F(StoreTest, ExportCsvWritesThreeFlatFiles) {
   ASSERT_EQ(trials.size(), 4u);  // header + a, b, c
   EXPECT_EQ(trials[0],
             "trial_id,experiment,task,space,seed,steps,status,attempts,wall_seconds,message,"
-            "all_score,half_score,test_score,episodes");
-  EXPECT_EQ(trials[1], "a,exp,Hopper,default,1,1000,queued,0,0,,,,,");
-  EXPECT_EQ(trials[2], "b,exp,Hopper,default,2,1000,done,1,2.5,,0.5,0.25,0.125,3");
+            "all_score,half_score,test_score,episodes,provenance");
+  EXPECT_EQ(trials[1], "a,exp,Hopper,default,1,1000,queued,0,0,,,,,,");
+  EXPECT_EQ(trials[2], "b,exp,Hopper,default,2,1000,done,1,2.5,,0.5,0.25,0.125,3,obspace 0.1.0 (abc); MuJoCo 2.2.2; OpenBLAS 0.3.21");
   EXPECT_EQ(trials[3],
-            "c,exp,Walker2d,default,1,1000,failed,1,0,\"diverged, \"\"NaN\"\" in Q\",,,,");
+            "c,exp,Walker2d,default,1,1000,failed,1,0,\"diverged, \"\"NaN\"\" in Q\",,,,,");
 
   std::vector<std::string> evals = ReadLines(out / "evaluations.csv");
   ASSERT_EQ(evals.size(), 3u);

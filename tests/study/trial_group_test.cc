@@ -55,5 +55,31 @@ TEST(RunTrialGroup, MembersEqualTheirSingleRunsAndABadMemberFailsAlone) {
   std::filesystem::remove_all(root);
 }
 
+// The outcome text a pool child hands its parent: exact, with the program's
+// provenance; an outcome of an older program (no provenance line) still reads.
+TEST(TrialOutcome, SerializesExactlyWithProvenance) {
+  TrialOutcome o;
+  o.id = "abc";
+  o.ok = true;
+  o.wall_seconds = 0.1 + 0.2;
+  o.scores = {1.0 / 3.0, 2.5, -7.25, 2};
+  o.episodes = {{10, 0.1, 10, true}, {30, -1e-300, 20, false}};
+  EvalResult e;
+  e.step = 30;
+  e.returns = {1.5, 2.0 / 3.0};
+  e.lengths = {7, 9};
+  o.evals = {e};
+  o.provenance = "obspace 0.1.0 (abc1234); MuJoCo 2.2.2; OpenBLAS 0.3.21 DYNAMIC_ARCH";
+  const TrialOutcome back = DeserializeOutcome(SerializeOutcome(o));
+  EXPECT_EQ(SerializeOutcome(back), SerializeOutcome(o));
+  EXPECT_EQ(back.provenance, o.provenance);
+  EXPECT_EQ(back.wall_seconds, o.wall_seconds);
+  EXPECT_EQ(back.evals.at(0).returns, e.returns);
+  std::string old = SerializeOutcome(o);
+  old.erase(old.find("provenance "), old.find("end\n") - old.find("provenance "));
+  EXPECT_EQ(DeserializeOutcome(old).provenance, "");
+  EXPECT_THROW(DeserializeOutcome(old.substr(0, old.size() - 4)), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace obspace

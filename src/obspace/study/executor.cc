@@ -181,7 +181,7 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
           try {
             const TrialOutcome o = DeserializeOutcome(ReadTextFile(dir + "/outcome.txt"));
             if (o.ok) {
-              store->CompleteTrial(o.id, o.episodes, o.evals, o.scores, o.wall_seconds);
+              store->CompleteTrial(o.id, o.episodes, o.evals, o.scores, o.wall_seconds, o.provenance);
               ++sum.completed;
               view.Print(fmt::format("done {} ({}): test {:.1f}, half {:.1f} in {}", t->id, tag, o.scores.test,
                                      o.scores.half, FormatDuration(o.wall_seconds)));

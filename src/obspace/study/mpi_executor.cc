@@ -90,7 +90,7 @@ RunSummary Scheduler(const Experiment& exp, const RunOptions& opt, int size) {
       try {
         const TrialOutcome o = DeserializeOutcome(msg);
         if (o.ok) {
-          store->CompleteTrial(o.id, o.episodes, o.evals, o.scores, o.wall_seconds);
+          store->CompleteTrial(o.id, o.episodes, o.evals, o.scores, o.wall_seconds, o.provenance);
           ++sum.completed;
         } else {
           store->MarkFailed(o.id, o.message);

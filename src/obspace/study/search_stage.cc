@@ -329,7 +329,8 @@ class StudyTrainer final : public Trainer {
       ctx_.store->MarkFailed(t.id, why);
       throw std::runtime_error(fmt::format("candidate '{}' (trial {}) failed: {}", t.config.space.ToString(), t.id, why));
     }
-    ctx_.store->CompleteTrial(t.id, outcome->episodes, outcome->evals, outcome->scores, outcome->wall_seconds);
+    ctx_.store->CompleteTrial(t.id, outcome->episodes, outcome->evals, outcome->scores, outcome->wall_seconds,
+                              outcome->provenance);
     ++ctx_.trained;
     return outcome->scores;
   }

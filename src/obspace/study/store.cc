@@ -76,6 +76,14 @@ CREATE TABLE scores(
   episodes INTEGER NOT NULL);
 )sql";
 
+// Added after schema 1 was fixed: created by the first CompleteTrial that
+// has a provenance (older programs ignore it; readers treat it as optional).
+constexpr const char* kProvenanceTable = R"sql(
+CREATE TABLE IF NOT EXISTS trial_provenance(
+  trial_id TEXT PRIMARY KEY REFERENCES trials(id) ON DELETE CASCADE,
+  provenance TEXT NOT NULL);
+)sql";
+
 // Tables Open requires of a store of kSchemaVersion.
 constexpr const char* kTables[] = {"meta",        "experiments", "trials",
                                    "evaluations", "episodes",    "scores"};
@@ -244,7 +252,17 @@ TrialRow ReadTrial(const Stmt& s, const std::string& path) {
   r.message = s.Text(8);
   r.attempts = static_cast<int>(s.Int(9));
   r.wall_seconds = s.Real(10);
+  r.provenance = s.Text(11);
   return r;
+}
+
+// "SELECT <trial columns>, <provenance> FROM trials t [LEFT JOIN trial_provenance]":
+// the provenance column is '' in stores without the table.
+std::string SelectTrials(sqlite3* db, const std::string& path) {
+  Stmt has(db, path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'trial_provenance'");
+  const bool table = has.Step() && has.Int(0) > 0;
+  return fmt::format("SELECT {}, {} FROM trials t {}", kTrialColumns, table ? "coalesce(p.provenance, '')" : "''",
+                     table ? "LEFT JOIN trial_provenance p ON p.trial_id = t.id" : "");
 }
 
 // Shortest text that parses back to the same double ("nan", "inf" included).
@@ -563,8 +581,13 @@ void ResultStore::MarkFailed(const std::string& id, const std::string& message) 
 
 void ResultStore::CompleteTrial(const std::string& id, const std::vector<EpisodeRecord>& episodes,
                                 const std::vector<EvalResult>& evals, const Scores& scores,
-                                double wall_seconds) {
+                                double wall_seconds, const std::string& provenance) {
   Transaction tx(db_.get(), path_);
+  if (!provenance.empty()) {
+    Exec(db_.get(), path_, kProvenanceTable);
+    Stmt p(db_.get(), path_, "INSERT OR REPLACE INTO trial_provenance(trial_id, provenance) VALUES (?, ?)");
+    p.BindText(1, id).BindText(2, provenance).Run();
+  }
   Stmt done(db_.get(), path_,
             "UPDATE trials SET status = 'done', message = '', wall_seconds = ?, "
             "updated = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?");
@@ -627,8 +650,7 @@ int ResultStore::RequeueRunning() {
 
 std::vector<TrialRow> ResultStore::Trials(const std::string& experiment) const {
   Stmt s(db_.get(), path_,
-         fmt::format("SELECT {} FROM trials t WHERE t.experiment = ? ORDER BY {}", kTrialColumns,
-                     kTrialOrder));
+         fmt::format("{} WHERE t.experiment = ? ORDER BY {}", SelectTrials(db_.get(), path_), kTrialOrder));
   s.BindText(1, experiment);
   std::vector<TrialRow> out;
   while (s.Step()) out.push_back(ReadTrial(s, path_));
@@ -636,7 +658,7 @@ std::vector<TrialRow> ResultStore::Trials(const std::string& experiment) const {
 }
 
 std::optional<TrialRow> ResultStore::Trial(const std::string& id) const {
-  Stmt s(db_.get(), path_, fmt::format("SELECT {} FROM trials t WHERE t.id = ?", kTrialColumns));
+  Stmt s(db_.get(), path_, SelectTrials(db_.get(), path_) + " WHERE t.id = ?");
   s.BindText(1, id);
   if (!s.Step()) return std::nullopt;
   return ReadTrial(s, path_);
@@ -691,17 +713,24 @@ void ResultStore::ExportCsv(const std::string& experiment, const std::string& di
   if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", dir, ec.message()));
   const std::filesystem::path out(dir);
 
+  bool has_provenance = false;
+  {
+    Stmt has(db_.get(), path_,
+             "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'trial_provenance'");
+    has_provenance = has.Step() && has.Int(0) > 0;
+  }
   Stmt trials(db_.get(), path_,
               fmt::format("SELECT t.id, t.experiment, t.task, t.space, t.seed, t.steps, "
                           "t.status, t.attempts, t.wall_seconds, t.message, s.all_score, "
-                          "s.half_score, s.test_score, s.episodes "
-                          "FROM trials t LEFT JOIN scores s ON s.trial_id = t.id "
+                          "s.half_score, s.test_score, s.episodes, {} "
+                          "FROM trials t LEFT JOIN scores s ON s.trial_id = t.id {} "
                           "WHERE t.experiment = ? ORDER BY {}",
-                          kTrialOrder));
+                          has_provenance ? "coalesce(p.provenance, '')" : "''",
+                          has_provenance ? "LEFT JOIN trial_provenance p ON p.trial_id = t.id" : "", kTrialOrder));
   trials.BindText(1, experiment);
   WriteCsv(out / "trials.csv",
            "trial_id,experiment,task,space,seed,steps,status,attempts,wall_seconds,message,"
-           "all_score,half_score,test_score,episodes",
+           "all_score,half_score,test_score,episodes,provenance",
            trials, 4);
 
   Stmt evals(db_.get(), path_,

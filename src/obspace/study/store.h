@@ -50,6 +50,7 @@ struct TrialRow {
   std::string message;        // failure reason when failed, else empty
   int attempts = 0;           // how many times it was started
   double wall_seconds = 0.0;  // training wall time of the completed run
+  std::string provenance;     // the program that trained it ("" = not recorded: trained before 2026-12-17)
 };
 
 // One point of a learning curve: the evaluation at `step`.
@@ -103,10 +104,12 @@ class ResultStore {
 
   // In one transaction: replaces the trial's episodes and evaluations, stores
   // its scores and wall time and sets it done. A crash midway leaves the trial
-  // as it was. Throws std::invalid_argument for an unknown id.
+  // as it was. Throws std::invalid_argument for an unknown id. `provenance`
+  // (the program that trained it: ProvenanceLine) goes to trial_provenance,
+  // a table stores of schema 1 gain on their first completion with one.
   void CompleteTrial(const std::string& id, const std::vector<EpisodeRecord>& episodes,
                      const std::vector<EvalResult>& evals, const Scores& scores,
-                     double wall_seconds);
+                     double wall_seconds, const std::string& provenance = "");
 
   // On startup after a crash: every running trial goes back to queued (its
   // attempts are kept). Returns how many.

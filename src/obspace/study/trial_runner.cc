@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "obspace/util/provenance.h"
 #include "obspace/rl/lockstep.h"
 
 namespace obspace {
@@ -63,6 +64,7 @@ std::string SerializeOutcome(const TrialOutcome& o) {
     for (size_t k = 0; k < e.returns.size(); ++k) s += fmt::format(" {:.17g} {}", e.returns[k], e.lengths[k]);
     s += "\n";
   }
+  if (!o.provenance.empty()) s += "provenance " + o.provenance + "\n";
   return s + "end\n";
 }
 
@@ -109,6 +111,11 @@ TrialOutcome DeserializeOutcome(const std::string& text) {
     e.mean_length = k ? len / k : 0.0;
   }
   in >> tag;
+  if (tag == "provenance") {  // absent in outcomes of older programs
+    std::getline(in, o.provenance);
+    if (!o.provenance.empty() && o.provenance[0] == ' ') o.provenance.erase(0, 1);
+    in >> tag;
+  }
   if (tag != "end" || !in) return fail("truncated");
   return o;
 }
@@ -145,6 +152,7 @@ void Finish(SacLearner& learner, TrialOutcome& o) {
   o.scores = learner.ComputeScores();
   o.episodes = learner.episodes();
   o.evals = learner.evaluations();
+  o.provenance = ProvenanceLine(CurrentProvenance());
   o.ok = true;
 }
 

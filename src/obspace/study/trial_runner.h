@@ -19,6 +19,7 @@ struct TrialOutcome {
   std::vector<EvalResult> evals;
   Scores scores;
   double wall_seconds = 0.0;
+  std::string provenance;  // ProvenanceLine of the program that trained it (empty: not recorded)
 };
 
 // Text serialization (exact: doubles printed with 17 significant digits).

@@ -32,4 +32,11 @@ std::string ProvenanceYaml(const Provenance& p) {
   return std::string(e.c_str()) + "\n";
 }
 
+std::string ProvenanceLine(const Provenance& p) {
+  std::string line = "obspace " + p.obspace + " (" + p.commit + "); MuJoCo " + p.mujoco + "; " + p.blas;
+  for (char& c : line)
+    if (c == '\n' || c == '\r') c = ' ';
+  return line;
+}
+
 }  // namespace obspace

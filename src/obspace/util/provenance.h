@@ -16,5 +16,7 @@ Provenance CurrentProvenance();
 
 // As a small YAML map (obspace, commit, mujoco, blas).
 std::string ProvenanceYaml(const Provenance& p);
+// On one line, for trial records: "obspace 0.1.0 (abc1234); MuJoCo 2.2.2; OpenBLAS ...".
+std::string ProvenanceLine(const Provenance& p);
 
 }  // namespace obspace
