@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 #include "obspace/sim/model.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"

@@ -20,7 +20,7 @@
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
 #include "obspace/search/probe.h"
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 #include "obspace/sim/model.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/tasks/task.h"

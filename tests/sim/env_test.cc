@@ -1,7 +1,7 @@
 // Env semantics common to every task: smoke runs without MuJoCo warnings,
 // determinism, save/restore, truncation, instability handling and argument
 // checks. Each test runs over all registered tasks.
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>

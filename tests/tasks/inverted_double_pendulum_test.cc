@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
 #include "common/task_test_util.h"

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 
 namespace obspace {
 namespace {

@@ -10,7 +10,7 @@
 #include <numbers>
 #include <vector>
 
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
 #include "common/task_test_util.h"

@@ -19,7 +19,7 @@
 
 namespace obspace {
 
-class Task;
+class DefaultObservationSource;
 
 // Semantic groups (the search of Algorithm 1 adds whole groups).
 enum class ChannelGroup {
@@ -55,10 +55,10 @@ struct ObsModelInfo {
   std::vector<int> q_index;      // qpos indices of q = [q_root without x, q_jt]
   std::vector<int> bodies;       // all bodies but the world (C_1..N); bodies[0] is the root
   std::vector<int> touch;        // touch sensor ids (the paper's contact sites)
-  const Task* task = nullptr;    // task rules (for the OAI channel); may be null
+  const DefaultObservationSource* task = nullptr;  // the task's default observation (OAI); may be null
 
   // Resolves everything from a model. `task` may be null (no OAI channel).
-  static ObsModelInfo Resolve(const mjModel& m, const Task* task);
+  static ObsModelInfo Resolve(const mjModel& m, const DefaultObservationSource* task);
 };
 
 // Per-channel options given by the user (YAML or CLI).

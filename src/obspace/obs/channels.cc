@@ -12,7 +12,7 @@
 #include <string>
 
 #include "obspace/obs/channel.h"
-#include "obspace/tasks/task.h"
+#include "obspace/sim/default_observation.h"
 
 namespace obspace {
 namespace {
@@ -294,7 +294,7 @@ void MatToEuler(const mjtNum* R, double* rpy) {
   }
 }
 
-ObsModelInfo ObsModelInfo::Resolve(const mjModel& m, const Task* task) {
+ObsModelInfo ObsModelInfo::Resolve(const mjModel& m, const DefaultObservationSource* task) {
   ObsModelInfo info;
   info.task = task;
   // Root: the body of the first joint, walked up to the child of the world.

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "obspace/tasks/registry.h"
+#include "obspace/sim/default_observation.h"
 #include "obspace/util/yaml.h"
 
 namespace obspace {
@@ -295,12 +295,7 @@ SpaceSpec LoadSpaceSpecFile(const std::string& path) {
                       [&] { return SpaceSpecFromYaml(root["space"] ? root["space"] : root); });
 }
 
-std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const TaskModel& task,
-                                                                const SpaceSpec& spec) {
-  return Build(task.model(), &task.rules(), spec);
-}
-
-std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m, const Task* task,
+std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m, const DefaultObservationSource* task,
                                                                 const SpaceSpec& spec) {
   if (spec.history < 1 || spec.history > kMaxHistory) {
     throw std::invalid_argument("history " + std::to_string(spec.history) + " must be in [1, " +

@@ -84,12 +84,13 @@ struct ChannelSlice {
 
 class ObservationSpace {
  public:
-  // Resolves the spec on a task model. Throws std::invalid_argument for unknown
+  // Resolves the spec on a task model (defined in env/space_on_task.cc: obs/
+  // includes nothing of tasks/). Throws std::invalid_argument for unknown
   // channels (listing the valid ones for the task), duplicates, a channel with
   // no dimensions on this model, or a bad history length.
   static std::shared_ptr<const ObservationSpace> Build(const TaskModel& task, const SpaceSpec& spec);
   // Same over a bare model (no task: the OAI channel is unavailable).
-  static std::shared_ptr<const ObservationSpace> Build(const mjModel& m, const Task* task,
+  static std::shared_ptr<const ObservationSpace> Build(const mjModel& m, const DefaultObservationSource* task,
                                                        const SpaceSpec& spec);
 
   int dim() const { return dim_; }

@@ -208,4 +208,29 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
 }
 
 
+std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_dir) {
+  std::string md;
+  for (const SelectionCount& c : CountSelections(exp, exp_dir)) {
+    const SearchVariant* v = nullptr;
+    for (const SearchVariant& s : exp.searches)
+      if (s.name == c.variant) v = &s;
+    md += fmt::format("### search:{} on {} ({} finished runs; metric {}, {} grouping, K {})\n\n", c.variant, c.task,
+                      c.runs, v->metric, v->grouping, v->steps.at(c.task));
+    md += "| task |";
+    for (const auto& [g, n] : c.groups) md += " " + g + " |";
+    md += "\n|---|";
+    for (size_t i = 0; i < c.groups.size(); ++i) md += "---:|";
+    md += "\n| " + c.task + " |";
+    for (const auto& [g, n] : c.groups) md += fmt::format(" {} |", n);
+    md += "\n\n| seed | selected space | score |\n|---:|---|---:|\n";
+    for (const SearchJob& job : exp.search_jobs) {
+      if (exp.searches[job.variant].name != c.variant || job.task != c.task) continue;
+      const SearchJobResult r = ReadSearchJobResult(exp_dir + "/" + job.dir);
+      if (r.ok) md += fmt::format("| {} | {} | {:.1f} |\n", job.seed, r.selected_space.ToString(), r.score);
+    }
+    md += "\n";
+  }
+  return md;
+}
+
 }  // namespace obspace

@@ -8,6 +8,8 @@
 
 namespace obspace {
 
+struct Experiment;
+
 // A results folder as recorded in it.
 struct ResultFolder {
   std::string name;         // the experiment's name in the store
@@ -30,5 +32,9 @@ std::string ExperimentNameOf(const std::string& dir);
 // decision, the selected space and Table 3. Never creates a store; throws
 // std::invalid_argument when there is nothing finished to report yet.
 std::string WriteExperimentReport(const std::string& dir);
+
+// Table 3 as Markdown: for each search variant and task, how many seeds'
+// final spaces contain each group, and each seed's selected space.
+std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_dir);
 
 }  // namespace obspace

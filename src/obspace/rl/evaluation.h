@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 #include "obspace/util/rng.h"
 
 namespace obspace {

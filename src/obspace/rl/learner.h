@@ -15,7 +15,7 @@
 #include "obspace/rl/callbacks.h"
 #include "obspace/rl/config.h"
 #include "obspace/rl/replay_buffer.h"
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 
 namespace obspace {
 

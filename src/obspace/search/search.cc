@@ -38,7 +38,7 @@ const char* ScoreMetricName(ScoreMetric m) {
   return "?";
 }
 
-std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const Task* task) {
+std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const DefaultObservationSource* task) {
   // The paper's candidate groups (section "Optimization of Observation
   // Spaces"): the channel table's search_group column, in table order.
   std::vector<ChannelGroupSpec> all;
@@ -61,7 +61,7 @@ std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const Task* task)
   return out;
 }
 
-std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const Task* task, const SpaceSpec& start,
+std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const DefaultObservationSource* task, const SpaceSpec& start,
                                            uint64_t seed) {
   const ObsModelInfo info = ObsModelInfo::Resolve(m, task);
   std::vector<std::string> pool;

@@ -103,12 +103,12 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
 
 // The paper's semantic groups that have dimensions on this model: C_1,
 // C_1 dot, Cartesian coordinates (C_i), contact flags, previous action.
-std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const Task* task);
+std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const DefaultObservationSource* task);
 
 // The "random grouping" ablation: the candidate channels (all non-probe
 // channels with dimensions, not in `start`) shuffled by `seed` and dealt into
 // as many groups as there are semantic groups.
-std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const Task* task, const SpaceSpec& start,
+std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const DefaultObservationSource* task, const SpaceSpec& start,
                                            uint64_t seed);
 
 }  // namespace obspace

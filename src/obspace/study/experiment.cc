@@ -132,59 +132,75 @@ std::string TrialId(const std::string& config_yaml) {
 
 namespace {
 
-Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_text, const std::string& name,
-                               double scale) {
-  auto bad = [&](const std::string& what) { throw std::invalid_argument("experiment '" + name + "': " + what); };
-  if (!root.IsMap()) bad("must be a YAML map (tasks, spaces, seeds, steps, ...)");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (!kKeys.count(k)) bad("unknown key '" + k + "'; valid keys: " + Join(kKeys));
+// Reads one experiment file: the grid (tasks, spaces, seeds, shared
+// settings), then the searches, the trials, the probes and the figures, each
+// in its own step; `bad` throws naming the experiment.
+class ExperimentParser {
+ public:
+  ExperimentParser(const YAML::Node& root, const std::string& yaml_text, const std::string& name, double scale)
+      : root(root), yaml_text(yaml_text), name(name), scale(scale) {
+    bad = [this](const std::string& what) { throw std::invalid_argument("experiment '" + this->name + "': " + what); };
   }
-  Experiment exp;
-  exp.name = root["name"] ? Scalar(root["name"]) : name;
-  exp.source_yaml = yaml_text;
-  exp.scale = scale;
-  if (!root["tasks"] || !root["tasks"].IsSequence() || root["tasks"].size() == 0) bad("'tasks' must be a non-empty list");
-  if (root["spaces"] && !root["spaces"].IsSequence()) bad("'spaces' must be a list");
-  if (!root["searches"] && !root["probes"] && (!root["spaces"] || root["spaces"].size() == 0)) {
-    bad("'spaces' must be a non-empty list (or give 'searches' or 'probes')");
+
+  Experiment Parse() {
+    Grid();
+    Searches();
+    Trials();
+    Probes();
+    Figures();
+    return Finish();
   }
-  std::vector<std::string> tasks;
-  std::vector<SpaceEntry> spaces;
-  for (const auto& t : root["tasks"]) {
-    try {
-      tasks.push_back(FindTask(Scalar(t)).spec.name);
-    } catch (const std::invalid_argument& e) {
-      bad(e.what());
+
+ private:
+  void Grid() {
+    if (!root.IsMap()) bad("must be a YAML map (tasks, spaces, seeds, steps, ...)");
+    for (const auto& kv : root) {
+      const std::string k = kv.first.as<std::string>();
+      if (!kKeys.count(k)) bad("unknown key '" + k + "'; valid keys: " + Join(kKeys));
     }
-  }
-  for (const auto& s : root["spaces"]) {
-    if (s.IsScalar() && Scalar(s).rfind(kSearchPrefix, 0) == 0) {
-      spaces.push_back({{}, Scalar(s).substr(std::string(kSearchPrefix).size())});  // resolved after the search stage
-      continue;
+    exp.name = root["name"] ? Scalar(root["name"]) : name;
+    exp.source_yaml = yaml_text;
+    exp.scale = scale;
+    if (!root["tasks"] || !root["tasks"].IsSequence() || root["tasks"].size() == 0) bad("'tasks' must be a non-empty list");
+    if (root["spaces"] && !root["spaces"].IsSequence()) bad("'spaces' must be a list");
+    if (!root["searches"] && !root["probes"] && (!root["spaces"] || root["spaces"].size() == 0)) {
+      bad("'spaces' must be a non-empty list (or give 'searches' or 'probes')");
     }
-    try {
-      spaces.push_back({SpaceSpecFromYaml(s), ""});
-    } catch (const std::exception& e) {
-      bad(std::string("space: ") + e.what());
-    }
-  }
-  const std::vector<uint64_t> seeds = ParseSeeds(root["seeds"], bad, "seeds");
-  KeyValues common;
-  for (const char* k : kTrainKeys)
-    if (root[k]) common.emplace_back(k, Scalar(root[k]));
-  if (root["set"]) {
-    if (!root["set"].IsMap()) bad("'set' must be a map of train config keys");
-    const KeyValues s = FlattenYaml(root["set"]);
-    for (const auto& [k, v] : s) {
-      if (k == "task" || k == "space" || k == "seed" || k == "history" || k == "total_steps") {
-        bad("set." + k + " is the grid's; give it with 'tasks', 'spaces' (@hN for history), 'seeds' or 'steps'");
+    for (const auto& t : root["tasks"]) {
+      try {
+        tasks.push_back(FindTask(Scalar(t)).spec.name);
+      } catch (const std::invalid_argument& e) {
+        bad(e.what());
       }
     }
-    common.insert(common.end(), s.begin(), s.end());
+    for (const auto& s : root["spaces"]) {
+      if (s.IsScalar() && Scalar(s).rfind(kSearchPrefix, 0) == 0) {
+        spaces.push_back({{}, Scalar(s).substr(std::string(kSearchPrefix).size())});  // resolved after the search stage
+        continue;
+      }
+      try {
+        spaces.push_back({SpaceSpecFromYaml(s), ""});
+      } catch (const std::exception& e) {
+        bad(std::string("space: ") + e.what());
+      }
+    }
+    seeds = ParseSeeds(root["seeds"], bad, "seeds");
+    for (const char* k : kTrainKeys)
+      if (root[k]) common.emplace_back(k, Scalar(root[k]));
+    if (root["set"]) {
+      if (!root["set"].IsMap()) bad("'set' must be a map of train config keys");
+      const KeyValues s = FlattenYaml(root["set"]);
+      for (const auto& [k, v] : s) {
+        if (k == "task" || k == "space" || k == "seed" || k == "history" || k == "total_steps") {
+          bad("set." + k + " is the grid's; give it with 'tasks', 'spaces' (@hN for history), 'seeds' or 'steps'");
+        }
+      }
+      common.insert(common.end(), s.begin(), s.end());
+    }
   }
+
   // A resolved, scaled training config.
-  auto resolve = [&](const std::string& task, const SpaceSpec& space, uint64_t seed, const std::string& steps) {
+  TrainConfig Resolve(const std::string& task, const SpaceSpec& space, uint64_t seed, const std::string& steps) const {
     KeyValues kvs = {{"task", task}, {"seed", std::to_string(seed)}, {"total_steps", steps}};
     kvs.insert(kvs.end(), common.begin(), common.end());
     TrainConfig c;
@@ -197,98 +213,100 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
       bad(e.what());
     }
     return c;
-  };
+  }
 
-  // Search variants, and one search job per variant, task and seed.
-  std::map<std::string, size_t> variant_index;
-  if (root["searches"]) {
-    if (!root["searches"].IsMap() || root["searches"].size() == 0) {
-      bad("'searches' must be a map of search names to settings, e.g. {default: {steps: 200000}}");
-    }
-    for (const auto& kv : root["searches"]) {
-      SearchVariant v;
-      v.name = Scalar(kv.first);
-      const YAML::Node n = kv.second;
-      const std::string where = "searches." + v.name;
-      if (!n.IsMap() && !n.IsNull()) bad("'" + where + "' must be a map of settings");
-      if (n.IsMap()) {
-        for (const auto& f : n) {
-          const std::string k = Scalar(f.first);
-          if (!kSearchKeys.count(k)) bad("unknown key '" + where + "." + k + "'; valid keys: " + Join(kSearchKeys));
-        }
+  void Searches() {
+    // Search variants, and one search job per variant, task and seed.
+    if (root["searches"]) {
+      if (!root["searches"].IsMap() || root["searches"].size() == 0) {
+        bad("'searches' must be a map of search names to settings, e.g. {default: {steps: 200000}}");
       }
-      try {
-        if (n["metric"]) v.metric = Scalar(n["metric"]);
-        ParseScoreMetric(v.metric);
-        if (n["grouping"]) v.grouping = Scalar(n["grouping"]);
-        if (n["groups"]) {
-          if (!n["groups"].IsMap() || n["groups"].size() == 0) {
-            bad(where + ".groups must be a map of group names to channel lists, e.g. {vel: [c1_dot, z]}");
+      for (const auto& kv : root["searches"]) {
+        SearchVariant v;
+        v.name = Scalar(kv.first);
+        const YAML::Node n = kv.second;
+        const std::string where = "searches." + v.name;
+        if (!n.IsMap() && !n.IsNull()) bad("'" + where + "' must be a map of settings");
+        if (n.IsMap()) {
+          for (const auto& f : n) {
+            const std::string k = Scalar(f.first);
+            if (!kSearchKeys.count(k)) bad("unknown key '" + where + "." + k + "'; valid keys: " + Join(kSearchKeys));
           }
-          if (n["grouping"] && v.grouping != "custom") bad(where + ": 'groups' needs grouping: custom (or no grouping)");
-          v.grouping = "custom";
-          for (const auto& g : n["groups"]) {
-            std::vector<std::string> chans;
-            const YAML::Node list = g.second;
-            if (list.IsSequence()) {
-              for (const auto& c : list) chans.push_back(Scalar(c));
-            } else {
-              chans.push_back(Scalar(list));
+        }
+        try {
+          if (n["metric"]) v.metric = Scalar(n["metric"]);
+          ParseScoreMetric(v.metric);
+          if (n["grouping"]) v.grouping = Scalar(n["grouping"]);
+          if (n["groups"]) {
+            if (!n["groups"].IsMap() || n["groups"].size() == 0) {
+              bad(where + ".groups must be a map of group names to channel lists, e.g. {vel: [c1_dot, z]}");
             }
-            for (const std::string& c : chans) {
-              if (FindChannel(c) == nullptr) {
-                bad(where + ".groups." + Scalar(g.first) + ": unknown channel '" + c + "' (obspace channels lists them)");
+            if (n["grouping"] && v.grouping != "custom") bad(where + ": 'groups' needs grouping: custom (or no grouping)");
+            v.grouping = "custom";
+            for (const auto& g : n["groups"]) {
+              std::vector<std::string> chans;
+              const YAML::Node list = g.second;
+              if (list.IsSequence()) {
+                for (const auto& c : list) chans.push_back(Scalar(c));
+              } else {
+                chans.push_back(Scalar(list));
               }
+              for (const std::string& c : chans) {
+                if (FindChannel(c) == nullptr) {
+                  bad(where + ".groups." + Scalar(g.first) + ": unknown channel '" + c + "' (obspace channels lists them)");
+                }
+              }
+              if (chans.empty()) bad(where + ".groups." + Scalar(g.first) + " lists no channel");
+              v.groups.emplace_back(Scalar(g.first), chans);
             }
-            if (chans.empty()) bad(where + ".groups." + Scalar(g.first) + " lists no channel");
-            v.groups.emplace_back(Scalar(g.first), chans);
           }
+          if (v.grouping != "semantic" && v.grouping != "random" && !(v.grouping == "custom" && !v.groups.empty())) {
+            bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
+          }
+          if (n["start"]) v.start = SpaceSpecFromYaml(n["start"]);
+          if (n["prune"]) v.prune = n["prune"].as<bool>();
+          if (n["dropout"]) v.dropout = n["dropout"].as<double>();
+          if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
+          if (n["threshold"]) v.threshold = n["threshold"].as<double>();
+          if (!std::isfinite(v.threshold)) bad(fmt::format("{}.threshold={} must be a finite number", where, v.threshold));
+          if (n["probe_steps"]) v.probe_steps = Scaled(ParseCount(Scalar(n["probe_steps"]), where + ".probe_steps", bad), scale);
+          if (n["probe_episodes"]) v.probe_episodes = n["probe_episodes"].as<int>();
+          if (v.probe_episodes < 1) bad(fmt::format("{}.probe_episodes={} must be >= 1", where, v.probe_episodes));
+        } catch (const std::invalid_argument& e) {
+          const std::string msg = e.what();
+          if (msg.rfind("experiment '", 0) == 0) throw;
+          bad(where + ": " + msg);
         }
-        if (v.grouping != "semantic" && v.grouping != "random" && !(v.grouping == "custom" && !v.groups.empty())) {
-          bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
+        v.seeds = n["seeds"] ? ParseSeeds(n["seeds"], bad, where + ".seeds") : seeds;
+        for (const std::string& task : tasks) {
+          const std::string k = StepsText(n["steps"], task, "200000", bad, where + ".steps");
+          v.steps[task] = Scaled(ParseCount(k, where + ".steps", bad), scale);
+          if (v.steps[task] < 1) bad(fmt::format("{}.steps={} must be >= 1", where, k));
         }
-        if (n["start"]) v.start = SpaceSpecFromYaml(n["start"]);
-        if (n["prune"]) v.prune = n["prune"].as<bool>();
-        if (n["dropout"]) v.dropout = n["dropout"].as<double>();
-        if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
-        if (n["threshold"]) v.threshold = n["threshold"].as<double>();
-        if (!std::isfinite(v.threshold)) bad(fmt::format("{}.threshold={} must be a finite number", where, v.threshold));
-        if (n["probe_steps"]) v.probe_steps = Scaled(ParseCount(Scalar(n["probe_steps"]), where + ".probe_steps", bad), scale);
-        if (n["probe_episodes"]) v.probe_episodes = n["probe_episodes"].as<int>();
-        if (v.probe_episodes < 1) bad(fmt::format("{}.probe_episodes={} must be >= 1", where, v.probe_episodes));
-      } catch (const std::invalid_argument& e) {
-        const std::string msg = e.what();
-        if (msg.rfind("experiment '", 0) == 0) throw;
-        bad(where + ": " + msg);
+        variant_index[v.name] = exp.searches.size();
+        exp.searches.push_back(std::move(v));
       }
-      v.seeds = n["seeds"] ? ParseSeeds(n["seeds"], bad, where + ".seeds") : seeds;
-      for (const std::string& task : tasks) {
-        const std::string k = StepsText(n["steps"], task, "200000", bad, where + ".steps");
-        v.steps[task] = Scaled(ParseCount(k, where + ".steps", bad), scale);
-        if (v.steps[task] < 1) bad(fmt::format("{}.steps={} must be >= 1", where, k));
-      }
-      variant_index[v.name] = exp.searches.size();
-      exp.searches.push_back(std::move(v));
-    }
-    for (size_t vi = 0; vi < exp.searches.size(); ++vi) {
-      const SearchVariant& v = exp.searches[vi];
-      for (const std::string& task : tasks) {
-        for (uint64_t seed : v.seeds) {
-          SearchJob job;
-          job.variant = vi;
-          job.task = task;
-          job.seed = seed;
-          job.base = resolve(task, v.start, seed, std::to_string(v.steps.at(task)));
-          job.base.total_steps = v.steps.at(task);  // K is already scaled
-          job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
-          job.base.checkpoint_freq = 0;
-          job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, task, seed);
-          exp.search_jobs.push_back(std::move(job));
+      for (size_t vi = 0; vi < exp.searches.size(); ++vi) {
+        const SearchVariant& v = exp.searches[vi];
+        for (const std::string& task : tasks) {
+          for (uint64_t seed : v.seeds) {
+            SearchJob job;
+            job.variant = vi;
+            job.task = task;
+            job.seed = seed;
+            job.base = Resolve(task, v.start, seed, std::to_string(v.steps.at(task)));
+            job.base.total_steps = v.steps.at(task);  // K is already scaled
+            job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
+            job.base.checkpoint_freq = 0;
+            job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, task, seed);
+            exp.search_jobs.push_back(std::move(job));
+          }
         }
       }
     }
   }
-  auto find_job = [&](size_t vi, const std::string& task, uint64_t seed) -> size_t {
+
+  size_t FindJob(size_t vi, const std::string& task, uint64_t seed) const {
     for (size_t j = 0; j < exp.search_jobs.size(); ++j) {
       const SearchJob& job = exp.search_jobs[j];
       if (job.variant == vi && job.task == task && job.seed == seed) return j;
@@ -296,110 +314,134 @@ Experiment ParseExperimentTree(const YAML::Node& root, const std::string& yaml_t
     bad(fmt::format("search '{}' has no run for seed {} (its seeds must include the experiment's)",
                     exp.searches[vi].name, seed));
     return 0;
-  };
+  }
 
-  for (const std::string& task : tasks) {
-    const std::string steps_text = StepsText(root["steps"], task, "1000000", bad, "steps");
-    for (const SpaceEntry& space : spaces) {
-      const bool from_search = !space.search.empty();
-      size_t vi = 0;
-      if (from_search) {
-        if (!variant_index.count(space.search)) {
-          std::set<std::string> names;
-          for (const auto& [k, i] : variant_index) names.insert(k);
-          bad("space '" + space.label() + "' names no search; searches: " + (names.empty() ? "(none: add a 'searches:' map)" : Join(names)));
-        }
-        vi = variant_index[space.search];
-      }
-      for (uint64_t seed : seeds) {
-        Trial t;
-        t.config = resolve(task, from_search ? exp.searches[vi].start : space.spec, seed, steps_text);
+  void Trials() {
+    for (const std::string& task : tasks) {
+      const std::string steps_text = StepsText(root["steps"], task, "1000000", bad, "steps");
+      for (const SpaceEntry& space : spaces) {
+        const bool from_search = !space.search.empty();
+        size_t vi = 0;
         if (from_search) {
-          t.label = space.label();
-          exp.pending.push_back(PendingTrial{find_job(vi, task, seed), std::move(t)});
-          continue;
+          if (!variant_index.count(space.search)) {
+            std::set<std::string> names;
+            for (const auto& [k, i] : variant_index) names.insert(k);
+            bad("space '" + space.label() + "' names no search; searches: " + (names.empty() ? "(none: add a 'searches:' map)" : Join(names)));
+          }
+          vi = variant_index[space.search];
         }
-        t.config_yaml = ToYaml(t.config);
-        t.id = TrialId(IdentityText(t.config));
-        exp.trials.push_back(std::move(t));
+        for (uint64_t seed : seeds) {
+          Trial t;
+          t.config = Resolve(task, from_search ? exp.searches[vi].start : space.spec, seed, steps_text);
+          if (from_search) {
+            t.label = space.label();
+            exp.pending.push_back(PendingTrial{FindJob(vi, task, seed), std::move(t)});
+            continue;
+          }
+          t.config_yaml = ToYaml(t.config);
+          t.id = TrialId(IdentityText(t.config));
+          exp.trials.push_back(std::move(t));
+        }
       }
     }
   }
-  if (root["probes"]) {
-    if (!root["probes"].IsSequence()) bad("'probes' must be a list of {task, space, dropout, steps, ...}");
-    for (const auto& n : root["probes"]) {
-      if (!n.IsMap() || !n["task"] || !n["space"]) bad("each 'probes' entry needs task and space");
-      for (const auto& f : n) {
-        const std::string k = Scalar(f.first);
-        if (!kProbeKeys.count(k)) bad("unknown key 'probes." + k + "'; valid keys: " + Join(kProbeKeys));
-      }
-      ProbeSpec p;
-      std::string task;
-      try {
-        task = FindTask(Scalar(n["task"])).spec.name;
-      } catch (const std::invalid_argument& e) {
-        bad(std::string("probes: ") + e.what());
-      }
-      SpaceSpec space;
-      try {
-        space = SpaceSpecFromYaml(n["space"]);
-      } catch (const std::exception& e) {
-        bad(std::string("probes: space: ") + e.what());
-      }
-      const uint64_t seed = n["seed"] ? n["seed"].as<uint64_t>() : 0;
-      const std::string steps = n["steps"] ? Scalar(n["steps"]) : "200000";
-      ParseCount(steps, "probes.steps", bad);
-      p.base = resolve(task, space, seed, steps);
-      p.name = n["name"] ? Scalar(n["name"]) : task + " " + space.ToString();
-      if (n["dropout"]) {
-        p.dropouts.clear();
-        const YAML::Node d = n["dropout"];
-        if (d.IsSequence()) {
-          for (const auto& r : d) p.dropouts.push_back(r.as<double>());
-        } else {
-          p.dropouts.push_back(d.as<double>());
+
+  void Probes() {
+    if (root["probes"]) {
+      if (!root["probes"].IsSequence()) bad("'probes' must be a list of {task, space, dropout, steps, ...}");
+      for (const auto& n : root["probes"]) {
+        if (!n.IsMap() || !n["task"] || !n["space"]) bad("each 'probes' entry needs task and space");
+        for (const auto& f : n) {
+          const std::string k = Scalar(f.first);
+          if (!kProbeKeys.count(k)) bad("unknown key 'probes." + k + "'; valid keys: " + Join(kProbeKeys));
         }
-      }
-      for (double r : p.dropouts)
-        if (!(r >= 0.0 && r < 1.0)) bad(fmt::format("probes '{}': dropout {} must be in [0, 1)", p.name, r));
-      if (p.dropouts.empty()) bad("probes '" + p.name + "': dropout must list at least one rate");
-      if (n["episodes"]) p.episodes = n["episodes"].as<int>();
-      if (p.episodes < 1) bad(fmt::format("probes '{}': episodes={} must be >= 1", p.name, p.episodes));
-      if (n["threshold"]) p.threshold = n["threshold"].as<double>();
-      if (!std::isfinite(p.threshold)) bad(fmt::format("probes '{}': threshold={} must be a finite number", p.name, p.threshold));
-      exp.probes.push_back(std::move(p));
-    }
-  }
-  if (root["figures"]) {
-    if (!root["figures"].IsSequence()) bad("'figures' must be a list of {title, spaces}");
-    std::set<std::string> known;
-    for (const SpaceEntry& s : spaces) known.insert(s.label());
-    for (const auto& f : root["figures"]) {
-      FigurePanel p;
-      if (!f.IsMap() || !f["title"] || !f["spaces"] || !f["spaces"].IsSequence()) {
-        bad("each 'figures' entry must be {title: ..., spaces: [...]}");
-      }
-      p.title = Scalar(f["title"]);
-      for (const auto& sp : f["spaces"]) {
-        std::string text = Scalar(sp);
-        if (text.rfind(kSearchPrefix, 0) != 0) {
-          try {
-            text = SpaceSpecFromYaml(sp).ToString();
-          } catch (const std::exception& e) {
-            bad(std::string("figures: ") + e.what());
+        ProbeSpec p;
+        std::string task;
+        try {
+          task = FindTask(Scalar(n["task"])).spec.name;
+        } catch (const std::invalid_argument& e) {
+          bad(std::string("probes: ") + e.what());
+        }
+        SpaceSpec space;
+        try {
+          space = SpaceSpecFromYaml(n["space"]);
+        } catch (const std::exception& e) {
+          bad(std::string("probes: space: ") + e.what());
+        }
+        const uint64_t seed = n["seed"] ? n["seed"].as<uint64_t>() : 0;
+        const std::string steps = n["steps"] ? Scalar(n["steps"]) : "200000";
+        ParseCount(steps, "probes.steps", bad);
+        p.base = Resolve(task, space, seed, steps);
+        p.name = n["name"] ? Scalar(n["name"]) : task + " " + space.ToString();
+        if (n["dropout"]) {
+          p.dropouts.clear();
+          const YAML::Node d = n["dropout"];
+          if (d.IsSequence()) {
+            for (const auto& r : d) p.dropouts.push_back(r.as<double>());
+          } else {
+            p.dropouts.push_back(d.as<double>());
           }
         }
-        if (!known.count(text)) bad("figure '" + p.title + "' shows space '" + text + "', which is not in 'spaces'");
-        p.spaces.push_back(text);
+        for (double r : p.dropouts)
+          if (!(r >= 0.0 && r < 1.0)) bad(fmt::format("probes '{}': dropout {} must be in [0, 1)", p.name, r));
+        if (p.dropouts.empty()) bad("probes '" + p.name + "': dropout must list at least one rate");
+        if (n["episodes"]) p.episodes = n["episodes"].as<int>();
+        if (p.episodes < 1) bad(fmt::format("probes '{}': episodes={} must be >= 1", p.name, p.episodes));
+        if (n["threshold"]) p.threshold = n["threshold"].as<double>();
+        if (!std::isfinite(p.threshold)) bad(fmt::format("probes '{}': threshold={} must be a finite number", p.name, p.threshold));
+        exp.probes.push_back(std::move(p));
       }
-      exp.figures.push_back(std::move(p));
     }
   }
-  std::set<std::string> ids;
-  for (const Trial& t : exp.trials)
-    if (!ids.insert(t.id).second) bad("two trials have the same configuration (space or seed listed twice?)");
-  return exp;
-}
+
+  void Figures() {
+    if (root["figures"]) {
+      if (!root["figures"].IsSequence()) bad("'figures' must be a list of {title, spaces}");
+      std::set<std::string> known;
+      for (const SpaceEntry& s : spaces) known.insert(s.label());
+      for (const auto& f : root["figures"]) {
+        FigurePanel p;
+        if (!f.IsMap() || !f["title"] || !f["spaces"] || !f["spaces"].IsSequence()) {
+          bad("each 'figures' entry must be {title: ..., spaces: [...]}");
+        }
+        p.title = Scalar(f["title"]);
+        for (const auto& sp : f["spaces"]) {
+          std::string text = Scalar(sp);
+          if (text.rfind(kSearchPrefix, 0) != 0) {
+            try {
+              text = SpaceSpecFromYaml(sp).ToString();
+            } catch (const std::exception& e) {
+              bad(std::string("figures: ") + e.what());
+            }
+          }
+          if (!known.count(text)) bad("figure '" + p.title + "' shows space '" + text + "', which is not in 'spaces'");
+          p.spaces.push_back(text);
+        }
+        exp.figures.push_back(std::move(p));
+      }
+    }
+  }
+
+  Experiment Finish() {
+    std::set<std::string> ids;
+    for (const Trial& t : exp.trials)
+      if (!ids.insert(t.id).second) bad("two trials have the same configuration (space or seed listed twice?)");
+    return std::move(exp);
+  }
+
+  const YAML::Node& root;
+  const std::string& yaml_text;
+  std::string name;
+  double scale;
+  std::function<void(const std::string&)> bad;
+  Experiment exp;
+  std::vector<std::string> tasks;
+  std::vector<SpaceEntry> spaces;
+  std::vector<uint64_t> seeds;
+  KeyValues common;                          // training keys every trial shares
+  std::map<std::string, size_t> variant_index;  // search name -> index in exp.searches
+};
+
 
 }  // namespace
 
@@ -407,7 +449,7 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
   const std::string what = "experiment '" + name + "'";
   if (!(scale > 0.0 && scale <= 1.0)) throw std::invalid_argument(fmt::format("{}: --scale={} must be in (0, 1]", what, scale));
   const YAML::Node root = LoadYamlText(yaml_text, what);
-  return WithKeyPaths(root, what, [&] { return ParseExperimentTree(root, yaml_text, name, scale); });
+  return WithKeyPaths(root, what, [&] { return ExperimentParser(root, yaml_text, name, scale).Parse(); });
 }
 
 Experiment LoadExperiment(const std::string& path, double scale) {

@@ -21,6 +21,7 @@
 
 #include "obspace/rl/runtime.h"
 #include "obspace/search/sac_trainer.h"
+#include "obspace/study/search_journal.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
 #include "obspace/tasks/registry.h"
@@ -143,41 +144,6 @@ void UseExecutor(StageContext& ctx, StageExecutor* exec) {
 
 double Pick(const Scores& s, ScoreMetric m) {
   return m == ScoreMetric::kAll ? s.all : (m == ScoreMetric::kHalf ? s.half : s.test);
-}
-
-std::string JournalLine(const SearchStep& st) {
-  YAML::Emitter e;
-  e << YAML::Flow << YAML::BeginMap << YAML::Key << "index" << YAML::Value << st.index << YAML::Key << "group"
-    << YAML::Value << st.group << YAML::Key << "space" << YAML::Value << st.space << YAML::Key << "score"
-    << YAML::Value << fmt::format("{:.17g}", st.score) << YAML::Key << "accepted" << YAML::Value << st.accepted
-    << YAML::Key << "pruned" << YAML::Value << YAML::BeginSeq;
-  for (const std::string& p : st.pruned) e << p;
-  e << YAML::EndSeq << YAML::Key << "best_after" << YAML::Value << st.best_after << YAML::EndMap;
-  return std::string(e.c_str()) + "\n";
-}
-
-std::vector<SearchStep> ReadJournal(const std::string& path) {
-  std::vector<SearchStep> steps;
-  std::ifstream jf(path);
-  std::string line;
-  while (std::getline(jf, line)) {
-    if (line.empty()) continue;
-    try {
-      const YAML::Node n = YAML::Load(line);
-      SearchStep st;
-      st.index = n["index"].as<int>();
-      st.group = n["group"].as<std::string>();
-      st.space = n["space"].as<std::string>();
-      st.score = n["score"].as<double>();
-      st.accepted = n["accepted"].as<bool>();
-      for (const auto& p : n["pruned"]) st.pruned.push_back(p.as<std::string>());
-      st.best_after = n["best_after"].as<std::string>();
-      steps.push_back(st);
-    } catch (const YAML::Exception&) {
-      break;  // a line cut short by a kill: that step reruns
-    }
-  }
-  return steps;
 }
 
 // The probe.yaml text of a request (cfg normalized for the probe's training);
@@ -552,31 +518,6 @@ std::vector<SelectionCount> CountSelections(const Experiment& exp, const std::st
     }
   }
   return out;
-}
-
-std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_dir) {
-  std::string md;
-  for (const SelectionCount& c : CountSelections(exp, exp_dir)) {
-    const SearchVariant* v = nullptr;
-    for (const SearchVariant& s : exp.searches)
-      if (s.name == c.variant) v = &s;
-    md += fmt::format("### search:{} on {} ({} finished runs; metric {}, {} grouping, K {})\n\n", c.variant, c.task,
-                      c.runs, v->metric, v->grouping, v->steps.at(c.task));
-    md += "| task |";
-    for (const auto& [g, n] : c.groups) md += " " + g + " |";
-    md += "\n|---|";
-    for (size_t i = 0; i < c.groups.size(); ++i) md += "---:|";
-    md += "\n| " + c.task + " |";
-    for (const auto& [g, n] : c.groups) md += fmt::format(" {} |", n);
-    md += "\n\n| seed | selected space | score |\n|---:|---|---:|\n";
-    for (const SearchJob& job : exp.search_jobs) {
-      if (exp.searches[job.variant].name != c.variant || job.task != c.task) continue;
-      const SearchJobResult r = ReadSearchJobResult(exp_dir + "/" + job.dir);
-      if (r.ok) md += fmt::format("| {} | {} | {:.1f} |\n", job.seed, r.selected_space.ToString(), r.score);
-    }
-    md += "\n";
-  }
-  return md;
 }
 
 ProbeOptions StudyProbeOptions(const ProbeSpec& p) {

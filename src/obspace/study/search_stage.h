@@ -87,9 +87,6 @@ struct SelectionCount {
 };
 std::vector<SelectionCount> CountSelections(const Experiment& exp, const std::string& exp_dir);
 
-// Markdown of those counts, with each seed's selected space.
-std::string RenderSelectionTable(const Experiment& exp, const std::string& exp_dir);
-
 // The candidate groups a variant searches over on `task` (seed for random grouping).
 std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed);
 

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "obspace/sim/default_observation.h"
 #include "obspace/util/rng.h"
 
 namespace obspace {
@@ -73,7 +74,7 @@ struct StepOutcome {
 
 // Task rules. Implementations resolve model ids in their constructor (throwing
 // a clear error when the model lacks something they need) and are const after.
-class Task {
+class Task : public DefaultObservationSource {
  public:
   virtual ~Task() = default;
 
@@ -85,14 +86,8 @@ class Task {
   virtual StepOutcome Evaluate(const mjModel& m, const mjData& d, const StepContext& ctx,
                                StepInfo& info) const = 0;
 
-  // Size of Gym's default observation for this model.
-  virtual int DefaultObservationDim(const mjModel& m) const = 0;
-
-  // Writes Gym's default observation (DefaultObservationDim floats).
-  virtual void DefaultObservation(const mjModel& m, const mjData& d, float* out) const = 0;
-
-  // One label per element of the default observation, e.g. "qpos[rootz]".
-  virtual std::vector<std::string> DefaultObservationLabels(const mjModel& m) const = 0;
+  // And Gym's default observation: DefaultObservationDim, DefaultObservation,
+  // DefaultObservationLabels (sim/default_observation.h).
 };
 
 // A task definition: the static facts and a factory for the rules.

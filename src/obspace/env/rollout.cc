@@ -1,9 +1,9 @@
-#include "obspace/sim/rollout.h"
+#include "obspace/env/rollout.h"
 
 #include <chrono>
 #include <cmath>
 
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 
 namespace obspace {
 

@@ -1,4 +1,4 @@
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 
 #include <spdlog/spdlog.h>
 

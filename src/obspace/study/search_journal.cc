@@ -1,0 +1,45 @@
+#include "obspace/study/search_journal.h"
+
+#include <fmt/core.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+
+namespace obspace {
+
+std::string JournalLine(const SearchStep& st) {
+  YAML::Emitter e;
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "index" << YAML::Value << st.index << YAML::Key << "group"
+    << YAML::Value << st.group << YAML::Key << "space" << YAML::Value << st.space << YAML::Key << "score"
+    << YAML::Value << fmt::format("{:.17g}", st.score) << YAML::Key << "accepted" << YAML::Value << st.accepted
+    << YAML::Key << "pruned" << YAML::Value << YAML::BeginSeq;
+  for (const std::string& p : st.pruned) e << p;
+  e << YAML::EndSeq << YAML::Key << "best_after" << YAML::Value << st.best_after << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+std::vector<SearchStep> ReadJournal(const std::string& path) {
+  std::vector<SearchStep> steps;
+  std::ifstream jf(path);
+  std::string line;
+  while (std::getline(jf, line)) {
+    if (line.empty()) continue;
+    try {
+      const YAML::Node n = YAML::Load(line);
+      SearchStep st;
+      st.index = n["index"].as<int>();
+      st.group = n["group"].as<std::string>();
+      st.space = n["space"].as<std::string>();
+      st.score = n["score"].as<double>();
+      st.accepted = n["accepted"].as<bool>();
+      for (const auto& p : n["pruned"]) st.pruned.push_back(p.as<std::string>());
+      st.best_after = n["best_after"].as<std::string>();
+      steps.push_back(st);
+    } catch (const YAML::Exception&) {
+      break;  // a line cut short by a kill: that step reruns
+    }
+  }
+  return steps;
+}
+
+}  // namespace obspace
