@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 #include "obspace/tasks/registry.h"
 
 namespace {

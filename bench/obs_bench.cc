@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "obspace/obs/space.h"
-#include "obspace/sim/env.h"
+#include "obspace/env/env.h"
 #include "obspace/tasks/registry.h"
 
 namespace {
