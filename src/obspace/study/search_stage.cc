@@ -22,6 +22,7 @@
 #include "obspace/rl/runtime.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/study/search_journal.h"
+#include "obspace/study/stage_context.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
 #include "obspace/tasks/registry.h"
@@ -33,155 +34,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A counting semaphore that hands free slots to the waiter with the lowest
-// priority value first (ties: first come, first served), so the candidate a
-// search is waiting for goes before speculative ones.
-class Slots {
- public:
-  explicit Slots(int n) : free_(n) {}
-  void Acquire(int64_t priority) {
-    std::unique_lock lock(mu_);
-    const std::pair<int64_t, uint64_t> me{priority, seq_++};
-    waiting_.insert(me);
-    cv_.wait(lock, [&] { return free_ > 0 && *waiting_.begin() == me; });
-    waiting_.erase(me);
-    --free_;
-    cv_.notify_all();
-  }
-  void Release() {
-    std::lock_guard lock(mu_);
-    ++free_;
-    cv_.notify_all();
-  }
-
- private:
-  std::mutex mu_;
-  std::condition_variable cv_;
-  int free_;
-  uint64_t seq_ = 0;
-  std::set<std::pair<int64_t, uint64_t>> waiting_;
-};
-
-class SlotGuard {
- public:
-  SlotGuard(Slots& s, int64_t priority) : s_(s) { s_.Acquire(priority); }
-  ~SlotGuard() { s_.Release(); }
-  SlotGuard(const SlotGuard&) = delete;
-  SlotGuard& operator=(const SlotGuard&) = delete;
-
- private:
-  Slots& s_;
-};
-
-struct StageContext {
-  const Experiment* exp = nullptr;
-  RunOptions opt;
-  std::string candidates;  // experiment name of the candidate trials
-  std::unique_ptr<ResultStore> store;
-  std::mutex store_mu;
-  std::unique_ptr<Slots> slots;
-  StageExecutor* exec = nullptr;
-  std::unique_ptr<StageExecutor> owned_exec;
-  std::mutex print_mu;
-  std::atomic<int> trained{0}, reused{0}, probes{0};
-
-  void Print(const std::string& line) {
-    if (opt.quiet) return;
-    std::lock_guard lock(print_mu);
-    std::fprintf(stderr, "%s\n", line.c_str());
-  }
-};
-
-// Waits for a child and says why it failed ("" when it exited with 0).
-std::string WaitChild(pid_t pid, const std::string& log) {
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return "waitpid failed";
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  if (WIFSIGNALED(status)) return fmt::format("killed by signal {}", WTERMSIG(status));
-  return fmt::format("exited with code {} (see {})", WEXITSTATUS(status), log);
-}
-
-class LocalStageExecutor final : public StageExecutor {
- public:
-  explicit LocalStageExecutor(const RunOptions& opt)
-      : opt_(opt), slots_(opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {}
-  int slots() const override { return slots_; }
-  TrialOutcome RunCandidate(const Trial& t) override {
-    const std::string dir = TrialDir(opt_.exp_dir, t.id);
-    const pid_t pid = SpawnTrial(opt_, t);
-    TrialOutcome o;
-    o.id = t.id;
-    o.message = WaitChild(pid, dir + "/trial.log");
-    if (!o.message.empty()) return o;
-    try {
-      return DeserializeOutcome(ReadTextFile(dir + "/outcome.txt"));
-    } catch (const std::exception& e) {
-      o.message = e.what();
-      return o;
-    }
-  }
-  std::string RunProbe(const std::string& dir) override {
-    const pid_t pid = SpawnBoundChild(opt_.self_exe, {"obspace", "probe-job", "--dir", dir}, dir + "/probe.log");
-    return WaitChild(pid, dir + "/probe.log");
-  }
-
- private:
-  RunOptions opt_;
-  int slots_;
-};
-
-// Sets the context's executor (the given one or a local pool) and its slots.
-void UseExecutor(StageContext& ctx, StageExecutor* exec) {
-  if (exec == nullptr) {
-    ctx.owned_exec = MakeLocalStageExecutor(ctx.opt);
-    exec = ctx.owned_exec.get();
-  }
-  ctx.exec = exec;
-  ctx.slots = std::make_unique<Slots>(std::max(1, exec->slots()));
-}
-
 double Pick(const Scores& s, ScoreMetric m) {
   return m == ScoreMetric::kAll ? s.all : (m == ScoreMetric::kHalf ? s.half : s.test);
-}
-
-// The probe.yaml text of a request (cfg normalized for the probe's training);
-// its hash names the request's folder.
-std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& popt) {
-  cfg.sac.learning_starts = std::min(cfg.sac.learning_starts, cfg.total_steps);
-  cfg.sac.dropout = dropout;
-  cfg.test_episodes = 0;
-  cfg.eval_freq = 0;
-  cfg.checkpoint_freq = 0;
-  Validate(cfg);
-  YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "config" << YAML::Value << YAML::Literal << IdentityText(cfg) << YAML::Key
-    << "episodes" << YAML::Value << popt.episodes << YAML::Key << "threshold" << YAML::Value
-    << fmt::format("{:.17g}", popt.threshold) << YAML::Key << "per_dimension" << YAML::Value << popt.per_dimension
-    << YAML::EndMap;
-  return std::string(e.c_str()) + "\n";
-}
-
-// Algorithm 2 on cfg.space as a child process of the pool (or its stored
-// result): trains cfg.total_steps with input dropout, then tests.
-ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, const ProbeOptions& popt,
-                            const std::string& tag) {
-  const std::string request = ProbeRequest(cfg, dropout, popt);
-  const std::string dir = ctx.opt.exp_dir + "/probes/" + TrialId(request);
-  const std::string result = dir + "/probe_result.yaml";
-  if (!fs::exists(result)) {
-    fs::create_directories(dir);
-    WriteFileAtomic(dir + "/probe.yaml", request);
-    SlotGuard slot(*ctx.slots, 0);
-    ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space.ToString(), dropout, cfg.total_steps));
-    const std::string why = ctx.exec->RunProbe(dir);
-    if (!why.empty() || !fs::exists(result)) {
-      throw std::runtime_error(fmt::format("probe of '{}' failed: {}", cfg.space.ToString(), why.empty() ? "no result" : why));
-    }
-    ++ctx.probes;
-  }
-  return ReadProbeResult(result);
 }
 
 // Candidates of one search job as trials of the store, run by the shared pool.
@@ -364,32 +218,7 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
 
 }  // namespace
 
-std::unique_ptr<StageExecutor> MakeLocalStageExecutor(const RunOptions& opt) {
-  return std::make_unique<LocalStageExecutor>(opt);
-}
-
 std::string SearchCandidatesName(const Experiment& exp) { return exp.name + ".search"; }
-
-ProbeResult ReadProbeResult(const std::string& path) {
-  const YAML::Node n = YAML::LoadFile(path);
-  ProbeResult r;
-  r.base_score = n["base_score"].as<double>();
-  r.base_std = n["base_std"].as<double>();
-  for (const auto& c : n["channels"]) {
-    ChannelImportance ci;
-    ci.channel = c["channel"].as<std::string>();
-    ci.importance = c["importance"].as<double>();
-    ci.score = c["score"].as<double>();
-    ci.diff_stderr = c["diff_stderr"].as<double>();
-    for (const auto& d : c["dims"]) {
-      ci.dim_labels.push_back(d["label"].as<std::string>());
-      ci.dim_importance.push_back(d["importance"].as<double>());
-    }
-    r.channels.push_back(ci);
-  }
-  for (const auto& c : n["removed"]) r.removed.push_back(c.as<std::string>());
-  return r;
-}
 
 std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed) {
   if (v.grouping == "custom") {
@@ -518,85 +347,6 @@ std::vector<SelectionCount> CountSelections(const Experiment& exp, const std::st
     }
   }
   return out;
-}
-
-ProbeOptions StudyProbeOptions(const ProbeSpec& p) {
-  ProbeOptions o;
-  o.episodes = p.episodes;
-  o.threshold = p.threshold;
-  o.per_dimension = true;
-  return o;
-}
-
-std::string ProbeResultPath(const std::string& exp_dir, const ProbeSpec& p, double dropout) {
-  TrainConfig cfg = p.base;
-  return exp_dir + "/probes/" + TrialId(ProbeRequest(cfg, dropout, StudyProbeOptions(p))) + "/probe_result.yaml";
-}
-
-int RunProbeStage(const Experiment& exp, const RunOptions& opt, StageExecutor* exec) {
-  if (exp.probes.empty()) return 0;
-  StageContext ctx;
-  ctx.exp = &exp;
-  ctx.opt = opt;
-  UseExecutor(ctx, exec);
-  std::atomic<int> failed{0};
-  std::vector<std::thread> threads;
-  for (const ProbeSpec& p : exp.probes) {
-    for (double d : p.dropouts) {
-      threads.emplace_back([&, d] {
-        try {
-          RunProbeRequest(ctx, p.base, d, StudyProbeOptions(p), fmt::format("probe {} d={}", p.name, d));
-        } catch (const std::exception& e) {
-          ++failed;
-          ctx.Print(fmt::format("probe {} dropout {} FAILED: {}", p.name, d, e.what()));
-        }
-      });
-    }
-  }
-  for (std::thread& t : threads) t.join();
-  return failed;
-}
-
-int RunProbeChild(const std::string& dir) {
-  const std::string path = dir + "/probe.yaml";
-  if (!fs::exists(path)) {
-    std::fprintf(stderr, "obspace: error: no probe.yaml in '%s'\n", dir.c_str());
-    return 2;
-  }
-  try {
-    const YAML::Node n = YAML::LoadFile(path);
-    const TrainConfig cfg = FromYaml(n["config"].as<std::string>());
-    ConfigureRuntime(cfg.threads);
-    ProbeOptions popt;
-    popt.episodes = n["episodes"].as<int>();
-    popt.threshold = n["threshold"].as<double>();
-    popt.per_dimension = n["per_dimension"] && n["per_dimension"].as<bool>();
-    const ProbeResult r =
-        TrainAndProbe(cfg, cfg.space, cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
-    YAML::Emitter e;
-    e << YAML::BeginMap << YAML::Key << "base_score" << YAML::Value << fmt::format("{:.17g}", r.base_score)
-      << YAML::Key << "base_std" << YAML::Value << fmt::format("{:.17g}", r.base_std) << YAML::Key << "removed"
-      << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const std::string& c : r.removed) e << c;
-    e << YAML::EndSeq << YAML::Key << "channels" << YAML::Value << YAML::BeginSeq;
-    for (const ChannelImportance& c : r.channels) {
-      e << YAML::Flow << YAML::BeginMap << YAML::Key << "channel" << YAML::Value << c.channel << YAML::Key
-        << "importance" << YAML::Value << fmt::format("{:.17g}", c.importance) << YAML::Key << "score" << YAML::Value
-        << fmt::format("{:.17g}", c.score) << YAML::Key << "diff_stderr" << YAML::Value
-        << fmt::format("{:.17g}", c.diff_stderr) << YAML::Key << "dims" << YAML::Value << YAML::BeginSeq;
-      for (size_t k = 0; k < c.dim_labels.size(); ++k) {
-        e << YAML::BeginMap << YAML::Key << "label" << YAML::Value << c.dim_labels[k] << YAML::Key << "importance"
-          << YAML::Value << fmt::format("{:.17g}", c.dim_importance[k]) << YAML::EndMap;
-      }
-      e << YAML::EndSeq << YAML::EndMap;
-    }
-    e << YAML::EndSeq << YAML::EndMap;
-    WriteFileAtomic(dir + "/probe_result.yaml", std::string(e.c_str()) + "\n");
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "obspace: error: probe in '%s': %s\n", dir.c_str(), e.what());
-    return 1;
-  }
 }
 
 }  // namespace obspace

@@ -1,0 +1,98 @@
+// Internal to study/: what the search stage and the probe stage share: the
+// pool's slots, the stage context (store, executor, console), the local
+// executor, and Algorithm 2 requests run as child processes.
+#pragma once
+
+#include <sys/types.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "obspace/search/probe.h"
+#include "obspace/study/search_stage.h"
+#include "obspace/study/store.h"
+
+namespace obspace {
+
+// A counting semaphore that hands free slots to the waiter with the lowest
+// priority value first (ties: first come, first served), so the candidate a
+// search is waiting for goes before speculative ones.
+class Slots {
+ public:
+  explicit Slots(int n) : free_(n) {}
+  void Acquire(int64_t priority) {
+    std::unique_lock lock(mu_);
+    const std::pair<int64_t, uint64_t> me{priority, seq_++};
+    waiting_.insert(me);
+    cv_.wait(lock, [&] { return free_ > 0 && *waiting_.begin() == me; });
+    waiting_.erase(me);
+    --free_;
+    cv_.notify_all();
+  }
+  void Release() {
+    std::lock_guard lock(mu_);
+    ++free_;
+    cv_.notify_all();
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  int free_;
+  uint64_t seq_ = 0;
+  std::set<std::pair<int64_t, uint64_t>> waiting_;
+};
+
+class SlotGuard {
+ public:
+  SlotGuard(Slots& s, int64_t priority) : s_(s) { s_.Acquire(priority); }
+  ~SlotGuard() { s_.Release(); }
+  SlotGuard(const SlotGuard&) = delete;
+  SlotGuard& operator=(const SlotGuard&) = delete;
+
+ private:
+  Slots& s_;
+};
+
+struct StageContext {
+  const Experiment* exp = nullptr;
+  RunOptions opt;
+  std::string candidates;  // experiment name of the candidate trials
+  std::unique_ptr<ResultStore> store;
+  std::mutex store_mu;
+  std::unique_ptr<Slots> slots;
+  StageExecutor* exec = nullptr;
+  std::unique_ptr<StageExecutor> owned_exec;
+  std::mutex print_mu;
+  std::atomic<int> trained{0}, reused{0}, probes{0};
+
+  void Print(const std::string& line) {
+    if (opt.quiet) return;
+    std::lock_guard lock(print_mu);
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+};
+
+// Waits for a child and says why it failed ("" when it exited with 0).
+std::string WaitChild(pid_t pid, const std::string& log);
+
+// Sets the context's executor (the given one or a local pool) and its slots.
+void UseExecutor(StageContext& ctx, StageExecutor* exec);
+
+// The probe.yaml text of a request (cfg normalized for the probe's training);
+// its hash names the request's folder.
+std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& popt);
+
+// Algorithm 2 on cfg.space as a child process of the pool (or its stored
+// result): trains cfg.total_steps with input dropout, then tests.
+ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, const ProbeOptions& popt,
+                            const std::string& tag);
+
+}  // namespace obspace
