@@ -279,6 +279,7 @@ TEST(SpaceSpec, CanonicalIsWhatItsTextParsesTo) {
       ParseSpaceSpec("ours,noise(dim=3)@h2"),
       ParseSpaceSpec("z,rs"),
       ParseSpaceSpec("contact(contact_threshold=2.5),q"),
+      ParseSpaceSpec("q,oai"),  // oai: a preset and a channel
       SpaceSpecFromYaml(YAML::Load("{preset: rs, add: [contact]}")),
       SpaceSpecFromYaml(YAML::Load("{preset: ours, remove: [c1_ddot], history: 3}")),
   };

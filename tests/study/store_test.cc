@@ -326,6 +326,10 @@ TEST_F(StoreTest, ProvenanceIsKeptPerTrialAndOptional) {
   EXPECT_EQ(store->Trial("b")->provenance, "obspace 0.1.0 (abc)");
   EXPECT_EQ(store->Trial("a")->provenance, "");
   for (const TrialRow& r : store->Trials("exp")) EXPECT_EQ(r.provenance, r.spec.id == "b" ? "obspace 0.1.0 (abc)" : "");
+  // A repeat by a program that records none leaves no stale provenance.
+  store->CompleteTrial("b", MakeEpisodes(3), MakeEvals(), Scores{1, 2, 3, 3}, 1.0);
+  EXPECT_EQ(store->Trial("b")->provenance, "");
+  EXPECT_THROW(store->CompleteTrial("zzz", {}, {}, Scores{}, 1.0, "x"), std::invalid_argument);
 }
 
 TEST_F(StoreTest, CompleteTrialRoundTripsExactly) {

@@ -174,7 +174,13 @@ SpaceSpec SpaceSpec::Canonical() const {
   SpaceSpec out = *this;
   const Preset* best = PresetPrefix(channels);
   const size_t k = best ? best->channels.size() : 0;
-  for (size_t i = 0; i < out.channels.size(); ++i) out.channels[i].from_preset = i < k;
+  for (size_t i = 0; i < out.channels.size(); ++i) {
+    // After the prefix, an option-free item that names a preset ("oai" is
+    // both a preset and a channel) parses as that preset's expansion.
+    const ChannelRequest& r = out.channels[i];
+    const bool plain = r.options.dim == 0 && r.options.contact_threshold == 0.0;
+    out.channels[i].from_preset = i < k || (plain && FindPreset(r.name) != nullptr);
+  }
   out.name = best && k == channels.size() ? std::string(best->name) : "custom";
   return out;
 }

@@ -192,7 +192,8 @@ class ExperimentParser {
       const KeyValues s = FlattenYaml(root["set"]);
       for (const auto& [k, v] : s) {
         if (k == "task" || k == "space" || k == "seed" || k == "history" || k == "total_steps") {
-          bad("set." + k + " is the grid's; give it with 'tasks', 'spaces' (@hN for history), 'seeds' or 'steps'");
+          bad("set." + k + " is not a shared setting: the grid gives it ('tasks', 'spaces' with @hN for history, "
+            "'seeds', 'steps'; for a search its 'start' and 'steps')");
         }
       }
       common.insert(common.end(), s.begin(), s.end());

@@ -256,11 +256,16 @@ TrialRow ReadTrial(const Stmt& s, const std::string& path) {
   return r;
 }
 
+bool HasTable(sqlite3* db, const std::string& path, const char* name) {
+  Stmt has(db, path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  has.BindText(1, name);
+  return has.Step() && has.Int(0) > 0;
+}
+
 // "SELECT <trial columns>, <provenance> FROM trials t [LEFT JOIN trial_provenance]":
 // the provenance column is '' in stores without the table.
 std::string SelectTrials(sqlite3* db, const std::string& path) {
-  Stmt has(db, path, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'trial_provenance'");
-  const bool table = has.Step() && has.Int(0) > 0;
+  const bool table = HasTable(db, path, "trial_provenance");
   return fmt::format("SELECT {}, {} FROM trials t {}", kTrialColumns, table ? "coalesce(p.provenance, '')" : "''",
                      table ? "LEFT JOIN trial_provenance p ON p.trial_id = t.id" : "");
 }
@@ -583,16 +588,19 @@ void ResultStore::CompleteTrial(const std::string& id, const std::vector<Episode
                                 const std::vector<EvalResult>& evals, const Scores& scores,
                                 double wall_seconds, const std::string& provenance) {
   Transaction tx(db_.get(), path_);
-  if (!provenance.empty()) {
-    Exec(db_.get(), path_, kProvenanceTable);
-    Stmt p(db_.get(), path_, "INSERT OR REPLACE INTO trial_provenance(trial_id, provenance) VALUES (?, ?)");
-    p.BindText(1, id).BindText(2, provenance).Run();
-  }
   Stmt done(db_.get(), path_,
             "UPDATE trials SET status = 'done', message = '', wall_seconds = ?, "
             "updated = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?");
   if (done.BindReal(1, wall_seconds).BindText(2, id).Run() == 0) {
     throw std::invalid_argument(fmt::format("unknown trial '{}' in results store '{}'", id, path_));
+  }
+  // The program of this completion: a repeat without one leaves no stale row.
+  if (!provenance.empty()) {
+    Exec(db_.get(), path_, kProvenanceTable);
+    Stmt p(db_.get(), path_, "INSERT OR REPLACE INTO trial_provenance(trial_id, provenance) VALUES (?, ?)");
+    p.BindText(1, id).BindText(2, provenance).Run();
+  } else if (HasTable(db_.get(), path_, "trial_provenance")) {
+    Stmt(db_.get(), path_, "DELETE FROM trial_provenance WHERE trial_id = ?").BindText(1, id).Run();
   }
   Stmt(db_.get(), path_, "DELETE FROM episodes WHERE trial_id = ?").BindText(1, id).Run();
   Stmt(db_.get(), path_, "DELETE FROM evaluations WHERE trial_id = ?").BindText(1, id).Run();
@@ -713,12 +721,7 @@ void ResultStore::ExportCsv(const std::string& experiment, const std::string& di
   if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", dir, ec.message()));
   const std::filesystem::path out(dir);
 
-  bool has_provenance = false;
-  {
-    Stmt has(db_.get(), path_,
-             "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'trial_provenance'");
-    has_provenance = has.Step() && has.Int(0) > 0;
-  }
+  const bool has_provenance = HasTable(db_.get(), path_, "trial_provenance");
   Stmt trials(db_.get(), path_,
               fmt::format("SELECT t.id, t.experiment, t.task, t.space, t.seed, t.steps, "
                           "t.status, t.attempts, t.wall_seconds, t.message, s.all_score, "
