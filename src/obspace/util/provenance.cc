@@ -20,7 +20,9 @@ Provenance CurrentProvenance() {
   p.mujoco = mj_versionString();
   using ConfigFn = char* (*)();
   auto get_config = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
-  p.blas = get_config ? std::string("OpenBLAS ") + get_config() : "unknown";
+  // openblas_get_config() names itself ("OpenBLAS 0.3.21 DYNAMIC_ARCH ...").
+  p.blas = get_config ? std::string(get_config()) : "unknown";
+  if (get_config && p.blas.rfind("OpenBLAS", 0) != 0) p.blas = "OpenBLAS " + p.blas;
   return p;
 }
 
