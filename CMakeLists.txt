@@ -41,7 +41,7 @@ pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
 set(OBSPACE_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-restrict)
 
 # Built-in MJCF models, compiled into the library.
-file(GLOB OBSPACE_MODEL_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.xml)
+file(GLOB OBSPACE_MODEL_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.xml ${PROJECT_SOURCE_DIR}/models/tasks/*.yaml)
 set(OBSPACE_EMBEDDED_CC ${PROJECT_BINARY_DIR}/generated/embedded_models.cc)
 add_custom_command(
   OUTPUT ${OBSPACE_EMBEDDED_CC}

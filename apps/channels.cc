@@ -65,29 +65,170 @@ int ChannelsMarkdown() {
   return 0;
 }
 
-int CmdChannels(const std::string& task, bool markdown) {
+namespace {
+
+// The declared bounds of one channel on a model (a sensor: its cutoff).
+std::pair<double, double> Bounds(const mjModel& m, const obspace::ChannelSlice& s) {
+  if (s.def->group == obspace::ChannelGroup::kSensor) {
+    const int id = s.options.object;
+    const double c = m.sensor_cutoff[id];
+    if (c <= 0) return {-INFINITY, INFINITY};
+    return {m.sensor_type[id] == mjSENS_TOUCH ? 0.0 : -c, c};
+  }
+  return {s.def->lo, s.def->hi};
+}
+
+// The presets as this task reads them (a task file may redefine RS).
+void PrintPresets(const TaskModel& tm) {
+  fmt::print("\npresets on {}:\n", tm.spec().name);
+  std::vector<std::string> names;
+  for (const obspace::Preset& p : obspace::Presets()) names.push_back(p.name);
+  for (const obspace::NamedChannels& p : tm.rules().TaskPresets())
+    if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
+  for (const std::string& name : names) {
+    std::string chans;
+    try {
+      const auto space = obspace::ObservationSpace::Build(tm, obspace::ParseSpaceSpec(name, &tm.rules().TaskPresets()));
+      for (const obspace::ChannelRequest& r : space->spec().channels) chans += (chans.empty() ? "" : ",") + r.name;
+      chans = fmt::format("{} ({} dims)", chans, space->dim());
+    } catch (const std::exception& e) {
+      chans = std::string("(not on this model: ") + e.what() + ")";
+    }
+    const bool own = std::any_of(tm.rules().TaskPresets().begin(), tm.rules().TaskPresets().end(),
+                                 [&](const obspace::NamedChannels& p) { return p.name == name; });
+    fmt::print("  {:<8} {}{}\n", name, chans, own ? "  [the task's own]" : "");
+  }
+  if (!tm.rules().SearchGroups().empty()) {
+    fmt::print("\nsearch groups of the task file:\n");
+    for (const obspace::NamedChannels& g : tm.rules().SearchGroups()) {
+      std::string items;
+      for (const std::string& c : g.items) items += (items.empty() ? "" : ",") + c;
+      fmt::print("  {:<16} {}\n", g.name, items);
+    }
+  }
+}
+
+// Rolls out uniform random actions and flags every dimension that is
+// constant, non-finite or outside its channel's declared bounds.
+int CheckChannels(const TaskModel& tm_ref, const std::shared_ptr<const TaskModel>& tm, int steps, uint64_t seed) {
+  const mjModel& m = tm->model();
+  const obspace::ObsModelInfo info = obspace::ObsModelInfo::Resolve(m, &tm->rules());
+  obspace::SpaceSpec spec;
+  for (const std::string& n : obspace::ChannelNamesOn(m, info)) spec.channels.push_back({n, {}, false});
+  const auto space = obspace::ObservationSpace::Build(tm_ref, spec);
+  obspace::Env env(tm, space);
+  const int n = space->dim();
+  std::vector<double> lo(n, INFINITY), hi(n, -INFINITY);
+  std::vector<int64_t> nonfinite(n, 0), outside(n, 0);
+  std::vector<std::pair<double, double>> bounds(n);
+  for (const obspace::ChannelSlice& s : space->layout())
+    for (int k = 0; k < s.size; ++k) bounds[s.offset + k] = Bounds(m, s);
+  obspace::Rng rng(seed ^ 0xC4EC4ULL);
+  std::vector<float> a(m.nu);
+  int64_t samples = 0, episodes = 0;
+  auto record = [&](std::span<const float> o) {
+    ++samples;
+    for (int i = 0; i < n; ++i) {
+      const double v = o[i];
+      if (!std::isfinite(v)) {
+        ++nonfinite[i];
+        continue;
+      }
+      lo[i] = std::min(lo[i], v);
+      hi[i] = std::max(hi[i], v);
+      if (v < bounds[i].first || v > bounds[i].second) ++outside[i];
+    }
+  };
+  record(env.Reset(seed));
+  for (int t = 0; t < steps; ++t) {
+    for (int u = 0; u < m.nu; ++u) {
+      const bool limited = m.actuator_ctrllimited[u];
+      a[u] = static_cast<float>(limited ? rng.Uniform(m.actuator_ctrlrange[2 * u], m.actuator_ctrlrange[2 * u + 1])
+                                        : rng.Uniform(-1.0, 1.0));
+    }
+    const obspace::StepResult r = env.Step(a);
+    record(r.observation);
+    if (r.terminated || r.truncated) {
+      ++episodes;
+      record(env.Reset());
+    }
+  }
+  const std::vector<std::string> labels = space->Labels();
+  fmt::print("dead-channel check on {}: {} random-action steps ({} episodes ended), {} observations of {} dims\n",
+             tm->spec().name, steps, episodes, samples, n);
+  int flagged = 0;
+  for (int i = 0; i < n; ++i) {
+    std::string why;
+    if (nonfinite[i] > 0) why += fmt::format("non-finite {}x; ", nonfinite[i]);
+    if (nonfinite[i] < samples && lo[i] == hi[i]) why += fmt::format("constant {:.6g}; ", lo[i]);
+    if (outside[i] > 0) {
+      why += fmt::format("outside its bounds [{:.4g}, {:.4g}] in {:.1f}% (seen [{:.4g}, {:.4g}]); ", bounds[i].first,
+                         bounds[i].second, 100.0 * outside[i] / samples, lo[i], hi[i]);
+    }
+    if (why.empty()) continue;
+    ++flagged;
+    fmt::print("  {:<5} {:<36} {}\n", i, labels[i], why.substr(0, why.size() - 2));
+  }
+  fmt::print("{} of {} dimensions flagged{}\n", flagged, n,
+             flagged ? " (constant = the policy learns nothing from it; outside bounds = check the channel's scale)" : "");
+  return 0;
+}
+
+}  // namespace
+
+int CmdChannels(const std::string& task, bool markdown, bool check, int steps, uint64_t seed) {
   if (markdown) return ChannelsMarkdown();
+  if (steps < 1) throw std::invalid_argument(fmt::format("--steps {} must be >= 1", steps));
   const auto tm = TaskModel::Load(task);
-  const obspace::ObsModelInfo info = obspace::ObsModelInfo::Resolve(tm->model(), &tm->rules());
-  fmt::print("channels on {} ({}):\n", tm->spec().name, tm->spec().gym_id);
-  fmt::print("{:<14} {:<12} {:<16} {:<12} {:>4} {:<8} {:<12} {}\n", "name", "paper", "group", "search group", "dims",
+  if (check) return CheckChannels(*tm, tm, steps, seed);
+  const mjModel& m = tm->model();
+  const obspace::ObsModelInfo info = obspace::ObsModelInfo::Resolve(m, &tm->rules());
+  fmt::print("channels on {}{}:\n", tm->spec().name, tm->spec().gym_id.empty() ? "" : " (" + tm->spec().gym_id + ")");
+  fmt::print("{:<20} {:<12} {:<16} {:<14} {:>4} {:<8} {:<12} {}\n", "name", "paper", "group", "search group", "dims",
              "hardware", "stage", "labels");
-  const obspace::ChannelOptions opt;
+  const std::vector<std::string> on = obspace::ChannelNamesOn(m, info);
+  auto print_row = [&](const std::string& name, const obspace::ChannelDef& c, int n, const std::string& labels) {
+    fmt::print("{:<20} {:<12} {:<16} {:<14} {:>4} {:<8} {:<12} {}\n", name, c.paper, obspace::GroupName(c.group),
+               c.search_group ? c.search_group : "-", n, c.hardware ? "yes" : "no", obspace::StageName(c.stage), labels);
+  };
   for (const obspace::ChannelDef& c : obspace::Channels()) {
-    const int n = c.dim(tm->model(), info, opt);
+    if (c.group == obspace::ChannelGroup::kSensor) {
+      for (const std::string& name : on) {
+        if (!name.starts_with(obspace::kSensorPrefix)) continue;
+        const int id = obspace::ResolveChannelObject(m, name);
+        obspace::ChannelOptions opt;
+        opt.object = id;
+        std::vector<std::string> labels;
+        c.labels(m, info, opt, labels);
+        std::string joined;
+        for (const std::string& l : labels) joined += (joined.empty() ? "" : " ") + l;
+        static const char* const kTypes[] = {"touch", "accelerometer", "velocimeter", "gyro", "force", "torque",
+                                             "magnetometer", "rangefinder", "jointpos", "jointvel", "tendonpos",
+                                             "tendonvel", "actuatorpos", "actuatorvel", "actuatorfrc", "ballquat",
+                                             "ballangvel", "jointlimitpos", "jointlimitvel", "jointlimitfrc",
+                                             "tendonlimitpos", "tendonlimitvel", "tendonlimitfrc", "framepos",
+                                             "framequat", "framexaxis", "frameyaxis", "framezaxis", "framelinvel",
+                                             "frameangvel", "framelinacc", "frameangacc", "subtreecom",
+                                             "subtreelinvel", "subtreeangmom", "clock", "user"};
+        const int type = m.sensor_type[id];
+        const char* tname = type >= 0 && type < static_cast<int>(std::size(kTypes)) ? kTypes[type] : "sensor";
+        print_row(name, c, m.sensor_dim[id],
+                  fmt::format("{}  [{}, noise {:g}{}]", joined, tname, m.sensor_noise[id],
+                              m.sensor_cutoff[id] > 0 ? fmt::format(", cutoff {:g}", m.sensor_cutoff[id]) : ""));
+      }
+      if (std::none_of(on.begin(), on.end(), [](const std::string& n) { return n.starts_with(obspace::kSensorPrefix); }))
+        print_row("sensor:<name>", c, 0, "(the model has no named <sensor>)");
+      continue;
+    }
+    const obspace::ChannelOptions opt;
+    const int n = c.dim(m, info, opt);
     std::vector<std::string> labels;
-    c.labels(tm->model(), info, opt, labels);
+    if (n) c.labels(m, info, opt, labels);
     std::string joined;
     for (const std::string& l : labels) joined += (joined.empty() ? "" : " ") + l;
-    fmt::print("{:<14} {:<12} {:<16} {:<12} {:>4} {:<8} {:<12} {}\n", c.name, c.paper, obspace::GroupName(c.group),
-               c.search_group ? c.search_group : "-", n, c.hardware ? "yes" : "no", obspace::StageName(c.stage), n ? joined : "(not on this model)");
+    print_row(c.name, c, n, n ? joined : "(not on this model)");
   }
-  fmt::print("\npresets:\n");
-  for (const obspace::Preset& p : obspace::Presets()) {
-    std::string chans;
-    for (const char* c : p.channels) chans += (chans.empty() ? "" : ",") + std::string(c);
-    fmt::print("  {:<8} {:<40} {}\n", p.name, chans, p.description);
-  }
+  PrintPresets(*tm);
   return 0;
 }
 

@@ -25,7 +25,7 @@ int CmdConfig(bool markdown);
 int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
                int episodes, uint64_t seed);
 
-int CmdChannels(const std::string& task, bool markdown);
+int CmdChannels(const std::string& task, bool markdown, bool check, int steps, uint64_t seed);
 
 // --space text or --space-file YAML, plus --history.
 obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file, int history);

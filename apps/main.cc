@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   std::string task = "all", model;
   int episodes = 5;
   uint64_t seed = 0;
-  rollout->add_option("--task", task, "Task name or Gymnasium id, or 'all'")->capture_default_str();
+  rollout->add_option("--task", task, "Task name, Gymnasium id or task file (.yaml), or 'all'")->capture_default_str();
   rollout->add_option("--model", model, "MJCF file replacing the task's built-in model");
   rollout->add_option("--episodes", episodes, "Episodes per task")->capture_default_str();
   rollout->add_option("--seed", seed, "Seed of the first episode")->capture_default_str();
@@ -53,15 +53,21 @@ int main(int argc, char** argv) {
 
   auto* channels = app.add_subcommand("channels", "Print the channel table on a task, and the presets");
   std::string ch_task = "hopper";
-  channels->add_option("--task", ch_task, "Task name or Gymnasium id")->capture_default_str();
-  bool ch_markdown = false;
+  channels->add_option("--task", ch_task, "Task name, Gymnasium id or task file (.yaml)")->capture_default_str();
+  bool ch_markdown = false, ch_check = false;
+  int ch_steps = 2000;
+  uint64_t ch_seed = 0;
+  channels->add_flag("--check", ch_check,
+                     "Roll out random actions and flag every dimension that is constant, non-finite or outside its bounds");
+  channels->add_option("--steps", ch_steps, "Random-action env steps of --check")->capture_default_str();
+  channels->add_option("--seed", ch_seed, "Seed of --check")->capture_default_str();
   channels->add_flag("--markdown", ch_markdown, "Print the table (no task) as Markdown, as in docs/observations.md");
 
   auto* space_cmd = app.add_subcommand("space", "Print an observation space's layout (and observations)");
   std::string sp_task = "hopper", sp_text = "ours", sp_file;
   int sp_history = 0, sp_rollout = 0;
   uint64_t sp_seed = 0;
-  space_cmd->add_option("--task", sp_task, "Task name or Gymnasium id")->capture_default_str();
+  space_cmd->add_option("--task", sp_task, "Task name, Gymnasium id or task file (.yaml)")->capture_default_str();
   space_cmd->add_option("--space", sp_text, "Preset (rs, gc, mc, oai, rs+c, rs+cp, ours, ours+x) or channel list")
       ->capture_default_str();
   space_cmd->add_option("--space-file", sp_file, "YAML file with a space (overrides --space)");
@@ -73,7 +79,7 @@ int main(int argc, char** argv) {
   std::string tr_config, tr_run, tr_task, tr_space, tr_steps, tr_seed, tr_preset, tr_backend;
   std::vector<std::string> tr_sets;
   bool tr_resume = false;
-  train->add_option("--task", tr_task, "Task name or Gymnasium id (default hopper)");
+  train->add_option("--task", tr_task, "Task name, Gymnasium id or task file (.yaml) (default hopper)");
   train->add_option("--space", tr_space, "Observation space (default oai)");
   train->add_option("--steps", tr_steps, "Total env steps, e.g. 1e6 (default 1e6)");
   train->add_option("--seed", tr_seed, "Seed (default 0)");
@@ -140,7 +146,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> pb_sets;
   obspace::ProbeOptions pb_opt;
   pb_opt.per_dimension = true;
-  probe_cmd->add_option("--task", pb_task, "Task")->capture_default_str();
+  probe_cmd->add_option("--task", pb_task, "Task name or task file (.yaml)")->capture_default_str();
   probe_cmd->add_option("--space", pb_space, "Observation space to test")->capture_default_str();
   probe_cmd->add_option("--dropout", pb_rates, "Dropout rates, comma-separated (paper: 0.3,0.1,0.05,0.01)")->capture_default_str();
   probe_cmd->add_option("--steps", pb_steps, "Training steps of each dropout policy")->capture_default_str();
@@ -159,7 +165,7 @@ int main(int argc, char** argv) {
   bool se_no_prune = false;
   std::vector<std::string> se_sets;
   obspace::ProbeOptions se_opt;
-  search_cmd->add_option("--task", se_task, "Task")->capture_default_str();
+  search_cmd->add_option("--task", se_task, "Task name or task file (.yaml)")->capture_default_str();
   search_cmd->add_option("--steps", se_steps, "K: training steps per candidate (paper: 200k, 30k for IDP)")->capture_default_str();
   search_cmd->add_option("--metric", se_metric, "Score: all, half, test")->capture_default_str();
   search_cmd->add_option("--grouping", se_grouping, "Candidate groups: semantic or random")->capture_default_str();
@@ -192,7 +198,7 @@ int main(int argc, char** argv) {
       CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);
     }
-    if (*channels) return CmdChannels(ch_task, ch_markdown);
+    if (*channels) return CmdChannels(ch_task, ch_markdown, ch_check, ch_steps, ch_seed);
     if (*train) {
       RejectEmptyValues(*train);
       obspace::KeyValues flags;

@@ -85,7 +85,7 @@ std::vector<double> ParseRates(const std::string& text) {
 
 int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
              const obspace::ProbeOptions& popt, std::string out) {
-  if (out.empty()) out = fmt::format("runs/probe-{}-{}-s{}", obspace::FindTask(base.task).spec.name, spec.ToString(), base.seed);
+  if (out.empty()) out = fmt::format("runs/probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed);
   for (char& c : out)
     if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
   RequireBackend(base);

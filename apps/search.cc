@@ -54,10 +54,12 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
               bool wait) {
   if (!groups.empty()) grouping = "custom";
-  const std::string name = obspace::FindTask(task).spec.name;
+  obspace::CheckTask(task);  // a bad task file stops here, with its one line
+  const std::string name = obspace::TaskSpecOf(task).name;
+  const std::string ref = obspace::CanonicalTaskReference(task);  // a task file: its path
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "search-" + name;
-  e << YAML::Key << "tasks" << YAML::Value << YAML::Flow << std::vector<std::string>{name};
+  e << YAML::Key << "tasks" << YAML::Value << YAML::Flow << std::vector<std::string>{ref};
   e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << seeds;
   e << YAML::Key << "sac_preset" << YAML::Value << preset << YAML::Key << "eval_freq" << YAML::Value << 0;
   e << YAML::Key << "checkpoint_freq" << YAML::Value << 0 << YAML::Key << "test_episodes" << YAML::Value << 10;
@@ -104,7 +106,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   opt.jobs = jobs;
   opt.self_exe = SelfExe();
   fmt::print(stderr, "search {} in {}: {} seed(s), K {}, metric {}, {} grouping, {} parallel trainings\n", name, out,
-             seeds.size(), exp.searches[0].steps.at(name), metric, grouping,
+             seeds.size(), exp.searches[0].steps.at(ref), metric, grouping,
              jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const obspace::SearchStageSummary sum = obspace::RunSearchStage(exp, opt);
   for (size_t i = 0; i < exp.search_jobs.size(); ++i) {

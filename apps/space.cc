@@ -58,7 +58,8 @@ int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollou
   const auto space = obspace::ObservationSpace::Build(*tm, spec);
   std::string channels;
   for (const obspace::ChannelRequest& r : space->spec().channels) channels += (channels.empty() ? "" : ",") + r.name;
-  fmt::print("space '{}' = {} on {}: {} dims ({} per frame, history {}), stage {}\n", space->spec().ToString(),
+  // The text as asked ("rs"), then the channels this task makes of it.
+  fmt::print("space '{}' = {} on {}: {} dims ({} per frame, history {}), stage {}\n", spec.Canonical().ToString(),
              channels, tm->spec().name, space->dim(), space->base_dim(), space->history(),
              obspace::StageName(space->stage()));
   fmt::print("{:<16} {:>4} {:>7} {:>5}  {}\n", "channel", "lag", "offset", "size", "labels");

@@ -48,12 +48,24 @@ using obspace::TaskModel;
 int CmdTasks() {
   fmt::print("{:<26} {:<27} {:>7} {:>6} {:>4} {:>4} {:>10} {:>7} {:>9}\n", "task", "gym id",
              "obs_dim", "act_dim", "nq", "nv", "frame_skip", "dt", "max_steps");
-  for (const obspace::TaskDefinition* def : obspace::RegisteredTasks()) {
-    const auto tm = TaskModel::Load(def->spec.name);
+  std::vector<std::string> names;
+  for (const obspace::TaskDefinition* def : obspace::RegisteredTasks()) names.push_back(def->spec.name);
+  // Task files shipped with obspace (models/tasks/); any other task file is
+  // named by its path (--task path/to/robot.yaml, docs/tasks.md).
+  const std::string shipped = obspace::ShippedTaskNameList();
+  for (size_t a = 0; a < shipped.size();) {
+    size_t b = shipped.find(", ", a);
+    if (b == std::string::npos) b = shipped.size();
+    names.push_back(shipped.substr(a, b - a));
+    a = b + 2;
+  }
+  for (const std::string& name : names) {
+    const auto tm = TaskModel::Load(name);
     const mjModel& m = tm->model();
-    fmt::print("{:<26} {:<27} {:>7} {:>7} {:>4} {:>4} {:>10} {:>7.3f} {:>9}\n", def->spec.name,
-               def->spec.gym_id, tm->default_obs_dim(), tm->action_dim(), m.nq, m.nv,
-               def->spec.frame_skip, tm->dt(), def->spec.max_episode_steps);
+    const obspace::TaskSpec& spec = tm->spec();
+    fmt::print("{:<26} {:<27} {:>7} {:>7} {:>4} {:>4} {:>10} {:>7.3f} {:>9}\n", name,
+               spec.gym_id.empty() ? "(task file)" : spec.gym_id, tm->default_obs_dim(), tm->action_dim(), m.nq, m.nv,
+               spec.frame_skip, tm->dt(), spec.max_episode_steps);
   }
   return 0;
 }

@@ -88,7 +88,7 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
     std::string space = cfg.space.ToString();
     for (char& c : space)
       if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
-    run_dir = fmt::format("runs/{}-{}-s{}", obspace::FindTask(cfg.task).spec.name, space, cfg.seed);
+    run_dir = fmt::format("runs/{}-{}-s{}", obspace::TaskSpecOf(cfg.task).name, space, cfg.seed);
   }
   RequireBackend(cfg);
   // Every check of the folder below is made while holding it.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "obspace/env/env.h"
+#include "obspace/tasks/task_file.h"
 #include "obspace/tasks/registry.h"
 
 namespace {
@@ -114,5 +115,38 @@ int main(int argc, char** argv) {
                ratio >= 0.95 ? "ok" : "MISSED");
   }
   fmt::print("overall: {}\n", all_ok ? "all tasks within 5% of raw MuJoCo" : "target missed");
+
+  // Task files (docs/tasks.md) against the built-in C++ tasks: the same
+  // actions and episodes (the files give the same numbers bit for bit).
+  fmt::print("\ntask file vs built-in C++ task: {} env steps x {} reps (best rep)\n", steps, reps);
+  fmt::print("{:<26} {:>16} {:>16} {:>8}  {}\n", "task", "C++ steps/s", "file steps/s", "ratio", "target >= 0.95");
+  bool files_ok = true;
+  for (const obspace::TaskDefinition* def : obspace::RegisteredTasks()) {
+    const auto cpp = TaskModel::Load(def->spec.name);
+    const auto file = obspace::LoadTaskFile("builtin:tasks/" + def->spec.name + ".yaml");
+    const Plan plan = MakePlan(cpp, steps);
+    double best_cpp = 1e30, best_file = 1e30;
+    for (int r = 0; r < reps; ++r) {
+      best_cpp = std::min(best_cpp, TimeEnv(cpp, plan));
+      best_file = std::min(best_file, TimeEnv(file, plan));
+    }
+    const double ratio = best_cpp / best_file;
+    files_ok = files_ok && ratio >= 0.95;
+    fmt::print("{:<26} {:>16.0f} {:>16.0f} {:>8.3f}  {}\n", def->spec.name, steps / best_cpp, steps / best_file, ratio,
+               ratio >= 0.95 ? "ok" : "MISSED");
+  }
+  // The robots known only from files, against their raw mj_step loop.
+  for (const char* name : {"ant", "strider"}) {
+    const auto tm = TaskModel::Load(name);
+    const Plan plan = MakePlan(tm, steps);
+    double best_env = 1e30, best_raw = 1e30;
+    for (int r = 0; r < reps; ++r) {
+      best_env = std::min(best_env, TimeEnv(tm, plan));
+      best_raw = std::min(best_raw, TimeRaw(tm, plan));
+    }
+    fmt::print("{:<26} {:>16} {:>16.0f} {:>8.3f}  (file task vs raw mj_step loop: {:.0f} steps/s)\n", name, "-",
+               steps / best_env, best_raw / best_env, steps / best_raw);
+  }
+  fmt::print("overall: {}\n", files_ok ? "task files within 5% of the C++ tasks" : "target missed");
   return 0;
 }

@@ -12,6 +12,8 @@ foreach(room ${OBSPACE_TEST_ROOMS})
       add_executable(${room}_tests ${room_sources} ${CMAKE_CURRENT_SOURCE_DIR}/common/register_torch_backend.cc)
       target_compile_options(${room}_tests PRIVATE ${OBSPACE_WARNINGS})
       target_include_directories(${room}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      # Tests that read the shipped files by path (models/tasks/*.yaml).
+      target_compile_definitions(${room}_tests PRIVATE OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
       target_link_libraries(${room}_tests PRIVATE obspace_torch GTest::gtest GTest::gtest_main)
       gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60
                            PROPERTIES ENVIRONMENT "OBSPACE_BIN=$<TARGET_FILE:obspace>")
@@ -22,6 +24,11 @@ endforeach()
 # CLI checks: exit codes and one-line errors of the obspace binary.
 add_test(NAME cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:obspace>
          ${PROJECT_SOURCE_DIR})
+
+# Task files end to end: a file-only robot listed, checked, trained, searched.
+add_test(NAME task_file_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/task_file_cli_test.sh $<TARGET_FILE:obspace>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(task_file_cli_checks PROPERTIES TIMEOUT 600)
 
 # Experiments end to end: kill -9 and resume, MPI with 3 ranks, report, export.
 add_test(NAME study_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:obspace>)

@@ -210,7 +210,7 @@ TEST(UserModel, EveryChannelBuildsAndStaysFinite) {
   // Every channel but oai (a bare model has no task).
   SpaceSpec spec;
   for (const ChannelDef& c : Channels())
-    if (std::string(c.name) != "oai") spec.channels.push_back({c.name, {}});
+    if (std::string(c.name) != "oai" && c.group != ChannelGroup::kSensor) spec.channels.push_back({c.name, {}});
   spec.channels.back().options.dim = 3;  // noise is the last but oai
   ASSERT_EQ(spec.channels.back().name, "noise");
   spec.history = 2;

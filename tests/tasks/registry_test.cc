@@ -92,7 +92,9 @@ TEST(Registry, BuiltinModelsLoad) {
   for (const TaskDefinition* t : RegisteredTasks()) {
     const auto tm = TaskModel::Load(t->spec.name);
     EXPECT_EQ(tm->source(), "builtin:" + t->spec.model_file);
-    EXPECT_EQ(&tm->spec(), &t->spec);
+    EXPECT_EQ(tm->spec().name, t->spec.name);
+    EXPECT_EQ(tm->spec().frame_skip, t->spec.frame_skip);
+    EXPECT_EQ(tm->reference(), t->spec.name);
   }
 }
 

@@ -61,6 +61,7 @@ std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
   mj_forward(&m, data_.get());
   elapsed_steps_ = 0;
   needs_reset_ = false;
+  forward_position_ = task_->rules().ForwardPosition(m, *data_);
   space_->Refresh(m, *data_);
   space_->Reset(m, *data_, obs_rt_, obs_);
   return obs_;
@@ -78,7 +79,7 @@ StepResult Env::Step(std::span<const float> action) {
 
   // Gymnasium writes the action to ctrl unclipped; ctrllimited actuators clamp.
   for (int i = 0; i < m.nu; ++i) d->ctrl[i] = action[i];
-  const double x_before = d->qpos[0];
+  const double x_before = forward_position_;
   // Zero MuJoCo's warning counters so any warning raised in this step is seen.
   std::memset(d->warning, 0, sizeof(d->warning));
   for (int k = 0; k < task_->spec().frame_skip; ++k) mj_step(&m, d);
@@ -88,8 +89,9 @@ StepResult Env::Step(std::span<const float> action) {
   ++elapsed_steps_;
 
   StepResult r;
-  r.info.x_position = d->qpos[0];
-  r.info.x_velocity = (d->qpos[0] - x_before) / task_->dt();
+  forward_position_ = task_->rules().ForwardPosition(m, *d);
+  r.info.x_position = forward_position_;
+  r.info.x_velocity = (forward_position_ - x_before) / task_->dt();
 
   int warning = -1;
   for (int w = 0; w < mjNWARNING && warning < 0; ++w)
@@ -112,6 +114,8 @@ StepResult Env::Step(std::span<const float> action) {
     return r;
   }
 
+  // Contact forces (cfrc_ext) for tasks that read them, as Gym's do_simulation.
+  if (task_->rules().NeedsRnePostConstraint()) mj_rnePostConstraint(&m, d);
   const StepContext ctx{action, task_->dt()};
   const StepOutcome out = task_->rules().Evaluate(m, *d, ctx, r.info);
   r.reward = out.reward;
@@ -143,6 +147,7 @@ EnvState Env::SaveState() const {
   s.contact_count = obs_rt_.contact_count;
   s.frame = obs_rt_.frame;
   s.noise_rng = obs_rt_.noise_rng.state();
+  s.forward_position = forward_position_;
   return s;
 }
 
@@ -171,6 +176,9 @@ void Env::RestoreState(const EnvState& s) {
   obs_rt_.contact_count = s.contact_count;
   obs_rt_.frame = s.frame;
   obs_rt_.noise_rng.set_state(s.noise_rng);
+  // A state-based forward coordinate follows the restored state (also when
+  // a caller edited qpos); a Cartesian one is the saved reading.
+  forward_position_ = task_->rules().ForwardPositionIsState() ? task_->rules().ForwardPosition(m, *d) : s.forward_position;
 }
 
 void Env::Save(TensorArchive& ar) const {
@@ -186,6 +194,7 @@ void Env::Save(TensorArchive& ar) const {
   ar.PutF32("env_prev_action", es.prev_action);
   ar.PutF32("env_contact_count", es.contact_count);
   ar.PutI64("env_noise_rng", RngWords(es.noise_rng));
+  ar.PutF64("env_forward", std::vector<double>{es.forward_position});
 }
 
 void Env::Load(const TensorArchive& ar) {
@@ -204,6 +213,9 @@ void Env::Load(const TensorArchive& ar) {
   es.prev_action = ar.F32("env_prev_action");
   es.contact_count = ar.F32("env_contact_count");
   es.noise_rng = RngFromWords(ar.I64("env_noise_rng"));
+  // Checkpoints before task files had no entry: the built-in tasks' forward
+  // coordinate is qpos[0], part of the state.
+  es.forward_position = ar.Has("env_forward") ? ar.F64("env_forward").at(0) : es.qpos.at(0);
   RestoreState(es);
 }
 

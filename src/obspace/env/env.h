@@ -44,6 +44,10 @@ struct EnvState {
   std::vector<float> prev_action, contact_count;
   int64_t frame = 0;
   Rng::State noise_rng{};
+  // The task's forward coordinate as read after the last step (or reset):
+  // the next step's "before" (Task::ForwardPosition may read Cartesian
+  // quantities that the observation's refresh recomputes).
+  double forward_position = 0.0;
 };
 
 class Env {
@@ -90,6 +94,7 @@ class Env {
   std::vector<float> obs_;
   int64_t elapsed_steps_ = 0;
   int64_t unstable_count_ = 0;
+  double forward_position_ = 0.0;  // EnvState::forward_position
   bool needs_reset_ = true;
 };
 

@@ -30,6 +30,7 @@ enum class ChannelGroup {
   kCartesian,       // per-body COM positions, velocities, orientations
   kContact,         // contact flags
   kPreviousAction,  // a_{t-1}
+  kSensor,          // the model's own <sensor>s (sensor:<name>)
   kProbe,           // the paper's "malicious" candidates (x, t, frame, noise, ...)
   kDefault,         // Gym's default observation (OAI)
 };
@@ -40,6 +41,7 @@ enum class ChannelStage {
   kPosition,      // body poses: refreshed with mj_kinematics + mj_comPos
   kVelocity,      // body velocities: additionally mj_comVel
   kAcceleration,  // body accelerations: additionally mj_rnePostConstraint
+  kForward,       // the model's sensors at the current state: mj_forward (then mj_rnePostConstraint)
 };
 
 const char* GroupName(ChannelGroup g);
@@ -65,6 +67,9 @@ struct ObsModelInfo {
 struct ChannelOptions {
   int dim = 0;                  // size for sized probes (noise); 0 = the channel's default
   double contact_threshold = 0.0;  // touch force (N) above which a contact flag is on
+  // Resolved when a space is built, never set by users: the model object a
+  // named channel reads (the sensor id of sensor:<name>); -1 in specs.
+  int object = -1;
   bool operator==(const ChannelOptions&) const = default;
 };
 
@@ -107,10 +112,23 @@ struct ChannelDef {
 // The channel table.
 std::span<const ChannelDef> Channels();
 
-// Finds a channel by name; nullptr if none.
+// Finds a channel by name; nullptr if none. Every "sensor:<name>" finds the
+// sensor row (the name is resolved on a model by ResolveChannelObject).
 const ChannelDef* FindChannel(std::string_view name);
 
-// Comma-separated names of the channels with at least one dimension on this model.
+// The prefix of the model's sensor channels: "sensor:<name of a <sensor>>".
+inline constexpr std::string_view kSensorPrefix = "sensor:";
+
+// For a named channel (sensor:<name>), the model object it reads; -1 for
+// the table's own channels. Throws std::invalid_argument naming the bad
+// sensor and the model's sensors.
+int ResolveChannelObject(const mjModel& m, std::string_view name);
+
+// Every channel name with at least one dimension on this model, in table
+// order, the sensor row expanded into one sensor:<name> per named sensor.
+std::vector<std::string> ChannelNamesOn(const mjModel& m, const ObsModelInfo& info);
+
+// The same, comma-separated.
 std::string ChannelNameList(const mjModel& m, const ObsModelInfo& info);
 
 // Euler angles (roll about x, pitch about y, yaw about z; R = Rz * Ry * Rx) of a

@@ -45,6 +45,9 @@ int DimBodies3(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { r
 int DimBodies9(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { return 9 * static_cast<int>(i.bodies.size()); }
 int DimTouch(const mjModel&, const ObsModelInfo& i, const ChannelOptions&) { return static_cast<int>(i.touch.size()); }
 int DimNoise(const mjModel&, const ObsModelInfo&, const ChannelOptions& o) { return o.dim > 0 ? o.dim : 1; }
+int DimSensor(const mjModel& m, const ObsModelInfo&, const ChannelOptions& o) {
+  return o.object >= 0 ? m.sensor_dim[o.object] : 0;
+}
 int DimOai(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&) {
   return i.task ? i.task->DefaultObservationDim(m) : 0;
 }
@@ -112,6 +115,24 @@ void LabNoise(const mjModel& m, const ObsModelInfo& i, const ChannelOptions& o, 
 }
 void LabOai(const mjModel& m, const ObsModelInfo& i, const ChannelOptions&, Labels& out) {
   if (i.task) out = i.task->DefaultObservationLabels(m);
+}
+void LabSensor(const mjModel& m, const ObsModelInfo&, const ChannelOptions& o, Labels& out) {
+  // sensor:<name>, with x, y, z (3 numbers) or w, x, y, z (a quaternion) or [k].
+  const int s = o.object;
+  const std::string base = std::string(kSensorPrefix) + ObjName(m, mjOBJ_SENSOR, s);
+  const int n = m.sensor_dim[s];
+  static const char* const kWxyz[4] = {"w", "x", "y", "z"};
+  for (int k = 0; k < n; ++k) {
+    if (n == 1) {
+      out.push_back(base);
+    } else if (n == 3) {
+      out.push_back(base + "." + kXyz[k]);
+    } else if (n == 4 && m.sensor_type[s] == mjSENS_FRAMEQUAT) {
+      out.push_back(base + "." + kWxyz[k]);
+    } else {
+      out.push_back(base + "[" + std::to_string(k) + "]");
+    }
+  }
 }
 
 // ---- compute ---------------------------------------------------------------
@@ -204,6 +225,11 @@ void CompNoise(const ChannelInput& in, float* out) {
   for (int k = 0; k < n; ++k) F(in.rt.noise_rng.Uniform(-1.0, 1.0), out++);
 }
 void CompOai(const ChannelInput& in, float* out) { in.info.task->DefaultObservation(in.m, in.d, out); }
+void CompSensor(const ChannelInput& in, float* out) {
+  const int s = in.opt.object;
+  const mjtNum* v = in.d.sensordata + in.m.sensor_adr[s];
+  for (int k = 0; k < in.m.sensor_dim[s]; ++k) F(v[k], out++);
+}
 
 using G = ChannelGroup;
 using S = ChannelStage;
@@ -232,6 +258,7 @@ const ChannelDef kChannels[] = {
     {"t", "t", "simulation time since reset", G::kProbe, S::kState, true, 0, kInf, Dim1, LabT, CompT},
     {"frame", "frame", "env steps since reset", G::kProbe, S::kState, true, 0, kInf, Dim1, LabFrame, CompFrame},
     {"noise", "noise", "U(-1, 1) noise, option `dim` (default 1)", G::kProbe, S::kState, true, -1, 1, DimNoise, LabNoise, CompNoise},
+    {"sensor", "s", "a <sensor> of the model, named sensor:<name>: its sensordata at the current state (dimension and noise attribute from the MJCF)", G::kSensor, S::kForward, true, -kInf, kInf, DimSensor, LabSensor, CompSensor, nullptr},
     {"oai", "OAI", "Gym's default observation, element for element", G::kDefault, S::kState, false, -kInf, kInf, DimOai, LabOai, CompOai},
 };
 
@@ -246,6 +273,7 @@ const char* GroupName(ChannelGroup g) {
     case G::kCartesian: return "cartesian";
     case G::kContact: return "contact";
     case G::kPreviousAction: return "previous_action";
+    case G::kSensor: return "sensor";
     case G::kProbe: return "probe";
     case G::kDefault: return "default";
   }
@@ -258,6 +286,7 @@ const char* StageName(ChannelStage s) {
     case S::kPosition: return "position";
     case S::kVelocity: return "velocity";
     case S::kAcceleration: return "acceleration";
+    case S::kForward: return "forward";
   }
   return "?";
 }
@@ -265,19 +294,48 @@ const char* StageName(ChannelStage s) {
 std::span<const ChannelDef> Channels() { return kChannels; }
 
 const ChannelDef* FindChannel(std::string_view name) {
+  if (name == "sensor") return nullptr;  // the row is named by its sensors only
+  if (name.starts_with(kSensorPrefix)) name = name.size() > kSensorPrefix.size() ? "sensor" : "";
   for (const ChannelDef& c : kChannels)
     if (name == c.name) return &c;
   return nullptr;
 }
 
-std::string ChannelNameList(const mjModel& m, const ObsModelInfo& info) {
-  std::string out;
+int ResolveChannelObject(const mjModel& m, std::string_view name) {
+  if (!name.starts_with(kSensorPrefix)) return -1;
+  const std::string sensor(name.substr(kSensorPrefix.size()));
+  const int id = mj_name2id(&m, mjOBJ_SENSOR, sensor.c_str());
+  if (id < 0) {
+    std::string names;
+    for (int s = 0; s < m.nsensor; ++s) {
+      const char* n = mj_id2name(&m, mjOBJ_SENSOR, s);
+      if (n && n[0]) names += (names.empty() ? "" : ", ") + std::string(kSensorPrefix) + n;
+    }
+    throw std::invalid_argument("no sensor '" + sensor + "' in this model; its sensor channels: " +
+                                (names.empty() ? "(none: the model has no named <sensor>)" : names));
+  }
+  return id;
+}
+
+std::vector<std::string> ChannelNamesOn(const mjModel& m, const ObsModelInfo& info) {
+  std::vector<std::string> out;
   const ChannelOptions opt;
   for (const ChannelDef& c : kChannels) {
-    if (c.dim(m, info, opt) == 0) continue;
-    if (!out.empty()) out += ", ";
-    out += c.name;
+    if (c.group == G::kSensor) {
+      for (int s = 0; s < m.nsensor; ++s) {
+        const char* n = mj_id2name(&m, mjOBJ_SENSOR, s);
+        if (n && n[0]) out.push_back(std::string(kSensorPrefix) + n);
+      }
+    } else if (c.dim(m, info, opt) > 0) {
+      out.push_back(c.name);
+    }
   }
+  return out;
+}
+
+std::string ChannelNameList(const mjModel& m, const ObsModelInfo& info) {
+  std::string out;
+  for (const std::string& n : ChannelNamesOn(m, info)) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
 

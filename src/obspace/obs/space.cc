@@ -66,8 +66,37 @@ void AddUnique(SpaceSpec& spec, ChannelRequest req) {
   if (!spec.Has(req.name)) spec.channels.push_back(std::move(req));
 }
 
-void ExpandPreset(const Preset& p, SpaceSpec& spec) {
-  for (const char* c : p.channels) AddUnique(spec, ChannelRequest{c, {}, /*from_preset=*/true});
+// A task's own version of preset `name`, or null.
+const NamedChannels* TaskPreset(const TaskPresetList* tp, std::string_view name) {
+  if (tp == nullptr) return nullptr;
+  const std::string key = Lower(name);
+  for (const NamedChannels& p : *tp)
+    if (Lower(p.name) == key) return &p;
+  return nullptr;
+}
+
+void ExpandItems(const std::vector<std::string>& items, const TaskPresetList* tp, SpaceSpec& spec, int depth);
+
+void ExpandPreset(const Preset& p, SpaceSpec& spec, const TaskPresetList* tp = nullptr) {
+  if (const NamedChannels* own = TaskPreset(tp, p.name)) {
+    ExpandItems(own->items, tp, spec, 0);
+    return;
+  }
+  // A paper preset built on one the task redefines (rs+c, ours and ours+x
+  // are RS plus more): the task's version, then the rest.
+  const Preset* base = nullptr;
+  for (const Preset& q : PresetTable()) {
+    if (&q == &p || !TaskPreset(tp, q.name) || q.channels.size() >= p.channels.size()) continue;
+    if (!std::equal(q.channels.begin(), q.channels.end(), p.channels.begin(),
+                    [](const char* a, const char* b) { return std::string_view(a) == b; })) continue;
+    if (!base || q.channels.size() > base->channels.size()) base = &q;
+  }
+  size_t from = 0;
+  if (base) {
+    ExpandItems(TaskPreset(tp, base->name)->items, tp, spec, 0);
+    from = base->channels.size();
+  }
+  for (size_t i = from; i < p.channels.size(); ++i) AddUnique(spec, ChannelRequest{p.channels[i], {}, /*from_preset=*/true});
 }
 
 void SetOption(ChannelRequest& req, const std::string& key, const std::string& value) {
@@ -93,9 +122,13 @@ void SetOption(ChannelRequest& req, const std::string& key, const std::string& v
 }
 
 // One item: a preset name, or a channel name with optional "(k=v;k=v)" options.
-void ParseItem(const std::string& item, SpaceSpec& spec) {
+void ParseItem(const std::string& item, SpaceSpec& spec, const TaskPresetList* tp = nullptr) {
   if (const Preset* p = FindPreset(item)) {
-    ExpandPreset(*p, spec);
+    ExpandPreset(*p, spec, tp);
+    return;
+  }
+  if (const NamedChannels* own = TaskPreset(tp, item)) {
+    ExpandItems(own->items, tp, spec, 0);
     return;
   }
   ChannelRequest req;
@@ -125,6 +158,24 @@ void ParseItem(const std::string& item, SpaceSpec& spec) {
   }
   if (spec.Has(req.name)) throw std::invalid_argument("channel '" + req.name + "' is listed twice");
   spec.channels.push_back(std::move(req));
+}
+
+void ExpandItems(const std::vector<std::string>& items, const TaskPresetList* tp, SpaceSpec& spec, int depth) {
+  if (depth > 8) throw std::invalid_argument("task presets refer to each other in a cycle");
+  for (const std::string& item : items) {
+    if (const Preset* p = FindPreset(item)) {
+      ExpandPreset(*p, spec, tp);
+    } else if (const NamedChannels* own = TaskPreset(tp, item)) {
+      ExpandItems(own->items, tp, spec, depth + 1);
+    } else {
+      SpaceSpec one;
+      ParseItem(item, one);
+      for (ChannelRequest& r : one.channels) {
+        r.from_preset = true;
+        AddUnique(spec, std::move(r));
+      }
+    }
+  }
 }
 
 int ParseHistory(const std::string& text) {
@@ -207,7 +258,7 @@ std::string SpaceSpec::ToString() const {
   return out;
 }
 
-SpaceSpec ParseSpaceSpec(std::string_view text_in) {
+SpaceSpec ParseSpaceSpec(std::string_view text_in, const TaskPresetList* task_presets) {
   std::string text = Trim(text_in);
   SpaceSpec spec;
   const size_t at = text.rfind("@h");
@@ -236,9 +287,9 @@ SpaceSpec ParseSpaceSpec(std::string_view text_in) {
   items.push_back(Trim(cur));
   for (const std::string& item : items) {
     if (item.empty()) throw std::invalid_argument("observation space '" + text + "' has an empty item");
-    ParseItem(item, spec);
+    ParseItem(item, spec, task_presets);
   }
-  if (items.size() == 1 && FindPreset(items[0])) spec.name = Lower(items[0]);
+  if (items.size() == 1 && (FindPreset(items[0]) || TaskPreset(task_presets, items[0]))) spec.name = Lower(items[0]);
   return spec;
 }
 
@@ -307,6 +358,19 @@ std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m
     throw std::invalid_argument("history " + std::to_string(spec.history) + " must be in [1, " +
                                 std::to_string(kMaxHistory) + "]");
   }
+  if (task && !task->TaskPresets().empty()) {
+    // The task redefines presets (its RS of its own sensors): the spec's
+    // text, read with them, is the space on this task.
+    SpaceSpec own = ParseSpaceSpec(spec.ToString(), &task->TaskPresets());
+    own.name = spec.name;
+    return BuildResolved(m, task, own);
+  }
+  return BuildResolved(m, task, spec);
+}
+
+std::shared_ptr<const ObservationSpace> ObservationSpace::BuildResolved(const mjModel& m,
+                                                                        const DefaultObservationSource* task,
+                                                                        const SpaceSpec& spec) {
   auto s = std::shared_ptr<ObservationSpace>(new ObservationSpace());
   s->spec_ = spec;
   s->info_ = ObsModelInfo::Resolve(m, task);
@@ -320,7 +384,9 @@ std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m
                                   ChannelNameList(m, s->info_));
     }
     if (s->spec_.Has(req.name)) throw std::invalid_argument("channel '" + req.name + "' is listed twice");
-    const int n = def->dim(m, s->info_, req.options);
+    ChannelOptions resolved = req.options;
+    const int object = resolved.object = ResolveChannelObject(m, req.name);
+    const int n = def->dim(m, s->info_, resolved);
     if (n == 0) {
       if (req.from_preset) continue;  // e.g. contact flags on a model without contact sites
       throw std::invalid_argument("channel '" + req.name + "' has no dimensions on this model (" +
@@ -328,12 +394,13 @@ std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m
                                   ChannelNameList(m, s->info_));
     }
     ChannelSlice slice;
-    slice.channel = def->name;
+    slice.channel = req.name;
     slice.offset = offset;
     slice.size = n;
     slice.def = def;
     slice.options = req.options;
-    def->labels(m, s->info_, req.options, slice.labels);
+    slice.options.object = object;
+    def->labels(m, s->info_, slice.options, slice.labels);
     if (static_cast<int>(slice.labels.size()) != n) {
       throw std::logic_error("channel '" + req.name + "' produced " + std::to_string(slice.labels.size()) +
                              " labels for " + std::to_string(n) + " dimensions");
@@ -433,6 +500,24 @@ void ObservationSpace::InitRuntime(ObsRuntime& rt) const {
 void ObservationSpace::Refresh(const mjModel& m, mjData& d) const {
   // After mj_step, Cartesian quantities in mjData are from the start of the
   // last substep; recompute what the channels read from the current qpos/qvel.
+  if (stage_ >= ChannelStage::kForward) {
+    // Sensors at the current state: the whole forward pass, then cacc /
+    // cfrc_* for acceleration channels. mj_forward also rewrites the
+    // solver's warm start, which the next mj_step reads: keep the step's own
+    // so the dynamics do not depend on the observation space.
+    mjData* d_ptr = &d;
+    {
+      mjData* d = d_ptr;  // the stack macros name `d`
+      mjMARKSTACK;
+      mjtNum* warm = mj_stackAlloc(d, m.nv);
+      mju_copy(warm, d->qacc_warmstart, m.nv);
+      mj_forward(&m, d);
+      mj_rnePostConstraint(&m, d);
+      mju_copy(d->qacc_warmstart, warm, m.nv);
+      mjFREESTACK;
+    }
+    return;
+  }
   if (stage_ >= ChannelStage::kPosition) {
     mj_kinematics(&m, &d);
     mj_comPos(&m, &d);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "obspace/obs/channel.h"
+#include "obspace/sim/default_observation.h"
 
 namespace YAML {
 class Node;
@@ -60,10 +61,15 @@ struct Preset {
 };
 std::span<const Preset> Presets();
 
+// A task's own presets (DefaultObservationSource::TaskPresets).
+using TaskPresetList = std::vector<NamedChannels>;
+
 // Parses "ours+x", "q_jt,q_jt_dot,z", "rs,contact", "noise(dim=3)" and an
 // optional "@hN" history suffix. Throws std::invalid_argument naming the bad
-// item and listing the presets and channels.
-SpaceSpec ParseSpaceSpec(std::string_view text);
+// item and listing the presets and channels. With `task_presets`, preset
+// names are read as that task defines them (ObservationSpace::Build does
+// this for a task with its own presets).
+SpaceSpec ParseSpaceSpec(std::string_view text, const TaskPresetList* task_presets = nullptr);
 
 // Parses a YAML space: a string (as ParseSpaceSpec), or a map with optional
 // `preset`, `channels` (names or {name, dim, contact_threshold}), `add`,
@@ -127,6 +133,9 @@ class ObservationSpace {
                std::span<float> out) const;
 
  private:
+  // Build once the task's presets are read into `spec`.
+  static std::shared_ptr<const ObservationSpace> BuildResolved(const mjModel& m, const DefaultObservationSource* task,
+                                                               const SpaceSpec& spec);
   void ComputeBase(const mjModel& m, const mjData& d, ObsRuntime& rt, float* out) const;
 
   SpaceSpec spec_;

@@ -211,8 +211,8 @@ void ApplySacPreset(const std::string& preset, const std::string& task, SacConfi
     // the registry (user or test tasks) get the locomotion size.
     sac.hidden = TaskSpec{}.paper_hidden;
     try {
-      sac.hidden = FindTask(task).spec.paper_hidden;
-    } catch (const std::invalid_argument&) {
+      sac.hidden = TaskSpecOf(task).paper_hidden;
+    } catch (const std::exception&) {
     }
   } else {
     throw std::invalid_argument("unknown SAC preset '" + preset + "'; valid presets: sb3, sb3-zoo, paper");
@@ -252,17 +252,17 @@ TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task) {
   TrainConfig cfg;
   for (const auto& [k, v] : kvs)
     if (k == "task" || k == "sac_preset") SetConfigValue(cfg, k, v);
-  if (check_task) FindTask(cfg.task);  // throws listing the valid tasks
+  if (check_task) TaskSpecOf(cfg.task);  // throws listing the valid tasks (a task file: its own keys)
   ApplySacPreset(cfg.sac_preset, cfg.task, cfg.sac);
   for (const auto& [k, v] : kvs)
-    if (k != "history") SetConfigValue(cfg, k, v);
+    if (k != "history" && k != "task_content") SetConfigValue(cfg, k, v);  // task_content: IdentityText's, derived
   for (const auto& [k, v] : kvs)
     if (k == "history") SetConfigValue(cfg, k, v);  // after `space`, whatever the order given
   return cfg;
 }
 
 void Validate(const TrainConfig& c, bool check_task) {
-  if (check_task) FindTask(c.task);  // throws with the valid task names
+  if (check_task) TaskSpecOf(c.task);  // throws with the valid task names
   for (const Field& f : Fields()) {
     if (f.ok && !f.ok(c)) throw std::invalid_argument(fmt::format("{}={} is invalid: must be {}", f.key, f.get(c), f.valid));
   }
@@ -311,7 +311,11 @@ std::string WriteFields(const TrainConfig& cfg, bool identity) {
 }  // namespace
 
 std::string ToYaml(const TrainConfig& cfg) { return WriteFields(cfg, /*identity=*/false); }
-std::string IdentityText(const TrainConfig& cfg) { return WriteFields(cfg, /*identity=*/true); }
+std::string IdentityText(const TrainConfig& cfg) {
+  // A task file's content is part of what was trained (built-in tasks: "").
+  const std::string content = TaskContentHash(cfg.task);
+  return WriteFields(cfg, /*identity=*/true) + (content.empty() ? "" : "task_content: " + content + "\n");
+}
 
 TrainConfig FromYaml(const std::string& text) {
   // Stored configs may name tasks built outside the registry (checkpoints of custom tasks).

@@ -91,7 +91,9 @@ std::string ToYaml(const TrainConfig& cfg);
 
 // The text trial and probe ids hash: ToYaml's, plus the line `history: 0`
 // where the history field stood before the space carried its history (ids
-// of stored trials stay valid). Parses back like ToYaml's text.
+// of stored trials stay valid), and for a task file path `task_content:
+// <hash>` (TaskContentHash: an edited robot gets new ids). Parses back like
+// ToYaml's text.
 std::string IdentityText(const TrainConfig& cfg);
 
 // Parses YAML text written by ToYaml.

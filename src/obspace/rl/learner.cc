@@ -14,7 +14,7 @@
 namespace obspace {
 SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_ptr<const TaskModel> task)
     : cfg_(cfg), run_dir_(std::move(run_dir)) {
-  if (task) cfg_.task = task->spec().name;
+  if (task) cfg_.task = task->reference();
   Validate(cfg_, /*check_task=*/task == nullptr);
   ConfigureRuntime(cfg_.threads);
   task_ = task ? std::move(task) : TaskModel::Load(cfg_.task);

@@ -16,6 +16,12 @@ void Shuffle(std::vector<T>& v, Rng& rng) {
   for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.Next() % i]);
 }
 
+std::string Join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : ",") + s;
+  return out;
+}
+
 bool Same(const SearchStep& a, const std::string& group, const std::string& space) {
   return a.group == group && a.space == space;
 }
@@ -39,6 +45,17 @@ const char* ScoreMetricName(ScoreMetric m) {
 }
 
 std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const DefaultObservationSource* task) {
+  // A task's own groups (a task file's `groups`), as given: a group naming
+  // a channel the model lacks is an error, not silently dropped.
+  if (task && !task->SearchGroups().empty()) {
+    std::vector<ChannelGroupSpec> out;
+    for (const NamedChannels& g : task->SearchGroups()) {
+      ChannelGroupSpec spec{g.name, {}};
+      for (const ChannelRequest& c : ParseSpaceSpec(Join(g.items), &task->TaskPresets()).channels) spec.channels.push_back(c.name);
+      out.push_back(std::move(spec));
+    }
+    return out;
+  }
   // The paper's candidate groups (section "Optimization of Observation
   // Spaces"): the channel table's search_group column, in table order.
   std::vector<ChannelGroupSpec> all;
@@ -65,10 +82,15 @@ std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const DefaultObserv
                                            uint64_t seed) {
   const ObsModelInfo info = ObsModelInfo::Resolve(m, task);
   std::vector<std::string> pool;
-  for (const ChannelDef& c : Channels()) {
-    if (c.group == ChannelGroup::kProbe || c.group == ChannelGroup::kDefault) continue;
-    if (start.Has(c.name) || c.dim(m, info, {}) == 0) continue;
-    pool.push_back(c.name);
+  // The model's sensors join the pool on tasks that define their own
+  // presets or groups (task files); on the paper's tasks their touch sensors
+  // are the contact channel already, and the pool stays the paper's.
+  const bool sensors = task && (!task->SearchGroups().empty() || !task->TaskPresets().empty());
+  for (const std::string& name : ChannelNamesOn(m, info)) {
+    const ChannelGroup g = FindChannel(name)->group;
+    if (g == ChannelGroup::kProbe || g == ChannelGroup::kDefault || start.Has(name)) continue;
+    if (g == ChannelGroup::kSensor && !sensors) continue;
+    pool.push_back(name);
   }
   Rng rng(seed ^ 0x6A0F5ULL);
   Shuffle(pool, rng);

@@ -168,7 +168,7 @@ class ExperimentParser {
     }
     for (const auto& t : root["tasks"]) {
       try {
-        tasks.push_back(FindTask(Scalar(t)).spec.name);
+        tasks.push_back(CanonicalTaskReference(Scalar(t)));
       } catch (const std::invalid_argument& e) {
         bad(e.what());
       }
@@ -299,7 +299,8 @@ class ExperimentParser {
             job.base.total_steps = v.steps.at(task);  // K is already scaled
             job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
             job.base.checkpoint_freq = 0;
-            job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, task, seed);
+            // A task file's folder is its task name (its path has slashes).
+            job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, IsTaskFilePath(task) ? TaskSpecOf(task).name : task, seed);
             exp.search_jobs.push_back(std::move(job));
           }
         }
@@ -359,7 +360,7 @@ class ExperimentParser {
         ProbeSpec p;
         std::string task;
         try {
-          task = FindTask(Scalar(n["task"])).spec.name;
+          task = CanonicalTaskReference(Scalar(n["task"]));
         } catch (const std::invalid_argument& e) {
           bad(std::string("probes: ") + e.what());
         }

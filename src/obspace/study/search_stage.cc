@@ -164,6 +164,17 @@ class StudyTrainer final : public Trainer {
   std::map<std::string, std::shared_future<std::optional<Scores>>> inflight_;
 };
 
+// The start space as the task reads it: a task file's own presets (its RS
+// of its sensors) become explicit channels, so the search adds to and
+// prunes the channels it really trains; the paper's tasks: Canonical().
+SpaceSpec StartOnTask(const SpaceSpec& start, const std::string& task) {
+  const auto tm = TaskModel::Load(task);
+  if (tm->rules().TaskPresets().empty()) return start.Canonical();
+  SpaceSpec own = ParseSpaceSpec(start.ToString(), &tm->rules().TaskPresets());
+  own.name = "custom";
+  return own;
+}
+
 // One search job, start to end (or from its journal).
 SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) {
   const SearchVariant& v = ctx.exp->searches.at(job.variant);
@@ -174,7 +185,7 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
   fs::create_directories(dir);
   const std::string tag = fmt::format("{} {} s{}", v.name, job.task, job.seed);
   SearchOptions so;
-  so.start = v.start.Canonical();
+  so.start = StartOnTask(v.start, job.task);
   so.groups = VariantGroups(v, job.task, job.seed);
   so.metric = ParseScoreMetric(v.metric);
   so.prune = v.prune;
@@ -227,7 +238,7 @@ std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::s
     return out;
   }
   const auto tm = TaskModel::Load(task);
-  if (v.grouping == "random") return RandomGroups(tm->model(), &tm->rules(), v.start.Canonical(), seed);
+  if (v.grouping == "random") return RandomGroups(tm->model(), &tm->rules(), StartOnTask(v.start, task), seed);
   return SemanticGroups(tm->model(), &tm->rules());
 }
 

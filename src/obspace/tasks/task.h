@@ -38,12 +38,12 @@ struct RewardTerm {
   double value = 0.0;
 };
 
-inline constexpr int kMaxRewardTerms = 4;
+inline constexpr int kMaxRewardTerms = 8;
 
 // The info record of one env step (Gymnasium's info dict, without allocation).
 struct StepInfo {
-  double x_position = 0.0;  // qpos[0] after the step
-  double x_velocity = 0.0;  // (qpos[0] after - qpos[0] before) / dt
+  double x_position = 0.0;  // the task's forward coordinate after the step (Task::ForwardPosition)
+  double x_velocity = 0.0;  // (x_position after - before) / dt
   std::array<RewardTerm, kMaxRewardTerms> reward_terms{};  // signed contributions to reward
   int num_reward_terms = 0;
   bool unstable = false;    // MuJoCo warned or the state became non-finite; episode ended
@@ -86,8 +86,23 @@ class Task : public DefaultObservationSource {
   virtual StepOutcome Evaluate(const mjModel& m, const mjData& d, const StepContext& ctx,
                                StepInfo& info) const = 0;
 
+  // The coordinate whose change over a step is info.x_velocity: qpos[0] for
+  // the built-in tasks (Gym's planar root x and IDP's cart); task files may
+  // name a body's position along an axis (Gym's Ant: the torso's x).
+  virtual double ForwardPosition(const mjModel&, const mjData& d) const { return d.qpos[0]; }
+  // True when ForwardPosition reads the state (qpos), false when it reads a
+  // Cartesian quantity that only the last substep's forward pass holds
+  // (Env::RestoreState then takes the saved value instead of recomputing).
+  virtual bool ForwardPositionIsState() const { return true; }
+
+  // True when Evaluate or the default observation read cfrc_ext / cacc: the
+  // env then runs mj_rnePostConstraint after the frame skip, as Gymnasium's
+  // do_simulation does (it changes no state).
+  virtual bool NeedsRnePostConstraint() const { return false; }
+
   // And Gym's default observation: DefaultObservationDim, DefaultObservation,
-  // DefaultObservationLabels (sim/default_observation.h).
+  // DefaultObservationLabels (sim/default_observation.h), with any presets
+  // and search groups the task defines.
 };
 
 // A task definition: the static facts and a factory for the rules.
