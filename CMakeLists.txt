@@ -79,27 +79,66 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/util/provenance.cc
                             "OBSPACE_GIT_COMMIT=\"${OBSPACE_GIT_COMMIT}\";OBSPACE_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
                                          SQLite::SQLite3 Threads::Threads
-                                         ${BLAS_LIBRARIES} PkgConfig::TCMALLOC ${CMAKE_DL_LIBS}
+                                         ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS}
                                          MPI::MPI_CXX)
+# The allocator of obspace's own programs (the CLI, tests, benchmarks). The
+# Python module does not link it: a malloc replaced after Python started
+# would free memory glibc allocated.
+add_library(obspace_tcmalloc INTERFACE)
+target_link_libraries(obspace_tcmalloc INTERFACE PkgConfig::TCMALLOC)
 
 # The CLI: main.cc and one file per command.
 file(GLOB OBSPACE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cc)
 add_executable(obspace ${OBSPACE_APP_SOURCES})
 target_compile_options(obspace PRIVATE ${OBSPACE_WARNINGS})
 target_include_directories(obspace PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(obspace PRIVATE obspace_lib CLI11::CLI11)
+target_link_libraries(obspace PRIVATE obspace_lib obspace_tcmalloc CLI11::CLI11)
 
 if(OBSPACE_WITH_TORCH)
   file(GLOB OBSPACE_TORCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/torch/*.cc)
   add_library(obspace_torch STATIC ${OBSPACE_TORCH_SOURCES})
   target_compile_options(obspace_torch PRIVATE ${OBSPACE_WARNINGS})
-  target_link_libraries(obspace_torch PUBLIC obspace_lib ${TORCH_LIBRARIES})
+  target_link_libraries(obspace_torch PUBLIC obspace_lib obspace_tcmalloc ${TORCH_LIBRARIES})
   # The same CLI with the LibTorch backend registered (--backend torch).
   add_executable(obspace-torch ${OBSPACE_APP_SOURCES})
   target_compile_options(obspace-torch PRIVATE ${OBSPACE_WARNINGS})
   target_include_directories(obspace-torch PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(obspace-torch PRIVATE OBSPACE_WITH_TORCH)
   target_link_libraries(obspace-torch PRIVATE obspace_torch CLI11::CLI11)
+endif()
+
+# The Python package (python/obspace) and its C++ core, built with pybind11
+# into build/python/obspace/; scripts/setup.sh puts build/python on the
+# system Python's path. Off when pybind11 or NumPy is missing.
+option(OBSPACE_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" ON)
+if(OBSPACE_BUILD_PYTHON)
+  # Debian's own Python (python3-numpy is installed for it), not one first on PATH.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module NumPy)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG)
+  if(NOT pybind11_FOUND OR NOT Python_NumPy_FOUND)
+    message(WARNING "obspace: the Python module is not built (install pybind11-dev python3-dev python3-numpy)")
+    set(OBSPACE_BUILD_PYTHON OFF)
+  endif()
+endif()
+if(OBSPACE_BUILD_PYTHON)
+  set_target_properties(obspace_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set(OBSPACE_PY_DIR ${PROJECT_BINARY_DIR}/python/obspace)
+  pybind11_add_module(obspace_py_core MODULE ${PROJECT_SOURCE_DIR}/python/bindings.cc)
+  set_target_properties(obspace_py_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${OBSPACE_PY_DIR})
+  target_compile_options(obspace_py_core PRIVATE ${OBSPACE_WARNINGS})
+  target_compile_definitions(obspace_py_core PRIVATE OBSPACE_CLI_PATH="$<TARGET_FILE:obspace>")
+  target_link_libraries(obspace_py_core PRIVATE obspace_lib)
+  # The pure-Python files next to the core (copied on every build).
+  file(GLOB OBSPACE_PY_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/obspace/*.py)
+  add_custom_target(obspace_py_files ALL
+                    COMMAND ${CMAKE_COMMAND} -E make_directory ${OBSPACE_PY_DIR}
+                    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${OBSPACE_PY_FILES} ${OBSPACE_PY_DIR}
+                    DEPENDS ${OBSPACE_PY_FILES} COMMENT "Copying the obspace Python package")
+  add_dependencies(obspace_py_core obspace_py_files obspace)
 endif()
 
 if(OBSPACE_BUILD_TESTS)

@@ -272,8 +272,13 @@ int main(int argc, char** argv) {
     if (*export_cmd) {
       const std::string name = obspace::ExperimentNameOf(exp_dir_arg);
       if (exp_out.empty()) exp_out = exp_dir_arg + "/csv";
-      obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg), obspace::ResultStore::Mode::kExisting)
-          ->ExportCsv(name, exp_out);
+      auto store = obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg), obspace::ResultStore::Mode::kExisting);
+      try {
+        store->ExportCsv(name, exp_out);
+      } catch (const std::invalid_argument&) {
+        // A folder of `obspace search` holds only the search's candidates.
+        store->ExportCsv(name + ".search", exp_out);
+      }
       fmt::print("wrote {}/trials.csv, evaluations.csv, episodes.csv\n", exp_out);
       return 0;
     }

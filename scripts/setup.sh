@@ -19,6 +19,7 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin            # cluster execution (mpirun / srun)
   gnuplot-nox                           # report figures (PNG + SVG)
   chromium                              # headless check that report.html renders
+  pybind11-dev python3-dev python3-numpy  # the Python module (python/, import obspace)
 )
 
 missing=()
@@ -39,6 +40,23 @@ fi
 JOBS=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$JOBS"
+
+# `import obspace` for Debian's python3: a .pth file in its site-packages
+# naming build/python (the package is built there; no copy to go stale).
+if [ -f build/python/obspace/__init__.py ] && [ -x /usr/bin/python3 ]; then
+  site=$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')
+  pth="$site/obspace.pth"
+  want="$PWD/build/python"
+  if [ "$(cat "$pth" 2>/dev/null)" != "$want" ]; then
+    SUDO=""
+    [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null && SUDO=sudo
+    if $SUDO mkdir -p "$site" && echo "$want" | $SUDO tee "$pth" >/dev/null; then
+      echo "setup: python3 imports obspace from $want ($pth)"
+    else
+      echo "setup: could not write $pth; use PYTHONPATH=$want python3" >&2
+    fi
+  fi
+fi
 
 if [ "${1:-}" != "--no-run" ]; then
   # The main job: a random-policy summary of every task, then the

@@ -12,8 +12,6 @@ foreach(room ${OBSPACE_TEST_ROOMS})
       add_executable(${room}_tests ${room_sources} ${CMAKE_CURRENT_SOURCE_DIR}/common/register_torch_backend.cc)
       target_compile_options(${room}_tests PRIVATE ${OBSPACE_WARNINGS})
       target_include_directories(${room}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      # Tests that read the shipped files by path (models/tasks/*.yaml).
-      target_compile_definitions(${room}_tests PRIVATE OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
       target_link_libraries(${room}_tests PRIVATE obspace_torch GTest::gtest GTest::gtest_main)
       gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60
                            PROPERTIES ENVIRONMENT "OBSPACE_BIN=$<TARGET_FILE:obspace>")
@@ -38,3 +36,11 @@ set_tests_properties(study_cli_checks PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 add_test(NAME hardening_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:obspace>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(hardening_checks PROPERTIES TIMEOUT 600)
+
+# The Python package (python/tests): the Gymnasium API contract, values,
+# layout, results loading; gymnasium's check_env when it is installed.
+if(OBSPACE_BUILD_PYTHON)
+  add_test(NAME python_tests COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -v)
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OBSPACE_BIN=$<TARGET_FILE:obspace>")
+endif()

@@ -1,0 +1,222 @@
+// The Python core (`obspace._core`): obspace's Env, its observation layout
+// and the model facts, as a thin pybind11 layer. python/obspace/ wraps it in
+// the Gymnasium API; everything here is a direct call into the C++ library.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "obspace/env/env.h"
+#include "obspace/obs/space.h"
+#include "obspace/sim/model.h"
+#include "obspace/tasks/registry.h"
+#include "obspace/util/rng.h"
+
+namespace py = pybind11;
+
+namespace obspace {
+namespace {
+
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+// One Env with its task and space, as Python holds it.
+class CoreEnv {
+ public:
+  CoreEnv(const std::string& task, const std::string& space, int history, const std::string& model) {
+    InstallMujocoHandlers();
+    task_ = TaskModel::Load(task, model);
+    SpaceSpec spec = ParseSpaceSpec(space);
+    if (history < 0 || history > kMaxHistory) {
+      throw py::value_error("history=" + std::to_string(history) + " must be in 0.." + std::to_string(kMaxHistory) +
+                            " (0 = as in the space)");
+    }
+    if (history > 0) spec.history = history;
+    space_text_ = spec.Canonical().ToString();
+    space_ = ObservationSpace::Build(*task_, spec.Canonical());
+    env_ = std::make_unique<Env>(task_, space_);
+  }
+
+  FloatArray Reset(std::optional<uint64_t> seed) { return Copy(env_->Reset(seed)); }
+
+  py::tuple Step(const FloatArray& action) {
+    const int nu = env_->action_dim();
+    if (action.ndim() != 1 || action.shape(0) != nu) {
+      std::string shape = "(";
+      for (py::ssize_t i = 0; i < action.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(action.shape(i));
+      shape += action.ndim() == 1 ? ",)" : ")";
+      throw py::value_error("action has shape " + shape + "; task '" + task_->spec().name + "' needs shape (" +
+                            std::to_string(nu) + ",)");
+    }
+    StepResult r;
+    {
+      // The simulation does not touch Python objects.
+      py::gil_scoped_release release;
+      r = env_->Step(std::span<const float>(action.data(), static_cast<size_t>(nu)));
+    }
+    py::dict info;
+    py::dict terms;
+    for (int k = 0; k < r.info.num_reward_terms; ++k) terms[r.info.reward_terms[k].name] = r.info.reward_terms[k].value;
+    info["reward_terms"] = terms;
+    info["x_position"] = r.info.x_position;
+    info["x_velocity"] = r.info.x_velocity;
+    info["unstable"] = r.info.unstable;
+    if (r.info.mujoco_warning >= 0) info["mujoco_warning"] = MujocoWarningName(r.info.mujoco_warning);
+    return py::make_tuple(Copy(r.observation), r.reward, r.terminated, r.truncated, info);
+  }
+
+  // Each slice of the observation: name, lag, offset, size, labels.
+  py::list Layout() const {
+    py::list out;
+    for (const ChannelSlice& s : space_->layout()) {
+      py::dict d;
+      d["name"] = s.channel;
+      d["lag"] = s.lag;
+      d["offset"] = s.offset;
+      d["size"] = s.size;
+      d["labels"] = s.labels;
+      d["hardware"] = s.def ? s.def->hardware : true;
+      out.append(d);
+    }
+    return out;
+  }
+
+  // Per-dimension nominal bounds of the observation (the channels' own).
+  std::pair<std::vector<float>, std::vector<float>> ObsBounds() const {
+    std::vector<float> lo(space_->dim(), -INFINITY), hi(space_->dim(), INFINITY);
+    for (const ChannelSlice& s : space_->layout()) {
+      if (s.def == nullptr) {  // the action history: the actuators' ranges
+        for (int k = 0; k < s.size; ++k) {
+          lo[s.offset + k] = static_cast<float>(ActionLow()[k]);
+          hi[s.offset + k] = static_cast<float>(ActionHigh()[k]);
+        }
+        continue;
+      }
+      for (int k = 0; k < s.size; ++k) {
+        lo[s.offset + k] = static_cast<float>(s.def->lo);
+        hi[s.offset + k] = static_cast<float>(s.def->hi);
+      }
+    }
+    return {lo, hi};
+  }
+
+  std::vector<double> ActionLow() const { return ActionBound(0); }
+  std::vector<double> ActionHigh() const { return ActionBound(1); }
+
+  py::array_t<double> Qpos() const { return Doubles(env_->data().qpos, env_->model().nq); }
+  py::array_t<double> Qvel() const { return Doubles(env_->data().qvel, env_->model().nv); }
+
+  int obs_dim() const { return env_->obs_dim(); }
+  int action_dim() const { return env_->action_dim(); }
+  double dt() const { return task_->dt(); }
+  int max_episode_steps() const { return task_->spec().max_episode_steps; }
+  std::string task_name() const { return task_->spec().name; }
+  std::string gym_id() const { return task_->spec().gym_id; }
+  std::string space_text() const { return space_text_; }
+  std::vector<std::string> labels() const { return space_->Labels(); }
+  int64_t elapsed_steps() const { return env_->elapsed_steps(); }
+
+  // The same episode loop in C++ only (bench/python_env_bench.py's baseline):
+  // `steps` env steps with the given actions (rows, cycled), reset on episode
+  // end; returns the seconds taken.
+  double TimeCppSteps(const FloatArray& actions, int64_t steps, uint64_t seed) {
+    if (actions.ndim() != 2 || actions.shape(1) != env_->action_dim()) {
+      throw py::value_error("actions must have shape (n, " + std::to_string(env_->action_dim()) + ")");
+    }
+    py::gil_scoped_release release;
+    const int nu = env_->action_dim();
+    const int64_t rows = actions.shape(0);
+    env_->Reset(seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int64_t t = 0; t < steps; ++t) {
+      const StepResult r = env_->Step(std::span<const float>(actions.data() + (t % rows) * nu, nu));
+      if (r.terminated || r.truncated) env_->Reset();
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+ private:
+  std::vector<double> ActionBound(int side) const {
+    const mjModel& m = env_->model();
+    std::vector<double> out(m.nu);
+    for (int u = 0; u < m.nu; ++u) {
+      out[u] = m.actuator_ctrllimited[u] ? m.actuator_ctrlrange[2 * u + side] : (side ? INFINITY : -INFINITY);
+    }
+    return out;
+  }
+
+  static FloatArray Copy(std::span<const float> v) {
+    FloatArray out(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), out.mutable_data());
+    return out;
+  }
+
+  static py::array_t<double> Doubles(const mjtNum* v, int n) {
+    py::array_t<double> out(n);
+    std::copy(v, v + n, out.mutable_data());
+    return out;
+  }
+
+  std::shared_ptr<const TaskModel> task_;
+  std::shared_ptr<const ObservationSpace> space_;
+  std::unique_ptr<Env> env_;
+  std::string space_text_;
+};
+
+// The registered tasks and shipped task files: (name, gym id) pairs.
+std::vector<std::pair<std::string, std::string>> TaskList() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const TaskDefinition* def : RegisteredTasks()) out.emplace_back(def->spec.name, def->spec.gym_id);
+  const std::string shipped = ShippedTaskNameList();
+  for (size_t a = 0; a < shipped.size();) {
+    size_t b = shipped.find(", ", a);
+    if (b == std::string::npos) b = shipped.size();
+    const std::string name = shipped.substr(a, b - a);
+    out.emplace_back(name, TaskSpecOf(name).gym_id);
+    a = b + 2;
+  }
+  return out;
+}
+
+}  // namespace
+}  // namespace obspace
+
+PYBIND11_MODULE(_core, m) {
+  using obspace::CoreEnv;
+  m.doc() = "obspace's C++ core: Env, observation layout and task facts (use the obspace package)";
+  // obspace's setup errors are std::invalid_argument / std::runtime_error
+  // with one clear line; pybind11 maps them to ValueError / RuntimeError.
+  py::class_<CoreEnv>(m, "CoreEnv")
+      .def(py::init<const std::string&, const std::string&, int, const std::string&>(), py::arg("task"),
+           py::arg("space") = "oai", py::arg("history") = 0, py::arg("model") = "")
+      .def("reset", &CoreEnv::Reset, py::arg("seed") = py::none())
+      .def("step", &CoreEnv::Step, py::arg("action"))
+      .def("layout", &CoreEnv::Layout)
+      .def("obs_bounds", &CoreEnv::ObsBounds)
+      .def("action_low", &CoreEnv::ActionLow)
+      .def("action_high", &CoreEnv::ActionHigh)
+      .def("qpos", &CoreEnv::Qpos)
+      .def("qvel", &CoreEnv::Qvel)
+      .def("time_cpp_steps", &CoreEnv::TimeCppSteps, py::arg("actions"), py::arg("steps"), py::arg("seed") = 0)
+      .def_property_readonly("obs_dim", &CoreEnv::obs_dim)
+      .def_property_readonly("action_dim", &CoreEnv::action_dim)
+      .def_property_readonly("dt", &CoreEnv::dt)
+      .def_property_readonly("max_episode_steps", &CoreEnv::max_episode_steps)
+      .def_property_readonly("task_name", &CoreEnv::task_name)
+      .def_property_readonly("gym_id", &CoreEnv::gym_id)
+      .def_property_readonly("space_text", &CoreEnv::space_text)
+      .def_property_readonly("labels", &CoreEnv::labels)
+      .def_property_readonly("elapsed_steps", &CoreEnv::elapsed_steps);
+  m.def("tasks", &obspace::TaskList, "The registered tasks and shipped task files as (name, gym id) pairs");
+#ifdef OBSPACE_CLI_PATH
+  m.attr("cli_path") = OBSPACE_CLI_PATH;
+#else
+  m.attr("cli_path") = "";
+#endif
+}

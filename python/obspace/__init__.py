@@ -1,0 +1,326 @@
+"""obspace from Python: its tasks and observation spaces as Gymnasium-style
+environments, and its results as numpy arrays.
+
+    import obspace
+    env = obspace.make("hopper", space="ours")
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    env.layout["z"]            # the slice of obs that is the root height
+    runs = obspace.load("runs/my-experiment")   # trials, evaluations, episodes, searches
+
+The environments are C++ (obspace's Env: MuJoCo, the task's rules and the
+observation channels); this package is a thin layer over it. When the
+`gymnasium` package is importable they are `gymnasium.Env` subclasses,
+registered as "obspace/Hopper-v4" and so on (`gymnasium.make(id, space=...)`).
+"""
+
+from __future__ import annotations
+
+import csv
+import glob
+import os
+import subprocess
+from typing import Any, Dict, List, Optional, Sequence
+
+import numpy as np
+
+from . import _core
+
+__all__ = ["make", "tasks", "Box", "Layout", "ObspaceEnv", "load", "train", "search", "cli", "gymnasium_ids"]
+
+try:  # optional: real gymnasium.Env subclasses and spaces when it is there
+    import gymnasium as _gym
+    from gymnasium import spaces as _gym_spaces
+except ImportError:  # pragma: no cover - depends on the machine
+    _gym = None
+    _gym_spaces = None
+
+
+class Box:
+    """A box of float32 values, with Gymnasium's Box interface (shape, dtype,
+    low, high, sample, seed, contains). Used when gymnasium is not installed."""
+
+    def __init__(self, low, high, shape: Sequence[int], dtype=np.float32, seed: Optional[int] = None):
+        self.shape = tuple(int(s) for s in shape)
+        self.dtype = np.dtype(dtype)
+        self.low = np.broadcast_to(np.asarray(low, dtype=self.dtype), self.shape).copy()
+        self.high = np.broadcast_to(np.asarray(high, dtype=self.dtype), self.shape).copy()
+        self._rng = np.random.default_rng(seed)
+
+    def seed(self, seed: Optional[int] = None) -> List[Optional[int]]:
+        self._rng = np.random.default_rng(seed)
+        return [seed]
+
+    def sample(self) -> np.ndarray:
+        # Bounded dimensions uniformly, unbounded ones from a normal (as Gymnasium).
+        lo, hi = self.low.astype(np.float64), self.high.astype(np.float64)
+        out = self._rng.normal(size=self.shape)
+        both = np.isfinite(lo) & np.isfinite(hi)
+        out[both] = self._rng.uniform(lo[both], hi[both])
+        low_only = np.isfinite(lo) & ~np.isfinite(hi)
+        out[low_only] = lo[low_only] + self._rng.exponential(size=int(low_only.sum()))
+        high_only = ~np.isfinite(lo) & np.isfinite(hi)
+        out[high_only] = hi[high_only] - self._rng.exponential(size=int(high_only.sum()))
+        return out.astype(self.dtype)
+
+    def contains(self, x) -> bool:
+        x = np.asarray(x)
+        return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+
+    __contains__ = contains
+
+    def __repr__(self) -> str:
+        return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
+
+
+def _box(low, high, shape, seed=None):
+    if _gym_spaces is not None:
+        return _gym_spaces.Box(low=np.asarray(low, np.float32), high=np.asarray(high, np.float32), shape=tuple(shape),
+                               dtype=np.float32, seed=seed)
+    return Box(low, high, shape, np.float32, seed)
+
+
+class Layout:
+    """Which offsets of the observation belong to which channel.
+
+    `layout["z"]` is the slice of the current frame's root height,
+    `layout.slices("z")` every lag's slice, `layout.entries` the full list
+    (name, lag, offset, size, labels, hardware), `layout.labels` one label
+    per dimension."""
+
+    def __init__(self, entries: List[Dict[str, Any]]):
+        self.entries = entries
+        self.labels = [label for e in entries for label in e["labels"]]
+
+    @property
+    def names(self) -> List[str]:
+        """Channel names of the current frame, in observation order."""
+        return [e["name"] for e in self.entries if e["lag"] == 0]
+
+    def slices(self, name: str) -> List[slice]:
+        """The slices of channel `name` for every lag (o_t first)."""
+        out = [slice(e["offset"], e["offset"] + e["size"]) for e in self.entries if e["name"] == name]
+        if not out:
+            raise KeyError(f"no channel '{name}' in this observation; channels: {', '.join(self.names)}")
+        return out
+
+    def __getitem__(self, name: str) -> slice:
+        return self.slices(name)[0]
+
+    def __contains__(self, name: str) -> bool:
+        return any(e["name"] == name for e in self.entries)
+
+    def __repr__(self) -> str:
+        return "Layout(" + ", ".join(f"{e['name']}@{e['lag']}[{e['offset']}:{e['offset'] + e['size']}]"
+                                     for e in self.entries) + ")"
+
+
+_EnvBase = _gym.Env if _gym is not None else object
+
+
+class ObspaceEnv(_EnvBase):
+    """One obspace environment with the Gymnasium API.
+
+    reset(seed=None, options=None) -> (obs, info); step(action) -> (obs,
+    reward, terminated, truncated, info). Observations are float32 arrays
+    (one copy per step); `info` has the step's reward terms, x_position,
+    x_velocity and `unstable` (MuJoCo became unstable: the episode ended,
+    truncated)."""
+
+    metadata = {"render_modes": []}
+    render_mode = None
+
+    def __init__(self, task: str = "hopper", space: str = "oai", history: int = 0, model: Optional[str] = None,
+                 seed: Optional[int] = None):
+        self._core = _core.CoreEnv(task, space, int(history), model or "")
+        # Unbounded, as Gymnasium's MuJoCo environments; the channels' nominal
+        # bounds (what `obspace channels --check` checks) are nominal_low/high.
+        self.nominal_low, self.nominal_high = (np.asarray(b, np.float32) for b in self._core.obs_bounds())
+        self.observation_space = _box(-np.inf, np.inf, (self._core.obs_dim,), seed)
+        self.action_space = _box(self._core.action_low(), self._core.action_high(), (self._core.action_dim,), seed)
+        self.layout = Layout(self._core.layout())
+        self.task = self._core.task_name
+        self.space = self._core.space_text
+        self.dt = self._core.dt
+        self.max_episode_steps = self._core.max_episode_steps
+        self._first_seed = seed
+        self._closed = False
+
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        if _gym is not None:
+            super().reset(seed=seed)  # seeds self.np_random as Gymnasium does
+        if seed is None and self._first_seed is not None:
+            seed, self._first_seed = self._first_seed, None
+        elif seed is not None:
+            self._first_seed = None
+        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
+            raise ValueError(f"seed={seed!r} must be a non-negative integer or None")
+        obs = self._core.reset(None if seed is None else int(seed))
+        return obs, {}
+
+    def step(self, action):
+        if self._closed:
+            raise RuntimeError("step() on a closed environment")
+        return self._core.step(np.asarray(action, dtype=np.float32))
+
+    def close(self):
+        self._closed = True
+
+    def render(self):
+        return None
+
+    @property
+    def unwrapped(self):
+        return self
+
+    # MuJoCo state, for checks and plots (copies).
+    @property
+    def qpos(self) -> np.ndarray:
+        return self._core.qpos()
+
+    @property
+    def qvel(self) -> np.ndarray:
+        return self._core.qvel()
+
+    def __repr__(self) -> str:
+        return f"ObspaceEnv(task={self.task!r}, space={self.space!r}, obs_dim={self._core.obs_dim})"
+
+
+def make(task: str, space: str = "oai", history: int = 0, model: Optional[str] = None,
+         seed: Optional[int] = None) -> ObspaceEnv:
+    """An environment of `task` (a registered name, a Gymnasium id such as
+    "Hopper-v4", a shipped task file such as "ant", or a task file path)
+    observing `space` (a preset such as "ours", a channel list
+    "q_jt,z,sensor:imu_gyro", with "@h2" history); `history` > 0 overrides
+    the space's; `model` replaces the task's MJCF; `seed` seeds the first
+    reset and the spaces' sample()."""
+    return ObspaceEnv(task, space, history, model, seed)
+
+
+def tasks() -> List[tuple]:
+    """(name, gym id) of every registered task and shipped task file."""
+    return list(_core.tasks())
+
+
+def gymnasium_ids() -> List[str]:
+    """The ids under which the tasks are registered with gymnasium."""
+    out = []
+    for name, gym_id in _core.tasks():
+        out.append("obspace/" + (gym_id if gym_id else name.capitalize() + "-v0"))
+    return out
+
+
+if _gym is not None:
+    for (_name, _gym_id), _id in zip(_core.tasks(), gymnasium_ids()):
+        if _id not in _gym.registry:
+            _gym.register(id=_id, entry_point="obspace:ObspaceEnv", kwargs={"task": _name})
+
+
+# ---------------------------------------------------------------------------
+# Results as arrays, and the CLI from Python.
+
+def cli() -> str:
+    """The obspace program this module was built with (OBSPACE_BIN overrides)."""
+    path = os.environ.get("OBSPACE_BIN") or _core.cli_path
+    if not path or not os.path.exists(path):
+        raise RuntimeError(f"obspace program not found at '{path}'; build it (scripts/setup.sh) or set OBSPACE_BIN")
+    return path
+
+
+def _read_csv(path: str) -> Dict[str, np.ndarray]:
+    """A CSV file as a dict of columns: numbers as float arrays, the rest as str arrays."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        return {}
+    header, body = rows[0], rows[1:]
+    out: Dict[str, np.ndarray] = {}
+    for i, name in enumerate(header):
+        col = [r[i] if i < len(r) else "" for r in body]
+        try:
+            out[name] = np.array([float(v) for v in col], dtype=np.float64)
+        except ValueError:
+            out[name] = np.array(col, dtype=str)
+    return out
+
+
+def _run(args: List[str]) -> str:
+    r = subprocess.run([cli()] + args, capture_output=True, text=True)
+    if r.returncode != 0:
+        msg = (r.stderr.strip().splitlines() or ["exit code %d" % r.returncode])[-1]
+        raise RuntimeError(f"obspace {args[0]} failed: {msg}")
+    return r.stdout
+
+
+def load(folder: str) -> Dict[str, Any]:
+    """Reads a results folder into dicts of numpy arrays.
+
+    An experiment or search folder (with store.sqlite) gives "trials",
+    "evaluations" and "episodes" (the CSV export's columns, refreshed from
+    the store) and "searches": {job folder: search decisions (index, group,
+    space, score, accepted, ...)}. A training run folder (obspace train)
+    gives "episodes", "evaluations", "progress" and "scores"."""
+    if not os.path.isdir(folder):
+        raise FileNotFoundError(f"no results folder '{folder}'")
+    out: Dict[str, Any] = {"folder": folder}
+    if os.path.exists(os.path.join(folder, "store.sqlite")):
+        _run(["export", folder, "--csv"])
+        for name in ("trials", "evaluations", "episodes"):
+            path = os.path.join(folder, "csv", name + ".csv")
+            out[name] = _read_csv(path) if os.path.exists(path) else {}
+        searches = {}
+        for path in sorted(glob.glob(os.path.join(folder, "searches", "*", "*", "seed-*", "search.csv"))):
+            searches[os.path.relpath(os.path.dirname(path), folder)] = _read_csv(path)
+        out["searches"] = searches
+        return out
+    found = False
+    for name in ("episodes", "evaluations", "progress"):
+        path = os.path.join(folder, name + ".csv")
+        if os.path.exists(path):
+            out[name] = _read_csv(path)
+            found = True
+    scores = os.path.join(folder, "scores.yaml")
+    if os.path.exists(scores):
+        vals = {}
+        with open(scores) as f:
+            for line in f:
+                if ":" in line:
+                    k, v = line.split(":", 1)
+                    try:
+                        vals[k.strip()] = float(v)
+                    except ValueError:
+                        vals[k.strip()] = v.strip()
+        out["scores"] = vals
+        found = True
+    if not found:
+        raise ValueError(f"'{folder}' holds no obspace results (no store.sqlite, episodes.csv or scores.yaml)")
+    return out
+
+
+def _sets(sets: Optional[Dict[str, Any]]) -> List[str]:
+    args: List[str] = []
+    for k, v in (sets or {}).items():
+        args += ["--set", f"{k}={v}"]
+    return args
+
+
+def train(task: str = "hopper", space: str = "oai", steps: int = 100000, seed: int = 0, sac: str = "sb3",
+          run: Optional[str] = None, sets: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+    """Trains one SAC agent with the obspace program (a subprocess) and
+    returns load(run). `sets` are config overrides, e.g. {"eval_freq": 5000}."""
+    run = run or f"runs/{os.path.basename(str(task)).replace('.yaml', '')}-{space}-s{seed}"
+    _run(["train", "--task", task, "--space", space, "--steps", str(steps), "--seed", str(seed), "--sac", sac,
+          "--run", run] + _sets(sets))
+    return load(run)
+
+
+def search(task: str = "inverted_double_pendulum", steps: int = 30000, seeds: int = 1, out: Optional[str] = None,
+           sac: str = "paper", metric: str = "all", sets: Optional[Dict[str, Any]] = None,
+           extra: Sequence[str] = ()) -> Dict[str, Any]:
+    """Runs the observation-space search (Algorithm 1 with Algorithm 2's
+    pruning) with the obspace program and returns load(out), whose
+    "searches" hold every decision. `extra` are further CLI flags."""
+    out = out or f"runs/search-{os.path.basename(str(task)).replace('.yaml', '')}"
+    _run(["search", "--task", task, "--steps", str(steps), "--seeds", str(seeds), "--sac", sac, "--metric", metric,
+          "--out", out] + _sets(sets) + list(extra))
+    return load(out)

@@ -1,0 +1,261 @@
+"""The Python layer's contract: Gymnasium API types, shapes and dtypes,
+seeding, episode ends, clear errors, observation values against the MuJoCo
+state, layout slicing, results loaded from folders made here, and (when
+gymnasium is importable) gymnasium's own env checker."""
+
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import obspace
+
+SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+try:
+    import gymnasium
+except ImportError:
+    gymnasium = None
+
+
+def rollout(env, seed, actions):
+    obs, _ = env.reset(seed=seed)
+    out, rewards = [obs], []
+    for a in actions:
+        obs, r, term, trunc, _ = env.step(a)
+        out.append(obs)
+        rewards.append(r)
+        if term or trunc:
+            break
+    return np.array(out), np.array(rewards)
+
+
+class ApiContract(unittest.TestCase):
+    def test_types_shapes_and_dtypes(self):
+        for task, dim, nu in [("hopper", 11, 3), ("inverted_double_pendulum", 11, 1), ("ant", 27, 8),
+                              ("walker2d", 17, 6)]:
+            with self.subTest(task=task):
+                env = obspace.make(task)
+                self.assertEqual(env.observation_space.shape, (dim,))
+                self.assertEqual(env.observation_space.dtype, np.float32)
+                self.assertEqual(env.action_space.shape, (nu,))
+                self.assertEqual(env.action_space.dtype, np.float32)
+                np.testing.assert_array_equal(env.action_space.low, -np.ones(nu, np.float32))
+                np.testing.assert_array_equal(env.action_space.high, np.ones(nu, np.float32))
+                obs, info = env.reset(seed=1)
+                self.assertIsInstance(obs, np.ndarray)
+                self.assertEqual(obs.dtype, np.float32)
+                self.assertEqual(obs.shape, (dim,))
+                self.assertIsInstance(info, dict)
+                a = env.action_space.sample()
+                self.assertEqual(a.dtype, np.float32)
+                self.assertTrue(env.action_space.contains(a))
+                obs, reward, terminated, truncated, info = env.step(a)
+                self.assertEqual(obs.shape, (dim,))
+                self.assertIsInstance(reward, float)
+                self.assertIsInstance(terminated, bool)
+                self.assertIsInstance(truncated, bool)
+                self.assertIn("reward_terms", info)
+                self.assertAlmostEqual(sum(info["reward_terms"].values()), reward, places=9)
+                self.assertFalse(info["unstable"])
+                self.assertIs(env.unwrapped, env)
+                env.close()
+
+    def test_a_space_and_history(self):
+        env = obspace.make("hopper", space="ours", history=2)
+        self.assertEqual(env.observation_space.shape, (2 * 19 + 3,))
+        self.assertEqual(env.space, "ours@h2")
+        env = obspace.make("hopper", space="ours@h2")
+        self.assertEqual(env.observation_space.shape, (41,))
+
+    def test_each_step_returns_a_new_array(self):
+        env = obspace.make("hopper")
+        o0, _ = env.reset(seed=0)
+        o1 = env.step(np.zeros(3))[0]
+        self.assertFalse(np.shares_memory(o0, o1))
+        self.assertFalse(np.array_equal(o0, o1))
+
+
+class Seeding(unittest.TestCase):
+    def test_same_seed_same_trajectory(self):
+        actions = np.random.default_rng(0).uniform(-1, 1, size=(200, 3)).astype(np.float32)
+        a = obspace.make("hopper", space="ours+x")
+        b = obspace.make("hopper", space="ours+x")
+        oa, ra = rollout(a, 5, actions)
+        ob, rb = rollout(b, 5, actions)
+        np.testing.assert_array_equal(oa, ob)
+        np.testing.assert_array_equal(ra, rb)
+        oc, _ = rollout(b, 6, actions)
+        self.assertFalse(np.array_equal(oa[0], oc[0]))
+
+    def test_reset_without_seed_continues_the_stream(self):
+        a, b = obspace.make("hopper"), obspace.make("hopper")
+        a.reset(seed=3)
+        first = a.reset()[0]
+        b.reset(seed=3)
+        self.assertTrue(np.array_equal(b.reset()[0], first))
+
+    def test_make_seed_seeds_the_first_reset(self):
+        a, b = obspace.make("walker2d", seed=9), obspace.make("walker2d")
+        np.testing.assert_array_equal(a.reset()[0], b.reset(seed=9)[0])
+
+
+class EpisodeEnds(unittest.TestCase):
+    def test_step_after_termination_needs_reset(self):
+        env = obspace.make("hopper")
+        env.reset(seed=0)
+        big = np.ones(3, np.float32)
+        for _ in range(1000):
+            _, _, terminated, truncated, _ = env.step(big)
+            if terminated or truncated:
+                break
+        self.assertTrue(terminated)
+        with self.assertRaisesRegex(RuntimeError, "Reset"):
+            env.step(big)
+        obs, _ = env.reset()
+        self.assertEqual(obs.shape, (11,))
+        env.step(np.zeros(3))
+
+    def test_time_limit_truncates(self):
+        env = obspace.make("half_cheetah")
+        env.reset(seed=0)
+        for t in range(1000):
+            _, _, terminated, truncated, _ = env.step(np.zeros(6))
+            self.assertFalse(terminated)
+        self.assertTrue(truncated)
+
+
+class Errors(unittest.TestCase):
+    def test_bad_action_shape_is_a_value_error(self):
+        env = obspace.make("hopper")
+        env.reset(seed=0)
+        with self.assertRaisesRegex(ValueError, r"action has shape \(2,\); task 'hopper' needs shape \(3,\)"):
+            env.step(np.zeros(2))
+        with self.assertRaisesRegex(ValueError, r"needs shape \(3,\)"):
+            env.step(np.zeros((1, 3)))
+
+    def test_bad_task_space_and_seed(self):
+        with self.assertRaisesRegex(ValueError, "unknown task 'nosuch'.*hopper"):
+            obspace.make("nosuch")
+        with self.assertRaisesRegex(ValueError, "unknown channel or preset 'q_bogus'"):
+            obspace.make("hopper", space="q_jt,q_bogus")
+        with self.assertRaisesRegex(ValueError, "history=99"):
+            obspace.make("hopper", history=99)
+        with self.assertRaisesRegex(ValueError, "seed"):
+            obspace.make("hopper").reset(seed=-1)
+
+
+class Values(unittest.TestCase):
+    def test_hopper_observation_is_gyms_formula_of_the_state(self):
+        env = obspace.make("hopper")
+        env.reset(seed=2)
+        rng = np.random.default_rng(1)
+        for _ in range(50):
+            obs, _, term, trunc, _ = env.step(rng.uniform(-1, 1, 3).astype(np.float32))
+            want = np.concatenate([env.qpos[1:], np.clip(env.qvel, -10, 10)]).astype(np.float32)
+            np.testing.assert_array_equal(obs, want)
+            if term or trunc:
+                break
+
+    def test_layout_slices_by_name(self):
+        env = obspace.make("hopper", space="ours@h2")
+        lay = env.layout
+        self.assertEqual(lay.names, ["q_jt", "q_jt_dot", "theta", "theta_dot", "c1_ddot", "z", "c1_dot"])
+        self.assertEqual(len(lay.labels), env.observation_space.shape[0])
+        obs, _ = env.reset(seed=0)
+        obs, *_ = env.step(np.zeros(3))
+        # The root height is Hopper's rootz (qpos[1]); o_{t-1}'s copy follows.
+        self.assertAlmostEqual(float(obs[lay["z"]][0]), env.qpos[1], places=6)
+        self.assertEqual(len(lay.slices("z")), 2)
+        self.assertEqual(lay["q_jt"].stop - lay["q_jt"].start, 3)
+        self.assertIn("action_history", lay)
+        with self.assertRaisesRegex(KeyError, "no channel 'w_i'"):
+            lay["w_i"]
+
+    def test_sensor_channels_of_a_file_task(self):
+        env = obspace.make("strider", space="rs")
+        obs, _ = env.reset(seed=0)
+        obs, *_ = env.step(np.zeros(4, np.float32))
+        # The knee encoder reads the joint's qpos (strider: qpos = rootx, rootz, rooty, hip_f, knee_f, ...).
+        self.assertEqual(obs[env.layout["sensor:enc_knee_f"]][0], np.float32(env.qpos[4]))
+
+
+def run_cli(*args):
+    r = subprocess.run([obspace.cli()] + list(args), capture_output=True, text=True)
+    if r.returncode != 0:
+        raise AssertionError(r.stderr)
+    return r.stdout
+
+
+class Results(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="obspace_py_")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_load_an_experiment_folder(self):
+        exp = os.path.join(self.tmp, "exp.yaml")
+        with open(exp, "w") as f:
+            f.write("name: pytest\ntasks: [inverted_double_pendulum]\nspaces: [oai, rs]\nseeds: 1\nsteps: 600\n"
+                    "sac_preset: paper\neval_freq: 300\neval_episodes: 2\ntest_episodes: 2\n"
+                    "set: {sac.learning_starts: 200}\n")
+        out = os.path.join(self.tmp, "exp")
+        run_cli("run", exp, "--out", out, "--jobs", "2", "--no-report")
+        res = obspace.load(out)
+        self.assertEqual(sorted(res["trials"]["space"].tolist()), ["oai", "rs"])
+        self.assertTrue(all(s == "done" for s in res["trials"]["status"]))
+        self.assertEqual(res["trials"]["all_score"].dtype, np.float64)
+        ev = res["evaluations"]
+        self.assertEqual(sorted(set(ev["step"].tolist())), [300.0, 600.0])
+        self.assertEqual(len(ev["mean"]), 4)
+        self.assertGreater(len(res["episodes"]["return"]), 0)
+        self.assertEqual(res["searches"], {})
+
+    def test_train_from_python_returns_its_curves(self):
+        run = os.path.join(self.tmp, "train")
+        res = obspace.train("inverted_double_pendulum", space="rs", steps=400, seed=1, sac="paper", run=run,
+                            sets={"sac.learning_starts": 100, "eval_freq": 200, "test_episodes": 1})
+        self.assertEqual(res["evaluations"]["step"].tolist(), [200.0, 400.0])
+        self.assertIn("all", res["scores"])
+        self.assertGreater(len(res["episodes"]["return"]), 0)
+
+    def test_search_from_python_returns_its_decisions(self):
+        out = os.path.join(self.tmp, "search")
+        res = obspace.search("inverted_double_pendulum", steps=400, out=out,
+                             sets={"sac.learning_starts": 100}, extra=["--no-prune"])
+        (job, decisions), = res["searches"].items()
+        self.assertIn("inverted_double_pendulum", job)
+        self.assertEqual(decisions["index"][0], 0.0)
+        self.assertEqual(decisions["space"][0], "rs")
+        self.assertGreater(len(decisions["group"]), 1)
+
+    def test_load_errors(self):
+        with self.assertRaises(FileNotFoundError):
+            obspace.load(os.path.join(self.tmp, "nothing"))
+        empty = os.path.join(self.tmp, "empty")
+        os.makedirs(empty, exist_ok=True)
+        with self.assertRaisesRegex(ValueError, "no obspace results"):
+            obspace.load(empty)
+
+
+@unittest.skipIf(gymnasium is None, "gymnasium is not installed (optional)")
+class WithGymnasium(unittest.TestCase):
+    def test_registered_and_passes_check_env(self):
+        from gymnasium.utils.env_checker import check_env
+
+        self.assertIn("obspace/Hopper-v4", gymnasium.registry)
+        env = gymnasium.make("obspace/Hopper-v4", space="ours")
+        self.assertEqual(env.observation_space.shape, (19,))
+        check_env(env.unwrapped)
+        self.assertIsInstance(env.unwrapped, gymnasium.Env)
+        check_env(gymnasium.make("obspace/Ant-v4").unwrapped)
+
+
+if __name__ == "__main__":
+    unittest.main()
