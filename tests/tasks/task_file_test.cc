@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -287,6 +288,25 @@ TEST(StriderTaskFile, RsIsItsSensorsAndOursBuildsOnIt) {
   ASSERT_EQ(groups.size(), 4u);
   EXPECT_EQ(groups[0].name, "feet");
   EXPECT_EQ(groups[0].channels, (std::vector<std::string>{"sensor:touch_f", "sensor:touch_b"}));
+}
+
+TEST(StriderTaskFile, RandomGroupingDealsTheRobotsSensorsToo) {
+  // On a task file with its own presets the sensors are candidates; on the
+  // paper's tasks the pool stays the paper's (their touch sensors are the
+  // contact channel), so the random-grouping ablation keeps its numbers.
+  auto pool = [](const TaskModel& t) {
+    std::vector<std::string> all;
+    const SpaceSpec start = ObservationSpace::Build(t, ParseSpaceSpec("rs"))->spec();
+    for (const ChannelGroupSpec& g : RandomGroups(t.model(), &t.rules(), start, 1))
+      all.insert(all.end(), g.channels.begin(), g.channels.end());
+    return all;
+  };
+  const auto strider = TaskModel::Load("strider");
+  const std::vector<std::string> s = pool(*strider);
+  EXPECT_NE(std::find(s.begin(), s.end(), "sensor:touch_f"), s.end());
+  EXPECT_EQ(std::find(s.begin(), s.end(), "sensor:imu_gyro"), s.end()) << "already in the start (RS)";
+  const auto hopper = TaskModel::Load("hopper");
+  for (const std::string& c : pool(*hopper)) EXPECT_FALSE(c.starts_with("sensor:")) << c;
 }
 
 TEST(StriderTaskFile, SensorChannelsReadTheModelsSensorsAtTheCurrentState) {
