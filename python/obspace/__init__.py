@@ -228,7 +228,8 @@ def cli() -> str:
 
 
 def _read_csv(path: str) -> Dict[str, np.ndarray]:
-    """A CSV file as a dict of columns: numbers as float arrays, the rest as str arrays."""
+    """A CSV file as a dict of columns: numbers as float arrays (an empty cell,
+    e.g. the score of a trial still running, is NaN), the rest as str arrays."""
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     if not rows:
@@ -238,7 +239,9 @@ def _read_csv(path: str) -> Dict[str, np.ndarray]:
     for i, name in enumerate(header):
         col = [r[i] if i < len(r) else "" for r in body]
         try:
-            out[name] = np.array([float(v) for v in col], dtype=np.float64)
+            if not any(v != "" for v in col) and col:
+                raise ValueError("an empty column is text")
+            out[name] = np.array([float(v) if v != "" else np.nan for v in col], dtype=np.float64)
         except ValueError:
             out[name] = np.array(col, dtype=str)
     return out
