@@ -11,7 +11,9 @@ environments, and its results as numpy arrays.
 The environments are C++ (obspace's Env: MuJoCo, the task's rules and the
 observation channels); this package is a thin layer over it. When the
 `gymnasium` package is importable they are `gymnasium.Env` subclasses,
-registered as "obspace/Hopper-v4" and so on (`gymnasium.make(id, space=...)`).
+registered as "obspace/Hopper-v4" and so on (`gymnasium.make(id, space=...)`;
+through gymnasium's wrappers, obspace's own attributes are on
+`env.unwrapped`: `env.unwrapped.layout`).
 """
 
 from __future__ import annotations
@@ -74,9 +76,12 @@ class Box:
 
 
 def _box(low, high, shape, seed=None):
+    shape = tuple(int(s) for s in shape)
+    # Bounds as arrays of the full shape (gymnasium's Box refuses a 0-d array with a shape).
+    low = np.broadcast_to(np.asarray(low, np.float32), shape).copy()
+    high = np.broadcast_to(np.asarray(high, np.float32), shape).copy()
     if _gym_spaces is not None:
-        return _gym_spaces.Box(low=np.asarray(low, np.float32), high=np.asarray(high, np.float32), shape=tuple(shape),
-                               dtype=np.float32, seed=seed)
+        return _gym_spaces.Box(low=low, high=high, shape=shape, dtype=np.float32, seed=seed)
     return Box(low, high, shape, np.float32, seed)
 
 
@@ -131,7 +136,9 @@ class ObspaceEnv(_EnvBase):
     render_mode = None
 
     def __init__(self, task: str = "hopper", space: str = "oai", history: int = 0, model: Optional[str] = None,
-                 seed: Optional[int] = None):
+                 seed: Optional[int] = None, render_mode: Optional[str] = None):
+        if render_mode is not None:
+            raise ValueError(f"render_mode={render_mode!r}: obspace environments do not render (valid: None)")
         self._core = _core.CoreEnv(task, space, int(history), model or "")
         # Unbounded, as Gymnasium's MuJoCo environments; the channels' nominal
         # bounds (what `obspace channels --check` checks) are nominal_low/high.
@@ -147,15 +154,16 @@ class ObspaceEnv(_EnvBase):
         self._closed = False
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
-        if _gym is not None:
-            super().reset(seed=seed)  # seeds self.np_random as Gymnasium does
         if seed is None and self._first_seed is not None:
             seed, self._first_seed = self._first_seed, None
         elif seed is not None:
             self._first_seed = None
         if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
             raise ValueError(f"seed={seed!r} must be a non-negative integer or None")
-        obs = self._core.reset(None if seed is None else int(seed))
+        seed = None if seed is None else int(seed)
+        if _gym is not None:
+            super().reset(seed=seed)  # seeds self.np_random as Gymnasium does
+        obs = self._core.reset(seed)
         return obs, {}
 
     def step(self, action):
