@@ -102,5 +102,38 @@ int main(int argc, char** argv) {
     }
   }
   fmt::print("overall: {}\n", ok ? "MC with history under 10% on every task" : "target missed");
+
+  // The corruption pipeline (issue 16): every channel of ours@h2 with noise,
+  // uniform noise, bias, quantisation, a 2-step delay, dropout, clip and
+  // scale, against the same space clean; the difference of the observation
+  // alone, relative to the OAI env step. Target: under 5%.
+  fmt::print("\ncorruption cost: every channel of ours@h2 corrupted, vs clean, per OAI env step\n");
+  fmt::print("{:<26} {:>12} {:>14} {:>10}  {}\n", "task", "clean obs us", "corrupt obs us", "of step", "target < 5%");
+  bool corr_ok = true;
+  for (const obspace::TaskDefinition* def : obspace::RegisteredTasks()) {
+    const auto tm = obspace::TaskModel::Load(def->spec.name);
+    std::vector<float> actions(static_cast<size_t>(steps) * tm->action_dim());
+    obspace::Rng rng(3);
+    for (float& a : actions) a = static_cast<float>(rng.Uniform(-1.0, 1.0));
+    const auto base_space = obspace::ObservationSpace::Build(*tm, obspace::ParseSpaceSpec("oai"));
+    obspace::SpaceSpec spec = obspace::ParseSpaceSpec("ours@h2");
+    const auto clean = obspace::ObservationSpace::Build(*tm, spec);
+    for (obspace::ChannelRequest& r : spec.channels) {
+      r.options.corruption = {.noise = 0.01, .noise_uniform = 0.01, .bias = 0.01, .quant = 0.001, .delay = 2,
+                              .dropout = 0.1, .clip = 100.0, .scale = 0.5};
+    }
+    const auto corrupt = obspace::ObservationSpace::Build(*tm, spec);
+    double best_base = 1e30, best_clean = 1e30, best_corrupt = 1e30;
+    for (int r = 0; r < reps; ++r) {
+      best_base = std::min(best_base, TimeSteps(tm, base_space, actions, steps));
+      best_clean = std::min(best_clean, TimeObserve(tm, clean, 20000));
+      best_corrupt = std::min(best_corrupt, TimeObserve(tm, corrupt, 20000));
+    }
+    const double frac = (best_corrupt - best_clean) / (best_base / steps);
+    corr_ok = corr_ok && frac < 0.05;
+    fmt::print("{:<26} {:>12.3f} {:>14.3f} {:>9.1f}%  {}\n", def->spec.name, 1e6 * best_clean, 1e6 * best_corrupt,
+               100.0 * frac, frac < 0.05 ? "ok" : "MISSED");
+  }
+  fmt::print("overall: {}\n", corr_ok ? "corruption under 5% of an env step on every task" : "target missed");
   return 0;
 }

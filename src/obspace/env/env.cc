@@ -54,6 +54,7 @@ std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
   if (seed) {
     rng_.Seed(*seed);
     obs_rt_.noise_rng.Seed(*seed ^ 0x6E6F697365ULL);  // the noise probe's own stream
+    obs_rt_.corruption_rng.Seed(*seed ^ 0x636F727275ULL);  // the channels' corruption
   }
   const mjModel& m = model();
   mj_resetData(&m, data_.get());
@@ -148,6 +149,8 @@ EnvState Env::SaveState() const {
   s.frame = obs_rt_.frame;
   s.noise_rng = obs_rt_.noise_rng.state();
   s.forward_position = forward_position_;
+  s.corruption = obs_rt_.corruption;
+  s.corruption_rng = obs_rt_.corruption_rng.state();
   return s;
 }
 
@@ -155,7 +158,7 @@ void Env::RestoreState(const EnvState& s) {
   const mjModel& m = model();
   mjData* d = data_.get();
   if (s.observation.size() != obs_.size() || s.prev_action.size() != obs_rt_.prev_action.size() ||
-      s.contact_count.size() != obs_rt_.contact_count.size()) {
+      s.contact_count.size() != obs_rt_.contact_count.size() || s.corruption.size() != obs_rt_.corruption.size()) {
     throw std::invalid_argument("EnvState.observation has " + std::to_string(s.observation.size()) +
                                 " entries, this env observes " + std::to_string(obs_.size()));
   }
@@ -176,6 +179,8 @@ void Env::RestoreState(const EnvState& s) {
   obs_rt_.contact_count = s.contact_count;
   obs_rt_.frame = s.frame;
   obs_rt_.noise_rng.set_state(s.noise_rng);
+  obs_rt_.corruption = s.corruption;
+  obs_rt_.corruption_rng.set_state(s.corruption_rng);
   // A state-based forward coordinate follows the restored state (also when
   // a caller edited qpos); a Cartesian one is the saved reading.
   forward_position_ = task_->rules().ForwardPositionIsState() ? task_->rules().ForwardPosition(m, *d) : s.forward_position;
@@ -195,6 +200,8 @@ void Env::Save(TensorArchive& ar) const {
   ar.PutF32("env_contact_count", es.contact_count);
   ar.PutI64("env_noise_rng", RngWords(es.noise_rng));
   ar.PutF64("env_forward", std::vector<double>{es.forward_position});
+  ar.PutF32("env_corruption", es.corruption);
+  ar.PutI64("env_corruption_rng", RngWords(es.corruption_rng));
 }
 
 void Env::Load(const TensorArchive& ar) {
@@ -216,6 +223,11 @@ void Env::Load(const TensorArchive& ar) {
   // Checkpoints before task files had no entry: the built-in tasks' forward
   // coordinate is qpos[0], part of the state.
   es.forward_position = ar.Has("env_forward") ? ar.F64("env_forward").at(0) : es.qpos.at(0);
+  // Older checkpoints: no corrupted channels.
+  if (ar.Has("env_corruption")) {
+    es.corruption = ar.F32("env_corruption");
+    es.corruption_rng = RngFromWords(ar.I64("env_corruption_rng"));
+  }
   RestoreState(es);
 }
 

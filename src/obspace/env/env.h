@@ -48,6 +48,9 @@ struct EnvState {
   // the next step's "before" (Task::ForwardPosition may read Cartesian
   // quantities that the observation's refresh recomputes).
   double forward_position = 0.0;
+  // Corrupted channels' state (biases, delay rings, held values) and stream.
+  std::vector<float> corruption;
+  Rng::State corruption_rng{};
 };
 
 class Env {

@@ -63,13 +63,34 @@ struct ObsModelInfo {
   static ObsModelInfo Resolve(const mjModel& m, const DefaultObservationSource* task);
 };
 
+// How a channel's sensor misbehaves, applied in this order to every
+// dimension (docs/observations.md, "Corruption"): m_t = quant(x_t + bias +
+// noise_t); the policy gets m_{t-delay}, or with probability `dropout` the
+// value it got last; then clip to [-clip, clip] and multiply by `scale`.
+// All zero (scale 1): the channel as computed.
+struct Corruption {
+  double noise = 0.0;          // std of additive Gaussian noise, drawn every step
+  double noise_uniform = 0.0;  // half-width of additive uniform noise, every step
+  double bias = 0.0;           // std of a Gaussian bias drawn at reset, constant in the episode
+  double quant = 0.0;          // resolution: round to a multiple of quant (an encoder's step)
+  int delay = 0;               // control steps between measurement and delivery
+  double dropout = 0.0;        // per-step probability that the last delivered value is held
+  double clip = 0.0;           // > 0: clip to [-clip, clip]
+  double scale = 1.0;          // multiply last
+  bool Active() const { return !(*this == Corruption{}); }
+  bool operator==(const Corruption&) const = default;
+};
+
 // Per-channel options given by the user (YAML or CLI).
 struct ChannelOptions {
   int dim = 0;                  // size for sized probes (noise); 0 = the channel's default
   double contact_threshold = 0.0;  // touch force (N) above which a contact flag is on
+  Corruption corruption;           // the sensor's noise, bias, delay, ... (default: none)
   // Resolved when a space is built, never set by users: the model object a
   // named channel reads (the sensor id of sensor:<name>); -1 in specs.
   int object = -1;
+  // No option given (the object aside): the channel as a preset lists it.
+  bool Plain() const { return dim == 0 && contact_threshold == 0.0 && !corruption.Active(); }
   bool operator==(const ChannelOptions&) const = default;
 };
 
@@ -79,6 +100,10 @@ struct ObsRuntime {
   std::vector<float> contact_count;  // cumulative contact flags this episode
   int64_t frame = 0;                 // env steps since reset
   Rng noise_rng;                     // stream of the noise probe
+  // Corrupted channels: per-episode biases, delay rings, held values
+  // (ObservationSpace's corruption slots), and their own random stream.
+  std::vector<float> corruption;
+  Rng corruption_rng;
 };
 
 // Everything a compute function reads.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -99,6 +100,35 @@ void ExpandPreset(const Preset& p, SpaceSpec& spec, const TaskPresetList* tp = n
   for (size_t i = from; i < p.channels.size(); ++i) AddUnique(spec, ChannelRequest{p.channels[i], {}, /*from_preset=*/true});
 }
 
+constexpr const char* kCorruptionKeys = "noise, noise_uniform, bias, quant, delay, dropout, clip, scale";
+
+// A corruption option (Corruption's fields); false if `key` is none. Throws
+// std::invalid_argument naming the value and what would be valid.
+bool SetCorruption(ChannelRequest& req, const std::string& key, const std::string& value, size_t& used) {
+  Corruption& c = req.options.corruption;
+  auto bad = [&](const std::string& valid) {
+    return std::invalid_argument("channel '" + req.name + "': " + key + "=" + value + " is invalid: must be " + valid);
+  };
+  if (key == "delay") {
+    const int k = std::stoi(value, &used);
+    if (used != value.size() || k < 0 || k > kMaxHistory) throw bad("an integer in [0, " + std::to_string(kMaxHistory) + "]");
+    c.delay = k;
+    return true;
+  }
+  double* field = key == "noise" ? &c.noise : key == "noise_uniform" ? &c.noise_uniform : key == "bias" ? &c.bias
+                : key == "quant" ? &c.quant : key == "dropout" ? &c.dropout : key == "clip" ? &c.clip
+                : key == "scale" ? &c.scale : nullptr;
+  if (!field) return false;
+  const double v = std::stod(value, &used);
+  if (used != value.size()) throw bad("a number");
+  if (!std::isfinite(v)) throw bad("a finite number");
+  if (key == "dropout" ? !(v >= 0 && v < 1) : key == "scale" ? v == 0 : v < 0) {
+    throw bad(key == "dropout" ? "in [0, 1)" : key == "scale" ? "a non-zero number" : ">= 0");
+  }
+  *field = v;
+  return true;
+}
+
 void SetOption(ChannelRequest& req, const std::string& key, const std::string& value) {
   try {
     size_t used = 0;
@@ -107,9 +137,10 @@ void SetOption(ChannelRequest& req, const std::string& key, const std::string& v
       if (req.options.dim < 1) throw std::invalid_argument("dim");
     } else if (key == "contact_threshold") {
       req.options.contact_threshold = std::stod(value, &used);
+    } else if (SetCorruption(req, key, value, used)) {
     } else {
       throw std::invalid_argument("channel '" + req.name + "': unknown option '" + key +
-                                  "'; valid options: dim, contact_threshold");
+                                  "'; valid options: dim, contact_threshold, " + kCorruptionKeys);
     }
     if (used != value.size()) throw std::invalid_argument("trailing");
   } catch (const std::invalid_argument& e) {
@@ -178,6 +209,36 @@ void ExpandItems(const std::vector<std::string>& items, const TaskPresetList* tp
   }
 }
 
+// `@realistic`: what the paper's hardware channels suffer on a typical
+// robot (docs/observations.md lists the numbers and their sources). A
+// channel with a corruption of its own keeps it.
+struct RealisticRow {
+  const char* channel;
+  Corruption corruption;
+};
+const RealisticRow kRealistic[] = {
+    // 12-bit absolute encoder: 2 pi / 4096 rad per count.
+    {"q_jt", {.quant = 6.283185307179586 / 4096}},
+    // Joint velocity by differencing that encoder over a control step.
+    {"q_jt_dot", {.noise = 0.1}},
+    // Orientation from the IMU's filter: 0.3 deg noise, 0.6 deg offset.
+    {"theta", {.noise = 0.005, .bias = 0.01}},
+    // MEMS gyro (BMI088 class): 0.014 deg/s/sqrt(Hz) at 100 Hz; +-1 deg/s offset.
+    {"theta_dot", {.noise = 0.0025, .bias = 0.017}},
+    // MEMS accelerometer (BMI088 class): 175 ug/sqrt(Hz) at 100 Hz; 20 mg offset.
+    {"c1_ddot", {.noise = 0.017, .bias = 0.2}},
+    // Contact switches: a lost reading 1% of steps.
+    {"contact", {.dropout = 0.01}},
+};
+
+void ApplyRealistic(SpaceSpec& spec) {
+  for (ChannelRequest& r : spec.channels) {
+    if (r.options.corruption.Active()) continue;
+    for (const RealisticRow& row : kRealistic)
+      if (r.name == row.channel) r.options.corruption = row.corruption;
+  }
+}
+
 int ParseHistory(const std::string& text) {
   size_t used = 0;
   int n = 0;
@@ -211,8 +272,7 @@ const Preset* PresetPrefix(const std::vector<ChannelRequest>& channels) {
     if (p.channels.size() > channels.size() || (best && p.channels.size() <= best->channels.size())) continue;
     bool prefix = true;
     for (size_t i = 0; i < p.channels.size() && prefix; ++i) {
-      prefix = channels[i].name == p.channels[i] && channels[i].options.dim == 0 &&
-               channels[i].options.contact_threshold == 0.0;
+      prefix = channels[i].name == p.channels[i] && channels[i].options.Plain();
     }
     if (prefix) best = &p;
   }
@@ -229,7 +289,7 @@ SpaceSpec SpaceSpec::Canonical() const {
     // After the prefix, an option-free item that names a preset ("oai" is
     // both a preset and a channel) parses as that preset's expansion.
     const ChannelRequest& r = out.channels[i];
-    const bool plain = r.options.dim == 0 && r.options.contact_threshold == 0.0;
+    const bool plain = r.options.Plain();
     out.channels[i].from_preset = i < k || (plain && FindPreset(r.name) != nullptr);
   }
   out.name = best && k == channels.size() ? std::string(best->name) : "custom";
@@ -252,6 +312,19 @@ std::string SpaceSpec::ToString() const {
       // {} prints the shortest text that parses back to the same double.
       opts += (opts.empty() ? "" : ";") + fmt::format("contact_threshold={}", r.options.contact_threshold);
     }
+    const Corruption& k = r.options.corruption;
+    const Corruption none;
+    auto put = [&](const char* k, double v, double dflt) {
+      if (v != dflt) opts += (opts.empty() ? "" : ";") + fmt::format("{}={}", k, v);
+    };
+    put("noise", k.noise, none.noise);
+    put("noise_uniform", k.noise_uniform, none.noise_uniform);
+    put("bias", k.bias, none.bias);
+    put("quant", k.quant, none.quant);
+    put("delay", k.delay, none.delay);
+    put("dropout", k.dropout, none.dropout);
+    put("clip", k.clip, none.clip);
+    put("scale", k.scale, none.scale);
     if (!opts.empty()) out += "(" + opts + ")";
   }
   if (history > 1) out += "@h" + std::to_string(history);
@@ -261,6 +334,12 @@ std::string SpaceSpec::ToString() const {
 SpaceSpec ParseSpaceSpec(std::string_view text_in, const TaskPresetList* task_presets) {
   std::string text = Trim(text_in);
   SpaceSpec spec;
+  // "...@realistic": the hardware channels' realistic corruption (kRealistic).
+  bool realistic = false;
+  if (text.size() > 10 && text.ends_with("@realistic")) {
+    realistic = true;
+    text = Trim(text.substr(0, text.size() - 10));
+  }
   const size_t at = text.rfind("@h");
   if (at != std::string::npos && text.find(')', at) == std::string::npos) {
     spec.history = ParseHistory(text.substr(at + 2));
@@ -290,6 +369,10 @@ SpaceSpec ParseSpaceSpec(std::string_view text_in, const TaskPresetList* task_pr
     ParseItem(item, spec, task_presets);
   }
   if (items.size() == 1 && (FindPreset(items[0]) || TaskPreset(task_presets, items[0]))) spec.name = Lower(items[0]);
+  if (realistic) {
+    ApplyRealistic(spec);
+    spec.name = "custom";
+  }
   return spec;
 }
 
@@ -300,9 +383,9 @@ SpaceSpec SpaceSpecFromYaml(const YAML::Node& node) {
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     if (key != "preset" && key != "channels" && key != "add" && key != "remove" && key != "history" &&
-        key != "name") {
+        key != "name" && key != "corruption") {
       throw std::invalid_argument("space: unknown key '" + key +
-                                  "'; valid keys: preset, channels, add, remove, history, name");
+                                  "'; valid keys: preset, channels, add, remove, history, name, corruption");
     }
   }
   if (node["preset"]) {
@@ -342,6 +425,16 @@ SpaceSpec SpaceSpecFromYaml(const YAML::Node& node) {
   }
   if (node["name"]) spec.name = node["name"].as<std::string>();
   if (node["history"]) spec.history = ParseHistory(node["history"].as<std::string>());
+  if (node["corruption"]) {
+    const std::string c = node["corruption"].as<std::string>();
+    if (c != "realistic" && c != "none") {
+      throw std::invalid_argument("space: corruption '" + c + "' is unknown; valid: realistic, none");
+    }
+    if (c == "realistic") {
+      ApplyRealistic(spec);
+      if (!node["name"]) spec.name = "custom";
+    }
+  }
   if (spec.channels.empty()) throw std::invalid_argument("space: no channels given (preset or channels)");
   return spec;
 }
@@ -415,6 +508,19 @@ std::shared_ptr<const ObservationSpace> ObservationSpace::BuildResolved(const mj
     s->spec_.channels.push_back(req);
   }
   if (s->layout_.empty()) throw std::invalid_argument("observation space '" + spec.ToString() + "' is empty on this model");
+  // State of the corrupted channels: biases, delay rings, held values.
+  for (size_t c = 0; c < s->layout_.size(); ++c) {
+    const ChannelSlice& sl = s->layout_[c];
+    const Corruption& k = sl.options.corruption;
+    if (!k.Active()) continue;
+    CorruptionSlot slot;
+    slot.slice = static_cast<int>(c);
+    slot.bias = s->corruption_size_;
+    slot.ring = slot.bias + sl.size;
+    slot.held = slot.ring + (k.delay + 1) * sl.size;
+    s->corruption_size_ = slot.held + sl.size;
+    s->corruption_.push_back(slot);
+  }
   s->base_channels_ = static_cast<int>(s->layout_.size());
   s->base_dim_ = offset;
   // Lagged copies o_{t-1} .. o_{t-N+1}, then actions a_{t-1} .. a_{t-N+1}.
@@ -492,6 +598,7 @@ SpaceSpec ObservationSpace::Extended(const std::vector<ChannelRequest>& add) con
 }
 
 void ObservationSpace::InitRuntime(ObsRuntime& rt) const {
+  rt.corruption.assign(static_cast<size_t>(corruption_size_), 0.0f);
   rt.prev_action.assign(nu_, 0.0f);
   rt.contact_count.assign(info_.touch.size(), 0.0f);
   rt.frame = 0;
@@ -542,8 +649,10 @@ void ObservationSpace::ComputeBase(const mjModel& m, const mjData& d, ObsRuntime
 void ObservationSpace::Reset(const mjModel& m, const mjData& d, ObsRuntime& rt, std::span<float> out) const {
   std::fill(rt.prev_action.begin(), rt.prev_action.end(), 0.0f);
   std::fill(rt.contact_count.begin(), rt.contact_count.end(), 0.0f);
+  std::fill(rt.corruption.begin(), rt.corruption.end(), 0.0f);
   rt.frame = 0;
   ComputeBase(m, d, rt, out.data());
+  Corrupt(rt, out.data(), /*reset=*/true);
   const int h = spec_.history;
   for (int lag = 1; lag < h; ++lag) std::copy_n(out.data(), base_dim_, out.data() + lag * base_dim_);
   std::fill(out.begin() + h * base_dim_, out.end(), 0.0f);
@@ -563,6 +672,50 @@ void ObservationSpace::Observe(const mjModel& m, const mjData& d, ObsRuntime& rt
     std::copy(action.begin(), action.end(), a);
   }
   ComputeBase(m, d, rt, out.data());
+  Corrupt(rt, out.data(), /*reset=*/false);
+}
+
+void ObservationSpace::Corrupt(ObsRuntime& rt, float* out, bool reset) const {
+  // One fixed order of draws per step (biases at reset; then per channel:
+  // noise per dimension, one dropout draw for the whole sensor), so a seed
+  // gives the same corruption everywhere.
+  for (const CorruptionSlot& slot : corruption_) {
+    const ChannelSlice& sl = layout_[slot.slice];
+    const Corruption& k = sl.options.corruption;
+    const int n = sl.size;
+    float* x = out + sl.offset;
+    float* bias = rt.corruption.data() + slot.bias;
+    float* ring = rt.corruption.data() + slot.ring;
+    float* held = rt.corruption.data() + slot.held;
+    const int len = k.delay + 1;
+    if (reset) {
+      for (int i = 0; i < n; ++i) bias[i] = k.bias > 0 ? static_cast<float>(k.bias * rt.corruption_rng.Normal()) : 0.0f;
+    }
+    // The measurement m_t = quant(x_t + bias + noise).
+    float* m = ring + (rt.frame % len) * n;
+    for (int i = 0; i < n; ++i) {
+      double v = static_cast<double>(x[i]) + bias[i];
+      if (k.noise > 0) v += k.noise * rt.corruption_rng.Normal();
+      if (k.noise_uniform > 0) v += rt.corruption_rng.Uniform(-k.noise_uniform, k.noise_uniform);
+      if (k.quant > 0) v = std::round(v / k.quant) * k.quant;
+      m[i] = static_cast<float>(v);
+    }
+    if (reset) {
+      // Before `delay` steps have passed, the first measurement is delivered.
+      for (int j = 0; j < len; ++j)
+        if (ring + j * n != m) std::copy_n(m, n, ring + j * n);
+      std::copy_n(m, n, held);
+    } else {
+      const float* delivered = ring + ((rt.frame - k.delay) % len + len) % len * n;
+      const bool drop = k.dropout > 0 && rt.corruption_rng.Uniform(0.0, 1.0) < k.dropout;
+      if (!drop) std::copy_n(delivered, n, held);
+    }
+    for (int i = 0; i < n; ++i) {
+      double v = held[i];
+      if (k.clip > 0) v = v < -k.clip ? -k.clip : (v > k.clip ? k.clip : v);
+      x[i] = static_cast<float>(v * k.scale);
+    }
+  }
 }
 
 }  // namespace obspace

@@ -133,6 +133,14 @@ class ObservationSpace {
                std::span<float> out) const;
 
  private:
+  // Where one corrupted channel keeps its state in ObsRuntime::corruption:
+  // biases (size), the delay ring ((delay + 1) x size), the held values (size).
+  struct CorruptionSlot {
+    int slice = 0;  // index into layout_ (a base channel)
+    int bias = 0, ring = 0, held = 0;
+  };
+  // Applies every corrupted channel's Corruption to o_t at the front of `out`.
+  void Corrupt(ObsRuntime& rt, float* out, bool reset) const;
   // Build once the task's presets are read into `spec`.
   static std::shared_ptr<const ObservationSpace> BuildResolved(const mjModel& m, const DefaultObservationSource* task,
                                                                const SpaceSpec& spec);
@@ -146,6 +154,8 @@ class ObservationSpace {
   int dim_ = 0;
   int nu_ = 0;
   ChannelStage stage_ = ChannelStage::kState;
+  std::vector<CorruptionSlot> corruption_;
+  int corruption_size_ = 0;
   bool counts_contacts_ = false;
   double contact_count_threshold_ = 0.0;
 };
