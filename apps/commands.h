@@ -44,7 +44,8 @@ std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspac
 int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
              std::string run_dir, bool resume, bool wait);
 
-int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed);
+int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness = false,
+            const std::vector<std::string>& corruptions = {});
 
 int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool dry_run, std::string out, bool no_report,
            bool wait);

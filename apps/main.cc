@@ -99,6 +99,13 @@ int main(int argc, char** argv) {
   play->add_option("--run", pl_run, "Run folder written by obspace train")->required();
   play->add_option("--episodes", pl_episodes, "Episodes")->capture_default_str();
   play->add_option("--seed", pl_seed, "Seed of the first episode")->capture_default_str();
+  bool pl_robust = false;
+  std::vector<std::string> pl_corruptions;
+  play->add_flag("--robustness", pl_robust,
+                 "Evaluate under each corruption on each channel and on all (table + <run>/robustness.csv)");
+  play->add_option("--corruption", pl_corruptions,
+                   "A corruption of --robustness as channel options, e.g. dropout=0.5 or noise=0.1;delay=1 (repeatable; "
+                   "default: dropout=0.5, delay=2, noise=0.1, noise=0.5)");
 
   auto* run_cmd = app.add_subcommand("run", "Run an experiment file (local pool, or MPI under mpirun)");
   std::string run_file, run_out;
@@ -210,7 +217,7 @@ int main(int argc, char** argv) {
       if (!tr_backend.empty()) flags.emplace_back("sac.backend", tr_backend);
       return CmdTrain(tr_config, tr_sets, flags, tr_run, tr_resume, tr_wait);
     }
-    if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed);
+    if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed, pl_robust, pl_corruptions);
     if (*run_cmd) {
       RejectEmptyValues(*run_cmd);
       if (run_cmd->count("--jobs") && run_jobs < 1)

@@ -45,7 +45,25 @@ namespace obspace::cli {
 
 using obspace::TaskModel;
 
-int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
+namespace {
+
+// The Corruption written as channel options ("dropout=0.5;delay=2").
+obspace::Corruption ParseCorruption(const std::string& opts) {
+  try {
+    const obspace::SpaceSpec one = obspace::ParseSpaceSpec("t(" + opts + ")");
+    return one.channels.at(0).options.corruption;
+  } catch (const std::invalid_argument& e) {
+    std::string msg = e.what();
+    const std::string prefix = "channel 't': ";
+    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+    throw std::invalid_argument("--corruption '" + opts + "': " + msg);
+  }
+}
+
+}  // namespace
+
+int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness,
+            const std::vector<std::string>& corruptions) {
   if (episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", episodes));
   std::string path = run_dir + "/policy.ckpt";
   if (!std::filesystem::exists(path)) path = run_dir + "/checkpoint.ckpt";
@@ -79,6 +97,54 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed) {
     }
   };
   const obspace::EvalResult r = obspace::EvaluatePolicy(policy, env, episodes, seed);
+  if (robustness) {
+    // The trained policy under failing sensors: each corruption on each
+    // channel alone, then on all channels; the same episodes' seeds.
+    std::vector<std::string> kinds = corruptions;
+    if (kinds.empty()) kinds = {"dropout=0.5", "delay=2", "noise=0.1", "noise=0.5"};
+    std::vector<obspace::Corruption> parsed;
+    for (const std::string& k : kinds) parsed.push_back(ParseCorruption(k));
+    const obspace::SpaceSpec base = space->spec();
+    std::vector<std::string> rows;
+    for (const obspace::ChannelRequest& c : base.channels) rows.push_back(c.name);
+    rows.push_back("(all channels)");
+    std::string csv = "channel,corruption,mean_return,std_return,relative_to_clean\n";
+    fmt::print("robustness of {} ({} episodes each, seeds from {}): mean return, and share of the clean {:.2f}\n",
+               run_dir, episodes, seed, r.mean);
+    fmt::print("{:<22}", "channel");
+    for (const std::string& k : kinds) fmt::print(" {:>22}", k);
+    fmt::print("\n");
+    for (size_t row = 0; row < rows.size(); ++row) {
+      fmt::print("{:<22}", rows[row]);
+      for (size_t k = 0; k < kinds.size(); ++k) {
+        obspace::SpaceSpec spec = base;
+        for (size_t c = 0; c < spec.channels.size(); ++c) {
+          if (row == rows.size() - 1 || c == row) {
+            // The corruption on top of any the space already has.
+            obspace::Corruption& cur = spec.channels[c].options.corruption;
+            const obspace::Corruption& add = parsed[k];
+            if (add.noise > 0) cur.noise = add.noise;
+            if (add.noise_uniform > 0) cur.noise_uniform = add.noise_uniform;
+            if (add.bias > 0) cur.bias = add.bias;
+            if (add.quant > 0) cur.quant = add.quant;
+            if (add.delay > 0) cur.delay = add.delay;
+            if (add.dropout > 0) cur.dropout = add.dropout;
+            if (add.clip > 0) cur.clip = add.clip;
+            if (add.scale != 1.0) cur.scale = add.scale;
+          }
+        }
+        obspace::Env bad(task, obspace::ObservationSpace::Build(*task, spec));
+        const obspace::EvalResult e = obspace::EvaluatePolicy(policy, bad, episodes, seed);
+        const double rel = r.mean != 0 ? e.mean / r.mean : 0.0;
+        fmt::print(" {:>13.2f} ({:>5.0f}%)", e.mean, 100.0 * rel);
+        csv += fmt::format("{},{},{},{},{}\n", rows[row], kinds[k], e.mean, e.std, rel);
+      }
+      fmt::print("\n");
+    }
+    obspace::WriteFileAtomic(run_dir + "/robustness.csv", csv);
+    fmt::print("written: {}/robustness.csv\n", run_dir);
+    return 0;
+  }
   for (size_t i = 0; i < r.returns.size(); ++i) {
     fmt::print("episode {}: return {:.2f} length {}\n", i, r.returns[i], r.lengths[i]);
   }

@@ -37,6 +37,10 @@ check file-space-history 0 "space 'ours@h2' = .* on myrobot: 48 dims" -- "$BIN" 
   --set test_episodes=1 --run "$tmp/train" > "$tmp/train.log" 2>&1
 rc=$?
 [ $rc = 0 ] && grep -q "task: $task" "$tmp/train/config.yaml" && ok file-train || { echo "FAIL file-train: rc $rc $(tail -3 "$tmp/train.log")"; fail=1; }
+# The trained policy under failing sensors: a row per channel, and the CSV.
+check play-robustness 0 'sensor:imu_gyro +-?[0-9.]+ \( *[0-9-]+%\) ' -- "$BIN" play --run "$tmp/train" --episodes 1 --robustness --corruption dropout=0.5 --corruption 'noise=0.1;delay=1'
+[ "$(wc -l < "$tmp/train/robustness.csv")" = $((1 + 2 * 12)) ] && ok play-robustness-csv || { echo "FAIL play-robustness-csv: $(head -3 "$tmp/train/robustness.csv")"; fail=1; }
+check play-bad-corruption 1 "--corruption 'delay=x': bad value 'x' for option 'delay'" -- "$BIN" play --run "$tmp/train" --robustness --corruption delay=x
 "$BIN" search --task "$task" --steps 500 --set sac.learning_starts=100 --probe-steps 500 --out "$tmp/search" \
   > "$tmp/search.log" 2>&1
 rc=$?
