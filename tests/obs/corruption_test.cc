@@ -153,17 +153,32 @@ TEST(Corruption, TextRoundTripsAndRealisticFillsHardwareChannels) {
   EXPECT_EQ(ParseSpaceSpec(s.ToString()), s);
   EXPECT_EQ(s.channels[0].options.corruption.delay, 2);
   const SpaceSpec r = ParseSpaceSpec("ours@h2@realistic");
+  EXPECT_TRUE(r.realistic);
   EXPECT_EQ(r.history, 2);
-  EXPECT_GT(r.channels[0].options.corruption.quant, 0.0);            // q_jt: 12-bit encoder
-  EXPECT_GT(r.channels[3].options.corruption.bias, 0.0);             // theta_dot: gyro offset
-  EXPECT_FALSE(r.channels[5].options.corruption.Active());           // z: not a hardware channel
-  const SpaceSpec back = ParseSpaceSpec(r.ToString());
-  EXPECT_EQ(back.ToString(), r.ToString());
-  for (size_t i = 0; i < r.channels.size(); ++i) EXPECT_EQ(back.channels[i].options, r.channels[i].options) << i;
+  EXPECT_EQ(r.ToString(), "ours@h2@realistic");
+  EXPECT_EQ(ParseSpaceSpec("ours@realistic@h2"), r);
+  EXPECT_EQ(ParseSpaceSpec(r.ToString()), r);
+  // Applied when built: on the hardware channels the task's presets give.
+  const auto hopper = TaskModel::Load("hopper");
+  const auto built = ObservationSpace::Build(*hopper, r);
+  EXPECT_GT(built->Find("q_jt")[0]->options.corruption.quant, 0.0);      // a 12-bit encoder
+  EXPECT_GT(built->Find("theta_dot")[0]->options.corruption.bias, 0.0);  // the gyro's offset
+  EXPECT_FALSE(built->Find("z")[0]->options.corruption.Active());        // not a hardware channel
+  // On a task file's own RS, its sensors get their MJCF noise attribute.
+  const auto strider = TaskModel::Load("strider");
+  const auto srs = ObservationSpace::Build(*strider, ParseSpaceSpec("rs@realistic"));
+  EXPECT_EQ(srs->Find("sensor:imu_gyro")[0]->options.corruption.noise, 0.01);
+  EXPECT_EQ(srs->Find("sensor:imu_acc")[0]->options.corruption.noise, 0.05);
+  // rs+c on a model without contacts still drops the contact channel.
+  const auto idp = TaskModel::Load("inverted_double_pendulum");
+  EXPECT_EQ(ObservationSpace::Build(*idp, ParseSpaceSpec("rs+c@realistic").Canonical())->dim(),
+            ObservationSpace::Build(*idp, ParseSpaceSpec("rs"))->dim());
   // An explicit corruption is kept.
-  EXPECT_EQ(ParseSpaceSpec("q_jt(noise=0.3),theta@realistic").channels[0].options.corruption.noise, 0.3);
-  // A corrupted preset channel is not the preset any more.
-  EXPECT_EQ(ParseSpaceSpec("rs@realistic").Canonical().name, "custom");
+  const auto kept = ObservationSpace::Build(*hopper, ParseSpaceSpec("q_jt(noise=0.3),theta@realistic"));
+  EXPECT_EQ(kept->Find("q_jt")[0]->options.corruption.noise, 0.3);
+  EXPECT_EQ(kept->Find("q_jt")[0]->options.corruption.quant, 0.0);
+  // An explicitly corrupted channel is not the preset's any more.
+  EXPECT_EQ(ParseSpaceSpec("q_jt(noise=0.1),q_jt_dot,theta,theta_dot,c1_ddot").Canonical().name, "custom");
 }
 
 TEST(Corruption, BadSpecsSayWhatIsValid) {

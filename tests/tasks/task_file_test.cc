@@ -45,6 +45,9 @@ std::string ErrorOf(F f) {
   return "";
 }
 
+constexpr const char* kSliderXmlForCycle = R"(<mujoco><worldbody><body><joint name="x" type="slide"/>
+<geom type="box" size="0.1 0.1 0.1"/></body></worldbody><actuator><motor joint="x"/></actuator></mujoco>)";
+
 // ---------------------------------------------------------------------------
 // Equivalence: the same seeds and actions give the same observations,
 // rewards, reward terms, terminations and truncations, bit for bit.
@@ -343,6 +346,15 @@ TEST(StriderTaskFile, SensorChannelsReadTheModelsSensorsAtTheCurrentState) {
   EXPECT_NEAR(fall.observation[1], 0.0, 1e-4);
 }
 
+TEST(UserTaskFile, PresetsInACycleAreAnErrorNotACrash) {
+  const std::string dir = TempFolder("cycle");
+  Write(dir + "/slider.xml", kSliderXmlForCycle);
+  Write(dir + "/cycle.yaml", "model: slider.xml\nreward: [{term: alive}]\npresets: {rs: [ours], imu: [rs]}\n");
+  const auto task = TaskModel::Load(dir + "/cycle.yaml");
+  const std::string msg = ErrorOf([&] { ObservationSpace::Build(*task, ParseSpaceSpec("rs")); });
+  EXPECT_NE(msg.find("cycle"), std::string::npos) << msg;
+}
+
 TEST(StriderTaskFile, AnUnknownSensorChannelListsTheModelsSensors) {
   const auto task = TaskModel::Load("strider");
   const std::string msg = ErrorOf([&] { ObservationSpace::Build(*task, ParseSpaceSpec("sensor:imu_gyr")); });
@@ -452,7 +464,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_noise", "model: slider.xml\nreward: [{term: alive}]\nreset: {qpos_noise: {gauss: 1}}\n",
                 {"reset.qpos_noise.gauss", "unknown key", "uniform, normal"}},
         BadFile{"bad_frame_skip", "model: slider.xml\nframe_skip: 0\nreward: [{term: alive}]\n", {"frame_skip", "0 must be >= 1"}},
-        BadFile{"no_reward", "model: slider.xml\n", {"reward", "missing"}}),
+        BadFile{"no_reward", "model: slider.xml\n", {"reward", "missing"}},
+        BadFile{"duplicate_term_name", "model: slider.xml\nreward: [{term: alive}, {term: alive, weight: 2}]\n",
+                {"reward[1].name", "'alive' is the name of another term"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(TaskFileErrors, AMissingFileAndAnUnknownNameSayWhatIsValid) {

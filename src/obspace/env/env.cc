@@ -159,8 +159,10 @@ void Env::RestoreState(const EnvState& s) {
   mjData* d = data_.get();
   if (s.observation.size() != obs_.size() || s.prev_action.size() != obs_rt_.prev_action.size() ||
       s.contact_count.size() != obs_rt_.contact_count.size() || s.corruption.size() != obs_rt_.corruption.size()) {
-    throw std::invalid_argument("EnvState.observation has " + std::to_string(s.observation.size()) +
-                                " entries, this env observes " + std::to_string(obs_.size()));
+    throw std::invalid_argument("EnvState is of another observation space: observation " +
+                                std::to_string(s.observation.size()) + " vs " + std::to_string(obs_.size()) +
+                                " entries, corruption state " + std::to_string(s.corruption.size()) + " vs " +
+                                std::to_string(obs_rt_.corruption.size()));
   }
   mj_resetData(&m, d);
   CopyIn(s.qpos, m.nq, d->qpos, "qpos");

@@ -78,9 +78,9 @@ const NamedChannels* TaskPreset(const TaskPresetList* tp, std::string_view name)
 
 void ExpandItems(const std::vector<std::string>& items, const TaskPresetList* tp, SpaceSpec& spec, int depth);
 
-void ExpandPreset(const Preset& p, SpaceSpec& spec, const TaskPresetList* tp = nullptr) {
+void ExpandPreset(const Preset& p, SpaceSpec& spec, const TaskPresetList* tp = nullptr, int depth = 0) {
   if (const NamedChannels* own = TaskPreset(tp, p.name)) {
-    ExpandItems(own->items, tp, spec, 0);
+    ExpandItems(own->items, tp, spec, depth + 1);
     return;
   }
   // A paper preset built on one the task redefines (rs+c, ours and ours+x
@@ -94,7 +94,7 @@ void ExpandPreset(const Preset& p, SpaceSpec& spec, const TaskPresetList* tp = n
   }
   size_t from = 0;
   if (base) {
-    ExpandItems(TaskPreset(tp, base->name)->items, tp, spec, 0);
+    ExpandItems(TaskPreset(tp, base->name)->items, tp, spec, depth + 1);
     from = base->channels.size();
   }
   for (size_t i = from; i < p.channels.size(); ++i) AddUnique(spec, ChannelRequest{p.channels[i], {}, /*from_preset=*/true});
@@ -192,10 +192,13 @@ void ParseItem(const std::string& item, SpaceSpec& spec, const TaskPresetList* t
 }
 
 void ExpandItems(const std::vector<std::string>& items, const TaskPresetList* tp, SpaceSpec& spec, int depth) {
-  if (depth > 8) throw std::invalid_argument("task presets refer to each other in a cycle");
+  if (depth > 8) {
+    throw std::invalid_argument("the task's presets refer to each other in a cycle (a preset's items may name "
+                                "channels and other presets, not itself through them)");
+  }
   for (const std::string& item : items) {
     if (const Preset* p = FindPreset(item)) {
-      ExpandPreset(*p, spec, tp);
+      ExpandPreset(*p, spec, tp, depth + 1);
     } else if (const NamedChannels* own = TaskPreset(tp, item)) {
       ExpandItems(own->items, tp, spec, depth + 1);
     } else {
@@ -328,17 +331,20 @@ std::string SpaceSpec::ToString() const {
     if (!opts.empty()) out += "(" + opts + ")";
   }
   if (history > 1) out += "@h" + std::to_string(history);
+  if (realistic) out += "@realistic";
   return out;
 }
 
 SpaceSpec ParseSpaceSpec(std::string_view text_in, const TaskPresetList* task_presets) {
   std::string text = Trim(text_in);
   SpaceSpec spec;
-  // "...@realistic": the hardware channels' realistic corruption (kRealistic).
-  bool realistic = false;
-  if (text.size() > 10 && text.ends_with("@realistic")) {
-    realistic = true;
-    text = Trim(text.substr(0, text.size() - 10));
+  // "@realistic" (before or after "@hN"): the hardware channels' realistic
+  // corruption (kRealistic), applied when the space is built on a task.
+  const size_t real = text.find("@realistic");
+  if (real != std::string::npos &&
+      (real + 10 == text.size() || text.compare(real + 10, 2, "@h") == 0)) {
+    spec.realistic = true;
+    text = Trim(text.erase(real, 10));
   }
   const size_t at = text.rfind("@h");
   if (at != std::string::npos && text.find(')', at) == std::string::npos) {
@@ -369,10 +375,6 @@ SpaceSpec ParseSpaceSpec(std::string_view text_in, const TaskPresetList* task_pr
     ParseItem(item, spec, task_presets);
   }
   if (items.size() == 1 && (FindPreset(items[0]) || TaskPreset(task_presets, items[0]))) spec.name = Lower(items[0]);
-  if (realistic) {
-    ApplyRealistic(spec);
-    spec.name = "custom";
-  }
   return spec;
 }
 
@@ -430,10 +432,7 @@ SpaceSpec SpaceSpecFromYaml(const YAML::Node& node) {
     if (c != "realistic" && c != "none") {
       throw std::invalid_argument("space: corruption '" + c + "' is unknown; valid: realistic, none");
     }
-    if (c == "realistic") {
-      ApplyRealistic(spec);
-      if (!node["name"]) spec.name = "custom";
-    }
+    spec.realistic = c == "realistic";
   }
   if (spec.channels.empty()) throw std::invalid_argument("space: no channels given (preset or channels)");
   return spec;
@@ -451,14 +450,25 @@ std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m
     throw std::invalid_argument("history " + std::to_string(spec.history) + " must be in [1, " +
                                 std::to_string(kMaxHistory) + "]");
   }
+  SpaceSpec own = spec;
   if (task && !task->TaskPresets().empty()) {
     // The task redefines presets (its RS of its own sensors): the spec's
     // text, read with them, is the space on this task.
-    SpaceSpec own = ParseSpaceSpec(spec.ToString(), &task->TaskPresets());
+    own = ParseSpaceSpec(spec.ToString(), &task->TaskPresets());
     own.name = spec.name;
-    return BuildResolved(m, task, own);
   }
-  return BuildResolved(m, task, spec);
+  if (own.realistic) {
+    // On the channels the task's presets gave (a channel's own corruption
+    // stays); a model's sensor gets its MJCF noise attribute as Gaussian noise.
+    ApplyRealistic(own);
+    for (ChannelRequest& r : own.channels) {
+      if (!r.name.starts_with(kSensorPrefix) || r.options.corruption.Active()) continue;
+      const int id = ResolveChannelObject(m, r.name);
+      if (m.sensor_noise[id] > 0) r.options.corruption.noise = m.sensor_noise[id];
+    }
+    own.realistic = false;
+  }
+  return BuildResolved(m, task, own);
 }
 
 std::shared_ptr<const ObservationSpace> ObservationSpace::BuildResolved(const mjModel& m,

@@ -40,6 +40,9 @@ struct SpaceSpec {
   std::string name = "custom";          // preset name or "custom", for display and storage
   std::vector<ChannelRequest> channels;  // in observation order
   int history = 1;                       // N in [1, kMaxHistory] (the paper uses N = 2)
+  // "@realistic": when built on a task, the hardware channels without a
+  // corruption of their own get the realistic one (docs/observations.md).
+  bool realistic = false;
 
   // Canonical text: "q_jt,q_jt_dot,noise(dim=3)@h2" - round-trips through ParseSpaceSpec.
   std::string ToString() const;

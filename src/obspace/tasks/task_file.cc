@@ -706,7 +706,16 @@ std::shared_ptr<const TaskModel> LoadTaskFile(const std::string& path, const std
       if (r.size() > static_cast<size_t>(kMaxRewardTerms)) {
         w.Fail("reward", fmt::format("has {} terms; at most {}", r.size(), kMaxRewardTerms));
       }
-      for (size_t i = 0; i < r.size(); ++i) task->terms.push_back(ParseTerm(w, fmt::format("reward[{}]", i), r[i], m));
+      for (size_t i = 0; i < r.size(); ++i) {
+        Term t = ParseTerm(w, fmt::format("reward[{}]", i), r[i], m);
+        for (const Term& o : task->terms) {
+          if (o.name == t.name) {
+            w.Fail(fmt::format("reward[{}].name", i),
+                   "'" + t.name + "' is the name of another term; give each term its own `name` (the step's info lists terms by name)");
+          }
+        }
+        task->terms.push_back(std::move(t));
+      }
     } else {
       w.Fail("reward", "missing: a list of terms (" + TaskFileTermList() + ")");
     }
@@ -762,7 +771,13 @@ std::shared_ptr<const TaskModel> LoadTaskFile(const std::string& path, const std
         task->observation.push_back(std::move(p));
       }
     }
-    for (const Term& t : task->terms) task->needs_rne = task->needs_rne || t.kind == TermKind::kContactCost;
+    // Anything reading cfrc_ext needs mj_rnePostConstraint after the step (else
+    // the value would depend on the observation space's refresh).
+    for (const Term& t : task->terms) {
+      task->needs_rne = task->needs_rne || t.kind == TermKind::kContactCost || t.entries.source == Source::kCfrcExt;
+    }
+    for (const Condition& c : task->healthy) task->needs_rne = task->needs_rne || c.entries.source == Source::kCfrcExt;
+    task->needs_rne = task->needs_rne || (task->forward.size() && task->forward.source == Source::kCfrcExt);
     task->presets = ParseNamedLists(w, "presets", root["presets"], m);
     task->groups = ParseNamedLists(w, "groups", root["groups"], m);
     if (reference.empty()) reference = path;
