@@ -1,0 +1,28 @@
+task: strider
+space: sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_knee_b,sensor:vel_hip_f,sensor:vel_knee_f,sensor:vel_hip_b,sensor:vel_knee_b,sensor:imu_gyro,sensor:imu_acc,c1_dot,prev_action,z
+total_steps: 5000
+seed: 0
+threads: 1
+eval_freq: 0
+eval_episodes: 5
+test_episodes: 10
+log_interval: 1000
+checkpoint_freq: 0
+sac_preset: paper
+sac:
+  backend: fused
+  learning_rate: 0.003
+  buffer_size: 1000000
+  batch_size: 256
+  tau: 0.005
+  gamma: 0.99
+  learning_starts: 1000
+  train_freq: 1
+  gradient_steps: 1
+  target_update_interval: 1
+  hidden: [256, 256]
+  init_temperature: 1
+  target_entropy: 0
+  dropout: 0
+  log_std_min: -20
+  log_std_max: 2
