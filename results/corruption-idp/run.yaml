@@ -1,0 +1,3 @@
+name: corruption-idp
+scale: 1
+source: experiments/corruption_idp.yaml
