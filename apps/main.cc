@@ -173,6 +173,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> se_sets;
   obspace::ProbeOptions se_opt;
   search_cmd->add_option("--task", se_task, "Task name or task file (.yaml)")->capture_default_str();
+  std::string se_start = "rs";
+  search_cmd->add_option("--start", se_start,
+                         "Start space (the paper: rs); with @realistic the search trains every candidate on "
+                         "corrupted sensors (docs/observations.md)")->capture_default_str();
   search_cmd->add_option("--steps", se_steps, "K: training steps per candidate (paper: 200k, 30k for IDP)")->capture_default_str();
   search_cmd->add_option("--metric", se_metric, "Score: all, half, test")->capture_default_str();
   search_cmd->add_option("--grouping", se_grouping, "Candidate groups: semantic or random")->capture_default_str();
@@ -269,7 +273,7 @@ int main(int argc, char** argv) {
         seeds.push_back(se_seed);
       }
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
-                       se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait);
+                       se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {

@@ -52,7 +52,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait) {
+              bool wait, const std::string& start) {
   if (!groups.empty()) grouping = "custom";
   obspace::CheckTask(task);  // a bad task file stops here, with its one line
   const std::string name = obspace::TaskSpecOf(task).name;
@@ -78,6 +78,13 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     << "dropout" << YAML::Value << fmt::format("{}", dropout) << YAML::Key << "threshold" << YAML::Value
     << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
     << "probe_episodes" << YAML::Value << popt.episodes;
+  if (start != "rs") {
+    try {
+      e << YAML::Key << "start" << YAML::Value << obspace::ParseSpaceSpec(start).ToString();
+    } catch (const std::invalid_argument& ex) {
+      throw std::invalid_argument("--start '" + start + "': " + ex.what());
+    }
+  }
   if (!groups.empty()) {
     e << YAML::Key << "groups" << YAML::Value << YAML::BeginMap;
     for (const std::string& g : groups) {

@@ -41,6 +41,9 @@ check search-bad-dropout 1 "dropout=1.5" -- "$BIN" search --dropout 1.5 --out "$
 check search-bad-steps 1 "steps='abc'" -- "$BIN" search --steps abc --out "$tmp/s"
 check search-bad-seeds 1 "seeds=0" -- "$BIN" search --seeds 0 --out "$tmp/s"
 one_line_error search-bad-steps "$BIN" search --steps abc --out "$tmp/s"
+check search-bad-start 1 "--start 'q_bogus': unknown channel or preset 'q_bogus'" -- "$BIN" search --start q_bogus --out "$tmp/s"
+check space-bad-corruption 1 "channel 'q_jt': dropout=1.5 is invalid: must be in \[0, 1\)" -- "$BIN" space --task hopper --space "q_jt(dropout=1.5)"
+one_line_error space-bad-corruption "$BIN" space --task hopper --space "q_jt(dropout=1.5)"
 check run-bad-lockstep 1 "lockstep=0 must be in 1..64" -- "$BIN" run "$SRC/experiments/search_idp.yaml" --lockstep 0 --dry-run
 one_line_error run-bad-lockstep "$BIN" run "$SRC/experiments/search_idp.yaml" --lockstep 0 --dry-run
 # The default binary has no LibTorch; obspace-torch (beside it) has the torch backend.
