@@ -454,7 +454,11 @@ std::shared_ptr<const ObservationSpace> ObservationSpace::Build(const mjModel& m
   if (task && !task->TaskPresets().empty()) {
     // The task redefines presets (its RS of its own sensors): the spec's
     // text, read with them, is the space on this task.
-    own = ParseSpaceSpec(spec.ToString(), &task->TaskPresets());
+    try {
+      own = ParseSpaceSpec(spec.ToString(), &task->TaskPresets());
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("space '" + spec.ToString() + "' with the task's own presets: " + e.what());
+    }
     own.name = spec.name;
   }
   if (own.realistic) {

@@ -51,7 +51,13 @@ std::vector<ChannelGroupSpec> SemanticGroups(const mjModel& m, const DefaultObse
     std::vector<ChannelGroupSpec> out;
     for (const NamedChannels& g : task->SearchGroups()) {
       ChannelGroupSpec spec{g.name, {}};
-      for (const ChannelRequest& c : ParseSpaceSpec(Join(g.items), &task->TaskPresets()).channels) spec.channels.push_back(c.name);
+      try {
+        for (const ChannelRequest& c : ParseSpaceSpec(Join(g.items), &task->TaskPresets()).channels) {
+          spec.channels.push_back(c.name);
+        }
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("the task's search group '" + g.name + "' (groups." + g.name + "): " + e.what());
+      }
       out.push_back(std::move(spec));
     }
     return out;
