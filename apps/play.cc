@@ -142,7 +142,49 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robust
       fmt::print("\n");
     }
     obspace::WriteFileAtomic(run_dir + "/robustness.csv", csv);
-    fmt::print("written: {}/robustness.csv\n", run_dir);
+    // Return against the level of each kind on every channel at once.
+    struct Sweep {
+      const char* key;
+      std::vector<double> levels;
+    };
+    const Sweep sweeps[] = {{"noise", {0, 0.01, 0.03, 0.1, 0.3}}, {"dropout", {0, 0.1, 0.3, 0.5, 0.8}},
+                            {"delay", {0, 1, 2, 4}}};
+    std::vector<obspace::LevelSeries> series;
+    std::string sweep_csv = "kind,level,mean_return,std_return\n";
+    for (const Sweep& sw : sweeps) {
+      obspace::LevelSeries ls{std::string(sw.key) + " on all channels", {}, {}};
+      for (double level : sw.levels) {
+        obspace::SpaceSpec spec = base;
+        for (obspace::ChannelRequest& c : spec.channels) {
+          obspace::Corruption& cur = c.options.corruption;
+          if (std::string(sw.key) == "noise") cur.noise = std::max(cur.noise, level);
+          if (std::string(sw.key) == "dropout") cur.dropout = std::max(cur.dropout, level);
+          if (std::string(sw.key) == "delay") cur.delay = std::max(cur.delay, static_cast<int>(level));
+        }
+        obspace::Env bad(task, obspace::ObservationSpace::Build(*task, spec));
+        const obspace::EvalResult e = obspace::EvaluatePolicy(policy, bad, episodes, seed);
+        ls.x.push_back(sw.key == std::string("delay") ? level : level);
+        ls.y.push_back(e.mean);
+        sweep_csv += fmt::format("{},{},{},{}\n", sw.key, level, e.mean, e.std);
+      }
+      series.push_back(std::move(ls));
+    }
+    obspace::WriteFileAtomic(run_dir + "/robustness_levels.csv", sweep_csv);
+    std::string figures;
+    for (const obspace::LevelSeries& ls : series) {
+      const std::string kind = ls.label.substr(0, ls.label.find(' '));
+      try {
+        const obspace::FigureFiles f = obspace::PlotLevelCurves(
+            {ls}, fmt::format("{}: return under {}", cfg.task, kind),
+            kind == "noise" ? "noise std (added to every channel)" : kind == "dropout" ? "dropout probability per step"
+                                                                                        : "delay (control steps)",
+            "mean return", run_dir + "/robustness_" + kind);
+        figures += " " + f.png;
+      } catch (const std::exception& ex) {
+        fmt::print(stderr, "obspace: robustness figure not drawn: {}\n", ex.what());
+      }
+    }
+    fmt::print("written: {}/robustness.csv, {}/robustness_levels.csv;{}\n", run_dir, run_dir, figures);
     return 0;
   }
   for (size_t i = 0; i < r.returns.size(); ++i) {

@@ -39,6 +39,8 @@ rc=$?
 [ $rc = 0 ] && grep -q "task: $task" "$tmp/train/config.yaml" && ok file-train || { echo "FAIL file-train: rc $rc $(tail -3 "$tmp/train.log")"; fail=1; }
 # The trained policy under failing sensors: a row per channel, and the CSV.
 check play-robustness 0 'sensor:imu_gyro +-?[0-9.]+ \( *[0-9-]+%\) ' -- "$BIN" play --run "$tmp/train" --episodes 1 --robustness --corruption dropout=0.5 --corruption 'noise=0.1;delay=1'
+[ -s "$tmp/train/robustness_noise.png" ] && [ -s "$tmp/train/robustness_delay.svg" ] && [ "$(wc -l < "$tmp/train/robustness_levels.csv")" = 15 ] \
+  && ok play-robustness-figures || { echo "FAIL play-robustness-figures: $(ls "$tmp/train")"; fail=1; }
 [ "$(wc -l < "$tmp/train/robustness.csv")" = $((1 + 2 * 12)) ] && ok play-robustness-csv || { echo "FAIL play-robustness-csv: $(head -3 "$tmp/train/robustness.csv")"; fail=1; }
 check play-bad-corruption 1 "--corruption 'delay=x': bad value 'x' for option 'delay'" -- "$BIN" play --run "$tmp/train" --robustness --corruption delay=x
 "$BIN" search --task "$task" --steps 500 --set sac.learning_starts=100 --probe-steps 500 --out "$tmp/search" \

@@ -310,4 +310,28 @@ std::string WriteImportanceHeatmap(const std::vector<std::string>& rows, const s
   return out_base + ".png";
 }
 
+FigureFiles PlotLevelCurves(const std::vector<LevelSeries>& series, const std::string& title, const std::string& x_label,
+                            const std::string& y_label, const std::string& out_base) {
+  if (series.empty()) throw std::invalid_argument("PlotLevelCurves: no series");
+  std::string data, plot;
+  for (size_t i = 0; i < series.size(); ++i) {
+    const LevelSeries& s = series[i];
+    if (s.x.size() != s.y.size() || s.x.empty()) throw std::invalid_argument("PlotLevelCurves: series '" + s.label + "' is empty or ragged");
+    data += fmt::format("$d{} << EOD\n", i);
+    for (size_t k = 0; k < s.x.size(); ++k) data += fmt::format("{} {}\n", s.x[k], s.y[k]);
+    data += "EOD\n";
+    plot += fmt::format("{}$d{} using 1:2 with linespoints lw 2 pt 7 lc rgb \"{}\" title \"{}\"", i ? ", " : "", i,
+                        SpaceColor(i), s.label);
+  }
+  const std::string body = fmt::format("set title \"{}\"\nset xlabel \"{}\"\nset ylabel \"{}\"\nset grid\n"
+                                       "set key outside right\nplot {}\n",
+                                       title, x_label, y_label, plot);
+  FigureFiles f{out_base + ".png", out_base + ".svg"};
+  RunGnuplot(data + fmt::format("set terminal pngcairo noenhanced size 900,500\nset output \"{}\"\n{}set terminal svg noenhanced size 900,500\n"
+                                "set output \"{}\"\n{}",
+                                f.png, body, f.svg, body),
+             "'" + title + "'");
+  return f;
+}
+
 }  // namespace obspace

@@ -76,4 +76,13 @@ std::string WriteImportanceHeatmap(const std::vector<std::string>& row_labels,
                                    const std::vector<std::vector<double>>& values,  // [row][col]
                                    const std::string& title, const std::string& out_base);
 
+// One line of y against x per series (e.g. return against corruption level),
+// written as out_base.png and out_base.svg. Throws like PlotTaskCurves.
+struct LevelSeries {
+  std::string label;
+  std::vector<double> x, y;
+};
+FigureFiles PlotLevelCurves(const std::vector<LevelSeries>& series, const std::string& title, const std::string& x_label,
+                            const std::string& y_label, const std::string& out_base);
+
 }  // namespace obspace
