@@ -1,0 +1,9 @@
+search: search
+task: strider
+seed: 0
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [root_velocity]
+selected_space: "sensor:enc_knee_f,sensor:enc_knee_b,sensor:vel_hip_f,sensor:vel_knee_f,sensor:vel_hip_b,sensor:vel_knee_b,sensor:imu_gyro,sensor:imu_acc,sensor:imu_quat,c1_dot"
+score: 166.3343415758716
