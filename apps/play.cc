@@ -122,15 +122,7 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robust
           if (row == rows.size() - 1 || c == row) {
             // The corruption on top of any the space already has.
             obspace::Corruption& cur = spec.channels[c].options.corruption;
-            const obspace::Corruption& add = parsed[k];
-            if (add.noise > 0) cur.noise = add.noise;
-            if (add.noise_uniform > 0) cur.noise_uniform = add.noise_uniform;
-            if (add.bias > 0) cur.bias = add.bias;
-            if (add.quant > 0) cur.quant = add.quant;
-            if (add.delay > 0) cur.delay = add.delay;
-            if (add.dropout > 0) cur.dropout = add.dropout;
-            if (add.clip > 0) cur.clip = add.clip;
-            if (add.scale != 1.0) cur.scale = add.scale;
+            cur = cur.Overlay(parsed[k]);
           }
         }
         obspace::Env bad(task, obspace::ObservationSpace::Build(*task, spec));

@@ -78,6 +78,20 @@ struct Corruption {
   double clip = 0.0;           // > 0: clip to [-clip, clip]
   double scale = 1.0;          // multiply last
   bool Active() const { return !(*this == Corruption{}); }
+  // This corruption with every field `more` sets (non-default) taken from `more`.
+  Corruption Overlay(const Corruption& more) const {
+    const Corruption none;
+    Corruption out = *this;
+    if (more.noise != none.noise) out.noise = more.noise;
+    if (more.noise_uniform != none.noise_uniform) out.noise_uniform = more.noise_uniform;
+    if (more.bias != none.bias) out.bias = more.bias;
+    if (more.quant != none.quant) out.quant = more.quant;
+    if (more.delay != none.delay) out.delay = more.delay;
+    if (more.dropout != none.dropout) out.dropout = more.dropout;
+    if (more.clip != none.clip) out.clip = more.clip;
+    if (more.scale != none.scale) out.scale = more.scale;
+    return out;
+  }
   bool operator==(const Corruption&) const = default;
 };
 
