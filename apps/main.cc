@@ -81,6 +81,10 @@ int main(int argc, char** argv) {
   bool tr_resume = false;
   train->add_option("--task", tr_task, "Task name, Gymnasium id or task file (.yaml) (default hopper)");
   train->add_option("--space", tr_space, "Observation space (default oai)");
+  std::string tr_critic;
+  train->add_option("--critic-space", tr_critic,
+                    "The critics' own observation space (asymmetric actor-critic, e.g. gc: the privileged state; "
+                    "default same: the actor's)");
   train->add_option("--steps", tr_steps, "Total env steps, e.g. 1e6 (default 1e6)");
   train->add_option("--seed", tr_seed, "Seed (default 0)");
   train->add_option("--sac", tr_preset, "SAC preset: sb3 (default), sb3-zoo, paper");
@@ -189,6 +193,10 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->capture_default_str();
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
+  std::string se_critic;
+  search_cmd->add_option("--critic-space", se_critic,
+                         "A fixed critic space for every candidate (e.g. gc: a privileged critic while the actor's "
+                         "space is searched; default same: each candidate's own)");
   search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
   bool se_wait = false;
   search_cmd->add_flag("--wait", se_wait, "If another process uses the search folder, wait for it instead of failing");
@@ -215,6 +223,7 @@ int main(int argc, char** argv) {
       obspace::KeyValues flags;
       if (!tr_task.empty()) flags.emplace_back("task", tr_task);
       if (!tr_space.empty()) flags.emplace_back("space", tr_space);
+      if (!tr_critic.empty()) flags.emplace_back("critic_space", tr_critic);
       if (!tr_steps.empty()) flags.emplace_back("total_steps", tr_steps);
       if (!tr_seed.empty()) flags.emplace_back("seed", tr_seed);
       if (!tr_preset.empty()) flags.emplace_back("sac_preset", tr_preset);
@@ -266,6 +275,7 @@ int main(int argc, char** argv) {
           throw std::invalid_argument(fmt::format("{}='{}' must be a whole number of steps, e.g. 30000 or 3e4", flag, text));
         }
       }
+      if (!se_critic.empty()) se_sets.push_back("critic_space=" + se_critic);
       std::vector<uint64_t> seeds;
       if (se_seeds > 1) {
         for (int i = 0; i < se_seeds; ++i) seeds.push_back(static_cast<uint64_t>(i));

@@ -83,7 +83,10 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robust
   obspace::ConfigureRuntime(1);
   const auto task = TaskModel::Load(cfg.task);
   const auto space = obspace::ObservationSpace::Build(*task, cfg.space.Canonical());
-  auto backend = obspace::MakeSacBackend(cfg.sac, space->dim(), task->action_dim(), cfg.seed);
+  // An asymmetric critic's networks are in the archive too (acting reads the actor only).
+  const int critic_dim =
+      cfg.critic_space ? obspace::ObservationSpace::Build(*task, cfg.critic_space->Canonical())->dim() : 0;
+  auto backend = obspace::MakeSacBackend(cfg.sac, space->dim(), task->action_dim(), cfg.seed, critic_dim);
   obspace::GetBackend(ar, *backend);
   obspace::Env env(task, space);
   obspace::Rng unused(0);

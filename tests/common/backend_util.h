@@ -12,12 +12,15 @@
 
 namespace obspace::testing_util {
 
-// A random minibatch of b rows with about 10% terminations.
-inline Batch RandomBatch(Rng& rng, int b, int obs, int act) {
+// A random minibatch of b rows with about 10% terminations; critic > 0 adds
+// the critic's own observations of that width (an asymmetric critic).
+inline Batch RandomBatch(Rng& rng, int b, int obs, int act, int critic = 0) {
   Batch batch;
-  batch.Resize(b, obs, act);
+  batch.Resize(b, obs, act, critic);
   for (float& v : batch.obs) v = static_cast<float>(rng.Normal());
   for (float& v : batch.next_obs) v = static_cast<float>(rng.Normal());
+  for (float& v : batch.critic_obs) v = static_cast<float>(rng.Normal());
+  for (float& v : batch.critic_next_obs) v = static_cast<float>(rng.Normal());
   for (float& v : batch.actions) v = static_cast<float>(rng.Uniform(-1.0, 1.0));
   for (float& v : batch.rewards) v = static_cast<float>(rng.Normal());
   for (float& v : batch.terminated) v = rng.Uniform01() < 0.1 ? 1.0f : 0.0f;

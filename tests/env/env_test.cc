@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "obspace/tasks/registry.h"
+#include "obspace/util/tensor_archive.h"
 #include "obspace/util/rng.h"
 
 namespace obspace {
@@ -271,6 +272,72 @@ std::vector<std::string> TaskNames() {
 
 INSTANTIATE_TEST_SUITE_P(AllTasks, EnvTest, testing::ValuesIn(TaskNames()),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// An env with a critic space: the actor's observations are those of the env
+// without one, the critic's those of an env observing the critic space alone
+// (bit for bit, with the actor's corruption on), through resets, a saved and
+// restored state and a checkpoint.
+TEST(EnvCriticSpace, EachViewEqualsItsOwnEnv) {
+  const auto task = LoadTask("hopper");
+  const auto space = [&](const char* text) { return ObservationSpace::Build(*task, ParseSpaceSpec(text)); };
+  // Actor: corrupted sensors with an acceleration channel; critic: the clean
+  // state and the contact flag. And the other way round (an acceleration
+  // channel in the critic behind a state-only actor).
+  for (const auto& [actor_text, critic_text] :
+       {std::pair{"rs@realistic", "q,q_dot,contact"}, std::pair{"gc", "rs@h2"}}) {
+    SCOPED_TRACE(std::string(actor_text) + " / " + critic_text);
+    const auto actor = space(actor_text), critic = space(critic_text);
+    Env both(task, actor, critic), alone(task, actor), critic_alone(task, critic);
+    ASSERT_TRUE(both.has_critic_space());
+    ASSERT_FALSE(alone.has_critic_space());
+    EXPECT_EQ(both.critic_observation().size(), static_cast<size_t>(critic->dim()));
+    EXPECT_EQ(alone.critic_observation().data(), alone.observation().data());
+    auto same = [](std::span<const float> a, std::span<const float> b) {
+      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+    };
+    for (Env* e : {&both, &alone, &critic_alone}) e->Reset(7);
+    EXPECT_TRUE(same(both.observation(), alone.observation()));
+    EXPECT_TRUE(same(both.critic_observation(), critic_alone.observation()));
+    const auto actions = Actions(400, both.action_dim(), 8);
+    EnvState mid;
+    for (size_t i = 0; i < actions.size(); ++i) {
+      if (i == 150) mid = both.SaveState();
+      const StepResult r = both.Step(actions[i]);
+      alone.Step(actions[i]);
+      critic_alone.Step(actions[i]);
+      ASSERT_TRUE(same(r.observation, alone.observation())) << "step " << i;
+      ASSERT_TRUE(same(both.critic_observation(), critic_alone.observation())) << "step " << i;
+      if (r.terminated || r.truncated)
+        for (Env* e : {&both, &alone, &critic_alone}) e->Reset();
+    }
+    // Restore the mid-run state into a fresh env: the same critic views again.
+    Env again(task, actor, critic);
+    again.RestoreState(mid);
+    EXPECT_TRUE(same(again.critic_observation(), mid.critic_observation));
+    // A state of an env without the critic space does not fit.
+    Env plain(task, actor);
+    plain.Reset(1);
+    EXPECT_THROW(again.RestoreState(plain.SaveState()), std::invalid_argument);
+    // Checkpoint entries round trip.
+    TensorArchive ar("test");
+    both.Save(ar);
+    Env loaded(task, actor, critic);
+    loaded.Load(TensorArchive::Parse(ar.Serialize(), "env.test"));
+    EXPECT_TRUE(same(loaded.critic_observation(), both.critic_observation()));
+    EXPECT_TRUE(same(loaded.observation(), both.observation()));
+    const auto more = Actions(50, both.action_dim(), 9);
+    for (const auto& a : more) {
+      const StepResult r1 = both.Step(a);
+      const StepResult r2 = loaded.Step(a);
+      ASSERT_TRUE(same(r1.observation, r2.observation));
+      ASSERT_TRUE(same(both.critic_observation(), loaded.critic_observation()));
+      if (r1.terminated || r1.truncated) {
+        both.Reset();
+        loaded.Reset();
+      }
+    }
+  }
+}
 
 // A state saved from one task does not fit another.
 TEST(EnvCrossTask, RestoreFromOtherTaskThrows) {

@@ -347,6 +347,49 @@ TEST(Checkpoint, OtherSpaceOrNetworkThrows) {
   std::filesystem::remove(path);
 }
 
+// An asymmetric critic (RS actor, privileged q, q_dot, contact critic): stop,
+// save, load and continue is the uninterrupted run in both backends (the
+// critic's replay rows, its view of the env and the loop's critic
+// observation travel through the checkpoint); a checkpoint of the symmetric
+// run, or of another critic space, is refused naming both.
+TEST_P(HopperCheckpoint, AsymmetricCriticResumesBitIdentical) {
+  TrainConfig cfg = Config(kSteps);
+  cfg.space = ParseSpaceSpec("rs@realistic");
+  cfg.critic_space = ParseSpaceSpec("q,q_dot,contact");
+  SacLearner full(cfg);
+  full.Learn();
+  ASSERT_NE(full.critic_space(), nullptr);
+  EXPECT_EQ(full.buffer().critic_dim(), 12);
+  // The critics read 12 + 3 inputs; the actor 15 (RS).
+  EXPECT_EQ(full.backend().ExportState().critic.size(), 2u * ((12 + 3) * 64 + 64 + 64 * 64 + 64 + 64 + 1));
+  const std::string path = TempPath(GetParam() + "_asym.pt");
+  {
+    SacLearner first(cfg);
+    StopAt stop(kSteps / 2);
+    ASSERT_EQ(first.Learn(&stop), kSteps / 2);
+    ASSERT_LT(first.episodes().back().step, kSteps / 2);
+    first.SaveCheckpoint(path);
+  }
+  SacLearner resumed(cfg);
+  resumed.LoadCheckpoint(path);
+  EXPECT_EQ(resumed.Learn(), kSteps);
+  ExpectSameRun(full, resumed);
+  // Not the symmetric run: the critic changes what is learned.
+  TrainConfig sym = cfg;
+  sym.critic_space.reset();
+  SacLearner symmetric(sym);
+  symmetric.Learn();
+  EXPECT_NE(symmetric.episodes().back().ret, full.episodes().back().ret);
+  std::string msg = InvalidArgumentMessage([&] { symmetric.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find("(critic gc,contact)"), std::string::npos) << msg;  // q,q_dot is the preset gc
+  TrainConfig other = cfg;
+  other.critic_space = ParseSpaceSpec("gc");
+  SacLearner gc(other);
+  msg = InvalidArgumentMessage([&] { gc.LoadCheckpoint(path); });
+  EXPECT_NE(msg.find("(critic gc)"), std::string::npos) << msg;
+  std::filesystem::remove(path);
+}
+
 TEST(Checkpoint, CustomTaskRoundTrips) {
   // SacLearner accepts tasks outside the registry; their checkpoints must load too.
   const std::string path = TempPath("point_mass.pt");

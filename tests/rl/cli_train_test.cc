@@ -186,6 +186,27 @@ TEST_F(CliTrain, UnknownKeyFailsWithOneLine) {
   EXPECT_NE(r.out.find("sac.taux"), std::string::npos) << r.out;
 }
 
+// An asymmetric critic from the CLI: the run records it, play loads the
+// policy (its archive holds the wider critics), resume continues it, and a
+// bad critic space is one line naming it.
+TEST_F(CliTrain, CriticSpaceTrainsPlaysAndResumes) {
+  Result r = Obspace(TrainArgs(600) + " --space rs@realistic --critic-space gc");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const TrainConfig cfg = FromYaml(ReadFile(dir_ + "/config.yaml"));
+  ASSERT_TRUE(cfg.critic_space.has_value());
+  EXPECT_EQ(cfg.critic_space->ToString(), "gc");
+  r = Obspace("play --run '" + dir_ + "' --episodes 2");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("mean return"), std::string::npos) << r.out;
+  r = Obspace(TrainArgs(900) + " --space rs@realistic --critic-space gc --resume");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(YAML::LoadFile(dir_ + "/scores.yaml")["steps"].as<int64_t>(), 900);
+  const Result bad = Obspace(TrainArgs(600) + "x --critic-space q,warp", /*stderr_only=*/true);
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_EQ(Lines(bad.out).size(), 1u) << bad.out;
+  EXPECT_NE(bad.out.find("critic_space='q,warp'"), std::string::npos) << bad.out;
+}
+
 TEST_F(CliTrain, PlayWithoutARunFails) {
   const Result r = Obspace("play --run '" + dir_ + "'", /*stderr_only=*/true);
   EXPECT_EQ(r.rc, 1);

@@ -190,6 +190,7 @@ TEST(Yaml, RoundTripsEveryField) {
   TrainConfig c;
   c.task = "walker2d";
   c.space = ParseSpaceSpec("q_jt,noise(dim=3)@h3");
+  c.critic_space = ParseSpaceSpec("gc@h2");
   c.total_steps = 123'456;
   c.seed = 42;
   c.threads = 2;
@@ -220,6 +221,8 @@ TEST(Yaml, RoundTripsEveryField) {
   EXPECT_EQ(ToYaml(d), text);
   EXPECT_EQ(d.task, c.task);
   EXPECT_EQ(d.space, c.space);
+  ASSERT_TRUE(d.critic_space.has_value());
+  EXPECT_EQ(*d.critic_space, *c.critic_space);
   EXPECT_EQ(d.total_steps, c.total_steps);
   EXPECT_EQ(d.seed, c.seed);
   EXPECT_EQ(d.threads, c.threads);
@@ -272,6 +275,23 @@ TEST(Yaml, FieldsAddedLaterAreLeftOutAtTheirDefault) {
   TrainConfig c;
   EXPECT_FALSE(Contains(ToYaml(c), "ent_coef")) << ToYaml(c);
   EXPECT_FALSE(FromYaml(ToYaml(c)).sac.ent_coef.has_value());
+  EXPECT_FALSE(Contains(IdentityText(c), "critic_space")) << IdentityText(c);
+  EXPECT_FALSE(FromYaml(ToYaml(c)).critic_space.has_value());
+}
+
+TEST(SetConfigValue, CriticSpaceIsSameOrASpace) {
+  TrainConfig c;
+  SetConfigValue(c, "critic_space", "gc");
+  ASSERT_TRUE(c.critic_space.has_value());
+  EXPECT_EQ(c.critic_space->ToString(), "gc");
+  EXPECT_TRUE(Contains(ToYaml(c), "critic_space: gc")) << ToYaml(c);
+  SetConfigValue(c, "critic_space", "same");
+  EXPECT_FALSE(c.critic_space.has_value());
+  // A bad space names the key, the value and what would be valid.
+  const std::string msg = InvalidArgumentMessage([&] { SetConfigValue(c, "critic_space", "q,nosuch_channel"); });
+  EXPECT_TRUE(Contains(msg, "critic_space='q,nosuch_channel'")) << msg;
+  EXPECT_TRUE(Contains(msg, "same")) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
 // The space carries its history; `history` is only an input (the --history

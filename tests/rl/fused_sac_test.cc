@@ -18,6 +18,7 @@
 
 #include "obspace/rl/config.h"
 #include "obspace/rl/replay_buffer.h"
+#include "obspace/rl/sac_init.h"
 #include "obspace/torch/torch_sac.h"
 #include "obspace/util/rng.h"
 
@@ -35,6 +36,7 @@ struct Case {
   // identical twins give the same d/da for any split summing to one).
   bool tied_twins = false;
   std::optional<double> ent_coef;  // fixed entropy coefficient (unset: learned)
+  int critic = 0;  // the critics' own observation width (asymmetric); 0: obs
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -124,9 +126,10 @@ void ExpectSameStats(const UpdateStats& f, const UpdateStats& t, const std::stri
 // Both backends in the same state: a few torch updates (non-zero Adam
 // moments, target != critic), then imported into the fused one.
 struct Pair {
-  Pair(const Case& c, uint64_t seed) : cfg(Config(c)), torch(cfg, c.obs, c.act, seed), fused(cfg, c.obs, c.act, seed) {
+  Pair(const Case& c, uint64_t seed)
+      : cfg(Config(c)), torch(cfg, c.obs, c.act, seed, c.critic), fused(cfg, c.obs, c.act, seed, c.critic) {
     Rng rng(seed + 100);
-    for (int k = 0; k < 2; ++k) torch.Update(RandomBatch(rng, 64, c.obs, c.act));
+    for (int k = 0; k < 2; ++k) torch.Update(RandomBatch(rng, 64, c.obs, c.act, c.critic));
     SacState s = torch.ExportState();
     if (c.tied_twins) {
       const size_t half = s.critic.size() / 2;
@@ -147,7 +150,7 @@ TEST_P(FusedMatchesTorch, OneUpdate) {
   const Case& c = GetParam();
   Pair p(c, 1);
   Rng rng(2);
-  const Batch batch = RandomBatch(rng, 256, c.obs, c.act);
+  const Batch batch = RandomBatch(rng, 256, c.obs, c.act, c.critic);
   const UpdateNoise noise = RandomNoise(rng, 256, c.obs, c.act, c.dropout);
   const SacState before = p.torch.ExportState();
   const UpdateStats st = p.torch.UpdateWithNoise(batch, noise);
@@ -175,7 +178,7 @@ TEST_P(FusedMatchesTorch, SeveralUpdatesStayClose) {
   Pair p(c, 3);
   Rng rng(4);
   for (int k = 0; k < 5; ++k) {
-    const Batch batch = RandomBatch(rng, 128, c.obs, c.act);
+    const Batch batch = RandomBatch(rng, 128, c.obs, c.act, c.critic);
     const UpdateNoise noise = RandomNoise(rng, 128, c.obs, c.act, c.dropout);
     const UpdateStats st = p.torch.UpdateWithNoise(batch, noise);
     const UpdateStats sf = p.fused.UpdateWithNoise(batch, noise);
@@ -212,7 +215,10 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"three_layers", 7, 2, {32, 16, 8}, 0.1}, Case{"one_layer", 5, 2, {16}},
                     Case{"clamped_log_std", 11, 3, {64, 64}, 0.0, -0.02, 0.02},
                     Case{"tied_twins", 11, 3, {64, 64}, 0.0, -20.0, 2.0, true},
-                    Case{"fixed_ent_coef", 11, 3, {64, 64}, 0.0, -20.0, 2.0, false, 0.2}),
+                    Case{"fixed_ent_coef", 11, 3, {64, 64}, 0.0, -20.0, 2.0, false, 0.2},
+                    // Asymmetric critics: wider (privileged state) and narrower than the actor's input.
+                    Case{"critic_wider", 15, 3, {64, 64}, 0.2, -20.0, 2.0, false, std::nullopt, 27},
+                    Case{"critic_narrower", 19, 2, {32, 16}, 0.0, -20.0, 2.0, false, std::nullopt, 6}),
     [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(FusedSac, ComparisonDetectsADifferentUpdate) {
@@ -245,6 +251,28 @@ TEST(FusedSac, InitialStateEqualsTorchForTheSameSeed) {
   EXPECT_EQ(b.actor_opt.step, 0);
   FusedSac other(cfg, 11, 3, 43);
   EXPECT_NE(other.ExportState().actor, b.actor);
+}
+
+TEST(FusedSac, AsymmetricCriticReadsTheCriticRows) {
+  // The critic's rows, not the actor's, enter the critics: changing the
+  // actor's observations of the critic step changes only what the actor
+  // sees, changing the critic's rows changes the critic's update.
+  SacConfig cfg;
+  cfg.hidden = {32, 32};
+  Rng rng(11);
+  const Batch batch = RandomBatch(rng, 64, 5, 2, 9);
+  const UpdateNoise noise = RandomNoise(rng, 64, 5, 2, 0.0);
+  FusedSac a(cfg, 5, 2, 3, 9), b(cfg, 5, 2, 3, 9);
+  EXPECT_EQ(a.ExportState().critic.size(), InitialSacState(cfg, 5, 2, 3, 9).critic.size());
+  EXPECT_EQ(a.ExportState().critic.size(), 2u * ((9 + 2) * 32 + 32 + 32 * 32 + 32 + 32 + 1));
+  Batch other = batch;
+  for (float& v : other.critic_obs) v += 1.0f;
+  a.UpdateWithNoise(batch, noise);
+  b.UpdateWithNoise(other, noise);
+  EXPECT_NE(a.ExportState().critic, b.ExportState().critic);
+  // A batch without critic rows is refused by an asymmetric backend.
+  const Batch symmetric = RandomBatch(rng, 64, 5, 2);
+  EXPECT_THROW(a.UpdateWithNoise(symmetric, noise), std::invalid_argument);
 }
 
 TEST(FusedSac, SameSeedIsBitIdentical) {

@@ -44,10 +44,13 @@ std::unique_ptr<SacLearner> Make(const TrainConfig& cfg) {
 }
 
 TEST(Lockstep, EveryMemberEqualsItsSingleRun) {
-  std::vector<TrainConfig> cfgs = {Small(1, "fused"), Small(2, "fused"), Small(3, "fused"), Small(4, "torch")};
+  std::vector<TrainConfig> cfgs = {Small(1, "fused"), Small(2, "fused"), Small(3, "fused"),
+                                   Small(4, "torch"), Small(5, "fused"), Small(6, "torch")};
   cfgs[1].sac.hidden = {16, 24};  // other networks
   cfgs[2].space = ParseSpaceSpec("oai,noise(dim=2)@h2");  // another observation space of the same task
   cfgs[2].sac.dropout = 0.1;
+  // Asymmetric critics in both backends.
+  for (int i : {4, 5}) cfgs[i].critic_space = ParseSpaceSpec("oai,noise(dim=3)");
   std::vector<std::unique_ptr<SacLearner>> single, group;
   std::vector<LockstepMember> members;
   for (const TrainConfig& c : cfgs) {
@@ -57,7 +60,7 @@ TEST(Lockstep, EveryMemberEqualsItsSingleRun) {
     members.push_back({group.back().get(), nullptr});
   }
   const int64_t steps = LearnLockstep(members);
-  EXPECT_EQ(steps, 4 * 500);
+  EXPECT_EQ(steps, 6 * 500);
   for (size_t i = 0; i < cfgs.size(); ++i) ExpectSameRun(*single[i], *group[i], "member " + std::to_string(i));
   // And the members really are different runs.
   EXPECT_NE(single[0]->episodes()[5].ret, single[2]->episodes()[5].ret);

@@ -164,6 +164,53 @@ TEST(ReplayBuffer, SaveLoadKeepsTheRingOrTheNewestRows) {
   EXPECT_THROW(other.Load(back), std::invalid_argument);
 }
 
+TEST(ReplayBuffer, CriticRowsTravelWithTheirTransition) {
+  // An asymmetric critic's rows: (100 i, 100 i + 1) now, (100 i + 50, ..) next.
+  constexpr int kCritic = 2;
+  ReplayBuffer rb(5, kObs, kAct, kCritic);
+  auto add = [&](int i) {
+    const std::vector<float> obs = {float(i), i + 0.25f, i + 0.5f}, next = {i + 1.0f, i + 1.25f, i + 1.5f};
+    const std::vector<float> act = {-float(i), -i - 0.5f};
+    const std::vector<float> c = {100.0f * i, 100.0f * i + 1}, cn = {100.0f * i + 50, 100.0f * i + 51};
+    rb.Add(obs, act, 10.0 * i, next, i % 2 == 1, c, cn);
+  };
+  for (int i = 0; i < 8; ++i) add(i);  // wrapped
+  auto check = [&](const Batch& b) {
+    ASSERT_EQ(b.critic_dim, kCritic);
+    for (int r = 0; r < b.size; ++r) {
+      const int i = static_cast<int>(b.obs[r * kObs]);
+      EXPECT_EQ(b.critic_obs[r * kCritic], 100.0f * i);
+      EXPECT_EQ(b.critic_obs[r * kCritic + 1], 100.0f * i + 1);
+      EXPECT_EQ(b.critic_next_obs[r * kCritic], 100.0f * i + 50);
+      EXPECT_EQ(b.critic_next_obs[r * kCritic + 1], 100.0f * i + 51);
+    }
+    CheckRows(b);
+  };
+  Batch b;
+  b.Resize(64, kObs, kAct);  // no critic rows asked for: Sample sizes them
+  Rng rng(3);
+  rb.Sample(rng, b);
+  check(b);
+  // Checkpoint round trip, same and smaller capacity.
+  TensorArchive ar("test");
+  rb.Save(ar);
+  const TensorArchive back = TensorArchive::Parse(ar.Serialize(), "rb.test");
+  for (int64_t cap : {5, 3}) {
+    ReplayBuffer again(cap, kObs, kAct, kCritic);
+    again.Load(back);
+    Batch c;
+    c.Resize(64, kObs, kAct, kCritic);
+    again.Sample(rng, c);
+    check(c);
+  }
+  // A buffer without critic rows, or with another width, refuses the file.
+  ReplayBuffer wider(5, kObs, kAct, 3);
+  EXPECT_THROW(wider.Load(back), std::invalid_argument);
+  // The critic's rows are required.
+  const std::vector<float> o = {0, 0, 0}, a = {0, 0};
+  EXPECT_THROW(rb.Add(o, a, 0.0, o, false), std::invalid_argument);
+}
+
 TEST(ReplayBuffer, StoresTheGivenTerminatedFlag) {
   ReplayBuffer rb(2, 1, 1);
   const std::vector<float> o = {1.0f}, a = {0.0f};

@@ -45,6 +45,19 @@ TEST(InitialSacState, EqualsLibTorchsInitializationBitForBit) {
   }
 }
 
+TEST(InitialSacState, AsymmetricCriticEqualsLibTorchs) {
+  SacConfig cfg;
+  cfg.hidden = {64, 64};
+  const SacState t = TorchSac(cfg, 15, 3, 9, 27).ExportState();
+  const SacState f = InitialSacState(cfg, 15, 3, 9, 27);
+  EXPECT_EQ(f.actor, t.actor);
+  EXPECT_EQ(f.critic, t.critic);
+  EXPECT_EQ(f.critic_target, t.critic_target);
+  // The actor is that of the symmetric learner; the critics read 27 + 3 inputs.
+  EXPECT_EQ(f.actor, InitialSacState(cfg, 15, 3, 9).actor);
+  EXPECT_EQ(f.critic.size(), 2u * ((27 + 3) * 64 + 64 + 64 * 64 + 64 + 64 + 1));
+}
+
 TEST(InitialSacState, FixedEntropyCoefficientAndOtherSeeds) {
   SacConfig cfg;
   cfg.hidden = {64, 64};

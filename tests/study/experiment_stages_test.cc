@@ -134,6 +134,46 @@ TEST(ExperimentStagesTest, BadSearchInputNamesTheValue) {
   EXPECT_NE(ErrorOf(head).find("'spaces' must be a non-empty list"), std::string::npos);
 }
 
+// critic_spaces crosses the grid; "same" keeps the ids of the symmetric
+// trials (so a file that adds the axis continues its committed store), the
+// asymmetric trials get their own ids and a label naming the critic; a
+// search can fix the critic for every candidate.
+TEST(ExperimentStagesTest, CriticSpacesCrossTheGridAndKeepTheSymmetricIds) {
+  const std::string plain = "tasks: [hopper]\nspaces: [rs, \"rs@realistic\"]\nseeds: 2\nsteps: 1000\n";
+  const Experiment a = ParseExperiment(plain, "t");
+  const Experiment b = ParseExperiment(plain + "critic_spaces: [same, \"q,q_dot,contact\"]\n"
+                                       "figures: [{title: x, spaces: [\"rs (critic gc,contact)\", rs]}]\n", "t");
+  ASSERT_EQ(a.trials.size(), 4u);
+  ASSERT_EQ(b.trials.size(), 8u);
+  // Space-major, then critic, then seed.
+  EXPECT_EQ(b.trials[0].id, a.trials[0].id);
+  EXPECT_EQ(b.trials[1].id, a.trials[1].id);
+  EXPECT_EQ(b.trials[4].id, a.trials[2].id);
+  EXPECT_FALSE(b.trials[0].config.critic_space.has_value());
+  ASSERT_TRUE(b.trials[2].config.critic_space.has_value());
+  EXPECT_EQ(b.trials[2].config.critic_space->ToString(), "gc,contact");
+  EXPECT_EQ(b.trials[2].SpaceLabel(), "rs (critic gc,contact)");
+  EXPECT_EQ(b.trials[6].SpaceLabel(), "rs@realistic (critic gc,contact)");
+  EXPECT_NE(b.trials[2].config_yaml.find("critic_space: gc,contact"), std::string::npos) << b.trials[2].config_yaml;
+  std::set<std::string> ids;
+  for (const Trial& t : b.trials) EXPECT_TRUE(ids.insert(t.id).second);
+  // A search with a fixed privileged critic.
+  const Experiment s = ParseExperiment(
+      "tasks: [hopper]\nsearches: {priv: {steps: 1000, critic_space: gc}}\nspaces: [\"search:priv\"]\n", "t");
+  ASSERT_EQ(s.search_jobs.size(), 1u);
+  ASSERT_TRUE(s.search_jobs[0].base.critic_space.has_value());
+  EXPECT_EQ(s.search_jobs[0].base.critic_space->ToString(), "gc");
+  EXPECT_EQ(s.search_jobs[0].base.space.ToString(), "rs");
+  // Bad input: one line naming the value and what would be valid.
+  const std::string bad = ErrorOf(plain + "critic_spaces: [same, \"q,warp\"]\n");
+  EXPECT_NE(bad.find("critic_spaces"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("warp"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("same"), std::string::npos) << bad;
+  EXPECT_EQ(bad.find('\n'), std::string::npos) << bad;
+  EXPECT_NE(ErrorOf(plain + "critic_spaces: []\n").find("non-empty list"), std::string::npos);
+  EXPECT_NE(ErrorOf(plain + "critic_spaces: [gc]\nset: {critic_space: gc}\n").find("not both"), std::string::npos);
+}
+
 TEST(ExperimentStagesTest, CustomGroupsReplaceTheSemanticOnes) {
   const Experiment e = ParseExperiment(
       "tasks: [hopper]\nsearches: {c: {steps: 100, groups: {vel: [c1_dot, z], feet: contact}}}\nspaces: [rs]\n", "t");

@@ -38,16 +38,24 @@ const char* MujocoWarningName(int warning) {
   return (warning >= 0 && warning < mjNWARNING) ? kNames[warning] : "none";
 }
 
-Env::Env(std::shared_ptr<const TaskModel> task, std::shared_ptr<const ObservationSpace> space)
+Env::Env(std::shared_ptr<const TaskModel> task, std::shared_ptr<const ObservationSpace> space,
+         std::shared_ptr<const ObservationSpace> critic_space)
     : task_(std::move(task)),
       space_(space ? std::move(space) : ObservationSpace::Build(*task_, ParseSpaceSpec("oai"))),
-      data_(MakeData(&task_->model())) {
-  if (space_->info().task != &task_->rules()) {
-    throw std::invalid_argument("observation space was built for another task model than '" +
-                                task_->spec().name + "'");
+      data_(MakeData(&task_->model())),
+      critic_space_(std::move(critic_space)) {
+  for (const ObservationSpace* s : {space_.get(), critic_space_.get()}) {
+    if (s && s->info().task != &task_->rules()) {
+      throw std::invalid_argument(std::string(s == space_.get() ? "observation" : "critic") +
+                                  " space was built for another task model than '" + task_->spec().name + "'");
+    }
   }
   space_->InitRuntime(obs_rt_);
   obs_.assign(space_->dim(), 0.0f);
+  if (critic_space_) {
+    critic_space_->InitRuntime(critic_rt_);
+    critic_obs_.assign(critic_space_->dim(), 0.0f);
+  }
 }
 
 std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
@@ -55,6 +63,10 @@ std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
     rng_.Seed(*seed);
     obs_rt_.noise_rng.Seed(*seed ^ 0x6E6F697365ULL);  // the noise probe's own stream
     obs_rt_.corruption_rng.Seed(*seed ^ 0x636F727275ULL);  // the channels' corruption
+    // The critic's view has streams of its own (a corrupted critic space
+    // never shifts the actor's draws).
+    critic_rt_.noise_rng.Seed(*seed ^ 0x63726E6F697365ULL);
+    critic_rt_.corruption_rng.Seed(*seed ^ 0x6372636F727275ULL);
   }
   const mjModel& m = model();
   mj_resetData(&m, data_.get());
@@ -65,6 +77,10 @@ std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
   forward_position_ = task_->rules().ForwardPosition(m, *data_);
   space_->Refresh(m, *data_);
   space_->Reset(m, *data_, obs_rt_, obs_);
+  if (critic_space_) {
+    critic_space_->Refresh(m, *data_);
+    critic_space_->Reset(m, *data_, critic_rt_, critic_obs_);
+  }
   return obs_;
 }
 
@@ -111,6 +127,11 @@ StepResult Env::Step(std::span<const float> action) {
     space_->Observe(m, *d, obs_rt_, action, obs_);
     for (float& v : obs_)
       if (!std::isfinite(v)) v = 0.0f;
+    if (critic_space_) {
+      critic_space_->Observe(m, *d, critic_rt_, action, critic_obs_);
+      for (float& v : critic_obs_)
+        if (!std::isfinite(v)) v = 0.0f;
+    }
     r.observation = obs_;
     return r;
   }
@@ -127,6 +148,12 @@ StepResult Env::Step(std::span<const float> action) {
   // its channels need (docs/observations.md).
   space_->Refresh(m, *d);
   space_->Observe(m, *d, obs_rt_, action, obs_);
+  // The critic's view of the same state (Refresh recomputes from qpos/qvel
+  // only, so the actor's observation is unchanged by it).
+  if (critic_space_) {
+    critic_space_->Refresh(m, *d);
+    critic_space_->Observe(m, *d, critic_rt_, action, critic_obs_);
+  }
   r.observation = obs_;
   return r;
 }
@@ -151,6 +178,10 @@ EnvState Env::SaveState() const {
   s.forward_position = forward_position_;
   s.corruption = obs_rt_.corruption;
   s.corruption_rng = obs_rt_.corruption_rng.state();
+  if (critic_space_) {
+    s.critic_observation = critic_obs_;
+    s.critic_runtime = critic_rt_;
+  }
   return s;
 }
 
@@ -163,6 +194,13 @@ void Env::RestoreState(const EnvState& s) {
                                 std::to_string(s.observation.size()) + " vs " + std::to_string(obs_.size()) +
                                 " entries, corruption state " + std::to_string(s.corruption.size()) + " vs " +
                                 std::to_string(obs_rt_.corruption.size()));
+  }
+  const ObsRuntime& cr = s.critic_runtime;
+  if (s.critic_observation.size() != critic_obs_.size() || cr.prev_action.size() != critic_rt_.prev_action.size() ||
+      cr.contact_count.size() != critic_rt_.contact_count.size() || cr.corruption.size() != critic_rt_.corruption.size()) {
+    throw std::invalid_argument("EnvState is of another critic space: critic observation " +
+                                std::to_string(s.critic_observation.size()) + " vs " +
+                                std::to_string(critic_obs_.size()) + " entries");
   }
   mj_resetData(&m, d);
   CopyIn(s.qpos, m.nq, d->qpos, "qpos");
@@ -183,6 +221,10 @@ void Env::RestoreState(const EnvState& s) {
   obs_rt_.noise_rng.set_state(s.noise_rng);
   obs_rt_.corruption = s.corruption;
   obs_rt_.corruption_rng.set_state(s.corruption_rng);
+  if (critic_space_) {
+    critic_obs_ = s.critic_observation;
+    critic_rt_ = s.critic_runtime;
+  }
   // A state-based forward coordinate follows the restored state (also when
   // a caller edited qpos); a Cartesian one is the saved reading.
   forward_position_ = task_->rules().ForwardPositionIsState() ? task_->rules().ForwardPosition(m, *d) : s.forward_position;
@@ -204,6 +246,16 @@ void Env::Save(TensorArchive& ar) const {
   ar.PutF64("env_forward", std::vector<double>{es.forward_position});
   ar.PutF32("env_corruption", es.corruption);
   ar.PutI64("env_corruption_rng", RngWords(es.corruption_rng));
+  if (critic_space_) {
+    const ObsRuntime& cr = es.critic_runtime;
+    ar.PutF32("env_critic_obs", es.critic_observation);
+    ar.PutF32("env_critic_prev_action", cr.prev_action);
+    ar.PutF32("env_critic_contact_count", cr.contact_count);
+    ar.PutI64("env_critic_frame", std::vector<int64_t>{cr.frame});
+    ar.PutI64("env_critic_noise_rng", RngWords(cr.noise_rng.state()));
+    ar.PutF32("env_critic_corruption", cr.corruption);
+    ar.PutI64("env_critic_corruption_rng", RngWords(cr.corruption_rng.state()));
+  }
 }
 
 void Env::Load(const TensorArchive& ar) {
@@ -229,6 +281,18 @@ void Env::Load(const TensorArchive& ar) {
   if (ar.Has("env_corruption")) {
     es.corruption = ar.F32("env_corruption");
     es.corruption_rng = RngFromWords(ar.I64("env_corruption_rng"));
+  }
+  if (critic_space_) {
+    // A checkpoint of a run without a critic space has no such entries: the
+    // archive's error names the missing one.
+    ObsRuntime& cr = es.critic_runtime;
+    es.critic_observation = ar.F32("env_critic_obs");
+    cr.prev_action = ar.F32("env_critic_prev_action");
+    cr.contact_count = ar.F32("env_critic_contact_count");
+    cr.frame = ar.I64("env_critic_frame").at(0);
+    cr.noise_rng.set_state(RngFromWords(ar.I64("env_critic_noise_rng")));
+    cr.corruption = ar.F32("env_critic_corruption");
+    cr.corruption_rng.set_state(RngFromWords(ar.I64("env_critic_corruption_rng")));
   }
   RestoreState(es);
 }

@@ -51,13 +51,21 @@ struct EnvState {
   // Corrupted channels' state (biases, delay rings, held values) and stream.
   std::vector<float> corruption;
   Rng::State corruption_rng{};
+  // The critic's view (an env with a critic space; empty otherwise): its
+  // observation and runtime, as the actor's above.
+  std::vector<float> critic_observation;
+  ObsRuntime critic_runtime;
 };
 
 class Env {
  public:
   // An env observing `space` (built on the same task); null = Gym's default (OAI).
+  // With `critic_space`, every step also computes a second observation, the
+  // critic's (an asymmetric actor-critic: e.g. the clean full state beside a
+  // policy's corrupted sensors), on the same mjData after the actor's.
   explicit Env(std::shared_ptr<const TaskModel> task,
-               std::shared_ptr<const ObservationSpace> space = nullptr);
+               std::shared_ptr<const ObservationSpace> space = nullptr,
+               std::shared_ptr<const ObservationSpace> critic_space = nullptr);
 
   // Starts an episode: mj_resetData, the task's reset noise, mj_forward.
   // With a seed the RNG is re-seeded (Gymnasium's reset(seed=...)); without,
@@ -71,7 +79,7 @@ class Env {
   StepResult Step(std::span<const float> action);
 
   EnvState SaveState() const;
-  // Restores a state saved from an env of the same task; the next Step is
+  // Restores a state saved from an env of the same task and spaces; the next Step is
   // bit-identical to the one the saved env would have taken.
   void RestoreState(const EnvState& s);
   // The same state as checkpoint entries (env_qpos, env_qvel, ..., env_noise_rng).
@@ -85,6 +93,11 @@ class Env {
   int obs_dim() const { return static_cast<int>(obs_.size()); }
   int action_dim() const { return task_->action_dim(); }
   std::span<const float> observation() const { return obs_; }
+  // The critic's observation of the current state: the critic space's, or
+  // the actor's observation when the env has no critic space.
+  std::span<const float> critic_observation() const { return critic_space_ ? critic_obs_ : obs_; }
+  bool has_critic_space() const { return critic_space_ != nullptr; }
+  const ObservationSpace* critic_space() const { return critic_space_.get(); }
   int64_t elapsed_steps() const { return elapsed_steps_; }
   int64_t unstable_count() const { return unstable_count_; }
 
@@ -95,6 +108,9 @@ class Env {
   Rng rng_;
   ObsRuntime obs_rt_;
   std::vector<float> obs_;
+  std::shared_ptr<const ObservationSpace> critic_space_;  // null: the critic sees obs_
+  ObsRuntime critic_rt_;
+  std::vector<float> critic_obs_;
   int64_t elapsed_steps_ = 0;
   int64_t unstable_count_ = 0;
   double forward_position_ = 0.0;  // EnvState::forward_position

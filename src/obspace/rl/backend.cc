@@ -32,15 +32,16 @@ bool SacBackendAvailable(const std::string& name) {
   return Registry().count(name) > 0;
 }
 
-std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed) {
-  if (cfg.backend == "fused") return std::make_unique<FusedSac>(cfg, obs_dim, act_dim, seed);
+std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed,
+                                           int critic_obs_dim) {
+  if (cfg.backend == "fused") return std::make_unique<FusedSac>(cfg, obs_dim, act_dim, seed, critic_obs_dim);
   SacBackendFactory make;
   {
     std::lock_guard<std::mutex> lock(RegistryMutex());
     const auto it = Registry().find(cfg.backend);
     if (it != Registry().end()) make = it->second;
   }
-  if (make) return make(cfg, obs_dim, act_dim, seed);
+  if (make) return make(cfg, obs_dim, act_dim, seed, critic_obs_dim);
   if (cfg.backend == "torch") {
     throw std::invalid_argument(
         "SAC backend 'torch' (LibTorch) is not in this program; run obspace-torch, built beside obspace, "

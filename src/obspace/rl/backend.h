@@ -70,15 +70,18 @@ class SacBackend {
 };
 
 // Builds the backend named by cfg.backend ("fused" or "torch"); networks
-// initialized from `seed` (identically for both backends). "fused" is always
+// initialized from `seed` (identically for both backends). critic_obs_dim > 0
+// gives the critics observations of their own width (an asymmetric critic:
+// Batch::critic_obs); 0 = the actor's. "fused" is always
 // there; "torch" only in programs built with LibTorch that registered it
 // (torch/torch_backend.h: the obspace-torch binary, the tests). Throws
 // std::invalid_argument naming the backend and what to run instead.
-std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed);
+std::unique_ptr<SacBackend> MakeSacBackend(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed,
+                                           int critic_obs_dim = 0);
 
 // Makes a backend available to MakeSacBackend under `name`.
-using SacBackendFactory =
-    std::function<std::unique_ptr<SacBackend>(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed)>;
+using SacBackendFactory = std::function<std::unique_ptr<SacBackend>(const SacConfig& cfg, int obs_dim, int act_dim,
+                                                                      uint64_t seed, int critic_obs_dim)>;
 void RegisterSacBackend(const std::string& name, SacBackendFactory factory);
 
 // Whether MakeSacBackend can build `name` in this program.

@@ -109,6 +109,25 @@ const std::vector<Field>& Fields() {
             },
             [](const TrainConfig& c) { return c.space.ToString(); },
             CHECK(!c.space.channels.empty() && c.space.history >= 1 && c.space.history <= kMaxHistory)},
+      // After trial ids were first derived: left out while unset ("same").
+      Field{"critic_space", "space", "same, or a space as for `space`",
+            "the critics' observation (asymmetric actor-critic, e.g. the privileged full state gc); "
+            "same: the actor's space",
+            [](TrainConfig& c, const std::string& v) {
+              if (v == "same" || v.empty()) {
+                c.critic_space.reset();
+                return;
+              }
+              try {
+                c.critic_space = ParseSpaceSpec(v);
+              } catch (const std::invalid_argument& e) {
+                throw std::invalid_argument(fmt::format("critic_space='{}': {} (or 'same': the actor's space)", v, e.what()));
+              }
+            },
+            [](const TrainConfig& c) { return c.critic_space ? c.critic_space->ToString() : std::string("same"); },
+            CHECK(!c.critic_space || (!c.critic_space->channels.empty() && c.critic_space->history >= 1 &&
+                                      c.critic_space->history <= kMaxHistory)),
+            "same"},
       // Input only: history=N (N > 0) sets the space's history (applied after
       // `space` by ResolveTrainConfig); 0 keeps the space's own.
       Field{"history", "integer", "0..64 (input only)",

@@ -42,6 +42,7 @@ struct SacConfig {
 struct TrainConfig {
   std::string task = "hopper";          // task name or Gymnasium id
   SpaceSpec space = ParseSpaceSpec("oai");  // observation space, its history included (text: "ours@h2")
+  std::optional<SpaceSpec> critic_space;  // the critics' own observation (asymmetric actor-critic); unset = `space`
   int64_t total_steps = 1'000'000;      // env steps to train
   uint64_t seed = 0;                    // seeds env, actions, minibatches and network init
   int threads = 1;                      // LibTorch / OpenBLAS threads (one trial per core)

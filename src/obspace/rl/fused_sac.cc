@@ -271,10 +271,11 @@ AlignedFloats::AlignedFloats(size_t n) : n_(n) {
   std::memset(p_.get(), 0, bytes);
 }
 
-FusedSac::FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed)
+FusedSac::FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim)
     : cfg_(cfg),
       obs_dim_(obs_dim),
       act_dim_(act_dim),
+      critic_obs_dim_(critic_obs_dim > 0 ? critic_obs_dim : obs_dim),
       hidden_(cfg.hidden),
       L_(static_cast<int>(cfg.hidden.size())),
       target_entropy_(cfg.target_entropy != 0.0 ? cfg.target_entropy : -static_cast<double>(act_dim)),
@@ -299,11 +300,11 @@ FusedSac::FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed
   Reserve(cfg.batch_size);
   // The same initial weights as TorchSac for this seed (LibTorch's default
   // initialization, reproduced without LibTorch: rl/sac_init.h).
-  ImportState(InitialSacState(cfg, obs_dim, act_dim, seed));
+  ImportState(InitialSacState(cfg, obs_dim, act_dim, seed, critic_obs_dim_));
 }
 
 void FusedSac::BuildLayout() {
-  const size_t O = obs_dim_, A = act_dim_, OA = O + A;
+  const size_t O = obs_dim_, A = act_dim_, OA = critic_obs_dim_ + A;  // OA: the critic's input width
   // Actor: trunk layers, then the two heads stacked.
   size_t cur = 0, tor = 0;
   aw_.assign(L_, 0);
@@ -407,7 +408,7 @@ void FusedSac::Reserve(int rows) {
   s_sp_ = AlignedFloats(B * A);
   bm_.assign(4 * (((B * A + 1) / 2 + 3) / 4 * 4), 0.0);  // FillNormal's 4 arrays
   logp_ = AlignedFloats(B);
-  xc_ = AlignedFloats(B * (O + A));
+  xc_ = AlignedFloats(B * (critic_obs_dim_ + A));
   q1_ = AlignedFloats(B);
   q2_ = AlignedFloats(B);
   dq1_ = AlignedFloats(B);
@@ -524,7 +525,7 @@ void FusedSac::Sample(const float* eps, int B, float* a, int lda, bool for_grad)
 }
 
 void FusedSac::CriticForward(const float* P, int B) {
-  const int OA = obs_dim_ + act_dim_;
+  const int OA = critic_obs_dim_ + act_dim_;
   const int H0 = hidden_[0];
   // Both twins' first layers in one GEMM: B x 2H0.
   GemmXWt(B, 2 * H0, OA, xc_.data(), OA, P + cw_[0][0], hc_[0].data(), 2 * H0);
@@ -565,7 +566,7 @@ void FusedSac::CriticBackwardWeights(int B) {
     }
     ReluBackBias(dhc_[l - 1].data(), hc_[l - 1].data(), G + cb_[l - 1], B, 2 * p);
   }
-  const int OA = obs_dim_ + act_dim_;
+  const int OA = critic_obs_dim_ + act_dim_;
   GemmDzTX(B, 2 * hidden_[0], OA, dhc_[0].data(), 2 * hidden_[0], xc_.data(), OA, G + cw_[0][0]);
 }
 
@@ -581,9 +582,9 @@ void FusedSac::CriticBackwardToAction(int B) {
     ReluBack(dhc_[l - 1].data(), hc_[l - 1].data(), static_cast<size_t>(B) * 2 * p);
   }
   // Only the action columns of the first layer: dA = dZ0 [B x 2H0] * W0[:, O:O+A].
-  const int OA = obs_dim_ + act_dim_, H0 = hidden_[0];
+  const int OA = critic_obs_dim_ + act_dim_, H0 = hidden_[0];
   cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, B, act_dim_, 2 * H0, 1.0f, dhc_[0].data(), 2 * H0,
-              P + cw_[0][0] + obs_dim_, OA, 0.0f, da_.data(), act_dim_);
+              P + cw_[0][0] + critic_obs_dim_, OA, 0.0f, da_.data(), act_dim_);
 }
 
 void FusedSac::ActorBackward(int B) {
@@ -637,9 +638,12 @@ UpdateStats FusedSac::UpdateWithNoise(const Batch& batch, const UpdateNoise& noi
 }
 
 UpdateStats FusedSac::UpdateCore(const Batch& batch) {
-  const int B = batch.size, O = obs_dim_, A = act_dim_, OA = O + A;
-  if (batch.obs_dim != O || batch.act_dim != A)
+  // O: the actor's observation width; C: the critic's (C = O unless asymmetric).
+  const int B = batch.size, O = obs_dim_, A = act_dim_, C = critic_obs_dim_, OA = C + A;
+  if (batch.obs_dim != O || batch.act_dim != A || batch.critic_width() != C)
     throw std::invalid_argument("FusedSac::Update: batch dimensions differ from the learner's");
+  const float* critic_obs = batch.CriticObs();
+  const float* critic_next_obs = batch.CriticNextObs();
   const float invB = 1.0f / static_cast<float>(B);
   UpdateStats st;
   const float alpha = std::exp(log_alpha_);  // this update's entropy coefficient
@@ -649,8 +653,8 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
   //    time-limit truncations) stop the bootstrap.
   ActorForward(batch.next_obs.data(), mask_next_.data(), B);
   float* xc = xc_.data();
-  for (int r = 0; r < B; ++r) std::memcpy(xc + r * OA, batch.next_obs.data() + r * O, sizeof(float) * O);
-  Sample(eps_next_.data(), B, xc + O, OA, /*for_grad=*/false);
+  for (int r = 0; r < B; ++r) std::memcpy(xc + r * OA, critic_next_obs + r * C, sizeof(float) * C);
+  Sample(eps_next_.data(), B, xc + C, OA, /*for_grad=*/false);
   CriticForward(target_.data(), B);
   const float gamma = static_cast<float>(cfg_.gamma);
   for (int r = 0; r < B; ++r) {
@@ -660,8 +664,8 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
 
   // 2. Twin-Q loss 0.5 * (mse(q1, y) + mse(q2, y)) and its Adam step.
   for (int r = 0; r < B; ++r) {
-    std::memcpy(xc + r * OA, batch.obs.data() + r * O, sizeof(float) * O);
-    std::memcpy(xc + r * OA + O, batch.actions.data() + r * A, sizeof(float) * A);
+    std::memcpy(xc + r * OA, critic_obs + r * C, sizeof(float) * C);
+    std::memcpy(xc + r * OA + C, batch.actions.data() + r * A, sizeof(float) * A);
   }
   CriticForward(critic_.data(), B);
   double se1 = 0.0, se2 = 0.0, qsum = 0.0;
@@ -691,7 +695,7 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
   // 3. Actor loss mean(alpha logp - min(q1, q2)) through the updated critics,
   //    which are frozen: only d/da flows back through them.
   ActorForward(batch.obs.data(), mask_cur_.data(), B);
-  Sample(eps_cur_.data(), B, xc + O, OA, /*for_grad=*/true);  // xc = [obs, a_pi]
+  Sample(eps_cur_.data(), B, xc + C, OA, /*for_grad=*/true);  // xc = [critic obs, a_pi]
   CriticForward(critic_.data(), B);
   double aloss = 0.0, lsum = 0.0;
   for (int r = 0; r < B; ++r) {
@@ -712,7 +716,7 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
   float* dh = dheads_.data();
   for (int r = 0; r < B; ++r) {
     for (int i = 0; i < A; ++i) {
-      const float a = xc[r * OA + O + i];
+      const float a = xc[r * OA + C + i];
       const float du = da_.data()[r * A + i] * (1.0f - a * a) + c * 2.0f * a;
       dh[r * 2 * A + i] = du;
       dh[r * 2 * A + A + i] = in_range_.data()[r * A + i] * (du * std_eps_.data()[r * A + i] - c);

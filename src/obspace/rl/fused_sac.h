@@ -51,8 +51,10 @@ class AlignedFloats {
 
 class FusedSac final : public SacBackend {
  public:
-  // Initial weights are those of TorchSac(cfg, obs_dim, act_dim, seed).
-  FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed);
+  // Initial weights are those of TorchSac(cfg, obs_dim, act_dim, seed,
+  // critic_obs_dim). critic_obs_dim > 0: the critics read observations of
+  // that width (Batch::critic_obs, an asymmetric critic); 0: the actor's.
+  FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim = 0);
 
   void Act(std::span<const float> obs, bool deterministic, Rng& rng, std::span<float> action) override;
   UpdateStats Update(const Batch& batch) override;
@@ -92,7 +94,7 @@ class FusedSac final : public SacBackend {
   // Squashed sample from heads_ with noise eps: actions to a (row stride lda),
   // log probs to logp_; with `for_grad`, also keeps std*eps and the clamp mask.
   void Sample(const float* eps, int B, float* a, int lda, bool for_grad);
-  // Twin critic `P` (critic_ or target_) on xc_ = [obs, act]: activations in
+  // Twin critic `P` (critic_ or target_) on xc_ = [critic obs, act]: activations in
   // hc_, outputs in q1_, q2_.
   void CriticForward(const float* P, int B);
   // Backward of the twin critic from dq1_, dq2_: with weight gradients into
@@ -104,6 +106,7 @@ class FusedSac final : public SacBackend {
 
   SacConfig cfg_;
   int obs_dim_, act_dim_;
+  int critic_obs_dim_;  // C: the critics' observation width (obs_dim_ unless asymmetric)
   std::vector<int> hidden_;
   int L_;  // hidden layers
   double target_entropy_;
@@ -114,7 +117,7 @@ class FusedSac final : public SacBackend {
   std::vector<size_t> aw_, ab_;  // actor trunk weight / bias per layer
   size_t ahw_ = 0, ahb_ = 0;     // actor heads [2A x H], [2A]
   size_t actor_size_ = 0, actor_torch_size_ = 0;
-  std::vector<std::vector<size_t>> cw_;  // critic weights [layer][twin] (layer 0: one [2H0 x (O+A)] block)
+  std::vector<std::vector<size_t>> cw_;  // critic weights [layer][twin] (layer 0: one [2H0 x (C+A)] block)
   std::vector<size_t> cb_;               // critic twin biases per layer [2 H_l]
   size_t cwo_[2] = {0, 0}, cbo_ = 0;     // output weights per twin [H], output biases [2]
   size_t critic_size_ = 0, critic_torch_size_ = 0;
@@ -140,7 +143,7 @@ class FusedSac final : public SacBackend {
   AlignedFloats logp_;                    // B
   AlignedFloats s_ls_, s_u_, s_t_, s_sp_; // Sample scratch, B x A: clamped log std, u, function values, softplus
   std::vector<double> bm_;                // Box-Muller scratch (FillNormal)
-  AlignedFloats xc_;                      // critic input [obs, act], B x (O+A)
+  AlignedFloats xc_;                      // critic input [critic obs, act], B x (C+A)
   std::vector<AlignedFloats> hc_, dhc_;   // critic activations / gradients, B x 2H_l
   AlignedFloats q1_, q2_, dq1_, dq2_, y_; // B
   AlignedFloats da_;                      // d loss / d action, B x A

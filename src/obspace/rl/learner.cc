@@ -19,20 +19,32 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
   ConfigureRuntime(cfg_.threads);
   task_ = task ? std::move(task) : TaskModel::Load(cfg_.task);
   space_ = ObservationSpace::Build(*task_, cfg_.space.Canonical());
-  env_ = std::make_unique<Env>(task_, space_);
+  // An asymmetric critic observes its own space of the same state; only the
+  // training env computes it (evaluation runs the actor alone).
+  if (cfg_.critic_space) {
+    try {
+      critic_space_ = ObservationSpace::Build(*task_, cfg_.critic_space->Canonical());
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("critic_space='" + cfg_.critic_space->ToString() + "': " + e.what());
+    }
+  }
+  env_ = std::make_unique<Env>(task_, space_, critic_space_);
   eval_env_ = std::make_unique<Env>(task_, space_);
-  const int od = space_->dim(), ad = task_->action_dim();
-  backend_ = MakeSacBackend(cfg_.sac, od, ad, cfg_.seed);
-  buffer_ = std::make_unique<ReplayBuffer>(std::min(cfg_.sac.buffer_size, cfg_.total_steps), od, ad);
-  batch_.Resize(cfg_.sac.batch_size, od, ad);
+  const int od = space_->dim(), ad = task_->action_dim(), cd = critic_space_ ? critic_space_->dim() : 0;
+  backend_ = MakeSacBackend(cfg_.sac, od, ad, cfg_.seed, cd);
+  buffer_ = std::make_unique<ReplayBuffer>(std::min(cfg_.sac.buffer_size, cfg_.total_steps), od, ad, cd);
+  batch_.Resize(cfg_.sac.batch_size, od, ad, cd);
   action_rng_.Seed(cfg_.seed ^ 0xAC7105ULL);
   sample_rng_.Seed(cfg_.seed ^ 0x5A3B1EULL);
   obs_.resize(od);
   next_obs_.resize(od);
+  critic_obs_.resize(cd);
+  critic_next_obs_.resize(cd);
   squashed_.resize(ad);
   env_action_.resize(ad);
   auto o = env_->Reset(cfg_.seed);
   std::copy(o.begin(), o.end(), obs_.begin());
+  CopyCriticObservation(critic_obs_);
   auto episodes = std::make_unique<EpisodeLog>();
   auto progress = std::make_unique<ProgressLog>(*episodes);
   auto evals = std::make_unique<EvaluationLog>();
@@ -50,6 +62,12 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
 }
 
 SacLearner::~SacLearner() = default;
+
+void SacLearner::CopyCriticObservation(std::vector<float>& dst) const {
+  if (!critic_space_) return;
+  const auto c = env_->critic_observation();
+  std::copy(c.begin(), c.end(), dst.begin());
+}
 
 void SacLearner::ToEnvAction(std::span<const float> a, std::span<float> out) const {
   const mjModel& m = task_->model();
@@ -107,9 +125,10 @@ bool SacLearner::Step(TrainCallback* cb) {
   ep_return_ += r.reward;
   ++ep_length_;
   std::copy(r.observation.begin(), r.observation.end(), next_obs_.begin());
+  CopyCriticObservation(critic_next_obs_);
   // A time-limit truncation is stored as not terminated, so it bootstraps;
   // an unstable step is dropped (its next state is MuJoCo's reset, not data).
-  if (!r.info.unstable) buffer_->Add(obs_, squashed_, r.reward, next_obs_, r.terminated);
+  if (!r.info.unstable) buffer_->Add(obs_, squashed_, r.reward, next_obs_, r.terminated, critic_obs_, critic_next_obs_);
   if (r.terminated || r.truncated) {
     const EpisodeRecord rec{t_, ep_return_, ep_length_, r.terminated};
     for (auto& p : parts_) p->OnEpisode(*this, rec);
@@ -118,8 +137,10 @@ bool SacLearner::Step(TrainCallback* cb) {
     ep_length_ = 0;
     auto o = env_->Reset();
     std::copy(o.begin(), o.end(), obs_.begin());
+    CopyCriticObservation(critic_obs_);
   } else {
     obs_.swap(next_obs_);
+    critic_obs_.swap(critic_next_obs_);
   }
   if (t_ > sc.learning_starts && t_ % sc.train_freq == 0) {
     for (int g = 0; g < sc.gradient_steps; ++g) {
@@ -166,6 +187,7 @@ void SacLearner::SaveCheckpoint(const std::string& path) const {
   ar.PutI64("loop", std::vector<int64_t>{t_, ep_length_});
   ar.PutF64("loop_return", std::vector<double>{ep_return_});
   ar.PutF32("loop_obs", obs_);
+  if (critic_space_) ar.PutF32("loop_critic_obs", critic_obs_);
   ar.PutI64("action_rng", RngWords(action_rng_.state()));
   ar.PutI64("sample_rng", RngWords(sample_rng_.state()));
   const UpdateStats& u = last_update_;
@@ -213,7 +235,10 @@ std::string SetAsideCheckpoint(const std::string& path) {
 void SacLearner::LoadCheckpoint(const std::string& path) {
   TensorArchive ar;
   const TrainConfig saved = OpenCheckpoint(path, ar);
-  const std::string saved_space = saved.space.ToString(), space = cfg_.space.ToString();
+  const auto spaces = [](const TrainConfig& c) {
+    return c.space.ToString() + (c.critic_space ? " (critic " + c.critic_space->ToString() + ")" : "");
+  };
+  const std::string saved_space = spaces(saved), space = spaces(cfg_);
   if (saved.task != cfg_.task || saved_space != space || saved.sac.hidden != cfg_.sac.hidden) {
     throw std::invalid_argument("checkpoint '" + path + "' was made for task " + saved.task + ", space " +
                                 saved_space + "; this run is task " + cfg_.task + ", space " + space);
@@ -236,6 +261,7 @@ void SacLearner::RestoreFrom(const TensorArchive& ar) {
   ep_length_ = loop.at(1);
   ep_return_ = ar.F64("loop_return").at(0);
   obs_ = ar.F32("loop_obs");
+  if (critic_space_) critic_obs_ = ar.F32("loop_critic_obs");
   action_rng_.set_state(RngFromWords(ar.I64("action_rng")));
   sample_rng_.set_state(RngFromWords(ar.I64("sample_rng")));
   const auto u = ar.F64("last_update");

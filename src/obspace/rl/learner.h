@@ -93,15 +93,19 @@ class SacLearner {
   const ReplayBuffer& buffer() const { return *buffer_; }
   const std::shared_ptr<const TaskModel>& task() const { return task_; }
   const std::shared_ptr<const ObservationSpace>& space() const { return space_; }
+  // The critics' space (config critic_space); null when they see the actor's.
+  const std::shared_ptr<const ObservationSpace>& critic_space() const { return critic_space_; }
 
  private:
   void RestoreFrom(const TensorArchive& ar);
   void ToEnvAction(std::span<const float> squashed, std::span<float> env_action) const;
+  // The training env's critic observation into `dst` (nothing without a critic space).
+  void CopyCriticObservation(std::vector<float>& dst) const;
 
   TrainConfig cfg_;
   std::string run_dir_;
   std::shared_ptr<const TaskModel> task_;
-  std::shared_ptr<const ObservationSpace> space_;
+  std::shared_ptr<const ObservationSpace> space_, critic_space_;
   std::unique_ptr<Env> env_, eval_env_;
   std::unique_ptr<SacBackend> backend_;
   std::unique_ptr<ReplayBuffer> buffer_;
@@ -112,6 +116,7 @@ class SacLearner {
   double ep_return_ = 0.0;
   int64_t ep_length_ = 0;
   std::vector<float> obs_, next_obs_, squashed_, env_action_;
+  std::vector<float> critic_obs_, critic_next_obs_;  // the critic's view of obs_, next_obs_ (empty if symmetric)
   UpdateStats last_update_;
   // The parts, called in this order: episodes, progress, evaluation, checkpoint.
   std::vector<std::unique_ptr<LearnerPart>> parts_;

@@ -8,10 +8,13 @@
 
 namespace obspace {
 
-void Batch::Resize(int b, int obs_d, int act_d) {
+void Batch::Resize(int b, int obs_d, int act_d, int critic_d) {
   size = b;
   obs_dim = obs_d;
   act_dim = act_d;
+  critic_dim = critic_d;
+  critic_obs.resize(static_cast<size_t>(b) * critic_d);
+  critic_next_obs.resize(static_cast<size_t>(b) * critic_d);
   obs.resize(static_cast<size_t>(b) * obs_d);
   next_obs.resize(static_cast<size_t>(b) * obs_d);
   actions.resize(static_cast<size_t>(b) * act_d);
@@ -19,9 +22,12 @@ void Batch::Resize(int b, int obs_d, int act_d) {
   terminated.resize(b);
 }
 
-ReplayBuffer::ReplayBuffer(int64_t capacity, int obs_dim, int act_dim)
-    : capacity_(capacity), obs_dim_(obs_dim), act_dim_(act_dim) {
+ReplayBuffer::ReplayBuffer(int64_t capacity, int obs_dim, int act_dim, int critic_dim)
+    : capacity_(capacity), obs_dim_(obs_dim), act_dim_(act_dim), critic_dim_(critic_dim) {
   if (capacity < 1) throw std::invalid_argument("replay capacity " + std::to_string(capacity) + " must be >= 1");
+  if (critic_dim < 0) throw std::invalid_argument("critic dimension " + std::to_string(critic_dim) + " must be >= 0");
+  critic_obs_.resize(static_cast<size_t>(capacity) * critic_dim);
+  critic_next_obs_.resize(static_cast<size_t>(capacity) * critic_dim);
   obs_.resize(static_cast<size_t>(capacity) * obs_dim);
   next_obs_.resize(static_cast<size_t>(capacity) * obs_dim);
   actions_.resize(static_cast<size_t>(capacity) * act_dim);
@@ -30,7 +36,17 @@ ReplayBuffer::ReplayBuffer(int64_t capacity, int obs_dim, int act_dim)
 }
 
 void ReplayBuffer::Add(std::span<const float> obs, std::span<const float> action, double reward,
-                       std::span<const float> next_obs, bool terminated) {
+                       std::span<const float> next_obs, bool terminated, std::span<const float> critic_obs,
+                       std::span<const float> critic_next_obs) {
+  if (critic_dim_ > 0) {
+    if (static_cast<int>(critic_obs.size()) != critic_dim_ || static_cast<int>(critic_next_obs.size()) != critic_dim_) {
+      throw std::invalid_argument("ReplayBuffer::Add: the critic's observations have " +
+                                  std::to_string(critic_obs.size()) + " and " + std::to_string(critic_next_obs.size()) +
+                                  " entries, the buffer keeps " + std::to_string(critic_dim_));
+    }
+    std::copy(critic_obs.begin(), critic_obs.end(), critic_obs_.begin() + pos_ * critic_dim_);
+    std::copy(critic_next_obs.begin(), critic_next_obs.end(), critic_next_obs_.begin() + pos_ * critic_dim_);
+  }
   std::copy(obs.begin(), obs.end(), obs_.begin() + pos_ * obs_dim_);
   std::copy(next_obs.begin(), next_obs.end(), next_obs_.begin() + pos_ * obs_dim_);
   std::copy(action.begin(), action.end(), actions_.begin() + pos_ * act_dim_);
@@ -47,8 +63,14 @@ void ReplayBuffer::Sample(Rng& rng, Batch& batch) const {
   if (n == 0) throw std::logic_error("ReplayBuffer::Sample on an empty buffer");
   batch.obs_dim = obs_dim_;
   batch.act_dim = act_dim_;
+  if (batch.critic_dim != critic_dim_) batch.Resize(batch.size, obs_dim_, act_dim_, critic_dim_);
+  const int64_t cd = critic_dim_;
   for (int b = 0; b < batch.size; ++b) {
     const int64_t i = static_cast<int64_t>(rng.Next() % n);
+    if (cd > 0) {
+      std::copy_n(critic_obs_.begin() + i * cd, cd, batch.critic_obs.begin() + b * cd);
+      std::copy_n(critic_next_obs_.begin() + i * cd, cd, batch.critic_next_obs.begin() + b * cd);
+    }
     std::copy_n(obs_.begin() + i * obs_dim_, obs_dim_, batch.obs.begin() + b * obs_dim_);
     std::copy_n(next_obs_.begin() + i * obs_dim_, obs_dim_, batch.next_obs.begin() + b * obs_dim_);
     std::copy_n(actions_.begin() + i * act_dim_, act_dim_, batch.actions.begin() + b * act_dim_);
@@ -65,6 +87,10 @@ void ReplayBuffer::Save(TensorArchive& ar) const {
   ar.PutF32("rb_rewards", std::span<const float>(rewards_.data(), n));
   ar.PutF32("rb_terminated", std::span<const float>(terminated_.data(), n));
   ar.PutI64("rb_cursor", std::vector<int64_t>{pos_, full_ ? 1 : 0});
+  if (critic_dim_ > 0) {
+    ar.PutF32("rb_critic_obs", std::span<const float>(critic_obs_.data(), n * critic_dim_));
+    ar.PutF32("rb_critic_next_obs", std::span<const float>(critic_next_obs_.data(), n * critic_dim_));
+  }
 }
 
 void ReplayBuffer::Load(const TensorArchive& ar) {
@@ -75,12 +101,18 @@ void ReplayBuffer::Load(const TensorArchive& ar) {
   const auto r_rew = ar.F32("rb_rewards");
   const auto r_term = ar.F32("rb_terminated");
   const int64_t rows = static_cast<int64_t>(r_rew.size());
-  const int64_t od = obs_dim_, ad = act_dim_;
+  const int64_t od = obs_dim_, ad = act_dim_, cd = critic_dim_;
+  std::vector<float> r_cobs, r_cnext;
+  if (cd > 0) {
+    r_cobs = ar.F32("rb_critic_obs");
+    r_cnext = ar.F32("rb_critic_next_obs");
+  }
   if (static_cast<int64_t>(r_obs.size()) != rows * od || static_cast<int64_t>(r_next.size()) != rows * od ||
-      static_cast<int64_t>(r_act.size()) != rows * ad || static_cast<int64_t>(r_term.size()) != rows) {
+      static_cast<int64_t>(r_act.size()) != rows * ad || static_cast<int64_t>(r_term.size()) != rows ||
+      static_cast<int64_t>(r_cobs.size()) != rows * cd || static_cast<int64_t>(r_cnext.size()) != rows * cd) {
     throw std::invalid_argument("the saved replay buffer has other dimensions (" + std::to_string(rows) +
                                 " rows) than this one (obs " + std::to_string(od) + ", action " +
-                                std::to_string(ad) + ")");
+                                std::to_string(ad) + ", critic " + std::to_string(cd) + ")");
   }
   const int64_t saved_pos = cursor.at(0);
   const bool saved_full = cursor.at(1) != 0;
@@ -93,6 +125,10 @@ void ReplayBuffer::Load(const TensorArchive& ar) {
     std::copy_n(r_obs.begin() + src * od, od, obs_.begin() + k * od);
     std::copy_n(r_next.begin() + src * od, od, next_obs_.begin() + k * od);
     std::copy_n(r_act.begin() + src * ad, ad, actions_.begin() + k * ad);
+    if (cd > 0) {
+      std::copy_n(r_cobs.begin() + src * cd, cd, critic_obs_.begin() + k * cd);
+      std::copy_n(r_cnext.begin() + src * cd, cd, critic_next_obs_.begin() + k * cd);
+    }
     rewards_[k] = r_rew[src];
     terminated_[k] = r_term[src];
   }

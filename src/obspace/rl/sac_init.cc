@@ -50,15 +50,16 @@ class TorchLikeInit {
 
 }  // namespace
 
-SacState InitialSacState(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed) {
+SacState InitialSacState(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim) {
+  const int critic_in = (critic_obs_dim > 0 ? critic_obs_dim : obs_dim) + act_dim;
   TorchLikeInit init(seed);
   SacState s;
   const int last = cfg.hidden.back();
   init.Mlp(obs_dim, cfg.hidden, 0, &s.actor);
   init.Linear(last, act_dim, &s.actor);  // mu
   init.Linear(last, act_dim, &s.actor);  // log_std
-  init.Mlp(obs_dim + act_dim, cfg.hidden, 1, &s.critic);  // q1
-  init.Mlp(obs_dim + act_dim, cfg.hidden, 1, &s.critic);  // q2
+  init.Mlp(critic_in, cfg.hidden, 1, &s.critic);  // q1
+  init.Mlp(critic_in, cfg.hidden, 1, &s.critic);  // q2
   s.critic_target = s.critic;
   s.actor_opt.m.assign(s.actor.size(), 0.0f);
   s.actor_opt.v.assign(s.actor.size(), 0.0f);

@@ -13,7 +13,9 @@ namespace obspace {
 
 // Actor, critics (target = critic), zero Adam moments, log_alpha from
 // sac.ent_coef or sac.init_temperature. Equal to TorchSac(cfg, obs_dim,
-// act_dim, seed).ExportState(), element for element (tests/rl/sac_init_test.cc).
+// act_dim, seed, critic_obs_dim).ExportState(), element for element
+// (tests/rl/sac_init_test.cc). critic_obs_dim > 0: the critics' observation
+// width (an asymmetric critic); 0: obs_dim.
 //
 // What LibTorch 1.13 does, reproduced here:
 // - torch::manual_seed(seed) seeds its CPU generator, an MT19937 seeded with
@@ -27,6 +29,6 @@ namespace obspace {
 // - modules are built actor (trunk layers, mu, log_std), critic (q1 layers
 //   with its output layer, then q2), then the target critic, whose draws are
 //   overwritten by the critic's values.
-SacState InitialSacState(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed);
+SacState InitialSacState(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim = 0);
 
 }  // namespace obspace

@@ -24,10 +24,11 @@ namespace {
 
 const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps", "sac_preset", "eval_freq",
                                      "eval_episodes", "test_episodes", "log_interval", "checkpoint_freq",
-                                     "threads", "set", "searches", "figures", "probes"};
+                                     "threads", "set", "searches", "figures", "probes", "critic_spaces"};
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
-                                           "threshold", "probe_steps", "probe_episodes", "seeds", "groups"};
+                                           "threshold", "probe_steps", "probe_episodes", "seeds", "groups",
+                                           "critic_space"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -184,6 +185,16 @@ class ExperimentParser {
         bad(std::string("space: ") + e.what());
       }
     }
+    // The critics' spaces, crossed with `spaces` ("same": the actor's).
+    if (root["critic_spaces"]) {
+      if (!root["critic_spaces"].IsSequence() || root["critic_spaces"].size() == 0) {
+        bad("'critic_spaces' must be a non-empty list of spaces (same = the actor's), e.g. [same, gc]");
+      }
+      critics.clear();
+      for (const auto& c : root["critic_spaces"]) {
+        critics.push_back(CriticSpace(c, "critic_spaces"));
+      }
+    }
     seeds = ParseSeeds(root["seeds"], bad, "seeds");
     for (const char* k : kTrainKeys)
       if (root[k]) common.emplace_back(k, Scalar(root[k]));
@@ -196,7 +207,29 @@ class ExperimentParser {
             "'seeds', 'steps'; for a search its 'start' and 'steps')");
         }
       }
+      for (const auto& [k, v] : s) {
+        if (k == "critic_space" && root["critic_spaces"]) bad("give the critic's space in 'critic_spaces' or in 'set', not both");
+      }
       common.insert(common.end(), s.begin(), s.end());
+    }
+  }
+
+  // One critic space entry: "same" (unset) or a space.
+  std::optional<SpaceSpec> CriticSpace(const YAML::Node& n, const std::string& where) const {
+    if (n.IsScalar() && (Scalar(n) == "same" || Scalar(n).empty())) return std::nullopt;
+    try {
+      return SpaceSpecFromYaml(n);
+    } catch (const std::exception& e) {
+      bad(where + ": " + e.what() + " (or 'same': the actor's space)");
+    }
+    return std::nullopt;
+  }
+
+  void Check(const TrainConfig& c) const {
+    try {
+      Validate(c);
+    } catch (const std::invalid_argument& e) {
+      bad(e.what());
     }
   }
 
@@ -265,6 +298,7 @@ class ExperimentParser {
             bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
           }
           if (n["start"]) v.start = SpaceSpecFromYaml(n["start"]);
+          if (n["critic_space"]) v.critic_space = CriticSpace(n["critic_space"], where + ".critic_space");
           if (n["prune"]) v.prune = n["prune"].as<bool>();
           if (n["dropout"]) v.dropout = n["dropout"].as<double>();
           if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
@@ -299,6 +333,7 @@ class ExperimentParser {
             job.base.total_steps = v.steps.at(task);  // K is already scaled
             job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
             job.base.checkpoint_freq = 0;
+            if (v.critic_space) job.base.critic_space = v.critic_space;
             // A task file's folder is its task name (its path has slashes).
             job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, IsTaskFilePath(task) ? TaskSpecOf(task).name : task, seed);
             exp.search_jobs.push_back(std::move(job));
@@ -332,17 +367,23 @@ class ExperimentParser {
           }
           vi = variant_index[space.search];
         }
-        for (uint64_t seed : seeds) {
-          Trial t;
-          t.config = Resolve(task, from_search ? exp.searches[vi].start : space.spec, seed, steps_text);
-          if (from_search) {
-            t.label = space.label();
-            exp.pending.push_back(PendingTrial{FindJob(vi, task, seed), std::move(t)});
-            continue;
+        for (const std::optional<SpaceSpec>& critic : critics) {
+          for (uint64_t seed : seeds) {
+            Trial t;
+            t.config = Resolve(task, from_search ? exp.searches[vi].start : space.spec, seed, steps_text);
+            if (critic) {
+              t.config.critic_space = critic;
+              Check(t.config);
+            }
+            if (from_search) {
+              t.label = WithCritic(space.label(), t.config.critic_space);
+              exp.pending.push_back(PendingTrial{FindJob(vi, task, seed), std::move(t)});
+              continue;
+            }
+            t.config_yaml = ToYaml(t.config);
+            t.id = TrialId(IdentityText(t.config));
+            exp.trials.push_back(std::move(t));
           }
-          t.config_yaml = ToYaml(t.config);
-          t.id = TrialId(IdentityText(t.config));
-          exp.trials.push_back(std::move(t));
         }
       }
     }
@@ -400,7 +441,8 @@ class ExperimentParser {
     if (root["figures"]) {
       if (!root["figures"].IsSequence()) bad("'figures' must be a list of {title, spaces}");
       std::set<std::string> known;
-      for (const SpaceEntry& s : spaces) known.insert(s.label());
+      for (const SpaceEntry& s : spaces)
+        for (const std::optional<SpaceSpec>& c : critics) known.insert(WithCritic(s.label(), c));
       for (const auto& f : root["figures"]) {
         FigurePanel p;
         if (!f.IsMap() || !f["title"] || !f["spaces"] || !f["spaces"].IsSequence()) {
@@ -409,7 +451,7 @@ class ExperimentParser {
         p.title = Scalar(f["title"]);
         for (const auto& sp : f["spaces"]) {
           std::string text = Scalar(sp);
-          if (text.rfind(kSearchPrefix, 0) != 0) {
+          if (text.rfind(kSearchPrefix, 0) != 0 && !known.count(text)) {
             try {
               text = SpaceSpecFromYaml(sp).ToString();
             } catch (const std::exception& e) {
@@ -439,6 +481,7 @@ class ExperimentParser {
   Experiment exp;
   std::vector<std::string> tasks;
   std::vector<SpaceEntry> spaces;
+  std::vector<std::optional<SpaceSpec>> critics = {std::nullopt};  // `critic_spaces` (default: same)
   std::vector<uint64_t> seeds;
   KeyValues common;                          // training keys every trial shares
   std::map<std::string, size_t> variant_index;  // search name -> index in exp.searches

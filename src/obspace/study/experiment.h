@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,13 +12,19 @@
 
 namespace obspace {
 
+// The name of a space in the store and report with the critic's space when
+// it has its own (asymmetric critic): "rs@realistic (critic gc,contact)".
+inline std::string WithCritic(const std::string& space_label, const std::optional<SpaceSpec>& critic) {
+  return critic ? space_label + " (critic " + critic->ToString() + ")" : space_label;
+}
+
 // One trial: a fully resolved training run.
 struct Trial {
   std::string id;  // 16 hex digits of a hash of the resolved config: same content, same id
   TrainConfig config;
   std::string config_yaml;
   std::string label;  // space name in the store and report ("" = config.space's text), e.g. "search:default"
-  std::string SpaceLabel() const { return label.empty() ? config.space.ToString() : label; }
+  std::string SpaceLabel() const { return label.empty() ? WithCritic(config.space.ToString(), config.critic_space) : label; }
 };
 
 // One search variant of an experiment file (`searches:`): Algorithm 1 with
@@ -36,6 +43,9 @@ struct SearchVariant {
   int64_t probe_steps = 0;               // training steps of Algorithm 2's policy (0 = K)
   int probe_episodes = 10;               // evaluation episodes per probe score
   std::vector<uint64_t> seeds;           // default: the experiment's seeds
+  // The critics' space of every candidate (a fixed privileged critic while
+  // the actor's space is searched); unset: each candidate's own space.
+  std::optional<SpaceSpec> critic_space;
 };
 
 // One run of a search variant on one task and seed.

@@ -13,8 +13,8 @@ namespace obspace {
 void RegisterTorchBackend() {
   static std::once_flag once;
   std::call_once(once, [] {
-    RegisterSacBackend("torch", [](const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed) {
-      return std::make_unique<TorchSac>(cfg, obs_dim, act_dim, seed);
+    RegisterSacBackend("torch", [](const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim) {
+      return std::make_unique<TorchSac>(cfg, obs_dim, act_dim, seed, critic_obs_dim);
     });
     AddRuntimeHook([](int threads) {
       at::set_num_threads(threads);

@@ -100,19 +100,20 @@ std::pair<torch::Tensor, torch::Tensor> TwinCriticImpl::forward(torch::Tensor ob
   return {q1->forward(x), q2->forward(x)};
 }
 
-TorchSac::TorchSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed)
+TorchSac::TorchSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim)
     : cfg_(cfg),
       obs_dim_(obs_dim),
       act_dim_(act_dim),
+      critic_obs_dim_(critic_obs_dim > 0 ? critic_obs_dim : obs_dim),
       target_entropy_(cfg.target_entropy != 0.0 ? cfg.target_entropy : -static_cast<double>(act_dim)),
       gen_(at::make_generator<at::CPUGeneratorImpl>(seed ^ 0x5AC5AC5ACULL)) {
   // Network initialization draws from LibTorch's default generator.
   torch::manual_seed(seed);
   actor_ = Actor(obs_dim, cfg.hidden, act_dim, cfg.dropout, cfg.log_std_min, cfg.log_std_max);
-  critic_ = TwinCritic(obs_dim, act_dim, cfg.hidden);
+  critic_ = TwinCritic(critic_obs_dim_, act_dim, cfg.hidden);
   // Target critics are separate modules with copied values (copying the
   // holder would only copy a pointer).
-  critic_target_ = TwinCritic(obs_dim, act_dim, cfg.hidden);
+  critic_target_ = TwinCritic(critic_obs_dim_, act_dim, cfg.hidden);
   {
     torch::NoGradGuard ng;
     auto src = critic_->parameters();
@@ -222,6 +223,11 @@ UpdateStats TorchSac::UpdateCore(const Batch& batch, const torch::Tensor& mask_n
   // Views of the gathered minibatch (no copy).
   auto obs = torch::from_blob(const_cast<float*>(batch.obs.data()), {B, obs_dim_}, opts);
   auto next_obs = torch::from_blob(const_cast<float*>(batch.next_obs.data()), {B, obs_dim_}, opts);
+  if (batch.obs_dim != obs_dim_ || batch.act_dim != act_dim_ || batch.critic_width() != critic_obs_dim_)
+    throw std::invalid_argument("TorchSac::Update: batch dimensions differ from the learner's");
+  // The critics' observations (the actor's unless the critic is asymmetric).
+  auto critic_obs = torch::from_blob(const_cast<float*>(batch.CriticObs()), {B, critic_obs_dim_}, opts);
+  auto critic_next_obs = torch::from_blob(const_cast<float*>(batch.CriticNextObs()), {B, critic_obs_dim_}, opts);
   auto act = torch::from_blob(const_cast<float*>(batch.actions.data()), {B, act_dim_}, opts);
   auto rew = torch::from_blob(const_cast<float*>(batch.rewards.data()), {B, 1}, opts);
   auto term = torch::from_blob(const_cast<float*>(batch.terminated.data()), {B, 1}, opts);
@@ -237,13 +243,13 @@ UpdateStats TorchSac::UpdateCore(const Batch& batch, const torch::Tensor& mask_n
   {
     torch::NoGradGuard ng;
     auto [next_a, next_logp] = actor_->SampleWithNoise(next_obs, mask_next, eps_next);
-    auto [tq1, tq2] = critic_target_->forward(next_obs, next_a);
+    auto [tq1, tq2] = critic_target_->forward(critic_next_obs, next_a);
     auto next_v = torch::min(tq1, tq2) - alpha * next_logp;
     target_q = rew + (1.0 - term) * cfg_.gamma * next_v;
   }
 
   // 2. Twin-Q loss (SB3: 0.5 * sum of the two MSEs).
-  auto [q1, q2] = critic_->forward(obs, act);
+  auto [q1, q2] = critic_->forward(critic_obs, act);
   auto critic_loss = 0.5 * (torch::mse_loss(q1, target_q) + torch::mse_loss(q2, target_q));
   critic_opt_->zero_grad();
   critic_loss.backward();
@@ -253,7 +259,7 @@ UpdateStats TorchSac::UpdateCore(const Batch& batch, const torch::Tensor& mask_n
   //    no weight gradients are computed for them (only d/da flows back).
   SetRequiresGrad(*critic_, false);
   auto [a_pi, logp] = actor_->SampleWithNoise(obs, mask_cur, eps_cur);
-  auto [qp1, qp2] = critic_->forward(obs, a_pi);
+  auto [qp1, qp2] = critic_->forward(critic_obs, a_pi);
   auto actor_loss = (alpha * logp - torch::min(qp1, qp2)).mean();
   actor_opt_->zero_grad();
   actor_loss.backward();

@@ -49,7 +49,9 @@ TORCH_MODULE(TwinCritic);
 
 class TorchSac final : public SacBackend {
  public:
-  TorchSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed);
+  // critic_obs_dim > 0: the critics read Batch::critic_obs of that width (an
+  // asymmetric critic); 0: the actor's observations.
+  TorchSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim = 0);
 
   void Act(std::span<const float> obs, bool deterministic, Rng& rng, std::span<float> action) override;
   UpdateStats Update(const Batch& batch) override;
@@ -76,6 +78,7 @@ class TorchSac final : public SacBackend {
 
   SacConfig cfg_;
   int obs_dim_, act_dim_;
+  int critic_obs_dim_;  // the critics' observation width (obs_dim_ unless asymmetric)
   double target_entropy_;
   at::Generator gen_;
   Actor actor_{nullptr};
