@@ -32,6 +32,7 @@
 #include "obspace/env/rollout.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
+#include "obspace/study/robustness_stage.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/tasks/registry.h"
@@ -150,11 +151,19 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
   if (!sum.is_root) return 0;
   fmt::print("experiment {}: {} trials, {} already done, {} completed now, {} failed; store {}\n", exp.name, sum.total,
              sum.already_done, sum.completed, sum.failed, obspace::StorePath(out));
+  int robustness_failed = 0;
+  if (exp.robustness) {
+    // Stage 3: each finished trial's policy under failing sensors.
+    const obspace::RobustnessStageSummary rs = obspace::RunRobustnessStage(exp, out);
+    fmt::print("experiment {}: robustness of {} trials now, {} before, {} without a policy, {} failed; {}/robustness/\n",
+               exp.name, rs.evaluated, rs.skipped, rs.missing, rs.failed, out);
+    robustness_failed = rs.failed;
+  }
   const bool has_stages = !exp.search_jobs.empty() || !exp.probes.empty();
   if (!no_report && (sum.already_done + sum.completed > 0 || has_stages)) {
     fmt::print("report: {}\n", obspace::WriteExperimentReport(out));
   }
-  return sum.failed > 0 || search_failed > 0 || probe_failed > 0 ? 1 : 0;
+  return sum.failed > 0 || search_failed > 0 || probe_failed > 0 || robustness_failed > 0 ? 1 : 0;
 }
 
 }  // namespace obspace::cli

@@ -168,6 +168,35 @@ printf 'tasks: [hopper]\nspaces: ["search:x"]\n' > "$tmp/bad3.yaml"
 err=$("$BIN" run "$tmp/bad3.yaml" --dry-run 2>&1); rc=$?
 [ $rc != 0 ] && grep -q "search:x" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok unknown-search-error || bad "unknown search: $err"
 
+# An asymmetric critic and the robustness stage: both critics train, each
+# finished trial gets a robustness file, a rerun evaluates nothing again, and
+# the report has the robustness tables and sweep figures.
+cat > "$tmp/rob.yaml" <<'YAML'
+name: robtest
+tasks: [inverted_double_pendulum]
+spaces: ["rs@realistic"]
+critic_spaces: [same, gc]
+seeds: 1
+steps: 600
+sac_preset: paper
+eval_freq: 300
+eval_episodes: 1
+test_episodes: 1
+log_interval: 300
+robustness: {corruptions: [dropout=0.5, "noise=0.1;delay=1"], episodes: 2}
+YAML
+"$BIN" run "$tmp/rob.yaml" --out "$tmp/rob" --jobs 2 > "$tmp/rob1.log" 2>&1; rc=$?
+n_rob=$(ls "$tmp/rob/robustness/"*.yaml 2>/dev/null | wc -l)
+[ $rc = 0 ] && [ "$n_rob" = 2 ] && grep -q "robustness of 2 trials now" "$tmp/rob1.log" && ok robustness-stage || bad "robustness stage: rc $rc, $n_rob files: $(tail -5 "$tmp/rob1.log")"
+grep -qs "critic_space: gc" "$tmp"/rob/trials/*/config.yaml && ok critic-space-trial || bad "no trial trained with critic_space gc"
+"$BIN" run "$tmp/rob.yaml" --out "$tmp/rob" --jobs 2 > "$tmp/rob2.log" 2>&1
+grep -q "robustness of 0 trials now, 2 before" "$tmp/rob2.log" && ok robustness-resumes || bad "robustness rerun: $(tail -3 "$tmp/rob2.log")"
+grep -q "rs@realistic (critic gc)" "$tmp/rob/report/table.md" && grep -q "Robustness on inverted_double_pendulum" "$tmp/rob/report/table.md" \
+  && [ -f "$tmp/rob/report/robustness_inverted_double_pendulum_noise.svg" ] && ok robustness-report || bad "robustness report: $(grep -c Robustness "$tmp/rob/report/table.md" 2>/dev/null)"
+printf 'tasks: [hopper]\nspaces: [rs]\nrobustness: {corruptions: [warp=1]}\n' > "$tmp/bad4.yaml"
+err=$("$BIN" run "$tmp/bad4.yaml" --dry-run 2>&1); rc=$?
+[ $rc != 0 ] && grep -q "warp" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok bad-robustness-error || bad "bad robustness: $err"
+
 # Bad inputs: one-line errors, non-zero exit.
 mkdir -p "$tmp/bad"; printf 'name: x\n' > "$tmp/bad/run.yaml"; echo "not a database" > "$tmp/bad/store.sqlite"
 err=$("$BIN" report "$tmp/bad" 2>&1 >/dev/null); rc=$?

@@ -13,9 +13,11 @@
 
 #include "obspace/report/plots.h"
 #include "obspace/report/report.h"
+#include "obspace/report/stats.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
+#include "obspace/study/robustness_stage.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/util/files.h"
@@ -65,6 +67,123 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
                         fmt::format("{}", fmt::join(st.pruned, ", ")), st.best_after});
     }
     opt.tables.push_back(std::move(t));
+  }
+}
+
+// The robustness stage's results (study/robustness_stage.h): per task, the
+// return of each space under each corruption on every channel (mean over
+// seeds with a 95% bootstrap interval, and the share of the clean return),
+// the share per channel alone, and the return against each sweep's level.
+void AddRobustness(const std::string& exp_dir, const std::vector<std::string>& space_order, ReportOptions& opt) {
+  const std::vector<TrialRobustness> all = ReadRobustness(exp_dir);
+  if (all.empty()) return;
+  // Spaces in the experiment's order, then any others.
+  auto rank = [&](const std::string& space) {
+    const auto it = std::find(space_order.begin(), space_order.end(), space);
+    return it - space_order.begin();
+  };
+  std::map<std::string, std::vector<const TrialRobustness*>> by_task;
+  for (const TrialRobustness& r : all) by_task[r.task].push_back(&r);
+  for (auto& [task, rs] : by_task) {
+    std::vector<std::string> spaces;
+    for (const TrialRobustness* r : rs)
+      if (std::find(spaces.begin(), spaces.end(), r->space) == spaces.end()) spaces.push_back(r->space);
+    std::stable_sort(spaces.begin(), spaces.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+    std::vector<std::string> kinds;  // corruptions on all channels, in the files' order
+    for (const RobustnessCell& c : rs.front()->result.cells)
+      if (c.channel == kAllChannels) kinds.push_back(c.corruption);
+    auto interval = [&](const std::vector<double>& v, const std::string& key) {
+      const Interval ci = StratifiedBootstrapCi({v}, [](std::span<const double> x) { return Mean(x); },
+                                                opt.bootstrap_samples, MixSeed(opt.seed, key));
+      return fmt::format("{:.1f} [{:.1f}, {:.1f}]", ci.point, ci.lo, ci.hi);
+    };
+    ReportTable t;
+    t.title = "Robustness on " + task + ": return with every channel corrupted";
+    t.note = fmt::format("Each finished trial's deterministic policy, {} episodes per cell on the same seeds, with the "
+                         "corruption laid over every channel of its space (over the space's own corruption); mean "
+                         "over seeds [95% bootstrap interval], then the share of the clean return.",
+                         rs.front()->episodes);
+    t.header = {"space", "seeds", "clean"};
+    for (const std::string& k : kinds) t.header.push_back(k);
+    for (const std::string& space : spaces) {
+      std::vector<const TrialRobustness*> of;
+      for (const TrialRobustness* r : rs)
+        if (r->space == space) of.push_back(r);
+      std::vector<double> clean;
+      for (const TrialRobustness* r : of) clean.push_back(r->result.clean_mean);
+      const double clean_mean = Mean(clean);
+      std::vector<std::string> row = {space, std::to_string(of.size()), interval(clean, task + space + "clean")};
+      for (const std::string& k : kinds) {
+        std::vector<double> v;
+        for (const TrialRobustness* r : of)
+          for (const RobustnessCell& c : r->result.cells)
+            if (c.channel == kAllChannels && c.corruption == k) v.push_back(c.mean);
+        if (v.empty()) {
+          row.push_back("-");
+          continue;
+        }
+        row.push_back(interval(v, task + space + k) +
+                      (clean_mean != 0 ? fmt::format(" ({:.0f}%)", 100.0 * Mean(v) / clean_mean) : ""));
+      }
+      t.rows.push_back(row);
+    }
+    opt.tables.push_back(std::move(t));
+    // Each channel alone: the share of the clean return, mean over seeds.
+    for (const std::string& space : spaces) {
+      std::vector<const TrialRobustness*> of;
+      for (const TrialRobustness* r : rs)
+        if (r->space == space) of.push_back(r);
+      std::vector<std::string> channels;
+      for (const RobustnessCell& c : of.front()->result.cells)
+        if (c.channel != kAllChannels && std::find(channels.begin(), channels.end(), c.channel) == channels.end())
+          channels.push_back(c.channel);
+      if (channels.empty()) continue;
+      ReportTable pc;
+      pc.title = "Robustness on " + task + ", " + space + ": one channel corrupted at a time";
+      pc.note = "Share of the clean return with only that channel corrupted, mean over seeds (each seed's return "
+                "divided by its own clean return).";
+      pc.header = {"channel"};
+      for (const std::string& k : kinds) pc.header.push_back(k);
+      for (const std::string& ch : channels) {
+        std::vector<std::string> row = {ch};
+        for (const std::string& k : kinds) {
+          std::vector<double> share;
+          for (const TrialRobustness* r : of)
+            for (const RobustnessCell& c : r->result.cells)
+              if (c.channel == ch && c.corruption == k && r->result.clean_mean != 0) share.push_back(c.mean / r->result.clean_mean);
+          row.push_back(share.empty() ? "-" : fmt::format("{:.0f}%", 100.0 * Mean(share)));
+        }
+        pc.rows.push_back(row);
+      }
+      opt.tables.push_back(std::move(pc));
+    }
+    // Return against each sweep's level, one curve per space.
+    for (const LevelSweep& sw : RobustnessSweeps()) {
+      std::vector<LevelSeries> series;
+      for (const std::string& space : spaces) {
+        LevelSeries ls{space, {}, {}};
+        for (double level : sw.levels) {
+          std::vector<double> v;
+          for (const TrialRobustness* r : rs)
+            if (r->space == space)
+              for (const LevelPoint& p : r->result.levels)
+                if (p.kind == sw.kind && p.level == level) v.push_back(p.mean);
+          if (v.empty()) continue;
+          ls.x.push_back(level);
+          ls.y.push_back(Mean(v));
+        }
+        if (!ls.x.empty()) series.push_back(std::move(ls));
+      }
+      if (series.empty()) continue;
+      std::filesystem::create_directories(exp_dir + "/report");
+      const std::string base = exp_dir + "/report/robustness_" + SanitizeFileName(task) + "_" + sw.kind;
+      const FigureFiles f = PlotLevelCurves(series, fmt::format("{}: return under {}", task, sw.kind),
+                                            LevelAxisLabel(sw.kind), "mean return (mean over seeds)", base);
+      opt.images.push_back({"Robustness on " + task + ": " + sw.kind,
+                            "Mean deterministic return over seeds against the level of " + sw.kind +
+                                " on every channel at once.",
+                            f.svg, f.png});
+    }
   }
 }
 
@@ -200,6 +319,14 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
       opt.images.push_back({"Figure 3, " + p.name, "Importance per observation dimension (rows) by dropout rate "
                             "(columns): green = essential, red = unnecessary or malicious.", base + ".svg", png});
     }
+  }
+  {
+    std::vector<std::string> order;
+    if (std::filesystem::exists(source)) {
+      for (const Trial& t : ParseExperiment(ReadTextFile(source), name, folder.scale).trials)
+        if (std::find(order.begin(), order.end(), t.SpaceLabel()) == order.end()) order.push_back(t.SpaceLabel());
+    }
+    AddRobustness(exp_dir, order, opt);
   }
   if (runs.empty() && opt.tables.empty()) {
     throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");

@@ -334,4 +334,11 @@ FigureFiles PlotLevelCurves(const std::vector<LevelSeries>& series, const std::s
   return f;
 }
 
+std::string LevelAxisLabel(const std::string& kind) {
+  if (kind == "noise") return "noise std (added to every channel)";
+  if (kind == "dropout") return "dropout probability per step";
+  if (kind == "delay") return "delay (control steps)";
+  return kind;
+}
+
 }  // namespace obspace

@@ -84,5 +84,7 @@ struct LevelSeries {
 };
 FigureFiles PlotLevelCurves(const std::vector<LevelSeries>& series, const std::string& title, const std::string& x_label,
                             const std::string& y_label, const std::string& out_base);
+// The x axis of a robustness sweep of `kind` (noise, dropout, delay).
+std::string LevelAxisLabel(const std::string& kind);
 
 }  // namespace obspace

@@ -24,7 +24,9 @@ namespace {
 
 const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps", "sac_preset", "eval_freq",
                                      "eval_episodes", "test_episodes", "log_interval", "checkpoint_freq",
-                                     "threads", "set", "searches", "figures", "probes", "critic_spaces"};
+                                     "threads", "set", "searches", "figures", "probes", "critic_spaces",
+                                     "robustness"};
+const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_channel", "levels", "seed"};
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
                                            "threshold", "probe_steps", "probe_episodes", "seeds", "groups",
@@ -149,6 +151,7 @@ class ExperimentParser {
     Trials();
     Probes();
     Figures();
+    RobustnessStage();
     return Finish();
   }
 
@@ -464,6 +467,47 @@ class ExperimentParser {
         exp.figures.push_back(std::move(p));
       }
     }
+  }
+
+  void RobustnessStage() {
+    const YAML::Node n = root["robustness"];
+    if (!n) return;
+    if (n.IsScalar()) {
+      bool on = false;
+      if (!YAML::convert<bool>::decode(n, on)) bad("'robustness' must be true, false or a map of {" + Join(kRobustnessKeys) + "}");
+      if (on) exp.robustness = RobustnessOptions{};
+      return;
+    }
+    if (!n.IsMap()) bad("'robustness' must be true, false or a map of {" + Join(kRobustnessKeys) + "}");
+    RobustnessOptions r;
+    for (const auto& f : n) {
+      const std::string k = Scalar(f.first);
+      if (!kRobustnessKeys.count(k)) bad("unknown key 'robustness." + k + "'; valid keys: " + Join(kRobustnessKeys));
+    }
+    try {
+      if (n["corruptions"]) {
+        if (!n["corruptions"].IsSequence() || n["corruptions"].size() == 0) {
+          bad("robustness.corruptions must be a non-empty list of channel options, e.g. [dropout=0.5, noise=0.1]");
+        }
+        r.corruptions.clear();
+        for (const auto& c : n["corruptions"]) {
+          r.corruptions.push_back(Scalar(c));
+          ParseCorruption(r.corruptions.back());
+        }
+      }
+      if (n["episodes"]) r.episodes = n["episodes"].as<int>();
+      if (n["per_channel"]) r.per_channel = n["per_channel"].as<bool>();
+      if (n["levels"]) r.levels = n["levels"].as<bool>();
+      if (n["seed"]) r.seed = n["seed"].as<uint64_t>();
+    } catch (const YAML::Exception& e) {
+      bad(std::string("robustness: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      if (msg.rfind("experiment '", 0) == 0) throw;
+      bad("robustness: " + msg);
+    }
+    if (r.episodes < 1) bad(fmt::format("robustness.episodes={} must be >= 1", r.episodes));
+    exp.robustness = r;
   }
 
   Experiment Finish() {

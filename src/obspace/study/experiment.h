@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "obspace/rl/config.h"
+#include "obspace/rl/robustness.h"
 
 namespace obspace {
 
@@ -91,6 +92,9 @@ struct Experiment {
   std::vector<PendingTrial> pending;   // trials of "search:<name>" spaces
   std::vector<FigurePanel> figures;    // extra figures of the report
   std::vector<ProbeSpec> probes;       // Figure 3 studies
+  // `robustness:`: each finished grid trial's policy under failing sensors
+  // (study/robustness_stage.h); unset: no robustness stage.
+  std::optional<RobustnessOptions> robustness;
 };
 
 // After the search stage: turns every pending trial into a trial on the
@@ -114,6 +118,9 @@ void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selecte
 //   figures: [{title: "(a) metric", spaces: [search:all, search:half]}]
 //   probes: [{task: hopper, space: ours+x, dropout: [0.3, 0.1, 0.05, 0.01],
 //             steps: 200000, episodes: 10, threshold: 0.05, seed: 0}]
+//   critic_spaces: [same, gc]                     (crossed with `spaces`; same = the actor's)
+//   robustness: {corruptions: [dropout=0.5, delay=2, noise=0.1], episodes: 5,
+//                per_channel: true, levels: true, seed: 12345}   (or `robustness: true`)
 // `scale` (0 < scale <= 1) multiplies steps, eval_freq, log_interval,
 // checkpoint_freq and learning_starts (each at least 1) for a quick look.
 // Throws std::invalid_argument naming the file, the key and the bad value.
