@@ -11,6 +11,7 @@
 
 #include "apps/commands.h"
 #include "obspace/rl/config.h"
+#include "obspace/rl/robustness.h"
 #include "obspace/sim/model.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/search_stage.h"
@@ -167,6 +168,10 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("--sac", pb_preset, "SAC preset")->capture_default_str();
   probe_cmd->add_option("--set", pb_sets, "Training override key=value (repeatable)");
   probe_cmd->add_option("--out", pb_out, "Output folder");
+  std::string pb_corruption;
+  probe_cmd->add_option("--corruption", pb_corruption,
+                        "Evaluate the importance with this corruption laid over every channel, e.g. noise=0.1 or "
+                        "dropout=0.3;delay=1 (the policy trains on --space as given)");
 
   auto* search_cmd = app.add_subcommand("search", "Observation-space search (Algorithm 1) from RS");
   std::string se_task = "inverted_double_pendulum", se_steps = "30000", se_preset = "paper", se_metric = "all",
@@ -247,6 +252,13 @@ int main(int argc, char** argv) {
       if (!std::isfinite(pb_opt.threshold))
         throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", pb_opt.threshold));
       if (pb_opt.episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", pb_opt.episodes));
+      if (!pb_corruption.empty()) {
+        try {
+          pb_opt.corruption = obspace::ParseCorruption(pb_corruption);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(std::string("--") + e.what());
+        }
+      }
       return CmdProbe(base, obspace::ParseSpaceSpec(pb_space), ParseRates(pb_rates), pb_opt, pb_out);
     }
     if (*search_cmd) {

@@ -20,6 +20,7 @@
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
 #include "obspace/search/probe.h"
+#include "obspace/search/sac_trainer.h"
 #include "obspace/env/env.h"
 #include "obspace/sim/model.h"
 #include "obspace/tasks/registry.h"
@@ -73,6 +74,34 @@ TEST(ProbeRealTest, SacWithDropoutRanksTheTaskObservationAboveNoise) {
   EXPECT_GT(r.channels[0].dim_importance[0], 0.2);
   ASSERT_EQ(r.channels[1].dim_importance.size(), 2u);
   for (double v : r.channels[1].dim_importance) EXPECT_LT(std::abs(v), 0.05);
+}
+
+}  // namespace
+}  // namespace obspace
+
+namespace obspace {
+namespace {
+
+// ProbeOptions::corruption: the same trained policy (same seed) probed with
+// every channel noisier scores differently from the clean probe, which a
+// second clean probe repeats exactly; the layout (channels) is the same.
+TEST(ProbeRealTest, ImportanceUnderAChosenCorruption) {
+  TrainConfig base;
+  base.task = "inverted_double_pendulum";
+  base.test_episodes = 0;
+  base.sac.hidden = {32, 32};
+  base.sac.learning_starts = 200;
+  ProbeOptions popt;
+  popt.episodes = 2;
+  const SpaceSpec rs = ParseSpaceSpec("rs");
+  const ProbeResult clean = TrainAndProbe(base, rs, 3, 0.1, 600, popt);
+  const ProbeResult again = TrainAndProbe(base, rs, 3, 0.1, 600, popt);
+  popt.corruption = ParseSpaceSpec("t(noise=0.5)").channels.at(0).options.corruption;
+  const ProbeResult noisy = TrainAndProbe(base, rs, 3, 0.1, 600, popt);
+  EXPECT_EQ(clean.base_score, again.base_score);
+  EXPECT_NE(clean.base_score, noisy.base_score);
+  ASSERT_EQ(clean.channels.size(), noisy.channels.size());
+  for (size_t c = 0; c < clean.channels.size(); ++c) EXPECT_EQ(clean.channels[c].channel, noisy.channels[c].channel);
 }
 
 }  // namespace

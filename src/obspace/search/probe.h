@@ -1,6 +1,7 @@
 // The Dropout-Permutation test (the paper's Algorithm 2) on a trained policy.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "obspace/rl/learner.h"
@@ -13,6 +14,9 @@ struct ProbeOptions {
   uint64_t eval_seed = 4242;    // seeds of those episodes: the same for base and every permutation
   double threshold = 0.05;      // remove channels with importance below this
   bool per_dimension = false;   // also score each dimension alone (the heatmap)
+  // Laid over every channel's own corruption while the probe evaluates (the
+  // policy trains on its space as given): importance under failing sensors.
+  std::optional<Corruption> corruption;
 };
 
 // Per-dimension [lo, hi] of the observations seen in training (the replay buffer).

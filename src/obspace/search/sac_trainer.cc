@@ -51,9 +51,15 @@ ProbeResult TrainAndProbe(const TrainConfig& base, const SpaceSpec& space, uint6
   cfg.eval_freq = 0;
   SacLearner learner(cfg);
   learner.Learn();
-  Env env(learner.task(), learner.space());
+  std::shared_ptr<const ObservationSpace> eval_space = learner.space();
+  if (probe.corruption) {
+    SpaceSpec spec = eval_space->spec();
+    for (ChannelRequest& c : spec.channels) c.options.corruption = c.options.corruption.Overlay(*probe.corruption);
+    eval_space = ObservationSpace::Build(*learner.task(), spec);
+  }
+  Env env(learner.task(), eval_space);
   const ObservedRange range = RangeOf(learner.buffer());
-  return DropoutPermutationTest(learner.DeterministicPolicy(), env, *learner.space(), range, probe);
+  return DropoutPermutationTest(learner.DeterministicPolicy(), env, *eval_space, range, probe);
 }
 
 }  // namespace obspace
