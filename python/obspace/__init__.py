@@ -316,22 +316,28 @@ def _sets(sets: Optional[Dict[str, Any]]) -> List[str]:
 
 
 def train(task: str = "hopper", space: str = "oai", steps: int = 100000, seed: int = 0, sac: str = "sb3",
-          run: Optional[str] = None, sets: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+          run: Optional[str] = None, sets: Optional[Dict[str, Any]] = None,
+          critic_space: Optional[str] = None) -> Dict[str, Any]:
     """Trains one SAC agent with the obspace program (a subprocess) and
-    returns load(run). `sets` are config overrides, e.g. {"eval_freq": 5000}."""
+    returns load(run). `sets` are config overrides, e.g. {"eval_freq": 5000};
+    `critic_space` gives the critics their own space (e.g. "gc", the
+    privileged state: an asymmetric critic)."""
     run = run or f"runs/{os.path.basename(str(task)).replace('.yaml', '')}-{space}-s{seed}"
+    critic = ["--critic-space", critic_space] if critic_space else []
     _run(["train", "--task", task, "--space", space, "--steps", str(steps), "--seed", str(seed), "--sac", sac,
-          "--run", run] + _sets(sets))
+          "--run", run] + critic + _sets(sets))
     return load(run)
 
 
 def search(task: str = "inverted_double_pendulum", steps: int = 30000, seeds: int = 1, out: Optional[str] = None,
            sac: str = "paper", metric: str = "all", sets: Optional[Dict[str, Any]] = None,
-           extra: Sequence[str] = ()) -> Dict[str, Any]:
+           extra: Sequence[str] = (), critic_space: Optional[str] = None) -> Dict[str, Any]:
     """Runs the observation-space search (Algorithm 1 with Algorithm 2's
     pruning) with the obspace program and returns load(out), whose
-    "searches" hold every decision. `extra` are further CLI flags."""
+    "searches" hold every decision. `extra` are further CLI flags;
+    `critic_space` fixes the critics' space for every candidate."""
     out = out or f"runs/search-{os.path.basename(str(task)).replace('.yaml', '')}"
+    critic = ["--critic-space", critic_space] if critic_space else []
     _run(["search", "--task", task, "--steps", str(steps), "--seeds", str(seeds), "--sac", sac, "--metric", metric,
-          "--out", out] + _sets(sets) + list(extra))
+          "--out", out] + critic + _sets(sets) + list(extra))
     return load(out)

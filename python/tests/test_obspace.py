@@ -225,6 +225,15 @@ class Results(unittest.TestCase):
         self.assertIn("all", res["scores"])
         self.assertGreater(len(res["episodes"]["return"]), 0)
 
+    def test_train_with_a_privileged_critic(self):
+        run = os.path.join(self.tmp, "train_critic")
+        res = obspace.train("inverted_double_pendulum", space="rs@realistic", steps=300, seed=1, sac="paper",
+                            run=run, critic_space="gc", sets={"sac.learning_starts": 100, "eval_freq": 300,
+                                                              "test_episodes": 1})
+        self.assertEqual(res["evaluations"]["step"].tolist(), [300.0])
+        with open(os.path.join(run, "config.yaml")) as f:
+            self.assertIn("critic_space: gc", f.read())
+
     def test_search_from_python_returns_its_decisions(self):
         out = os.path.join(self.tmp, "search")
         res = obspace.search("inverted_double_pendulum", steps=400, out=out,
