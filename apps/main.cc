@@ -198,6 +198,13 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->capture_default_str();
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
+  std::string se_race = "none";
+  bool se_fast = false;
+  search_cmd->add_option("--race", se_race,
+                         "The fast mode's rule: fraction:margin checks against the incumbent's curve, e.g. "
+                         "0.25:0.1,0.5:0; default = that; none = the paper's search (docs/search.md)")
+      ->capture_default_str();
+  search_cmd->add_flag("--fast", se_fast, "The fast mode with the default race (--race default)");
   std::string se_critic;
   search_cmd->add_option("--critic-space", se_critic,
                          "A fixed critic space for every candidate (e.g. gc: a privileged critic while the actor's "
@@ -295,7 +302,8 @@ int main(int argc, char** argv) {
         seeds.push_back(se_seed);
       }
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
-                       se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start);
+                       se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start,
+                       se_fast && se_race == "none" ? std::string("default") : se_race);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {

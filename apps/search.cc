@@ -52,7 +52,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait, const std::string& start) {
+              bool wait, const std::string& start, const std::string& race) {
   if (!groups.empty()) grouping = "custom";
   obspace::CheckTask(task);  // a bad task file stops here, with its one line
   const std::string name = obspace::TaskSpecOf(task).name;
@@ -78,6 +78,13 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     << "dropout" << YAML::Value << fmt::format("{}", dropout) << YAML::Key << "threshold" << YAML::Value
     << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
     << "probe_episodes" << YAML::Value << popt.episodes;
+  if (race != "none") {
+    try {
+      e << YAML::Key << "race" << YAML::Value << obspace::RaceText(obspace::ParseRace(race));
+    } catch (const std::invalid_argument& ex) {
+      throw std::invalid_argument(std::string("--") + ex.what());
+    }
+  }
   if (start != "rs") {
     try {
       e << YAML::Key << "start" << YAML::Value << obspace::ParseSpaceSpec(start).ToString();
@@ -102,8 +109,9 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   e << YAML::EndMap << YAML::EndMap << YAML::EndMap;
   const obspace::Experiment exp = obspace::ParseExperiment(std::string(e.c_str()) + "\n", "search");
   if (out.empty()) {
-    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}-s{}", name, metric, grouping, seeds[0])
-                            : fmt::format("runs/search-{}-{}-{}", name, metric, grouping);
+    const std::string fast = race == "none" ? "" : "-fast";
+    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}{}-s{}", name, metric, grouping, fast, seeds[0])
+                            : fmt::format("runs/search-{}-{}-{}{}", name, metric, grouping, fast);
   }
   for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
   const obspace::FolderLock lock(out, wait);

@@ -5,7 +5,7 @@
 # Rerun: build/obspace run experiments/corruption_hopper.yaml --out results/corruption-hopper
 name: corruption-hopper
 tasks: [hopper]
-spaces: [rs, "rs@realistic"]
+spaces: ["rs@realistic", rs]
 # The symmetric critic (same) and a privileged one: the clean generalized
 # state q, q_dot (the preset gc) and the foot contact flag.
 critic_spaces: [same, "q,q_dot,contact"]
@@ -17,3 +17,5 @@ eval_episodes: 5
 test_episodes: 10
 log_interval: 5000
 checkpoint_freq: 25000
+# Each trained policy under failing sensors (the report's robustness tables).
+robustness: {episodes: 3}

@@ -168,6 +168,22 @@ printf 'tasks: [hopper]\nspaces: ["search:x"]\n' > "$tmp/bad3.yaml"
 err=$("$BIN" run "$tmp/bad3.yaml" --dry-run 2>&1); rc=$?
 [ $rc != 0 ] && grep -q "search:x" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok unknown-search-error || bad "unknown search: $err"
 
+# The fast search mode for real (IDP, K = 1500): the search record has the
+# race's columns and at least one candidate stopped early, a rerun is done
+# before, a paper-mode folder is not taken for it, and a bad rule is one line.
+"$BIN" search --task inverted_double_pendulum --steps 1500 --fast --no-prune --jobs 2 --out "$tmp/fast" > "$tmp/fast1.log" 2>&1; rc=$?
+fcsv="$tmp/fast/searches/search/inverted_double_pendulum/seed-0/search.csv"
+stopped=$(tail -n +2 "$fcsv" 2>/dev/null | awk -F, '$(NF-2) > 0' | wc -l)
+[ $rc = 0 ] && head -1 "$fcsv" | grep -q "stopped_at,race_score,race_limit" && [ "$stopped" -ge 1 ] \
+  && grep -q "candidate_steps" "$tmp/fast/searches/search/inverted_double_pendulum/seed-0/result.yaml" \
+  && ok "fast-search ($stopped stopped early)" || bad "fast search: rc $rc, $stopped stopped: $(tail -5 "$tmp/fast1.log")"
+"$BIN" search --task inverted_double_pendulum --steps 1500 --fast --no-prune --jobs 2 --out "$tmp/fast" > "$tmp/fast2.log" 2>&1
+grep -q "1 done before" "$tmp/fast2.log" && ok fast-search-rerun-done || bad "fast rerun: $(tail -3 "$tmp/fast2.log")"
+err=$("$BIN" search --task inverted_double_pendulum --steps 1500 --no-prune --jobs 2 --out "$tmp/fast" 2>&1 >/dev/null); rc=$?
+[ $rc != 0 ] && grep -q "race" <<<"$err" && ok fast-folder-not-reused-by-paper-mode || bad "paper mode in a fast folder: rc $rc: $err"
+err=$("$BIN" search --task inverted_double_pendulum --race 0.5:-1 --out "$tmp/fast3" 2>&1); rc=$?
+[ $rc != 0 ] && grep -q "0.5:-1" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok bad-race-error || bad "bad race: $err"
+
 # An asymmetric critic and the robustness stage: both critics train, each
 # finished trial gets a robustness file, a rerun evaluates nothing again, and
 # the report has the robustness tables and sweep figures.

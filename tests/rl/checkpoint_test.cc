@@ -390,6 +390,42 @@ TEST_P(HopperCheckpoint, AsymmetricCriticResumesBitIdentical) {
   std::filesystem::remove(path);
 }
 
+// config stop_below (the fast search's race): training ends right after the
+// check step when the episodes so far score below the limit, continues past
+// it otherwise, and a run resumed from the stopped run's last checkpoint
+// stays stopped (the decision is derived again from the episodes).
+TEST(Checkpoint, StopBelowEndsTrainingAtTheCheckAndStaysEnded) {
+  TrainConfig cfg = PointMassConfig(400, 2);
+  cfg.sac.learning_starts = 100;
+  cfg.sac.hidden = {16, 16};
+  cfg.stop_below = {{150, 1e9}};  // no return reaches this
+  SacLearner stopped(cfg, "", PointMassTask());
+  EXPECT_EQ(stopped.Learn(), 150);
+  EXPECT_TRUE(stopped.stopped_early());
+  ASSERT_FALSE(stopped.episodes().empty());
+  EXPECT_LE(stopped.episodes().back().step, 150);
+  const std::string path = TempPath("stopped.pt");
+  stopped.SaveCheckpoint(path);
+  SacLearner resumed(cfg, "", PointMassTask());
+  resumed.LoadCheckpoint(path);
+  EXPECT_EQ(resumed.Learn(), 150);
+  EXPECT_TRUE(resumed.stopped_early());
+  std::filesystem::remove(path);
+  cfg.stop_below = {{150, -1e9}};  // every return passes
+  SacLearner passed(cfg, "", PointMassTask());
+  EXPECT_EQ(passed.Learn(), 400);
+  EXPECT_FALSE(passed.stopped_early());
+  // The text form round trips and bad pairs name the key.
+  cfg.stop_below = {{150, 812.5}, {300, -3.25}};
+  EXPECT_EQ(FromYaml(ToYaml(cfg)).stop_below, cfg.stop_below);
+  EXPECT_NE(ToYaml(cfg).find("stop_below: 150:812.5,300:-3.25"), std::string::npos) << ToYaml(cfg);
+  TrainConfig bad;
+  SetConfigValue(bad, "stop_below", "300:1,200:2");
+  EXPECT_THROW(Validate(bad), std::invalid_argument);
+  EXPECT_THROW(SetConfigValue(bad, "stop_below", "300"), std::invalid_argument);
+  EXPECT_EQ(ToYaml(TrainConfig{}).find("stop_below"), std::string::npos);
+}
+
 TEST(Checkpoint, CustomTaskRoundTrips) {
   // SacLearner accepts tasks outside the registry; their checkpoints must load too.
   const std::string path = TempPath("point_mass.pt");

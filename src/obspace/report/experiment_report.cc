@@ -42,7 +42,17 @@ void AddCandidateCurves(const ResultStore& store, const std::string& candidates,
     }
     RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}};
     for (const auto& [step, b] : bins) c.points.push_back({step, b.first / b.second});
-    if (!c.points.empty()) runs.push_back(std::move(c));
+    if (c.points.empty()) continue;
+    // The same space and seed trained twice (the fast mode's race against
+    // two incumbents): the longer run's curve.
+    auto same = std::find_if(runs.begin(), runs.end(), [&](const RunCurve& r) {
+      return r.task == c.task && r.space == c.space && r.seed == c.seed;
+    });
+    if (same == runs.end()) {
+      runs.push_back(std::move(c));
+    } else if (same->points.back().step < c.points.back().step) {
+      *same = std::move(c);
+    }
   }
 }
 

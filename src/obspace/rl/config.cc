@@ -156,6 +156,42 @@ const std::vector<Field>& Fields() {
                 CHECK(c.log_interval >= 1)),
       INT_FIELD("checkpoint_freq", checkpoint_freq, ">= 0", "env steps between checkpoints (0 = only at the end)",
                 CHECK(c.checkpoint_freq >= 0)),
+      // After trial ids were first derived: left out while empty.
+      Field{"stop_below", "list", "step:return pairs with increasing steps >= 1, e.g. 7500:812.5,15000:900",
+            "stop training after that step when the mean training-episode return so far is below the value "
+            "(the fast search's race); empty: never",
+            [](TrainConfig& c, const std::string& v) {
+              c.stop_below.clear();
+              std::string s;
+              for (char ch : v)
+                if (ch != '[' && ch != ']' && ch != ' ' && ch != '"' && ch != '\'') s += ch;
+              size_t start = 0;
+              while (!s.empty() && start <= s.size()) {
+                size_t end = s.find(',', start);
+                if (end == std::string::npos) end = s.size();
+                const std::string item = s.substr(start, end - start);
+                const size_t colon = item.find(':');
+                if (colon == std::string::npos) {
+                  throw std::invalid_argument(
+                      fmt::format("stop_below item '{}' must be step:return, e.g. 7500:812.5", item));
+                }
+                c.stop_below.emplace_back(ParseInt("stop_below", item.substr(0, colon)),
+                                          ParseDouble("stop_below", item.substr(colon + 1)));
+                start = end + 1;
+              }
+            },
+            [](const TrainConfig& c) {
+              std::string out;
+              for (const auto& [step, v] : c.stop_below) out += fmt::format("{}{}:{:.17g}", out.empty() ? "" : ",", step, v);
+              return out;
+            },
+            [](const TrainConfig& c) {
+              for (size_t i = 0; i < c.stop_below.size(); ++i) {
+                if (c.stop_below[i].first < 1 || (i > 0 && c.stop_below[i].first <= c.stop_below[i - 1].first)) return false;
+              }
+              return true;
+            },
+            ""},
       STR_FIELD("sac_preset", sac_preset, "sb3, sb3-zoo, paper",
                 "base hyperparameters, applied before every sac.* key (docs/sac.md)",
                 CHECK(c.sac_preset == "sb3" || c.sac_preset == "sb3-zoo" || c.sac_preset == "paper")),

@@ -52,6 +52,9 @@ struct TrainConfig {
   int64_t log_interval = 1'000;         // env steps between progress.csv rows
   int64_t checkpoint_freq = 50'000;     // env steps between checkpoints (0 = only at the end)
   std::string sac_preset = "sb3";       // base hyperparameters: sb3, sb3-zoo, paper
+  // Early stop (the fast search's race): after env step `first`, training
+  // ends when the mean return of the episodes ended so far is below `second`.
+  std::vector<std::pair<int64_t, double>> stop_below;
   SacConfig sac;                        // hyperparameters (after the preset and overrides)
 };
 

@@ -1,5 +1,7 @@
 #include "obspace/rl/evaluation.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -43,6 +45,17 @@ EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t
   }
   Summarize(r);
   return r;
+}
+
+double RunningMeanReturn(const std::vector<EpisodeRecord>& episodes, int64_t step) {
+  double sum = 0.0;
+  int64_t n = 0;
+  for (const EpisodeRecord& e : episodes) {
+    if (e.step > step) break;  // in the order they ended
+    sum += e.ret;
+    ++n;
+  }
+  return n > 0 ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace obspace

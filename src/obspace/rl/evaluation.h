@@ -20,6 +20,11 @@ struct EpisodeRecord {
   bool terminated = false;
 };
 
+// The mean return of the training episodes that ended by `step` (NaN when
+// none did): the All score so far, which the fast search races on
+// (config stop_below, search/search.h). Summed in episode order.
+double RunningMeanReturn(const std::vector<EpisodeRecord>& episodes, int64_t step);
+
 // One evaluation: deterministic episodes on fixed seeds.
 struct EvalResult {
   int64_t step = 0;

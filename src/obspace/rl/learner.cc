@@ -108,11 +108,15 @@ int64_t SacLearner::Learn(TrainCallback* cb) {
 
 void SacLearner::BeginLearn() {
   for (auto& p : parts_) p->OnBegin(*this);
+  // Resumed after the race stopped it (its last checkpoint is at the stop).
+  for (const auto& [step, limit] : cfg_.stop_below) {
+    if (step <= t_ && RunningMeanReturn(episodes(), step) < limit) stopped_early_ = true;
+  }
 }
 
 bool SacLearner::Step(TrainCallback* cb) {
   const SacConfig& sc = cfg_.sac;
-  if (t_ >= cfg_.total_steps) return false;
+  if (t_ >= cfg_.total_steps || stopped_early_) return false;
   // Uniform random actions until learning_starts (SB3), then the policy.
   if (t_ < sc.learning_starts) {
     for (float& a : squashed_) a = static_cast<float>(action_rng_.Uniform(-1.0, 1.0));
@@ -150,7 +154,12 @@ bool SacLearner::Step(TrainCallback* cb) {
   }
   for (auto& p : parts_) p->OnStep(*this, cb);
   if (cb && !cb->OnStep(t_)) return false;
-  return t_ < cfg_.total_steps;
+  // The fast search's race: stop here when the episodes so far score below
+  // the limit (the same test the search repeats on the stored episodes).
+  for (const auto& [step, limit] : cfg_.stop_below) {
+    if (step == t_ && RunningMeanReturn(episodes(), t_) < limit) stopped_early_ = true;
+  }
+  return !stopped_early_ && t_ < cfg_.total_steps;
 }
 
 void SacLearner::EndLearn() {

@@ -89,6 +89,8 @@ class SacLearner {
   const std::vector<LogRow>& log_rows() const { return progress_->rows(); }
   const UpdateStats& last_update() const { return last_update_; }
   int64_t steps_done() const { return t_; }
+  // Whether config stop_below ended training before total_steps.
+  bool stopped_early() const { return stopped_early_; }
   SacBackend& backend() { return *backend_; }
   const ReplayBuffer& buffer() const { return *buffer_; }
   const std::shared_ptr<const TaskModel>& task() const { return task_; }
@@ -113,6 +115,7 @@ class SacLearner {
   Rng action_rng_, sample_rng_;
   // Loop state (in the checkpoint with the parts' records).
   int64_t t_ = 0;
+  bool stopped_early_ = false;  // derived from the episodes and stop_below (not saved)
   double ep_return_ = 0.0;
   int64_t ep_length_ = 0;
   std::vector<float> obs_, next_obs_, squashed_, env_action_;

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -27,6 +28,27 @@ double SacTrainer::TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMet
                  ScoreMetricName(metric), score, s.all, s.half);
   }
   return score;
+}
+
+RaceOutcome SacTrainer::TrainAndRace(const SpaceSpec& space, uint64_t seed, ScoreMetric metric,
+                                     const RaceLimits& limits) {
+  TrainConfig cfg = opt_.base;
+  cfg.space = space;
+  cfg.seed = seed;
+  cfg.sac.dropout = 0.0;
+  if (metric != ScoreMetric::kTest) cfg.test_episodes = 0;
+  for (size_t i = 0; i < limits.steps.size(); ++i)
+    if (std::isfinite(limits.stop_below[i])) cfg.stop_below.emplace_back(limits.steps[i], limits.stop_below[i]);
+  SacLearner learner(cfg);
+  learner.Learn();
+  const Scores s = learner.ComputeScores();
+  const double score = metric == ScoreMetric::kAll ? s.all : (metric == ScoreMetric::kHalf ? s.half : s.test);
+  if (opt_.verbose) {
+    std::fprintf(stderr, "  candidate %s: %s score %.2f after %lld steps%s\n", cfg.space.ToString().c_str(),
+                 ScoreMetricName(metric), score, static_cast<long long>(learner.steps_done()),
+                 learner.stopped_early() ? " (stopped by the race)" : "");
+  }
+  return RaceOutcome{score, RaceRunning(learner.episodes(), limits)};
 }
 
 ProbeResult SacTrainer::Probe(const SpaceSpec& space, uint64_t seed) {

@@ -21,6 +21,7 @@ class SacTrainer final : public Trainer {
  public:
   explicit SacTrainer(SacTrainerOptions opt);
   double TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) override;
+  RaceOutcome TrainAndRace(const SpaceSpec& space, uint64_t seed, ScoreMetric metric, const RaceLimits& limits) override;
   ProbeResult Probe(const SpaceSpec& space, uint64_t seed) override;
 
  private:

@@ -1,6 +1,10 @@
 #include "obspace/search/search.h"
 
+#include <fmt/core.h>
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -27,6 +31,64 @@ bool Same(const SearchStep& a, const std::string& group, const std::string& spac
 }
 
 }  // namespace
+
+std::vector<RaceCheck> DefaultRace() { return {{0.25, 0.10}, {0.5, 0.0}}; }
+
+std::vector<RaceCheck> ParseRace(const std::string& text) {
+  if (text == "default" || text == "fast") return DefaultRace();
+  if (text == "none" || text.empty()) return {};
+  std::vector<RaceCheck> out;
+  const auto bad = [&](const std::string& why) {
+    throw std::invalid_argument("race '" + text + "': " + why +
+                                "; valid: default, none, or fraction:margin pairs with increasing fractions in (0, 1) "
+                                "and margins >= 0, e.g. 0.25:0.1,0.5:0");
+  };
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(start, end - start);
+    const size_t colon = item.find(':');
+    if (colon == std::string::npos) bad("item '" + item + "' is not fraction:margin");
+    RaceCheck c;
+    try {
+      size_t u1 = 0, u2 = 0;
+      c.fraction = std::stod(item.substr(0, colon), &u1);
+      c.margin = std::stod(item.substr(colon + 1), &u2);
+      if (u1 != colon || u2 != item.size() - colon - 1) bad("item '" + item + "' is not two numbers");
+    } catch (const std::logic_error&) {
+      bad("item '" + item + "' is not two numbers");
+    }
+    if (!(c.fraction > 0.0 && c.fraction < 1.0)) bad("fraction in '" + item + "' is outside (0, 1)");
+    if (!(c.margin >= 0.0) || !std::isfinite(c.margin)) bad("margin in '" + item + "' is not >= 0");
+    if (!out.empty() && c.fraction <= out.back().fraction) bad("fractions must increase");
+    out.push_back(c);
+    start = end + 1;
+  }
+  return out;
+}
+
+std::string RaceText(const std::vector<RaceCheck>& race) {
+  if (race.empty()) return "none";
+  std::string out;
+  for (const RaceCheck& c : race) out += fmt::format("{}{}:{}", out.empty() ? "" : ",", c.fraction, c.margin);
+  return out;
+}
+
+std::vector<double> RaceRunning(const std::vector<EpisodeRecord>& episodes, const RaceLimits& limits) {
+  std::vector<double> out;
+  bool stopped = false;
+  for (size_t i = 0; i < limits.steps.size(); ++i) {
+    const double r = stopped ? std::numeric_limits<double>::quiet_NaN() : RunningMeanReturn(episodes, limits.steps[i]);
+    stopped = stopped || r < limits.stop_below[i];
+    out.push_back(r);
+  }
+  return out;
+}
+
+RaceOutcome Trainer::TrainAndRace(const SpaceSpec&, uint64_t, ScoreMetric, const RaceLimits&) {
+  throw std::logic_error("this trainer cannot race candidates (the fast search mode)");
+}
 
 ScoreMetric ParseScoreMetric(const std::string& text) {
   if (text == "all") return ScoreMetric::kAll;
@@ -109,6 +171,36 @@ std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const DefaultObserv
 
 SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal* journal) {
   if (opt.start.channels.empty()) throw std::invalid_argument("search: the start space is empty");
+  const bool racing = !opt.race.empty();
+  if (racing && opt.metric != ScoreMetric::kAll) {
+    throw std::invalid_argument(std::string("search: the fast mode races on the All score; metric '") +
+                                ScoreMetricName(opt.metric) + "' needs the paper's search (race: none)");
+  }
+  if (racing && opt.steps < 1) throw std::invalid_argument("search: the fast mode needs K (SearchOptions::steps)");
+  // The race's check steps, and the incumbent's running All at each (the
+  // curve of the trial whose score is the best score).
+  std::vector<int64_t> check_steps;
+  for (const RaceCheck& c : opt.race)
+    check_steps.push_back(std::max<int64_t>(1, std::llround(c.fraction * static_cast<double>(opt.steps))));
+  std::vector<double> incumbent;
+  auto limits = [&] {
+    RaceLimits l;
+    l.steps = check_steps;
+    for (size_t i = 0; i < check_steps.size(); ++i) {
+      const double inc = i < incumbent.size() ? incumbent[i] : std::numeric_limits<double>::quiet_NaN();
+      // No incumbent value (no episode had ended by then): no stop there.
+      l.stop_below.push_back(std::isfinite(inc) ? inc - opt.race[i].margin * std::abs(inc)
+                                                : -std::numeric_limits<double>::infinity());
+    }
+    return l;
+  };
+  auto prefetch = [&](const std::vector<SpaceSpec>& spaces) {
+    if (racing) {
+      trainer.PrefetchRacing(spaces, opt.seed, opt.metric, limits());
+    } else {
+      trainer.Prefetch(spaces, opt.seed, opt.metric);
+    }
+  };
   SearchResult res;
   size_t replayed = 0;
   // Runs one candidate, or takes its result from the journal of an
@@ -120,10 +212,31 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
         throw std::invalid_argument("search journal does not match this search (step " + std::to_string(replayed) +
                                     " was '" + old.space + "', now '" + step.space + "'); use a new folder");
       }
+      if (old.running.empty() == racing) {
+        throw std::invalid_argument(std::string("search journal is of the ") + (racing ? "paper's search" : "fast mode") +
+                                    ", this search is " + (racing ? "the fast mode" : "the paper's") +
+                                    "; use a new folder");
+      }
       ++replayed;
       return old;
     }
-    step.score = trainer.TrainAndScore(space, opt.seed, opt.metric);
+    if (!racing) {
+      step.score = trainer.TrainAndScore(space, opt.seed, opt.metric);
+      return step;
+    }
+    const RaceLimits lim = limits();
+    const RaceOutcome o = trainer.TrainAndRace(space, opt.seed, opt.metric, lim);
+    step.score = o.score;
+    step.running = o.running;
+    // The first check it fell behind at (the trainer stopped it there).
+    for (size_t i = 0; i < lim.steps.size() && i < o.running.size(); ++i) {
+      if (o.running[i] < lim.stop_below[i]) {
+        step.stopped_at = lim.steps[i];
+        step.race_score = o.running[i];
+        step.race_limit = lim.stop_below[i];
+        break;
+      }
+    }
     return step;
   };
   auto record = [&](const SearchStep& s, bool fresh) {
@@ -158,12 +271,15 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
   first.space = opt.start.ToString();
   const bool fresh0 = !(journal && replayed < journal->replay.size());
   if (fresh0) {
-    // The start space and the first round do not depend on each other's scores.
+    // The start space and the first round do not depend on each other's
+    // scores (in the fast mode they do: the round races the start's curve).
     std::vector<SpaceSpec> ahead = {opt.start};
-    for (SpaceSpec& c : round_candidates(opt.start, nullptr, {})) ahead.push_back(std::move(c));
-    trainer.Prefetch(ahead, opt.seed, opt.metric);
+    if (!racing)
+      for (SpaceSpec& c : round_candidates(opt.start, nullptr, {})) ahead.push_back(std::move(c));
+    prefetch(ahead);
   }
   first = evaluate(first, opt.start);
+  incumbent = first.running;
   first.accepted = true;
   first.best_after = first.space;
   record(first, fresh0);
@@ -197,11 +313,13 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
         // This and the round's remaining candidates, in proposal order, for
         // a parallel trainer to start at once.
         const std::vector<SpaceSpec> ahead = round_candidates(res.best, &g, used);
-        trainer.Prefetch(ahead, opt.seed, opt.metric);
+        prefetch(ahead);
         prefetched = true;
       }
       step = evaluate(step, cand);
-      if (step.score > res.best_score) {
+      // A candidate stopped by the race is rejected; the others decide as
+      // in the paper.
+      if (step.stopped_at == 0 && step.score > res.best_score) {
         // Accepted: prune with Algorithm 2, then restart the round.
         step.accepted = true;
         used.insert(g.name);
@@ -217,6 +335,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
         if (kept.channels.empty()) kept = cand;  // never prune to nothing
         res.best = kept;
         res.best_score = step.score;
+        incumbent = step.running;
         step.best_after = kept.ToString();
         record(step, fresh);
         accepted_in_round = true;
@@ -230,7 +349,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
     // Groups rejected before this acceptance may help the new best space:
     // they stay eligible (only accepted groups are used up).
   }
-  trainer.Prefetch({}, opt.seed, opt.metric);  // nothing more will be asked
+  prefetch({});  // nothing more will be asked
   return res;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "obspace/obs/space.h"
+#include "obspace/rl/evaluation.h"
 
 namespace obspace {
 
@@ -43,6 +44,38 @@ struct ProbeResult {
   std::vector<std::string> removed;         // importance < threshold
 };
 
+// The fast mode's race (docs/search.md): at each check, a candidate whose
+// All score so far (the mean return of its training episodes ended by that
+// step) is below the incumbent's at the same step, less `margin` times its
+// magnitude, stops there and is rejected.
+struct RaceCheck {
+  double fraction = 0.5;  // of K, in (0, 1)
+  double margin = 0.0;    // >= 0: how far behind the incumbent a candidate may be
+};
+// The default rule, from the reproduction's IDP search records: a quarter of
+// K with a 10% margin, then half of K with none.
+std::vector<RaceCheck> DefaultRace();
+// "default", "none" (the paper's search: empty) or "0.25:0.1,0.5:0"
+// (fraction:margin, increasing fractions). Throws std::invalid_argument.
+std::vector<RaceCheck> ParseRace(const std::string& text);
+std::string RaceText(const std::vector<RaceCheck>& race);  // "none" when empty
+
+// The limits a racing candidate trains under: stop after steps[i] when its
+// running All is below stop_below[i] (-inf: no stop at that check).
+struct RaceLimits {
+  std::vector<int64_t> steps;
+  std::vector<double> stop_below;
+};
+// A racing candidate's outcome: its score (over the episodes it trained) and
+// its running All at each check step (NaN past the step it stopped at).
+struct RaceOutcome {
+  double score = 0.0;
+  std::vector<double> running;
+};
+// The running All of a run's episodes at each check of `limits`, up to the
+// first check it fell below (the learner stopped there: later ones NaN).
+std::vector<double> RaceRunning(const std::vector<EpisodeRecord>& episodes, const RaceLimits& limits);
+
 // Training as the search sees it.
 class Trainer {
  public:
@@ -57,6 +90,15 @@ class Trainer {
   // call replaces the previous list (candidates no longer listed and not yet
   // started are dropped). Decisions never depend on it.
   virtual void Prefetch(const std::vector<SpaceSpec>& /*spaces*/, uint64_t /*seed*/, ScoreMetric /*metric*/) {}
+  // The fast mode: trains `space` under `limits` (config stop_below) and
+  // returns its score and running All at the check steps. Trainers that
+  // cannot race throw std::logic_error (the default).
+  virtual RaceOutcome TrainAndRace(const SpaceSpec& space, uint64_t seed, ScoreMetric metric, const RaceLimits& limits);
+  // Prefetch for racing candidates: they start under `limits`.
+  virtual void PrefetchRacing(const std::vector<SpaceSpec>& spaces, uint64_t seed, ScoreMetric metric,
+                              const RaceLimits& /*limits*/) {
+    Prefetch(spaces, seed, metric);
+  }
 };
 
 struct SearchOptions {
@@ -65,6 +107,8 @@ struct SearchOptions {
   ScoreMetric metric = ScoreMetric::kAll;  // the paper's choice
   bool prune = true;                       // run Algorithm 2 after each acceptance
   uint64_t seed = 0;                       // proposal order and training seeds
+  std::vector<RaceCheck> race;             // the fast mode (empty: the paper's search); needs metric all
+  int64_t steps = 0;                       // K (the race's check steps are fractions of it)
 };
 
 // One evaluated candidate.
@@ -76,6 +120,12 @@ struct SearchStep {
   bool accepted = false;
   std::vector<std::string> pruned;    // channels removed by Algorithm 2 after acceptance
   std::string best_after;             // best space after this step
+  // The fast mode: the candidate's running All at each check step (NaN past
+  // its stop), and when it was stopped early, the step, its running All there
+  // and the limit it fell below (stopped_at 0: trained all K steps).
+  std::vector<double> running;
+  int64_t stopped_at = 0;
+  double race_score = 0.0, race_limit = 0.0;
 };
 
 struct SearchResult {
@@ -93,7 +143,9 @@ struct SearchJournal {
   std::function<void(const SearchStep&)> on_step;
 };
 
-// Algorithm 1. Proposal order: the groups shuffled by `seed` once; each round
+// Algorithm 1. In the fast mode (opt.race) every candidate races the
+// incumbent's curve and a losing one is rejected at the check where it falls
+// behind; otherwise the decisions are the paper's. Proposal order: the groups shuffled by `seed` once; each round
 // tries, in that order, every group not yet tried since the last acceptance
 // and not already in the best space. A candidate is accepted only if its
 // score is strictly greater than the best score; after an acceptance the

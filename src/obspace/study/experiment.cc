@@ -30,7 +30,7 @@ const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_c
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
                                            "threshold", "probe_steps", "probe_episodes", "seeds", "groups",
-                                           "critic_space"};
+                                           "critic_space", "race"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -302,6 +302,10 @@ class ExperimentParser {
           }
           if (n["start"]) v.start = SpaceSpecFromYaml(n["start"]);
           if (n["critic_space"]) v.critic_space = CriticSpace(n["critic_space"], where + ".critic_space");
+          if (n["race"]) {
+            v.race = ParseRace(Scalar(n["race"]));
+            if (!v.race.empty() && v.metric != "all") bad(where + ": race needs metric all (the fast mode races on the All score)");
+          }
           if (n["prune"]) v.prune = n["prune"].as<bool>();
           if (n["dropout"]) v.dropout = n["dropout"].as<double>();
           if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));

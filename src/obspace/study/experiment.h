@@ -10,6 +10,7 @@
 
 #include "obspace/rl/config.h"
 #include "obspace/rl/robustness.h"
+#include "obspace/search/search.h"
 
 namespace obspace {
 
@@ -44,6 +45,8 @@ struct SearchVariant {
   int64_t probe_steps = 0;               // training steps of Algorithm 2's policy (0 = K)
   int probe_episodes = 10;               // evaluation episodes per probe score
   std::vector<uint64_t> seeds;           // default: the experiment's seeds
+  // The fast mode (`race:`; search/search.h): empty = the paper's search.
+  std::vector<RaceCheck> race;
   // The critics' space of every candidate (a fixed privileged critic while
   // the actor's space is searched); unset: each candidate's own space.
   std::optional<SpaceSpec> critic_space;

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <condition_variable>
 #include <cstdio>
@@ -52,7 +53,32 @@ class StudyTrainer final : public Trainer {
   }
 
   double TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) override {
-    const Trial t = MakeTrial(space, seed);
+    return Pick(Run(MakeTrial(space, seed, nullptr), metric), metric);
+  }
+
+  RaceOutcome TrainAndRace(const SpaceSpec& space, uint64_t seed, ScoreMetric metric, const RaceLimits& limits) override {
+    const Trial t = MakeTrial(space, seed, &limits);
+    const Scores s = Run(t, metric);
+    std::vector<EpisodeRecord> eps;
+    {
+      std::lock_guard lock(ctx_.store_mu);
+      eps = ctx_.store->Episodes(t.id);
+    }
+    return RaceOutcome{Pick(s, metric), RaceRunning(eps, limits)};
+  }
+
+  void PrefetchRacing(const std::vector<SpaceSpec>& spaces, uint64_t seed, ScoreMetric /*metric*/,
+                      const RaceLimits& limits) override {
+    Start(spaces, seed, &limits);
+  }
+
+  void Prefetch(const std::vector<SpaceSpec>& spaces, uint64_t seed, ScoreMetric /*metric*/) override {
+    Start(spaces, seed, nullptr);
+  }
+
+ private:
+  // The scores of trial `t`: from the store, a running prefetch, or trained now.
+  Scores Run(const Trial& t, ScoreMetric metric) {
     for (;;) {
       std::shared_future<std::optional<Scores>> f;
       {
@@ -67,23 +93,24 @@ class StudyTrainer final : public Trainer {
         const double score = Pick(*s, metric);
         ctx_.Print(fmt::format("[{}]   candidate {}: {} {:.2f} (all {:.1f}, half {:.1f}, test {:.1f})", tag_,
                                t.config.space.ToString(), ScoreMetricName(metric), score, s->all, s->half, s->test));
-        return score;
+        return *s;
       }
       std::lock_guard lock(mu_);  // dropped before it started: run it now
       inflight_.erase(t.id);
     }
   }
 
-  void Prefetch(const std::vector<SpaceSpec>& spaces, uint64_t seed, ScoreMetric /*metric*/) override {
+  void Start(const std::vector<SpaceSpec>& spaces, uint64_t seed, const RaceLimits* limits) {
     std::lock_guard lock(mu_);
     wanted_.clear();
     for (size_t i = 0; i < spaces.size(); ++i) {
-      const Trial t = MakeTrial(spaces[i], seed);
+      const Trial t = MakeTrial(spaces[i], seed, limits);
       wanted_.insert(t.id);
       if (!inflight_.count(t.id)) inflight_.emplace(t.id, Launch(t, static_cast<int64_t>(i)));
     }
   }
 
+ public:
   ProbeResult Probe(const SpaceSpec& space, uint64_t seed) override {
     TrainConfig cfg = job_.base;
     cfg.space = space;
@@ -100,12 +127,18 @@ class StudyTrainer final : public Trainer {
   }
 
  private:
-  Trial MakeTrial(const SpaceSpec& space, uint64_t seed) const {
+  // A candidate's trial; racing under `limits` (its stop_below is part of
+  // the id: a stopped run is never taken for a whole one).
+  Trial MakeTrial(const SpaceSpec& space, uint64_t seed, const RaceLimits* limits) const {
     Trial t;
     t.config = job_.base;
     t.config.space = space;
     t.config.seed = seed;
     t.config.sac.dropout = 0.0;
+    if (limits) {
+      for (size_t i = 0; i < limits->steps.size(); ++i)
+        if (std::isfinite(limits->stop_below[i])) t.config.stop_below.emplace_back(limits->steps[i], limits->stop_below[i]);
+    }
     t.config_yaml = ToYaml(t.config);
     // Salted: a candidate never shares an id with a grid trial of the same
     // config (ids belong to one experiment of the store).
@@ -175,11 +208,23 @@ SpaceSpec StartOnTask(const SpaceSpec& start, const std::string& task) {
   return own;
 }
 
+// Environment steps the candidates trained (the start space included; the
+// probes not): K each, or where the race stopped them.
+int64_t CandidateSteps(const SearchResult& res, int64_t k) {
+  int64_t n = 0;
+  for (const SearchStep& st : res.steps) n += st.stopped_at > 0 ? st.stopped_at : k;
+  return n;
+}
+
 // One search job, start to end (or from its journal).
 SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) {
   const SearchVariant& v = ctx.exp->searches.at(job.variant);
   const std::string dir = ctx.opt.exp_dir + "/" + job.dir;
   SearchJobResult done = ReadSearchJobResult(dir);
+  if (done.ok && done.race != RaceText(v.race)) {
+    throw std::invalid_argument(fmt::format("'{}' holds a search with race {}, this one races {}: use another folder",
+                                            dir, done.race, RaceText(v.race)));
+  }
   was_done = done.ok;
   if (done.ok) return done;
   fs::create_directories(dir);
@@ -190,6 +235,8 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
   so.metric = ParseScoreMetric(v.metric);
   so.prune = v.prune;
   so.seed = job.seed;
+  so.race = v.race;
+  so.steps = job.base.total_steps;
   const std::string jpath = dir + "/search.journal";
   SearchJournal journal;
   journal.replay = ReadJournal(jpath);
@@ -211,17 +258,26 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
     StudyTrainer trainer(ctx, job, v, tag);
     res = RunSearch(trainer, so, &journal);
   }
-  std::string csv = "index,group,space,score,accepted,pruned,best_after\n";
+  // The fast mode adds the race's columns: where a candidate stopped (0 =
+  // trained K), its running All there and the limit it fell below.
+  const bool racing = !v.race.empty();
+  std::string csv = std::string("index,group,space,score,accepted,pruned,best_after") +
+                    (racing ? ",stopped_at,race_score,race_limit" : "") + "\n";
   for (const SearchStep& st : res.steps) {
-    csv += fmt::format("{},{},\"{}\",{:.17g},{},{},\"{}\"\n", st.index, st.group, st.space, st.score,
+    csv += fmt::format("{},{},\"{}\",{:.17g},{},{},\"{}\"", st.index, st.group, st.space, st.score,
                        st.accepted ? 1 : 0, fmt::join(st.pruned, " "), st.best_after);
+    if (racing) csv += fmt::format(",{},{:.17g},{:.17g}", st.stopped_at, st.race_score, st.race_limit);
+    csv += "\n";
   }
   WriteFileAtomic(dir + "/search.csv", csv);
   WriteFileAtomic(dir + "/result.yaml",
                   fmt::format("search: {}\ntask: {}\nseed: {}\nmetric: {}\ngrouping: {}\nK: {}\nselected_groups: [{}]\n"
-                              "selected_space: \"{}\"\nscore: {:.17g}\n",
+                              "selected_space: \"{}\"\nscore: {:.17g}\n{}",
                               v.name, job.task, job.seed, v.metric, v.grouping, job.base.total_steps,
-                              fmt::join(res.selected_groups, ", "), res.best.ToString(), res.best_score));
+                              fmt::join(res.selected_groups, ", "), res.best.ToString(), res.best_score,
+                              racing ? fmt::format("race: \"{}\"\ncandidate_steps: {}\n", RaceText(v.race),
+                                                   CandidateSteps(res, job.base.total_steps))
+                                     : ""));
   ctx.Print(fmt::format("[{}] selected {} (score {:.2f}; groups added: {})", tag, res.best.ToString(), res.best_score,
                         res.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(res.selected_groups, ", "))));
   return ReadSearchJobResult(dir);
@@ -253,6 +309,8 @@ SearchJobResult ReadSearchJobResult(const std::string& job_dir) {
     r.selected_space = ParseSpaceSpec(n["selected_space"].as<std::string>());
     r.score = n["score"].as<double>();
     for (const auto& g : n["selected_groups"]) r.selected_groups.push_back(g.as<std::string>());
+    if (n["race"]) r.race = n["race"].as<std::string>();
+    if (n["candidate_steps"]) r.candidate_steps = n["candidate_steps"].as<int64_t>();
     r.ok = true;
   } catch (const YAML::Exception& e) {
     r.message = "unreadable " + path + ": " + e.what();

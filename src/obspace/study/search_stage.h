@@ -54,6 +54,8 @@ struct SearchJobResult {
   SpaceSpec selected_space;             // read from result.yaml (valid when ok)
   double score = 0.0;
   std::vector<std::string> selected_groups;
+  std::string race = "none";            // the fast mode's rule it ran with (RaceText)
+  int64_t candidate_steps = 0;          // fast mode: env steps its candidates trained (0 = not recorded)
 };
 
 struct SearchStageSummary {

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""The data behind the fast search's race rule (docs/search.md): from a
+paper-mode search folder's store and records, each candidate's running All
+(mean return of its training episodes ended so far) against the incumbent's
+at fractions of K, and for a list of rules the share of the paper's steps
+(start + candidates + one probe per acceptance) a fast search would train
+and how many accepted candidates it would have rejected.
+  /usr/bin/python3 scripts/race_analysis.py results/repro/idp repro-idp.search 30000 inverted_double_pendulum
+"""
+import sqlite3, csv, sys, os, bisect
+exp_dir = sys.argv[1]; exp = sys.argv[2]; K = int(sys.argv[3]); task = sys.argv[4]
+db = sqlite3.connect(os.path.join(exp_dir, "store.sqlite"))
+def trial(space, seed):
+    r = db.execute("select id from trials where experiment=? and space=? and seed=? and status='done'", (exp, space, seed)).fetchone()
+    return r[0] if r else None
+def episodes(tid):
+    return db.execute("select step, ret from episodes where trial_id=? order by idx", (tid,)).fetchall()
+def running(eps, t):
+    s = [r for st, r in eps if st <= t]
+    return sum(s) / len(s) if s else float('nan')
+fr = [0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7]
+rows = []
+base = os.path.join(exp_dir, "searches/search", task)
+for sd in sorted(os.listdir(base)):
+    seed = int(sd.split('-')[1])
+    steps = list(csv.DictReader(open(os.path.join(base, sd, "search.csv"))))
+    inc = None
+    for st in steps:
+        tid = trial(st["space"], seed)
+        if tid is None: print("missing", st["space"], seed); continue
+        eps = episodes(tid)
+        if st["index"] == "0":
+            inc = (eps, float(st["score"])); continue
+        c = {f: running(eps, f * K) for f in fr}
+        i = {f: running(inc[0], f * K) for f in fr}
+        rows.append((seed, st["index"], st["group"], float(st["score"]), inc[1], st["accepted"] == "1", c, i))
+        if st["accepted"] == "1": inc = (eps, float(st["score"]))
+print(f"{len(rows)} candidates, {sum(r[5] for r in rows)} accepted")
+for r in rows:
+    seed, idx, g, cs, isc, acc, c, i = r
+    print(f"s{seed} #{idx} {g:12s} final {cs:8.1f} vs {isc:8.1f} {'ACC' if acc else 'rej'} | " + " ".join(f"{f}:{c[f]-i[f]:+7.1f}({(c[f]-i[f])/abs(i[f]):+.2f})" for f in [0.2,0.3,0.5,0.7]))
+print("\nrule: reject at fraction f when cand_run < inc_run * (1 - m)")
+for f in fr:
+    for m in [0.0, 0.05, 0.1, 0.15, 0.2, 0.3]:
+        wrong = sum(1 for r in rows if r[5] and r[6][f] < r[7][f] * (1 - m))
+        rej = sum(1 for r in rows if (not r[5]) and r[6][f] < r[7][f] * (1 - m))
+        nrej = sum(1 for r in rows if not r[5])
+        print(f"f={f:.2f} m={m:.2f}: wrong {wrong}/{sum(r[5] for r in rows)} accepted, early-rejected {rej}/{nrej} rejected, candidate steps saved {rej*(1-f)/len(rows):.2f}")
+
+print("\nmulti-stage rules: fast steps / paper steps (start + candidates + one probe per acceptance), wrong rejections")
+def sim(rule):
+    paper = fast = 0.0; wrong = 0; early = 0
+    seeds = sorted(set(r[0] for r in rows))
+    for s in seeds:
+        rs = [r for r in rows if r[0] == s]
+        nacc = sum(r[5] for r in rs)
+        paper += 1 + len(rs) + nacc
+        fast += 1 + nacc
+        for r in rs:
+            stop = 1.0
+            for f, m in rule:
+                if r[6][f] < r[7][f] - m * abs(r[7][f]): stop = f; break
+            if stop < 1.0:
+                early += 1
+                if r[5]: wrong += 1
+            fast += stop
+    return fast / paper, wrong, early
+for rule in [[(0.5, 0.0)], [(0.4, 0.0)], [(0.25, 0.1), (0.5, 0.0)], [(0.2, 0.1), (0.4, 0.0)], [(0.1, 0.1), (0.25, 0.1), (0.5, 0.0)],
+             [(0.1, 0.1), (0.2, 0.1), (0.3, 0.05), (0.4, 0.0)], [(0.25, 0.0)], [(0.1, 0.0)], [(0.2,0.0)]]:
+    ratio, wrong, early = sim(rule)
+    print(f"{rule}: {ratio:.3f} of paper steps, wrong {wrong}, early-rejected {early}")
