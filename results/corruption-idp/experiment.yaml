@@ -6,6 +6,9 @@
 name: corruption-idp
 tasks: [inverted_double_pendulum]
 spaces: [rs, "rs@realistic"]
+# The symmetric critic, and a privileged one that sees the clean
+# generalized state (gc: cart position, hinge angles and their velocities).
+critic_spaces: [same, gc]
 seeds: 3
 steps: 30000
 sac_preset: paper
@@ -14,3 +17,6 @@ eval_episodes: 5
 test_episodes: 10
 log_interval: 3000
 checkpoint_freq: 10000
+# Each trained policy under failing sensors (the report's robustness tables
+# and sweeps): the default corruptions, on each channel and on all of them.
+robustness: {episodes: 5}
