@@ -115,7 +115,8 @@ void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selecte
 //   searches: {default: {steps: 2e5 | {task: K, default: K}, metric: all,
 //              grouping: semantic, start: rs, prune: true, dropout: 0.1,
 //              threshold: 0.05, probe_steps: 0, probe_episodes: 10, seeds: 10,
-//              groups: {vel: [c1_dot, z], feet: [contact]}}}   (custom groups)
+//              groups: {vel: [c1_dot, z], feet: [contact]},   (custom groups)
+//              critic_space: gc, race: default}}   (fixed critic; the fast mode)
 //             and "search:<name>" in `spaces` trains the space each seed's
 //             search selected (the paper's Figures 4 and 5)
 //   figures: [{title: "(a) metric", spaces: [search:all, search:half]}]
