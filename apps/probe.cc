@@ -83,9 +83,22 @@ std::vector<double> ParseRates(const std::string& text) {
   return out;
 }
 
+// A corruption as channel options ("noise=0.1;delay=1"), via a channel's text.
+std::string CorruptionText(const obspace::Corruption& c) {
+  obspace::SpaceSpec s = obspace::ParseSpaceSpec("q");
+  s.channels.at(0).options.corruption = c;
+  const std::string t = s.ToString();  // q(noise=0.1;...)
+  const size_t open = t.find('(');
+  return open == std::string::npos ? "" : t.substr(open + 1, t.size() - open - 2);
+}
+
 int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
              const obspace::ProbeOptions& popt, std::string out) {
-  if (out.empty()) out = fmt::format("runs/probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed);
+  if (out.empty()) {
+    out = fmt::format("runs/probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed);
+    // A probe under a corruption has a folder of its own.
+    if (popt.corruption) out += "-corrupted-" + CorruptionText(*popt.corruption);
+  }
   for (char& c : out)
     if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
   RequireBackend(base);
@@ -93,8 +106,9 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   obspace::ConfigureRuntime(1);
   std::vector<obspace::ProbeResult> results;
   for (double d : rates) {
-    fmt::print(stderr, "probe: training {} on {} with dropout {} for {} steps\n", spec.ToString(), base.task, d,
-               base.total_steps);
+    fmt::print(stderr, "probe: training {} on {} with dropout {} for {} steps{}\n", spec.ToString(), base.task, d,
+               base.total_steps,
+               popt.corruption ? "; importance under " + CorruptionText(*popt.corruption) + " on every channel" : "");
     results.push_back(obspace::TrainAndProbe(base, spec, base.seed, d, base.total_steps, popt));
   }
   // Tables: per channel and per dimension, one column per dropout rate.
@@ -134,6 +148,8 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
     }
   }
   obspace::WriteFileAtomic(out + "/importance.csv", csv.str());
+  // What the importances were measured under (none: the space as trained).
+  if (popt.corruption) obspace::WriteFileAtomic(out + "/corruption.txt", CorruptionText(*popt.corruption) + "\n");
   fmt::print("* = below the threshold {} (removed by Algorithm 2)\n", popt.threshold);
   for (size_t i = 0; i < results.size(); ++i) {
     std::string rem;

@@ -240,6 +240,40 @@ TEST(Race, AResumedSearchRepeatsEveryDecision) {
   EXPECT_THROW(RunSearch(t4, Options(groups, true), &j4), std::invalid_argument);
 }
 
+TEST(Race, AJournalOfAnotherRuleOrKIsRefused) {
+  std::map<std::string, Curve> curves = {{"start", Flat(100)}, {"z", Flat(40)}, {"c1_dot", Ramp(90, 200)}};
+  const std::vector<ChannelGroupSpec> groups = {{"A", {"z"}}, {"B", {"c1_dot"}}};
+  RacingTrainer t(curves);
+  std::vector<SearchStep> written;
+  SearchJournal j;
+  j.on_step = [&](const SearchStep& s) { written.push_back(s); };
+  RunSearch(t, Options(groups, true), &j);
+  ASSERT_FALSE(written.empty());
+  EXPECT_EQ(written[0].race, "0.25:0.1,0.5:0 K 1000");
+  SearchJournal again;
+  again.replay = written;
+  SearchOptions other = Options(groups, true);
+  other.race = ParseRace("0.3:0.1,0.5:0");
+  RacingTrainer t2(curves);
+  EXPECT_THROW(RunSearch(t2, other, &again), std::invalid_argument);
+  other = Options(groups, true);
+  other.steps = 2000;
+  EXPECT_THROW(RunSearch(t2, other, &again), std::invalid_argument);
+}
+
+TEST(Race, TwoChecksOnOneStepAreRefused) {
+  RacingTrainer t({{"start", Flat(1)}});
+  SearchOptions o = Options({{"A", {"z"}}}, true);
+  o.race = ParseRace("0.25:0.1,0.26:0");
+  o.steps = 40;  // both checks at step 10
+  try {
+    RunSearch(t, o);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("step 10"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Race, OnlyOnTheAllScore) {
   RacingTrainer t({{"start", Flat(1)}});
   SearchOptions o = Options({{"A", {"z"}}}, true);

@@ -164,6 +164,10 @@ TEST(ExperimentStagesTest, CriticSpacesCrossTheGridAndKeepTheSymmetricIds) {
   ASSERT_TRUE(s.search_jobs[0].base.critic_space.has_value());
   EXPECT_EQ(s.search_jobs[0].base.critic_space->ToString(), "gc");
   EXPECT_EQ(s.search_jobs[0].base.space.ToString(), "rs");
+  // Its selected space trains with the critic it was chosen under.
+  ASSERT_EQ(s.pending.size(), 1u);
+  ASSERT_TRUE(s.pending[0].proto.config.critic_space.has_value());
+  EXPECT_EQ(s.pending[0].proto.config.critic_space->ToString(), "gc");
   // Bad input: one line naming the value and what would be valid.
   const std::string bad = ErrorOf(plain + "critic_spaces: [same, \"q,warp\"]\n");
   EXPECT_NE(bad.find("critic_spaces"), std::string::npos) << bad;

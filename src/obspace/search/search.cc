@@ -180,8 +180,17 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
   // The race's check steps, and the incumbent's running All at each (the
   // curve of the trial whose score is the best score).
   std::vector<int64_t> check_steps;
-  for (const RaceCheck& c : opt.race)
-    check_steps.push_back(std::max<int64_t>(1, std::llround(c.fraction * static_cast<double>(opt.steps))));
+  for (const RaceCheck& c : opt.race) {
+    const int64_t s = std::max<int64_t>(1, std::llround(c.fraction * static_cast<double>(opt.steps)));
+    if (!check_steps.empty() && s <= check_steps.back()) {
+      throw std::invalid_argument(fmt::format("search: race '{}' has two checks at step {} with K = {}; use fewer "
+                                              "checks or a larger K",
+                                              RaceText(opt.race), s, opt.steps));
+    }
+    check_steps.push_back(s);
+  }
+  // What a journal of this race must have been written under.
+  const std::string race_key = racing ? fmt::format("{} K {}", RaceText(opt.race), opt.steps) : "";
   std::vector<double> incumbent;
   auto limits = [&] {
     RaceLimits l;
@@ -217,6 +226,10 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
                                     ", this search is " + (racing ? "the fast mode" : "the paper's") +
                                     "; use a new folder");
       }
+      if (old.race != race_key) {
+        throw std::invalid_argument("search journal was raced under '" + old.race + "', this search races '" +
+                                    race_key + "'; use a new folder");
+      }
       ++replayed;
       return old;
     }
@@ -226,6 +239,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
     }
     const RaceLimits lim = limits();
     const RaceOutcome o = trainer.TrainAndRace(space, opt.seed, opt.metric, lim);
+    step.race = race_key;
     step.score = o.score;
     step.running = o.running;
     // The first check it fell behind at (the trainer stopped it there).

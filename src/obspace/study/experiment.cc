@@ -381,6 +381,9 @@ class ExperimentParser {
             if (critic) {
               t.config.critic_space = critic;
               Check(t.config);
+            } else if (from_search && exp.searches[vi].critic_space) {
+              // The selected space trains with the critic it was chosen under.
+              t.config.critic_space = exp.searches[vi].critic_space;
             }
             if (from_search) {
               t.label = WithCritic(space.label(), t.config.critic_space);

@@ -16,12 +16,20 @@
 
 namespace obspace {
 
+std::string RobustnessOptionsText(const RobustnessOptions& opt) {
+  std::string c;
+  for (const std::string& k : opt.corruptions) c += (c.empty() ? "" : " | ") + k;
+  return fmt::format("corruptions: {}; episodes: {}; seed: {}; per_channel: {}; levels: {}", c, opt.episodes, opt.seed,
+                     opt.per_channel, opt.levels);
+}
+
 std::string RobustnessYaml(const TrialRobustness& r) {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "trial" << YAML::Value << r.id << YAML::Key << "task" << YAML::Value << r.task;
   e << YAML::Key << "space" << YAML::Value << r.space << YAML::Key << "seed" << YAML::Value << r.seed;
   e << YAML::Key << "episodes" << YAML::Value << r.episodes;
+  e << YAML::Key << "options" << YAML::Value << r.options;
   e << YAML::Key << "clean" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.result.clean_mean
     << r.result.clean_std << YAML::EndSeq;
   e << YAML::Key << "cells" << YAML::Value << YAML::BeginSeq;
@@ -46,6 +54,7 @@ TrialRobustness RobustnessFromYaml(const std::string& text, const std::string& w
     r.space = n["space"].as<std::string>();
     r.seed = n["seed"].as<uint64_t>();
     r.episodes = n["episodes"].as<int>();
+    if (n["options"]) r.options = n["options"].as<std::string>();
     r.result.clean_mean = n["clean"][0].as<double>();
     r.result.clean_std = n["clean"][1].as<double>();
     for (const auto& c : n["cells"]) {
@@ -79,7 +88,8 @@ RobustnessStageSummary RunRobustnessStage(const Experiment& exp, const std::stri
   for (const Trial& t : exp.trials) {
     if (!done.count(t.id)) continue;
     const std::string out = ResultPath(exp_dir, t.id);
-    if (std::filesystem::exists(out)) {
+    const std::string options = RobustnessOptionsText(*exp.robustness);
+    if (std::filesystem::exists(out) && RobustnessFromYaml(ReadTextFile(out), out).options == options) {
       ++sum.skipped;
       continue;
     }
@@ -90,7 +100,7 @@ RobustnessStageSummary RunRobustnessStage(const Experiment& exp, const std::stri
     }
     try {
       const auto lp = LoadPolicy(dir);
-      TrialRobustness r{t.id, t.config.task, t.SpaceLabel(), t.config.seed, exp.robustness->episodes,
+      TrialRobustness r{t.id, t.config.task, t.SpaceLabel(), t.config.seed, exp.robustness->episodes, options,
                         EvaluateRobustness(*lp, *exp.robustness)};
       WriteFileAtomic(out, RobustnessYaml(r));
       ++sum.evaluated;

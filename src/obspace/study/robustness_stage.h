@@ -3,7 +3,8 @@
 // sensors (rl/robustness.h) and the result written to
 // <exp_dir>/robustness/<trial id>.yaml, one file per trial (committable:
 // trials/ holds checkpoints and is not). Trials with a file are skipped, so
-// a rerun continues; the report reads the files (report/experiment_report.h).
+// a rerun continues (a file made with other options is evaluated again); the
+// report reads the files (report/experiment_report.h).
 #pragma once
 
 #include <cstdint>
@@ -20,8 +21,12 @@ struct TrialRobustness {
   std::string id, task, space;  // space: the trial's label in the store
   uint64_t seed = 0;
   int episodes = 0;
+  std::string options;  // RobustnessOptionsText of what was evaluated: a rerun with others evaluates again
   Robustness result;
 };
+
+// The options as one line (corruptions, episodes, seed, per_channel, levels).
+std::string RobustnessOptionsText(const RobustnessOptions& opt);
 
 struct RobustnessStageSummary {
   int evaluated = 0;  // trials evaluated now

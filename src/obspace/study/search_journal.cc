@@ -28,6 +28,7 @@ std::string JournalLine(const SearchStep& st) {
   e << YAML::EndSeq << YAML::Key << "best_after" << YAML::Value << st.best_after;
   // The fast mode's race (absent in the paper's search).
   if (!st.running.empty()) {
+    e << YAML::Key << "race" << YAML::Value << st.race;
     e << YAML::Key << "running" << YAML::Value << YAML::BeginSeq;
     for (double v : st.running) e << Num(v);
     e << YAML::EndSeq;
@@ -57,6 +58,7 @@ std::vector<SearchStep> ReadJournal(const std::string& path) {
       for (const auto& p : n["pruned"]) st.pruned.push_back(p.as<std::string>());
       st.best_after = n["best_after"].as<std::string>();
       for (const auto& v : n["running"]) st.running.push_back(v.as<double>());
+      if (n["race"]) st.race = n["race"].as<std::string>();
       if (n["stopped_at"]) {
         st.stopped_at = n["stopped_at"].as<int64_t>();
         st.race_score = n["race_score"].as<double>();
