@@ -226,7 +226,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
                                     ", this search is " + (racing ? "the fast mode" : "the paper's") +
                                     "; use a new folder");
       }
-      if (old.race != race_key) {
+      if (!old.race.empty() && old.race != race_key) {  // (journals before 2026-12-18 do not say)
         throw std::invalid_argument("search journal was raced under '" + old.race + "', this search races '" +
                                     race_key + "'; use a new folder");
       }
