@@ -1,8 +1,8 @@
 # Issue 17: the fast search mode on InvertedDoublePendulum, with the search
 # settings and seeds of the reproduction's (experiments/repro/idp.yaml:
 # K = 30k, semantic groups, metric All, pruning at d = 0.1, 10 seeds), so
-# each seed's decisions compare one to one with the paper-mode records in
-# results/repro/idp/searches/ (docs/search.md).
+# each seed's decisions compare one to one with the paper's search run by
+# the same program (experiments/paper_search_idp.yaml; docs/search.md).
 # Rerun: build/obspace run experiments/fast_search_idp.yaml --out results/fast-search-idp
 name: fast-search-idp
 tasks: [inverted_double_pendulum]

@@ -1,0 +1,3 @@
+name: corruption-hopper
+scale: 1
+source: experiments/corruption_hopper.yaml
