@@ -14,20 +14,7 @@ namespace obspace {
 SacTrainer::SacTrainer(SacTrainerOptions opt) : opt_(std::move(opt)) {}
 
 double SacTrainer::TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) {
-  TrainConfig cfg = opt_.base;
-  cfg.space = space;
-  cfg.seed = seed;
-  cfg.sac.dropout = 0.0;
-  if (metric != ScoreMetric::kTest) cfg.test_episodes = 0;  // not needed for All / Half
-  SacLearner learner(cfg);
-  learner.Learn();
-  const Scores s = learner.ComputeScores();
-  const double score = metric == ScoreMetric::kAll ? s.all : (metric == ScoreMetric::kHalf ? s.half : s.test);
-  if (opt_.verbose) {
-    std::fprintf(stderr, "  candidate %s: %s score %.2f (all %.1f, half %.1f)\n", cfg.space.ToString().c_str(),
-                 ScoreMetricName(metric), score, s.all, s.half);
-  }
-  return score;
+  return TrainAndRace(space, seed, metric, RaceLimits{}).score;  // no limits: K steps
 }
 
 RaceOutcome SacTrainer::TrainAndRace(const SpaceSpec& space, uint64_t seed, ScoreMetric metric,
