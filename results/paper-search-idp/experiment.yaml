@@ -1,0 +1,18 @@
+# Issue 17's baseline: the paper's search on InvertedDoublePendulum with the
+# settings and seeds of experiments/fast_search_idp.yaml (and of the
+# reproduction's searches), run by the same program as the fast mode so that
+# each seed's decisions compare one to one (the reproduction's records were
+# trained by 4bfff83, whose candidate runs this program does not repeat bit
+# for bit: docs/search.md).
+# Rerun: build/obspace run experiments/paper_search_idp.yaml --out results/paper-search-idp
+name: paper-search-idp
+tasks: [inverted_double_pendulum]
+searches:
+  paper: {steps: 30000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05}
+seeds: 10
+sac_preset: paper
+eval_freq: 5000
+eval_episodes: 10
+test_episodes: 10
+log_interval: 5000
+checkpoint_freq: 25000

@@ -1,0 +1,3 @@
+name: paper-search-idp
+scale: 1
+source: experiments/paper_search_idp.yaml

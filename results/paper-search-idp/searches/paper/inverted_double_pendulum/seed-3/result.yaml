@@ -1,0 +1,9 @@
+search: paper
+task: inverted_double_pendulum
+seed: 3
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: []
+selected_space: "rs"
+score: 871.36304056417703

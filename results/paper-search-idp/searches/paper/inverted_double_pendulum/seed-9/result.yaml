@@ -1,0 +1,9 @@
+search: paper
+task: inverted_double_pendulum
+seed: 9
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: []
+selected_space: "rs"
+score: 792.73653786899695
