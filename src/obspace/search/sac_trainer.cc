@@ -24,8 +24,7 @@ RaceOutcome SacTrainer::TrainAndRace(const SpaceSpec& space, uint64_t seed, Scor
   cfg.seed = seed;
   cfg.sac.dropout = 0.0;
   if (metric != ScoreMetric::kTest) cfg.test_episodes = 0;
-  for (size_t i = 0; i < limits.steps.size(); ++i)
-    if (std::isfinite(limits.stop_below[i])) cfg.stop_below.emplace_back(limits.steps[i], limits.stop_below[i]);
+  cfg.stop_below = StopBelow(limits);
   SacLearner learner(cfg);
   learner.Learn();
   const Scores s = learner.ComputeScores();

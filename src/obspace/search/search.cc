@@ -86,6 +86,13 @@ std::vector<double> RaceRunning(const std::vector<EpisodeRecord>& episodes, cons
   return out;
 }
 
+std::vector<std::pair<int64_t, double>> StopBelow(const RaceLimits& limits) {
+  std::vector<std::pair<int64_t, double>> out;
+  for (size_t i = 0; i < limits.steps.size(); ++i)
+    if (std::isfinite(limits.stop_below[i])) out.emplace_back(limits.steps[i], limits.stop_below[i]);
+  return out;
+}
+
 RaceOutcome Trainer::TrainAndRace(const SpaceSpec&, uint64_t, ScoreMetric, const RaceLimits&) {
   throw std::logic_error("this trainer cannot race candidates (the fast search mode)");
 }

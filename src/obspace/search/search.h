@@ -75,6 +75,8 @@ struct RaceOutcome {
 // The running All of a run's episodes at each check of `limits`, up to the
 // first check it fell below (the learner stopped there: later ones NaN).
 std::vector<double> RaceRunning(const std::vector<EpisodeRecord>& episodes, const RaceLimits& limits);
+// The limits as config stop_below pairs (checks without a limit left out).
+std::vector<std::pair<int64_t, double>> StopBelow(const RaceLimits& limits);
 
 // Training as the search sees it.
 class Trainer {

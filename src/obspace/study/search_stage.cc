@@ -135,10 +135,7 @@ class StudyTrainer final : public Trainer {
     t.config.space = space;
     t.config.seed = seed;
     t.config.sac.dropout = 0.0;
-    if (limits) {
-      for (size_t i = 0; i < limits->steps.size(); ++i)
-        if (std::isfinite(limits->stop_below[i])) t.config.stop_below.emplace_back(limits->steps[i], limits->stop_below[i]);
-    }
+    if (limits) t.config.stop_below = StopBelow(*limits);
     t.config_yaml = ToYaml(t.config);
     // Salted: a candidate never shares an id with a grid trial of the same
     // config (ids belong to one experiment of the store).
