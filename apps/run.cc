@@ -55,8 +55,10 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
                exp.search_jobs.empty() ? "" : fmt::format(" after {} searches", exp.search_jobs.size()), scale, out);
     for (const obspace::SearchJob& j : exp.search_jobs) {
       const obspace::SearchVariant& v = exp.searches[j.variant];
-      fmt::print("search {:<14} {:<26} seed {:>3}  K {:>8}  metric {}, {} grouping, prune {}, dropout {}\n", v.name,
-                 j.task, j.seed, j.base.total_steps, v.metric, v.grouping, v.prune ? "on" : "off", v.dropout);
+      fmt::print("search {:<14} {:<26} seed {:>3}  K {:>8}  metric {}, {} grouping, prune {}, dropout {}{}{}\n",
+                 v.name, j.task, j.seed, j.base.total_steps, v.metric, v.grouping, v.prune ? "on" : "off", v.dropout,
+                 v.race.empty() ? "" : ", race " + obspace::RaceText(v.race),
+                 v.critic_space ? ", critic " + v.critic_space->ToString() : "");
     }
     fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", "id", "task", "space", "seed", "steps");
     for (const obspace::Trial& t : exp.trials) {

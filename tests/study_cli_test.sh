@@ -184,6 +184,19 @@ err=$("$BIN" search --task inverted_double_pendulum --steps 1500 --no-prune --jo
 err=$("$BIN" search --task inverted_double_pendulum --race 0.5:-1 --out "$tmp/fast3" 2>&1); rc=$?
 [ $rc != 0 ] && grep -q "0.5:-1" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok bad-race-error || bad "bad race: $err"
 
+# An experiment's dry run names each search's mode (the fast rule, a fixed critic).
+cat > "$tmp/fastexp.yaml" <<'YAML'
+name: fastexp
+tasks: [inverted_double_pendulum]
+searches:
+  paper: {steps: 1500}
+  fast: {steps: 1500, race: default, critic_space: gc}
+seeds: 1
+YAML
+out=$("$BIN" run "$tmp/fastexp.yaml" --dry-run --out "$tmp/fastexp" 2>&1)
+grep "search paper" <<<"$out" | grep -vq race && grep "search fast" <<<"$out" | grep -q "race 0.25:0.1,0.5:0, critic gc" \
+  && ok dry-run-names-search-mode || bad "dry-run search lines: $out"
+
 # An asymmetric critic and the robustness stage: both critics train, each
 # finished trial gets a robustness file, a rerun evaluates nothing again, and
 # the report has the robustness tables and sweep figures.
