@@ -2,8 +2,9 @@
 # settings and seeds of experiments/fast_search_idp.yaml (and of the
 # reproduction's searches), run by the same program as the fast mode so that
 # each seed's decisions compare one to one (the reproduction's records were
-# trained by 4bfff83, whose candidate runs this program does not repeat bit
-# for bit: docs/search.md).
+# trained with OpenBLAS's own kernel choice, OPENBLAS_CORETYPE unset, and do
+# not repeat bit for bit with this environment's Haswell kernels:
+# docs/reproduction.md, "Numerics").
 # Rerun: build/obspace run experiments/paper_search_idp.yaml --out results/paper-search-idp
 name: paper-search-idp
 tasks: [inverted_double_pendulum]
