@@ -159,6 +159,10 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
     const obspace::RobustnessStageSummary rs = obspace::RunRobustnessStage(exp, out);
     fmt::print("experiment {}: robustness of {} trials now, {} before, {} without a policy, {} failed; {}/robustness/\n",
                exp.name, rs.evaluated, rs.skipped, rs.missing, rs.failed, out);
+    if (rs.kept_old > 0)
+      fmt::print("experiment {}: {} robustness files are of other or unrecorded options and their policies are gone: "
+                 "kept as they are (the report shows them)\n",
+                 exp.name, rs.kept_old);
     robustness_failed = rs.failed;
   }
   const bool has_stages = !exp.search_jobs.empty() || !exp.probes.empty();

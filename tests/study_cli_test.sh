@@ -222,6 +222,14 @@ grep -qs "critic_space: gc" "$tmp"/rob/trials/*/config.yaml && ok critic-space-t
 grep -q "robustness of 0 trials now, 2 before" "$tmp/rob2.log" && ok robustness-resumes || bad "robustness rerun: $(tail -3 "$tmp/rob2.log")"
 grep -q "rs@realistic (critic gc)" "$tmp/rob/report/table.md" && grep -q "Robustness on inverted_double_pendulum" "$tmp/rob/report/table.md" \
   && [ -f "$tmp/rob/report/robustness_inverted_double_pendulum_noise.svg" ] && ok robustness-report || bad "robustness report: $(grep -c Robustness "$tmp/rob/report/table.md" 2>/dev/null)"
+# As on a fresh clone (no trials/: policies are not committed) with other
+# robustness options: the committed files stay and are reported as kept.
+cp -r "$tmp/rob" "$tmp/rob-clone" && rm -rf "$tmp/rob-clone/trials"
+sed 's/episodes: 2}/episodes: 3}/' "$tmp/rob.yaml" > "$tmp/rob3.yaml"
+"$BIN" run "$tmp/rob3.yaml" --out "$tmp/rob-clone" --jobs 2 --no-report > "$tmp/rob3.log" 2>&1; rc=$?
+[ $rc = 0 ] && grep -q "2 robustness files are of other or unrecorded options" "$tmp/rob3.log" \
+  && [ "$(ls "$tmp/rob-clone/robustness/"*.yaml | wc -l)" = 2 ] && ok robustness-kept-without-policies \
+  || bad "robustness without policies: rc $rc: $(tail -3 "$tmp/rob3.log")"
 printf 'tasks: [hopper]\nspaces: [rs]\nrobustness: {corruptions: [warp=1]}\n' > "$tmp/bad4.yaml"
 err=$("$BIN" run "$tmp/bad4.yaml" --dry-run 2>&1); rc=$?
 [ $rc != 0 ] && grep -q "warp" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok bad-robustness-error || bad "bad robustness: $err"

@@ -19,5 +19,25 @@ TEST(Provenance, NamesVersionCommitMujocoAndBlasOnce) {
   EXPECT_EQ(line.rfind("obspace " + p.obspace + " (" + p.commit + "); MuJoCo ", 0), 0u) << line;
 }
 
+TEST(Provenance, BlasPartOfALine) {
+  const Provenance p = CurrentProvenance();
+  EXPECT_EQ(ProvenanceBlas(ProvenanceLine(p)), p.blas);
+  EXPECT_EQ(ProvenanceBlas(""), "");
+  EXPECT_EQ(ProvenanceBlas("obspace 0.1.0 (abc); MuJoCo 2.2.2; OpenBLAS 0.3.21 Haswell"), "OpenBLAS 0.3.21 Haswell");
+}
+
+TEST(Provenance, WarnsOnlyWhenFinishedTrialsUsedOtherKernels) {
+  const std::string haswell = "OpenBLAS 0.3.21 DYNAMIC_ARCH Haswell", cooper = "OpenBLAS 0.3.21 DYNAMIC_ARCH Cooperlake";
+  const std::string line_h = "obspace 0.1.0 (abc); MuJoCo 2.2.2; " + haswell;
+  const std::string line_c = "obspace 0.1.0 (def); MuJoCo 2.2.2; " + cooper;
+  EXPECT_EQ(BlasMismatchWarning({}, haswell), "");
+  EXPECT_EQ(BlasMismatchWarning({line_h, line_h, ""}, haswell), "");  // empty = not recorded: not counted
+  const std::string w = BlasMismatchWarning({line_h, line_c, line_c, ""}, haswell);
+  EXPECT_NE(w.find("2 finished trials"), std::string::npos) << w;
+  EXPECT_NE(w.find("'" + cooper + "' (2)"), std::string::npos) << w;
+  EXPECT_NE(w.find("'" + haswell + "'"), std::string::npos) << w;
+  EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+}
+
 }  // namespace
 }  // namespace obspace

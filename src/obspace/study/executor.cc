@@ -1,6 +1,7 @@
 #include "obspace/study/executor.h"
 
 #include <fmt/core.h>
+#include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 #include "obspace/study/trial_runner.h"
 #include "obspace/util/files.h"
 #include "obspace/util/process.h"
+#include "obspace/util/provenance.h"
 
 namespace obspace {
 namespace {
@@ -130,6 +132,11 @@ std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, 
   store.AddTrials(specs);
   store.RequeueRunning();  // trials of a killed run go back to the queue
   sum.total = static_cast<int>(exp.trials.size());
+  std::vector<std::string> provenance;
+  for (const TrialRow& row : store.Trials(exp.name))
+    if (row.status == TrialStatus::kDone) provenance.push_back(row.provenance);
+  const std::string warning = BlasMismatchWarning(provenance, CurrentProvenance().blas);
+  if (!warning.empty()) spdlog::warn("{}: {}", exp.name, warning);
   std::vector<const Trial*> queue;
   for (const Trial& t : exp.trials) {
     const auto row = store.Trial(t.id);

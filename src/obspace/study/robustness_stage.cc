@@ -89,13 +89,16 @@ RobustnessStageSummary RunRobustnessStage(const Experiment& exp, const std::stri
     if (!done.count(t.id)) continue;
     const std::string out = ResultPath(exp_dir, t.id);
     const std::string options = RobustnessOptionsText(*exp.robustness);
-    if (std::filesystem::exists(out) && RobustnessFromYaml(ReadTextFile(out), out).options == options) {
+    const bool have_file = std::filesystem::exists(out);
+    if (have_file && RobustnessFromYaml(ReadTextFile(out), out).options == options) {
       ++sum.skipped;
       continue;
     }
     const std::string dir = TrialDir(exp_dir, t.id);
     if (!std::filesystem::exists(dir + "/policy.ckpt") && !std::filesystem::exists(dir + "/checkpoint.ckpt")) {
-      ++sum.missing;
+      // A committed result whose policy did not survive (policies are not
+      // committed) stays: nothing could replace it.
+      ++(have_file ? sum.kept_old : sum.missing);
       continue;
     }
     try {

@@ -32,6 +32,7 @@ struct RobustnessStageSummary {
   int evaluated = 0;  // trials evaluated now
   int skipped = 0;    // trials with a file already
   int missing = 0;    // finished trials without a policy file (nothing to evaluate)
+  int kept_old = 0;   // files of other (or unrecorded) options whose policy is gone: kept as they are
   int failed = 0;     // trials whose evaluation threw (named on stderr; the others go on)
 };
 

@@ -2,7 +2,10 @@
 
 #include <dlfcn.h>
 #include <mujoco/mujoco.h>
+#include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
+
+#include <map>
 
 #ifndef OBSPACE_GIT_COMMIT
 #define OBSPACE_GIT_COMMIT "unknown"
@@ -39,6 +42,32 @@ std::string ProvenanceLine(const Provenance& p) {
   for (char& c : line)
     if (c == '\n' || c == '\r') c = ' ';
   return line;
+}
+
+std::string ProvenanceBlas(const std::string& line) {
+  const size_t mj = line.find("; MuJoCo ");
+  if (mj == std::string::npos) return "";
+  const size_t sep = line.find("; ", mj + 2);
+  return sep == std::string::npos ? "" : line.substr(sep + 2);
+}
+
+std::string BlasMismatchWarning(const std::vector<std::string>& lines, const std::string& current_blas) {
+  std::map<std::string, int> other;
+  int n = 0;
+  for (const std::string& line : lines) {
+    const std::string blas = ProvenanceBlas(line);
+    if (blas.empty() || blas == current_blas) continue;
+    ++other[blas];
+    ++n;
+  }
+  if (n == 0) return "";
+  std::string names;
+  for (const auto& [blas, count] : other) names += (names.empty() ? "" : ", ") + fmt::format("'{}' ({})", blas, count);
+  return fmt::format(
+      "{} finished trial{} of this store {} trained with other BLAS kernels than this process's '{}': {}; new trials "
+      "will not repeat their numbers bit for bit (set OPENBLAS_CORETYPE as they had it: docs/reproduction.md, "
+      "Numerics)",
+      n, n == 1 ? "" : "s", n == 1 ? "was" : "were", current_blas, names);
 }
 
 }  // namespace obspace
