@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""What each search of an experiment folder cost, from its committed records:
+per search and seed, the candidates, how many stopped early and how many
+were accepted, the environment steps trained (start space + every candidate
+to K or to where it stopped + one Algorithm 2 policy of K steps per
+acceptance) and the training time (the store's wall_seconds of each
+candidate trial; a probe's from its probe.log). Runs shared by two searches
+of one store (the start space, a probe of the same space) count in each, so
+each mode's numbers are what it costs alone.
+  /usr/bin/python3 scripts/search_cost.py results/repro/hopper
+  /usr/bin/python3 scripts/search_cost.py results/paper-search-idp results/fast-search-idp
+Each argument is a folder (all its searches) or FOLDER:SEARCH. Prints one
+table (markdown) and, with two searches, the decisions they share and agree
+on, seed by seed.
+"""
+import csv, datetime, os, re, sqlite3, sys
+
+def trials(db, space, seed, racing):
+    rows = db.execute("select id, status, wall_seconds, config_yaml from trials where experiment like '%.search' "
+                      "and space=? and seed=?", (space, seed)).fetchall()
+    rows = [r for r in rows if r[1] == "done" and (("stop_below:" in r[3]) == racing)]
+    return rows[0] if rows else None
+
+
+TS = re.compile(r"^\[(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d+)\].*step (\d+)/(\d+)")
+
+
+def probe_seconds(exp_dir, space, seed, K):
+    """Training time of the Algorithm 2 policy of `space` (from its log)."""
+    base = os.path.join(exp_dir, "probes")
+    if not os.path.isdir(base):
+        return None
+    for h in sorted(os.listdir(base)):
+        log = os.path.join(base, h, "probe.log")
+        cfg = os.path.join(base, h, "probe.yaml")
+        if not (os.path.exists(log) and os.path.exists(cfg)):
+            continue
+        text = open(cfg).read()
+        if not re.search(rf"^  space: \"?{re.escape(space)}\"?$", text, re.M) or not re.search(rf"^  seed: {seed}$", text, re.M):
+            continue
+        if not re.search(rf"^  total_steps: {K}$", text, re.M):
+            continue
+        pts = []
+        for line in open(log):
+            m = TS.match(line)
+            if m:
+                pts.append((datetime.datetime.fromisoformat(m.group(1)), int(m.group(2))))
+        if len(pts) >= 2 and pts[-1][1] > pts[0][1]:
+            (t0, s0), (t1, s1) = pts[0], pts[-1]
+            return (t1 - t0).total_seconds() * K / (s1 - s0)
+    return None
+
+
+def searches():
+    for arg in sys.argv[1:]:
+        exp_dir, _, only = arg.partition(":")
+        db = sqlite3.connect(os.path.join(exp_dir, "store.sqlite"))
+        base = os.path.join(exp_dir, "searches")
+        for name in sorted(os.listdir(base)):
+            if only and name != only:
+                continue
+            for task in sorted(os.listdir(os.path.join(base, name))):
+                for sd in sorted(os.listdir(os.path.join(base, name, task)), key=lambda s: int(s.split("-")[1])):
+                    yield exp_dir, db, name, task, int(sd.split("-")[1]), os.path.join(base, name, task, sd)
+
+
+rows, decisions = [], {}
+for exp_dir, db, name, task, seed, d in searches():
+    res = open(os.path.join(d, "result.yaml")).read() if os.path.exists(os.path.join(d, "result.yaml")) else ""
+    racing = "race:" in res or any("stopped_at" in l for l in open(os.path.join(d, "search.csv")).readlines()[:1])
+    K = re.search(r"^K: (\d+)", res, re.M)
+    steps = list(csv.DictReader(open(os.path.join(d, "search.csv"))))
+    if K:
+        K = int(K.group(1))
+    else:  # unfinished search: K from the first candidate's trial
+        t = db.execute("select steps from trials where experiment like '%.search' and seed=? limit 1", (seed,)).fetchone()
+        K = t[0]
+    env = wall = 0.0
+    stopped = accepted = 0
+    missing = []
+    for st in steps:
+        race = racing and st["index"] != "0"
+        stop = int(st.get("stopped_at") or 0)
+        env += stop if stop else K
+        stopped += 1 if stop else 0
+        t = trials(db, st["space"], seed, race)
+        if t:
+            wall += t[2]
+        else:
+            missing.append(st["space"])
+        if st["index"] != "0" and st["accepted"] == "1":
+            accepted += 1
+        if st["index"] != "0" and st["accepted"] == "1":
+            # One Algorithm 2 policy per accepted candidate (the start space has none).
+            env += K
+            p = probe_seconds(exp_dir, st["space"], seed, K)
+            wall += p or 0.0
+            if p is None:
+                missing.append("probe " + st["space"])
+        if st["index"] != "0":
+            decisions.setdefault((task, seed), {}).setdefault(name, []).append(
+                (st["space"], st["accepted"] == "1", stop))
+    sel = re.search(r"^selected_space: \"?([^\"\n]*)\"?", res, re.M)
+    rows.append((name, task, seed, len(steps) - 1, stopped, accepted, env, wall, sel.group(1) if sel else "(running)",
+                 missing))
+
+print("| search | task | seed | candidates | stopped early | accepted | env steps | training time | selected space |")
+print("|---|---|---:|---:|---:|---:|---:|---:|---|")
+tot = {}
+for r in rows:
+    name, task, seed, n, stopped, acc, env, wall, sel, missing = r
+    note = f" (not found: {', '.join(missing)})" if missing else ""
+    print(f"| {name} | {task} | {seed} | {n} | {stopped} | {acc} | {env/1e3:.0f}k | {wall/60:.1f} min{note} | `{sel}` |")
+    t = tot.setdefault(name, [0, 0, 0, 0.0, 0.0])
+    t[0] += n; t[1] += stopped; t[2] += acc; t[3] += env; t[4] += wall
+for name, t in tot.items():
+    print(f"| **{name}, all seeds** | | | {t[0]} | {t[1]} | {t[2]} | {t[3]/1e6:.2f}M | {t[4]/3600:.2f} h | |")
+names = list(tot)
+if len(names) == 2:
+    a, b = names
+    print(f"\n{b} against {a}: env steps {tot[b][3]/tot[a][3]:.3f}, training time {tot[b][4]/tot[a][4]:.3f} "
+          f"(throughput {tot[a][3]/max(tot[a][4], 1e-9):.0f} and {tot[b][3]/max(tot[b][4], 1e-9):.0f} steps/s: "
+          "times compare only where both ran under the same load)")
+    same = shared = agree = 0
+    for key, per in sorted(decisions.items()):
+        if a not in per or b not in per:
+            continue
+        da = {s: acc for s, acc, _ in per[a]}
+        db_ = {s: acc for s, acc, _ in per[b]}
+        common = [s for s in da if s in db_]
+        shared += len(common)
+        agree += sum(da[s] == db_[s] for s in common)
+        ra = [r for r in rows if r[0] == a and (r[1], r[2]) == key][0]
+        rb = [r for r in rows if r[0] == b and (r[1], r[2]) == key][0]
+        same += ra[8] == rb[8] and ra[8] != "(running)"
+        print(f"{key[0]} seed {key[1]}: {a} `{ra[8]}`, {b} `{rb[8]}`; shared decisions {len(common)}, agreeing "
+              f"{sum(da[s] == db_[s] for s in common)}")
+    print(f"same selection in {same} seeds; {agree} of {shared} shared decisions agree")
