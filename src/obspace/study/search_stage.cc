@@ -155,6 +155,9 @@ class StudyTrainer final : public Trainer {
   // Scores of a candidate: from the store when done, else trained in a child
   // process. nullopt when it was dropped from the wanted list before starting.
   std::optional<Scores> RunCandidate(const Trial& t, int64_t priority) {
+    // Another search of this experiment training the same trial (a shared
+    // start space, the same candidate): wait for it, then read the store.
+    ClaimGuard claim(ctx_.claims, t.id);
     {
       std::lock_guard lock(ctx_.store_mu);
       ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space.ToString(), t.config.seed,

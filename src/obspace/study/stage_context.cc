@@ -94,6 +94,7 @@ ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, 
   const std::string request = ProbeRequest(cfg, dropout, popt);
   const std::string dir = ctx.opt.exp_dir + "/probes/" + TrialId(request);
   const std::string result = dir + "/probe_result.yaml";
+  ClaimGuard claim(ctx.claims, dir);  // another search probing the same policy: wait for its result
   if (!fs::exists(result)) {
     fs::create_directories(dir);
     WriteFileAtomic(dir + "/probe.yaml", request);

@@ -61,6 +61,42 @@ class SlotGuard {
   Slots& s_;
 };
 
+// What this process's searches and probes are producing now (candidate trial
+// ids, probe folders), so that two searches that need the same run (the
+// paper's and the fast mode's start space, an Algorithm 2 policy of the same
+// accepted space) train it once: the second waits for the first and reads
+// its result.
+class Claims {
+ public:
+  void Acquire(const std::string& key) {
+    std::unique_lock lock(mu_);
+    cv_.wait(lock, [&] { return !held_.count(key); });
+    held_.insert(key);
+  }
+  void Release(const std::string& key) {
+    std::lock_guard lock(mu_);
+    held_.erase(key);
+    cv_.notify_all();
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::set<std::string> held_;
+};
+
+class ClaimGuard {
+ public:
+  ClaimGuard(Claims& c, std::string key) : c_(c), key_(std::move(key)) { c_.Acquire(key_); }
+  ~ClaimGuard() { c_.Release(key_); }
+  ClaimGuard(const ClaimGuard&) = delete;
+  ClaimGuard& operator=(const ClaimGuard&) = delete;
+
+ private:
+  Claims& c_;
+  std::string key_;
+};
+
 struct StageContext {
   const Experiment* exp = nullptr;
   RunOptions opt;
@@ -68,6 +104,7 @@ struct StageContext {
   std::unique_ptr<ResultStore> store;
   std::mutex store_mu;
   std::unique_ptr<Slots> slots;
+  Claims claims;  // runs being produced now (one producer per trial id / probe folder)
   StageExecutor* exec = nullptr;
   std::unique_ptr<StageExecutor> owned_exec;
   std::mutex print_mu;
