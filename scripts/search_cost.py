@@ -13,7 +13,7 @@ Each argument is a folder (all its searches) or FOLDER:SEARCH. Prints one
 table (markdown) and, with two searches, the decisions they share and agree
 on, seed by seed.
 """
-import csv, datetime, os, re, sqlite3, sys
+import datetime, os, re, sqlite3, sys
 
 def trials(db, space, seed, racing):
     rows = db.execute("select id, status, wall_seconds, config_yaml from trials where experiment like '%.search' "
@@ -64,12 +64,49 @@ def searches():
                     yield exp_dir, db, name, task, int(sd.split("-")[1]), os.path.join(base, name, task, sd)
 
 
+def flow_map(line):
+    """One search.journal line (a YAML flow map of scalars and flow lists) as a dict of strings."""
+    body = line.strip()[1:-1]
+    parts, depth, quote, cur = [], 0, False, ""
+    for ch in body:
+        if ch == '"':
+            quote = not quote
+        elif not quote and ch == "[":
+            depth += 1
+        elif not quote and ch == "]":
+            depth -= 1
+        if ch == "," and depth == 0 and not quote:
+            parts.append(cur); cur = ""
+        else:
+            cur += ch
+    parts.append(cur)
+    out = {}
+    for p in parts:
+        k, _, v = p.partition(":")
+        v = v.strip()
+        if v.startswith("[") and v.endswith("]"):
+            v = " ".join(x.strip().strip('"') for x in v[1:-1].split(",") if x.strip())
+        out[k.strip()] = v.strip('"')
+    return out
+
+
+def journal(d):
+    """The search's steps so far (search.journal: one line per decision)."""
+    steps = []
+    for line in open(os.path.join(d, "search.journal")):
+        if line.strip().startswith("{"):
+            j = flow_map(line)
+            j["accepted"] = "1" if j.get("accepted") == "true" else "0"
+            steps.append(j)
+    return steps
+
+
 rows, decisions = [], {}
 for exp_dir, db, name, task, seed, d in searches():
     res = open(os.path.join(d, "result.yaml")).read() if os.path.exists(os.path.join(d, "result.yaml")) else ""
-    racing = "race:" in res or any("stopped_at" in l for l in open(os.path.join(d, "search.csv")).readlines()[:1])
+    steps = journal(d)
+    racing = "race:" in res or any("running" in st for st in steps)
     K = re.search(r"^K: (\d+)", res, re.M)
-    steps = list(csv.DictReader(open(os.path.join(d, "search.csv"))))
     if K:
         K = int(K.group(1))
     else:  # unfinished search: K from the first candidate's trial
@@ -101,7 +138,7 @@ for exp_dir, db, name, task, seed, d in searches():
             decisions.setdefault((task, seed), {}).setdefault(name, []).append(
                 (st["space"], st["accepted"] == "1", stop))
     sel = re.search(r"^selected_space: \"?([^\"\n]*)\"?", res, re.M)
-    rows.append((name, task, seed, len(steps) - 1, stopped, accepted, env, wall, sel.group(1) if sel else "(running)",
+    rows.append((name, task, seed, max(0, len(steps) - 1), stopped, accepted, env, wall, sel.group(1) if sel else "(running)",
                  missing))
 
 print("| search | task | seed | candidates | stopped early | accepted | env steps | training time | selected space |")
@@ -117,7 +154,7 @@ for name, t in tot.items():
     print(f"| **{name}, all seeds** | | | {t[0]} | {t[1]} | {t[2]} | {t[3]/1e6:.2f}M | {t[4]/3600:.2f} h | |")
 names = list(tot)
 if len(names) == 2:
-    a, b = names
+    a, b = sorted(names, key=lambda n: n != "paper")  # the paper's search as the baseline when there is one
     print(f"\n{b} against {a}: env steps {tot[b][3]/tot[a][3]:.3f}, training time {tot[b][4]/tot[a][4]:.3f} "
           f"(throughput {tot[a][3]/max(tot[a][4], 1e-9):.0f} and {tot[b][3]/max(tot[b][4], 1e-9):.0f} steps/s: "
           "times compare only where both ran under the same load)")
