@@ -6,13 +6,20 @@ at fractions of K, and for a list of rules the share of the paper's steps
 (start + candidates + one probe per acceptance) a fast search would train
 and how many accepted candidates it would have rejected.
   /usr/bin/python3 scripts/race_analysis.py results/repro/idp repro-idp.search 30000 inverted_double_pendulum
+  /usr/bin/python3 scripts/race_analysis.py results/repro/hopper repro-hopper.search 100000 hopper paper
+(the last argument: the search's name in the experiment, default "search";
+seeds whose search has not finished a step yet are skipped; candidates are
+the runs without stop_below, so a fast search in the same store is ignored).
 """
-import sqlite3, csv, sys, os, bisect
+import sqlite3, csv, sys, os, bisect, re
 exp_dir = sys.argv[1]; exp = sys.argv[2]; K = int(sys.argv[3]); task = sys.argv[4]
+search = sys.argv[5] if len(sys.argv) > 5 else "search"
 db = sqlite3.connect(os.path.join(exp_dir, "store.sqlite"))
 def trial(space, seed):
-    r = db.execute("select id from trials where experiment=? and space=? and seed=? and status='done'", (exp, space, seed)).fetchone()
-    return r[0] if r else None
+    rs = db.execute("select id, config_yaml from trials where experiment=? and space=? and seed=? and status='done'",
+                    (exp, space, seed)).fetchall()
+    rs = [r for r in rs if "stop_below:" not in r[1]]
+    return rs[0][0] if rs else None
 def episodes(tid):
     return db.execute("select step, ret from episodes where trial_id=? order by idx", (tid,)).fetchall()
 def running(eps, t):
@@ -20,10 +27,22 @@ def running(eps, t):
     return sum(s) / len(s) if s else float('nan')
 fr = [0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7]
 rows = []
-base = os.path.join(exp_dir, "searches/search", task)
+base = os.path.join(exp_dir, "searches", search, task)
+def journal_steps(d):
+    """search.csv when the search has finished, else its journal's lines so far."""
+    if os.path.exists(os.path.join(d, "search.csv")):
+        return list(csv.DictReader(open(os.path.join(d, "search.csv"))))
+    out = []
+    for line in open(os.path.join(d, "search.journal")):
+        m = {k: re.search(rf"\b{k}: (\"[^\"]*\"|[^,}}]*)", line) for k in ("index", "group", "space", "score", "accepted")}
+        if not all(m.values()): continue
+        st = {k: v.group(1).strip('"') for k, v in m.items()}
+        st["accepted"] = "1" if st["accepted"] == "true" else "0"
+        out.append(st)
+    return out
 for sd in sorted(os.listdir(base)):
     seed = int(sd.split('-')[1])
-    steps = list(csv.DictReader(open(os.path.join(base, sd, "search.csv"))))
+    steps = journal_steps(os.path.join(base, sd))
     inc = None
     for st in steps:
         tid = trial(st["space"], seed)
@@ -36,6 +55,8 @@ for sd in sorted(os.listdir(base)):
         rows.append((seed, st["index"], st["group"], float(st["score"]), inc[1], st["accepted"] == "1", c, i))
         if st["accepted"] == "1": inc = (eps, float(st["score"]))
 print(f"{len(rows)} candidates, {sum(r[5] for r in rows)} accepted")
+if not rows:
+    sys.exit(0)
 for r in rows:
     seed, idx, g, cs, isc, acc, c, i = r
     print(f"s{seed} #{idx} {g:12s} final {cs:8.1f} vs {isc:8.1f} {'ACC' if acc else 'rej'} | " + " ".join(f"{f}:{c[f]-i[f]:+7.1f}({(c[f]-i[f])/abs(i[f]):+.2f})" for f in [0.2,0.3,0.5,0.7]))
