@@ -24,6 +24,9 @@ TEST(Provenance, BlasPartOfALine) {
   EXPECT_EQ(ProvenanceBlas(ProvenanceLine(p)), p.blas);
   EXPECT_EQ(ProvenanceBlas(""), "");
   EXPECT_EQ(ProvenanceBlas("obspace 0.1.0 (abc); MuJoCo 2.2.2; OpenBLAS 0.3.21 Haswell"), "OpenBLAS 0.3.21 Haswell");
+  // As the records of 9a75c15 say it (the library named twice): the same kernels.
+  EXPECT_EQ(ProvenanceBlas("obspace 0.1.0 (9a75c15eb65e); MuJoCo 2.2.2; OpenBLAS OpenBLAS 0.3.21 Haswell"),
+            "OpenBLAS 0.3.21 Haswell");
 }
 
 TEST(Provenance, WarnsOnlyWhenFinishedTrialsUsedOtherKernels) {

@@ -48,7 +48,11 @@ std::string ProvenanceBlas(const std::string& line) {
   const size_t mj = line.find("; MuJoCo ");
   if (mj == std::string::npos) return "";
   const size_t sep = line.find("; ", mj + 2);
-  return sep == std::string::npos ? "" : line.substr(sep + 2);
+  if (sep == std::string::npos) return "";
+  std::string blas = line.substr(sep + 2);
+  // Lines written before f48aec8 named the library twice ("OpenBLAS OpenBLAS 0.3.21 ...").
+  if (blas.rfind("OpenBLAS OpenBLAS ", 0) == 0) blas.erase(0, 9);
+  return blas;
 }
 
 std::string BlasMismatchWarning(const std::vector<std::string>& lines, const std::string& current_blas) {
