@@ -131,6 +131,21 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     const std::string dir = out + "/" + job.dir;
     fmt::print("seed {}: selected space {} (score {:.2f}; groups added: {})\n", job.seed, r.selected_space.ToString(), r.score,
                r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")));
+    if (r.race != "none" && r.candidate_steps > 0) {
+      // What the fast mode saved on this seed: its candidates' steps against all of them trained to K.
+      const std::vector<obspace::SearchStep> steps = obspace::ReadSearchSteps(dir);
+      int candidates = 0, stopped = 0;
+      for (const obspace::SearchStep& st : steps) {
+        if (st.index == 0) continue;
+        ++candidates;
+        stopped += st.stopped_at > 0;
+      }
+      // candidate_steps counts the start space too (result.yaml).
+      const int64_t full = static_cast<int64_t>(candidates + 1) * job.base.total_steps;
+      fmt::print("        fast mode: {} of {} candidates stopped early; start and candidates trained {} env steps, "
+                 "{:.0f}% of the {} they would train to K\n",
+                 stopped, candidates, r.candidate_steps, 100.0 * static_cast<double>(r.candidate_steps) / full, full);
+    }
     fmt::print("        record: {}/search.csv, {}/result.yaml\n", dir, dir);
   }
   const std::string table = obspace::RenderSelectionTable(exp, out);
