@@ -91,6 +91,9 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
             out, prev.name, prev.scale, file, exp.name, scale));
       }
     }
+    // A search folder of other settings (a changed K, metric, ...) is refused
+    // before anything is written.
+    for (const obspace::SearchJob& j : exp.search_jobs) obspace::CheckSearchJobFolder(exp, j, out);
     obspace::WriteFileAtomic(out + "/experiment.yaml", exp.source_yaml);
     YAML::Emitter e;
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << exp.name << YAML::Key << "scale" << YAML::Value

@@ -115,6 +115,8 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   }
   for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
   const obspace::FolderLock lock(out, wait);
+  // A folder of other settings is refused before its record is touched.
+  for (const obspace::SearchJob& j : exp.search_jobs) obspace::CheckSearchJobFolder(exp, j, out);
   obspace::WriteFileAtomic(out + "/search.yaml", exp.source_yaml);
   obspace::RunOptions opt;
   opt.exp_dir = out;
@@ -131,7 +133,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     const std::string dir = out + "/" + job.dir;
     fmt::print("seed {}: selected space {} (score {:.2f}; groups added: {})\n", job.seed, r.selected_space.ToString(), r.score,
                r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")));
-    if (r.race != "none" && r.candidate_steps > 0) {
+    if (r.race != "none" && r.candidate_steps > 0 && !obspace::ReadSearchSteps(dir).empty()) {
       // What the fast mode saved on this seed: its candidates' steps against all of them trained to K.
       const std::vector<obspace::SearchStep> steps = obspace::ReadSearchSteps(dir);
       int candidates = 0, stopped = 0;

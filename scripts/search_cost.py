@@ -15,9 +15,9 @@ on, seed by seed.
 """
 import datetime, os, re, sqlite3, sys
 
-def trials(db, space, seed, racing):
+def trials(db, task, space, seed, K, racing):
     rows = db.execute("select id, status, wall_seconds, config_yaml from trials where experiment like '%.search' "
-                      "and space=? and seed=?", (space, seed)).fetchall()
+                      "and task=? and space=? and seed=? and steps=? order by id", (task, space, seed, K)).fetchall()
     rows = [r for r in rows if r[1] == "done" and (("stop_below:" in r[3]) == racing)]
     return rows[0] if rows else None
 
@@ -106,12 +106,21 @@ for exp_dir, db, name, task, seed, d in searches():
     res = open(os.path.join(d, "result.yaml")).read() if os.path.exists(os.path.join(d, "result.yaml")) else ""
     steps = journal(d)
     racing = "race:" in res or any("running" in st for st in steps)
-    K = re.search(r"^K: (\d+)", res, re.M)
+    job = open(os.path.join(d, "search_job.txt")).read() if os.path.exists(os.path.join(d, "search_job.txt")) else ""
+    K = re.search(r"^K: (\d+)", res, re.M) or re.search(r"^K: (\d+)", job, re.M)
+    race_k = [re.search(r"K (\d+)$", st.get("race", "")) for st in steps]
+    race_k = [m for m in race_k if m]
     if K:
         K = int(K.group(1))
-    else:  # unfinished search: K from the first candidate's trial
-        t = db.execute("select steps from trials where experiment like '%.search' and seed=? limit 1", (seed,)).fetchone()
-        K = t[0]
+    elif race_k:
+        K = int(race_k[0].group(1))
+    else:  # an unfinished search of a folder from before search_job.txt: its start space's trial
+        t = db.execute("select steps from trials where experiment like '%.search' and task=? and seed=? "
+                       "order by steps desc limit 1", (task, seed)).fetchone()
+        K = t[0] if t else 0
+    prune = "prune: false" not in job  # folders from before search_job.txt: the paper's (pruning on)
+    ps = re.search(r"^probe_steps: (\d+)", job, re.M)
+    probe_k = int(ps.group(1)) if ps and int(ps.group(1)) > 0 else K
     env = wall = 0.0
     stopped = accepted = 0
     missing = []
@@ -120,17 +129,17 @@ for exp_dir, db, name, task, seed, d in searches():
         stop = int(st.get("stopped_at") or 0)
         env += stop if stop else K
         stopped += 1 if stop else 0
-        t = trials(db, st["space"], seed, race)
+        t = trials(db, task, st["space"], seed, K, race)
         if t:
             wall += t[2]
         else:
             missing.append(st["space"])
         if st["index"] != "0" and st["accepted"] == "1":
             accepted += 1
-        if st["index"] != "0" and st["accepted"] == "1":
+        if prune and st["index"] != "0" and st["accepted"] == "1":
             # One Algorithm 2 policy per accepted candidate (the start space has none).
-            env += K
-            p = probe_seconds(exp_dir, st["space"], seed, K)
+            env += probe_k
+            p = probe_seconds(exp_dir, st["space"], seed, probe_k)
             wall += p or 0.0
             if p is None:
                 missing.append("probe " + st["space"])

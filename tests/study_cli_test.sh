@@ -180,6 +180,11 @@ stopped=$(tail -n +2 "$fcsv" 2>/dev/null | awk -F, '$(NF-2) > 0' | wc -l)
   && ok "fast-search ($stopped stopped early)" || bad "fast search: rc $rc, $stopped stopped: $(tail -5 "$tmp/fast1.log")"
 "$BIN" search --task inverted_double_pendulum --steps 1500 --fast --no-prune --jobs 2 --out "$tmp/fast" > "$tmp/fast2.log" 2>&1
 grep -q "1 done before" "$tmp/fast2.log" && ok fast-search-rerun-done || bad "fast rerun: $(tail -3 "$tmp/fast2.log")"
+cp "$tmp/fast/search.yaml" "$tmp/fast-search.yaml"
+err=$("$BIN" search --task inverted_double_pendulum --steps 2000 --fast --no-prune --jobs 2 --out "$tmp/fast" 2>&1 >/dev/null); rc=$?
+[ $rc != 0 ] && grep -q "'K: 1500' -> 'K: 2000'" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] \
+  && cmp -s "$tmp/fast/search.yaml" "$tmp/fast-search.yaml" && ok search-folder-of-other-K-refused \
+  || bad "another K in a search folder: rc $rc: $err"
 err=$("$BIN" search --task inverted_double_pendulum --steps 1500 --no-prune --jobs 2 --out "$tmp/fast" 2>&1 >/dev/null); rc=$?
 [ $rc != 0 ] && grep -q "race" <<<"$err" && ok fast-folder-not-reused-by-paper-mode || bad "paper mode in a fast folder: rc $rc: $err"
 err=$("$BIN" search --task inverted_double_pendulum --race 0.5:-1 --out "$tmp/fast3" 2>&1); rc=$?

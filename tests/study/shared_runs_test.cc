@@ -106,5 +106,30 @@ sac_preset: paper
   fs::remove_all(dir);
 }
 
+TEST(SharedRunsTest, PaperAndFastModeShareTheStartSpaceAndProbes) {
+  const std::string dir = (fs::temp_directory_path() / ("obspace-shared-pf-" + std::to_string(getpid()))).string();
+  fs::remove_all(dir);
+  const Experiment exp = ParseExperiment(R"(
+tasks: [inverted_double_pendulum]
+searches:
+  paper: {steps: 1000, metric: all}
+  fast: {steps: 1000, metric: all, race: default}
+seeds: 2
+sac_preset: paper
+)",
+                                         "shared-pf");
+  RunOptions opt;
+  opt.exp_dir = dir;
+  opt.jobs = 2;
+  opt.quiet = true;
+  CountingExecutor exec;
+  const SearchStageSummary sum = RunSearchStage(exp, opt, &exec);
+  ASSERT_EQ(sum.completed, 4);
+  for (const auto& [key, n] : exec.counts()) EXPECT_EQ(n, 1) << key << " ran " << n << " times";
+  // Each seed's start space was trained once for both modes.
+  EXPECT_GE(sum.candidates_reused, 2);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace obspace

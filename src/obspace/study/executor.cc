@@ -122,6 +122,15 @@ std::vector<std::vector<const Trial*>> LockstepGroups(const std::vector<const Tr
   return groups;
 }
 
+void WarnIfOtherBlas(const ResultStore& store, const std::string& experiment) {
+  std::vector<std::string> provenance;
+  for (const TrialRow& row : store.Trials(experiment))
+    if (row.status == TrialStatus::kDone) provenance.push_back(row.provenance);
+  // Compared as the records say it (ProvenanceLine's form).
+  const std::string warning = BlasMismatchWarning(provenance, ProvenanceBlas(ProvenanceLine(CurrentProvenance())));
+  if (!warning.empty()) spdlog::warn("{}: {}", experiment, warning);
+}
+
 std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum) {
   std::vector<TrialSpec> specs;
   for (const Trial& t : exp.trials) {
@@ -132,11 +141,7 @@ std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, 
   store.AddTrials(specs);
   store.RequeueRunning();  // trials of a killed run go back to the queue
   sum.total = static_cast<int>(exp.trials.size());
-  std::vector<std::string> provenance;
-  for (const TrialRow& row : store.Trials(exp.name))
-    if (row.status == TrialStatus::kDone) provenance.push_back(row.provenance);
-  const std::string warning = BlasMismatchWarning(provenance, CurrentProvenance().blas);
-  if (!warning.empty()) spdlog::warn("{}: {}", exp.name, warning);
+  WarnIfOtherBlas(store, exp.name);
   std::vector<const Trial*> queue;
   for (const Trial& t : exp.trials) {
     const auto row = store.Trial(t.id);

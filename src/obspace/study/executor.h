@@ -48,6 +48,11 @@ pid_t SpawnTrialGroup(const RunOptions& opt, const std::vector<const Trial*>& gr
 // while another works through an extra group).
 std::vector<std::vector<const Trial*>> LockstepGroups(const std::vector<const Trial*>& queue, int lockstep, int jobs);
 
+// One warning line when finished trials of `experiment` in the store were
+// trained with other BLAS kernels than this process's (their provenance):
+// new trials will not repeat their numbers bit for bit.
+void WarnIfOtherBlas(const ResultStore& store, const std::string& experiment);
+
 // Registers the experiment and its trials in `store`, puts trials left
 // 'running' by a killed run back in the queue, counts the finished ones in
 // `sum`, and returns the trials still to run (in experiment order).

@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -154,23 +155,41 @@ class StudyTrainer final : public Trainer {
 
   // Scores of a candidate: from the store when done, else trained in a child
   // process. nullopt when it was dropped from the wanted list before starting.
+  // Another search of this experiment training the same trial (a shared start
+  // space): this one gives its slot back, waits for it and reads the store (a
+  // failed run is tried again by the next search that needs it).
   std::optional<Scores> RunCandidate(const Trial& t, int64_t priority) {
-    // Another search of this experiment training the same trial (a shared
-    // start space, the same candidate): wait for it, then read the store.
-    ClaimGuard claim(ctx_.claims, t.id);
-    {
-      std::lock_guard lock(ctx_.store_mu);
-      ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space.ToString(), t.config.seed,
-                                       t.config.total_steps, t.config_yaml}});
-      const auto row = ctx_.store->Trial(t.id);
-      if (row && row->status == TrialStatus::kDone) {
-        ++ctx_.reused;
-        return ctx_.store->TrialScores(t.id);
+    for (;;) {
+      if (std::optional<Scores> s = StoredScores(t)) return s;
+      if (!Wanted(t.id)) return std::nullopt;
+      SlotGuard slot(*ctx_.slots, priority);
+      if (!Wanted(t.id)) return std::nullopt;
+      if (!ctx_.claims.TryAcquire(t.id)) {
+        slot.Release();
+        ctx_.claims.WaitFree(t.id);
+        continue;
       }
+      const ClaimGuard claim(ctx_.claims, t.id);
+      if (std::optional<Scores> s = StoredScores(t)) return s;
+      return Train(t);
     }
-    if (!Wanted(t.id)) return std::nullopt;
-    SlotGuard slot(*ctx_.slots, priority);
-    if (!Wanted(t.id)) return std::nullopt;
+  }
+
+  // The stored scores when the trial is done (registering it first).
+  std::optional<Scores> StoredScores(const Trial& t) {
+    std::lock_guard lock(ctx_.store_mu);
+    ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space.ToString(), t.config.seed,
+                                     t.config.total_steps, t.config_yaml}});
+    const auto row = ctx_.store->Trial(t.id);
+    if (row && row->status == TrialStatus::kDone) {
+      ++ctx_.reused;
+      return ctx_.store->TrialScores(t.id);
+    }
+    return std::nullopt;
+  }
+
+  // Trains the candidate in a child process (holding a slot and its claim).
+  Scores Train(const Trial& t) {
     {
       std::lock_guard lock(ctx_.store_mu);
       ctx_.store->MarkRunning(t.id);
@@ -216,10 +235,77 @@ int64_t CandidateSteps(const SearchResult& res, int64_t k) {
   return n;
 }
 
+// What a search job's decisions depend on, a setting a line (the training
+// settings as the trial ids see them): <job folder>/search_job.txt.
+std::string JobSettingsText(const SearchVariant& v, const SearchJob& job) {
+  std::string groups;
+  for (const ChannelGroupSpec& g : VariantGroups(v, job.task, job.seed))
+    groups += fmt::format(" {}={}", g.name, fmt::join(g.channels, ","));
+  std::string text = fmt::format(
+      "task: {}\nseed: {}\nK: {}\nmetric: {}\ngrouping: {}\ngroups:{}\nprune: {}\ndropout: {:.17g}\n"
+      "threshold: {:.17g}\nprobe_steps: {}\nprobe_episodes: {}\nrace: {}\ncritic_space: {}\n",
+      job.task, job.seed, job.base.total_steps, v.metric, v.grouping, groups, v.prune, v.dropout, v.threshold,
+      v.probe_steps, v.probe_episodes, RaceText(v.race), v.critic_space ? v.critic_space->ToString() : "same");
+  std::istringstream training(IdentityText(job.base));
+  for (std::string line; std::getline(training, line);) text += "training: " + line + "\n";
+  return text;
+}
+
+std::string FirstDifference(const std::string& a, const std::string& b) {
+  std::istringstream ia(a), ib(b);
+  for (std::string la, lb;;) {
+    const bool ha = static_cast<bool>(std::getline(ia, la)), hb = static_cast<bool>(std::getline(ib, lb));
+    if (!ha && !hb) return "";
+    if (!ha) la = "(nothing)";
+    if (!hb) lb = "(nothing)";
+    if (la != lb) return fmt::format("'{}' -> '{}'", la, lb);
+  }
+}
+
+}  // namespace
+
+void CheckSearchJobFolder(const Experiment& exp, const SearchJob& job, const std::string& exp_dir) {
+  const SearchVariant& v = exp.searches.at(job.variant);
+  const std::string dir = exp_dir + "/" + job.dir;
+  const std::string text = JobSettingsText(v, job);
+  const std::string path = dir + "/search_job.txt";
+  if (fs::exists(path)) {
+    const std::string old = ReadTextFile(path);
+    if (old != text) {
+      throw std::invalid_argument(fmt::format("'{}' holds a search of other settings ({}): use another folder", dir,
+                                              FirstDifference(old, text)));
+    }
+    return;
+  }
+  // Folders from before search_job.txt: what result.yaml records must match.
+  const std::string result = dir + "/result.yaml";
+  if (!fs::exists(result)) return;
+  try {
+    const YAML::Node n = YAML::LoadFile(result);
+    const auto differs = [&](const char* key, const std::string& want) {
+      if (n[key] && n[key].as<std::string>() != want) {
+        throw std::invalid_argument(fmt::format("'{}' holds a search with {} {}, this one has {} {}: use another folder",
+                                                dir, key, n[key].as<std::string>(), key, want));
+      }
+    };
+    differs("K", std::to_string(job.base.total_steps));
+    differs("metric", v.metric);
+    differs("grouping", v.grouping);
+    differs("task", job.task);
+  } catch (const YAML::Exception&) {
+    // An unreadable result is reported where it is read.
+  }
+}
+
+namespace {
+
 // One search job, start to end (or from its journal).
 SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) {
   const SearchVariant& v = ctx.exp->searches.at(job.variant);
   const std::string dir = ctx.opt.exp_dir + "/" + job.dir;
+  CheckSearchJobFolder(*ctx.exp, job, ctx.opt.exp_dir);
+  fs::create_directories(dir);
+  if (!fs::exists(dir + "/search_job.txt")) WriteFileAtomic(dir + "/search_job.txt", JobSettingsText(v, job));
   SearchJobResult done = ReadSearchJobResult(dir);
   if (done.ok && done.race != RaceText(v.race)) {
     throw std::invalid_argument(fmt::format("'{}' holds a search with race {}, this one races {}: use another folder",
@@ -227,7 +313,6 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
   }
   was_done = done.ok;
   if (done.ok) return done;
-  fs::create_directories(dir);
   const std::string tag = fmt::format("{} {} s{}", v.name, job.task, job.seed);
   SearchOptions so;
   so.start = StartOnTask(v.start, job.task);
@@ -333,6 +418,7 @@ SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt, 
   ctx.store = ResultStore::Open(StorePath(opt.exp_dir));
   ctx.store->PutExperiment(ctx.candidates, exp.source_yaml);
   ctx.store->RequeueRunning();
+  WarnIfOtherBlas(*ctx.store, ctx.candidates);
   UseExecutor(ctx, exec);
   const int pool = ctx.exec->slots();
   // Enough jobs at once to keep the pool busy between acceptances.

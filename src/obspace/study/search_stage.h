@@ -70,6 +70,13 @@ struct SearchStageSummary {
 // `exec` = nullptr: the local pool.
 SearchStageSummary RunSearchStage(const Experiment& exp, const RunOptions& opt, StageExecutor* exec = nullptr);
 
+// Refuses (std::invalid_argument, one line naming the folder and the first
+// setting that differs) a job folder that holds a search of other settings
+// than `job` (its search_job.txt; for older folders, result.yaml's K,
+// metric, grouping and task), so that a changed K or metric never reuses or
+// replays another search's results. Nothing to check: returns.
+void CheckSearchJobFolder(const Experiment& exp, const SearchJob& job, const std::string& exp_dir);
+
 // The job's result from its folder, if it finished.
 SearchJobResult ReadSearchJobResult(const std::string& job_dir);
 

@@ -94,11 +94,20 @@ ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, 
   const std::string request = ProbeRequest(cfg, dropout, popt);
   const std::string dir = ctx.opt.exp_dir + "/probes/" + TrialId(request);
   const std::string result = dir + "/probe_result.yaml";
-  ClaimGuard claim(ctx.claims, dir);  // another search probing the same policy: wait for its result
-  if (!fs::exists(result)) {
+  // Another search probing the same policy: wait for it, then read its result
+  // (a failed probe is tried again by the next search that needs it).
+  while (!fs::exists(result)) {
+    SlotGuard slot(*ctx.slots, 0);
+    if (fs::exists(result)) break;
+    if (!ctx.claims.TryAcquire(dir)) {
+      slot.Release();
+      ctx.claims.WaitFree(dir);
+      continue;
+    }
+    const ClaimGuard claim(ctx.claims, dir);
+    if (fs::exists(result)) break;
     fs::create_directories(dir);
     WriteFileAtomic(dir + "/probe.yaml", request);
-    SlotGuard slot(*ctx.slots, 0);
     ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space.ToString(), dropout, cfg.total_steps));
     const std::string why = ctx.exec->RunProbe(dir);
     if (!why.empty() || !fs::exists(result)) {

@@ -53,25 +53,36 @@ class Slots {
 class SlotGuard {
  public:
   SlotGuard(Slots& s, int64_t priority) : s_(s) { s_.Acquire(priority); }
-  ~SlotGuard() { s_.Release(); }
+  ~SlotGuard() { Release(); }
+  // Gives the slot back before the end of the scope (once).
+  void Release() {
+    if (held_) s_.Release();
+    held_ = false;
+  }
   SlotGuard(const SlotGuard&) = delete;
   SlotGuard& operator=(const SlotGuard&) = delete;
 
  private:
   Slots& s_;
+  bool held_ = true;
 };
 
 // What this process's searches and probes are producing now (candidate trial
 // ids, probe folders), so that two searches that need the same run (the
 // paper's and the fast mode's start space, an Algorithm 2 policy of the same
 // accepted space) train it once: the second waits for the first and reads
-// its result.
+// its result. Only a producer that holds a pool slot claims (TryAcquire), so
+// a claim never waits behind a speculative prefetch's priority; one that
+// finds the run claimed gives its slot back and waits (WaitFree).
 class Claims {
  public:
-  void Acquire(const std::string& key) {
+  bool TryAcquire(const std::string& key) {
+    std::lock_guard lock(mu_);
+    return held_.insert(key).second;
+  }
+  void WaitFree(const std::string& key) {
     std::unique_lock lock(mu_);
     cv_.wait(lock, [&] { return !held_.count(key); });
-    held_.insert(key);
   }
   void Release(const std::string& key) {
     std::lock_guard lock(mu_);
@@ -85,9 +96,11 @@ class Claims {
   std::set<std::string> held_;
 };
 
+// Releases a claim taken with TryAcquire when it goes out of scope (also
+// when the run throws; the store or the missing result then says so).
 class ClaimGuard {
  public:
-  ClaimGuard(Claims& c, std::string key) : c_(c), key_(std::move(key)) { c_.Acquire(key_); }
+  ClaimGuard(Claims& c, std::string key) : c_(c), key_(std::move(key)) {}
   ~ClaimGuard() { c_.Release(key_); }
   ClaimGuard(const ClaimGuard&) = delete;
   ClaimGuard& operator=(const ClaimGuard&) = delete;

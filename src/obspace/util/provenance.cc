@@ -60,7 +60,7 @@ std::string BlasMismatchWarning(const std::vector<std::string>& lines, const std
   int n = 0;
   for (const std::string& line : lines) {
     const std::string blas = ProvenanceBlas(line);
-    if (blas.empty() || blas == current_blas) continue;
+    if (blas.empty() || blas == "unknown" || blas == current_blas) continue;
     ++other[blas];
     ++n;
   }

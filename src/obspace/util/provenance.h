@@ -28,7 +28,7 @@ std::string ProvenanceBlas(const std::string& line);
 // other than `current_blas`, one line saying how many and which, and that
 // new trials will not repeat their numbers bit for bit (OpenBLAS's kernels
 // round sums by core: docs/reproduction.md, "Numerics"); "" otherwise.
-// Lines without a BLAS part are not counted.
+// Lines without a BLAS part, or with an unknown one, are not counted.
 std::string BlasMismatchWarning(const std::vector<std::string>& lines, const std::string& current_blas);
 
 }  // namespace obspace
