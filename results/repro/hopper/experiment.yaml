@@ -2,10 +2,20 @@
 # C1, C3 and C5 (RS, OAI, Ours, Ours+x, RS+C), lr 3e-3, [256,256].
 # Differs from the paper: 3 seeds instead of 10, 200k steps instead of 1M,
 # Gymnasium's Hopper-v4 (MuJoCo 2.2.2) instead of Gym -v2.
+# Item 4 (Table 3, Figure 4) joins the same store: Algorithm 1 from RS with
+# K = 100k (paper: 200k), 3 seeds, then each seed's selected space for 200k
+# steps beside RS and OAI (the grid's trial ids are unchanged by adding them).
+# The search `fast` is issue 17's fast mode with the same seeds and settings,
+# so each seed's decisions compare one to one (docs/search.md); candidates
+# and probes of equal config (the start space, Algorithm 2 policies) are
+# shared by the two searches through the store.
 # Rerun: build/obspace run experiments/repro/hopper.yaml --out results/repro/hopper
 name: repro-hopper
 tasks: [hopper]
-spaces: [rs, oai, ours, ours+x, rs+c]
+searches:
+  paper: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05}
+  fast: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: default}
+spaces: [rs, oai, ours, ours+x, rs+c, "search:paper", "search:fast"]
 seeds: 3
 steps: 200000
 sac_preset: paper
