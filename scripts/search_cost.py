@@ -36,10 +36,15 @@ def probe_seconds(exp_dir, space, seed, K):
         if not (os.path.exists(log) and os.path.exists(cfg)):
             continue
         text = open(cfg).read()
+        res = os.path.join(base, h, "probe_result.yaml")
         if not re.search(rf"^  space: \"?{re.escape(space)}\"?$", text, re.M) or not re.search(rf"^  seed: {seed}$", text, re.M):
             continue
         if not re.search(rf"^  total_steps: {K}$", text, re.M):
             continue
+        if os.path.exists(res):  # probes since 2026-12-18 record their time
+            m = re.search(r"^wall_seconds: ([0-9.]+)", open(res).read(), re.M)
+            if m:
+                return float(m.group(1))
         pts = []
         for line in open(log):
             m = TS.match(line)

@@ -1,5 +1,6 @@
 // The probe stage (an experiment's `probes:`, the paper's Figure 3) and the
 // probe child process (`obspace probe-job`).
+#include <chrono>
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
@@ -91,10 +92,14 @@ int RunProbeChild(const std::string& dir) {
     popt.episodes = n["episodes"].as<int>();
     popt.threshold = n["threshold"].as<double>();
     popt.per_dimension = n["per_dimension"] && n["per_dimension"].as<bool>();
+    const auto t0 = std::chrono::steady_clock::now();
     const ProbeResult r =
         TrainAndProbe(cfg, cfg.space, cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     YAML::Emitter e;
-    e << YAML::BeginMap << YAML::Key << "base_score" << YAML::Value << fmt::format("{:.17g}", r.base_score)
+    // What it cost (the dropout policy's training and the test), for search cost accounting.
+    e << YAML::BeginMap << YAML::Key << "train_steps" << YAML::Value << cfg.total_steps << YAML::Key << "wall_seconds"
+      << YAML::Value << fmt::format("{:.3f}", wall) << YAML::Key << "base_score" << YAML::Value << fmt::format("{:.17g}", r.base_score)
       << YAML::Key << "base_std" << YAML::Value << fmt::format("{:.17g}", r.base_std) << YAML::Key << "removed"
       << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const std::string& c : r.removed) e << c;
