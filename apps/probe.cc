@@ -148,6 +148,22 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
     }
   }
   obspace::WriteFileAtomic(out + "/importance.csv", csv.str());
+  // What the folder's numbers were measured with (each rerun measures anew and rewrites all).
+  {
+    obspace::TrainConfig trained = base;  // the dropout policies' settings (each with its rate)
+    trained.space = spec;
+    std::vector<std::string> rate_text;
+    for (double d : rates) rate_text.push_back(fmt::format("{}", d));
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "task" << YAML::Value << base.task << YAML::Key << "space" << YAML::Value
+      << spec.ToString() << YAML::Key << "dropout" << YAML::Value << YAML::Flow << rate_text << YAML::Key << "steps"
+      << YAML::Value << base.total_steps << YAML::Key << "seed" << YAML::Value << base.seed << YAML::Key << "episodes"
+      << YAML::Value << popt.episodes << YAML::Key << "threshold" << YAML::Value << fmt::format("{}", popt.threshold)
+      << YAML::Key
+      << "corruption" << YAML::Value << (popt.corruption ? CorruptionText(*popt.corruption) : "none") << YAML::Key
+      << "training" << YAML::Value << YAML::Literal << obspace::IdentityText(trained) << YAML::EndMap;
+    obspace::WriteFileAtomic(out + "/settings.yaml", std::string(e.c_str()) + "\n");
+  }
   // What the importances were measured under (none: the space as trained).
   if (popt.corruption) obspace::WriteFileAtomic(out + "/corruption.txt", CorruptionText(*popt.corruption) + "\n");
   fmt::print("* = below the threshold {} (removed by Algorithm 2)\n", popt.threshold);

@@ -52,7 +52,7 @@ check torch-needs-obspace-torch 1 "sac.backend=torch: the LibTorch backend is no
 [ ! -e "$tmp/t" ] && echo "ok   torch refusal wrote nothing" || { echo "FAIL torch refusal made $tmp/t"; fail=1; }
 check obspace-torch-trains 0 "$tmp/t2: 300 steps" -- "$(dirname "$BIN")/obspace-torch" train --task inverted_double_pendulum --backend torch --sac paper --steps 300 --set eval_freq=0 --set test_episodes=1 --run "$tmp/t2"
 check probe-writes-heatmap 0 "heatmap: $tmp/pb/heatmap.png" -- "$BIN" probe --task inverted_double_pendulum --space "oai,noise(dim=2)" --dropout 0.1,0.05 --steps 300 --set sac.learning_starts=100 --episodes 2 --out "$tmp/pb"
-[ -s "$tmp/pb/heatmap.png" ] && [ -s "$tmp/pb/heatmap.svg" ] && grep -q "^dimension,noise" "$tmp/pb/importance.csv" && echo "ok   probe-heatmap-files" || { echo "FAIL probe heatmap files: $(ls "$tmp/pb")"; fail=1; }
+[ -s "$tmp/pb/heatmap.png" ] && [ -s "$tmp/pb/heatmap.svg" ] && grep -q "^dimension,noise" "$tmp/pb/importance.csv" && grep -q "^steps: " "$tmp/pb/settings.yaml" && echo "ok   probe-heatmap-files" || { echo "FAIL probe heatmap files: $(ls "$tmp/pb")"; fail=1; }
 check play-torch-policy-without-libtorch 0 "mean return" -- "$BIN" play --run "$tmp/t2" --episodes 1
 # docs/sac.md's key table is obspace config --markdown, verbatim.
 doc_table=$(sed -n '/<!-- obspace config --markdown: begin -->/,/<!-- obspace config --markdown: end -->/p' "$SRC/docs/sac.md" | sed '1d;$d')
