@@ -331,13 +331,19 @@ def train(task: str = "hopper", space: str = "oai", steps: int = 100000, seed: i
 
 def search(task: str = "inverted_double_pendulum", steps: int = 30000, seeds: int = 1, out: Optional[str] = None,
            sac: str = "paper", metric: str = "all", sets: Optional[Dict[str, Any]] = None,
-           extra: Sequence[str] = (), critic_space: Optional[str] = None) -> Dict[str, Any]:
+           extra: Sequence[str] = (), critic_space: Optional[str] = None, fast: bool = False,
+           race: Optional[str] = None) -> Dict[str, Any]:
     """Runs the observation-space search (Algorithm 1 with Algorithm 2's
     pruning) with the obspace program and returns load(out), whose
     "searches" hold every decision. `extra` are further CLI flags;
-    `critic_space` fixes the critics' space for every candidate."""
-    out = out or f"runs/search-{os.path.basename(str(task)).replace('.yaml', '')}"
+    `critic_space` fixes the critics' space for every candidate; `fast`
+    stops losing candidates early with the default race rule, `race` with
+    a rule of your own ("0.25:0.1,0.5:0": at K/4 stop more than 10% behind
+    the incumbent, at K/2 any behind; docs/search.md), and the decisions
+    then carry stopped_at, race_score and race_limit."""
+    out = out or f"runs/search-{os.path.basename(str(task)).replace('.yaml', '')}{'-fast' if fast or race else ''}"
     critic = ["--critic-space", critic_space] if critic_space else []
+    mode = ["--race", race] if race else (["--fast"] if fast else [])
     _run(["search", "--task", task, "--steps", str(steps), "--seeds", str(seeds), "--sac", sac, "--metric", metric,
-          "--out", out] + critic + _sets(sets) + list(extra))
+          "--out", out] + critic + mode + _sets(sets) + list(extra))
     return load(out)

@@ -244,6 +244,16 @@ class Results(unittest.TestCase):
         self.assertEqual(decisions["space"][0], "rs")
         self.assertGreater(len(decisions["group"]), 1)
 
+    def test_fast_search_from_python_records_its_race(self):
+        out = os.path.join(self.tmp, "search-fast")
+        res = obspace.search("inverted_double_pendulum", steps=1500, out=out, fast=True,
+                             sets={"sac.learning_starts": 100}, extra=["--no-prune"])
+        (job, decisions), = res["searches"].items()
+        self.assertIn("stopped_at", decisions)
+        self.assertEqual(decisions["stopped_at"][0], 0.0)  # the start space trains all K steps
+        with self.assertRaisesRegex(RuntimeError, "0.5:-1"):
+            obspace.search("inverted_double_pendulum", steps=1500, out=os.path.join(self.tmp, "bad"), race="0.5:-1")
+
     def test_load_errors(self):
         with self.assertRaises(FileNotFoundError):
             obspace.load(os.path.join(self.tmp, "nothing"))
