@@ -25,7 +25,7 @@ def episodes(tid):
 def running(eps, t):
     s = [r for st, r in eps if st <= t]
     return sum(s) / len(s) if s else float('nan')
-fr = [0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7]
+fr = [0.05, 0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7]
 rows = []
 base = os.path.join(exp_dir, "searches", search, task)
 def journal_steps(d):
@@ -68,25 +68,31 @@ for f in fr:
         nrej = sum(1 for r in rows if not r[5])
         print(f"f={f:.2f} m={m:.2f}: wrong {wrong}/{sum(r[5] for r in rows)} accepted, early-rejected {rej}/{nrej} rejected, candidate steps saved {rej*(1-f)/len(rows):.2f}")
 
-print("\nmulti-stage rules: fast steps / paper steps (start + candidates + one probe per acceptance), wrong rejections")
+print("\nmulti-stage rules: fast steps / paper steps (start + candidates + one probe per acceptance), wrong rejections,")
+print("and the seeds whose every decision the rule repeats (no accepted candidate stopped: the search takes the")
+print("paper's path, so it selects the paper's space; a seed with a wrong stop may still end alike, so this is a lower bound)")
 def sim(rule):
-    paper = fast = 0.0; wrong = 0; early = 0
+    paper = fast = 0.0; wrong = 0; early = 0; same_seeds = 0
     seeds = sorted(set(r[0] for r in rows))
     for s in seeds:
         rs = [r for r in rows if r[0] == s]
         nacc = sum(r[5] for r in rs)
         paper += 1 + len(rs) + nacc
         fast += 1 + nacc
+        seed_wrong = 0
         for r in rs:
             stop = 1.0
             for f, m in rule:
                 if r[6][f] < r[7][f] - m * abs(r[7][f]): stop = f; break
             if stop < 1.0:
                 early += 1
-                if r[5]: wrong += 1
+                if r[5]: wrong += 1; seed_wrong += 1
             fast += stop
-    return fast / paper, wrong, early
+        same_seeds += seed_wrong == 0
+    return fast / paper, wrong, early, same_seeds, len(seeds)
 for rule in [[(0.5, 0.0)], [(0.4, 0.0)], [(0.25, 0.1), (0.5, 0.0)], [(0.2, 0.1), (0.4, 0.0)], [(0.1, 0.1), (0.25, 0.1), (0.5, 0.0)],
-             [(0.1, 0.1), (0.2, 0.1), (0.3, 0.05), (0.4, 0.0)], [(0.25, 0.0)], [(0.1, 0.0)], [(0.2,0.0)]]:
-    ratio, wrong, early = sim(rule)
-    print(f"{rule}: {ratio:.3f} of paper steps, wrong {wrong}, early-rejected {early}")
+             [(0.1, 0.1), (0.2, 0.1), (0.3, 0.05), (0.4, 0.0)], [(0.25, 0.0)], [(0.2, 0.0)], [(0.1, 0.0)],
+             [(0.05, 0.2), (0.1, 0.1), (0.25, 0.0)], [(0.05, 0.0)]]:
+    ratio, wrong, early, same, n = sim(rule)
+    text = ",".join(f"{f:g}:{m:g}" for f, m in rule)
+    print(f"{text}: {ratio:.3f} of paper steps, wrong {wrong}, early-rejected {early}, same decisions in {same} of {n} seeds")
