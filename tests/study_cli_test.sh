@@ -177,6 +177,7 @@ stopped=$(tail -n +2 "$fcsv" 2>/dev/null | awk -F, '$(NF-2) > 0' | wc -l)
 [ $rc = 0 ] && head -1 "$fcsv" | grep -q "stopped_at,race_score,race_limit" && [ "$stopped" -ge 1 ] \
   && grep -q "candidate_steps" "$tmp/fast/searches/search/inverted_double_pendulum/seed-0/result.yaml" \
   && grep -q "fast mode: $stopped of [0-9]* candidates stopped early" "$tmp/fast1.log" \
+  && grep -q "| stopped at | running All there / limit |" "$tmp/fast/report/table.md" \
   && ok "fast-search ($stopped stopped early)" || bad "fast search: rc $rc, $stopped stopped: $(tail -5 "$tmp/fast1.log")"
 "$BIN" search --task inverted_double_pendulum --steps 1500 --fast --no-prune --jobs 2 --out "$tmp/fast" > "$tmp/fast2.log" 2>&1
 grep -q "1 done before" "$tmp/fast2.log" && ok fast-search-rerun-done || bad "fast rerun: $(tail -3 "$tmp/fast2.log")"

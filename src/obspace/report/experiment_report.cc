@@ -71,10 +71,25 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
                   : "Still running: the decisions so far.";
     t.header = {"step", "group tried", "candidate space", fmt::format("score ({})", v.metric), "decision",
                 "pruned by Algorithm 2", "space after"};
+    // The fast mode: where a candidate stopped, its running All there and the limit it fell below.
+    const bool racing = !v.race.empty();
+    if (racing) {
+      t.note += fmt::format(
+          " Fast mode, race {}: a candidate whose running All is below the limit at a check (the incumbent's "
+          "running All there, less the margin) stops there.",
+          RaceText(v.race));
+      t.header.insert(t.header.begin() + 5, {"stopped at", "running All there / limit"});
+    }
     for (const SearchStep& st : steps) {
-      t.rows.push_back({std::to_string(st.index), st.group.empty() ? "(start)" : st.group, st.space,
-                        fmt::format("{:.1f}", st.score), st.accepted ? "accepted" : "rejected",
-                        fmt::format("{}", fmt::join(st.pruned, ", ")), st.best_after});
+      std::vector<std::string> row = {std::to_string(st.index), st.group.empty() ? "(start)" : st.group, st.space,
+                                      fmt::format("{:.1f}", st.score), st.accepted ? "accepted" : "rejected",
+                                      fmt::format("{}", fmt::join(st.pruned, ", ")), st.best_after};
+      if (racing) {
+        row.insert(row.begin() + 5, {st.stopped_at > 0 ? std::to_string(st.stopped_at) : "-",
+                                     st.stopped_at > 0 ? fmt::format("{:.1f} / {:.1f}", st.race_score, st.race_limit)
+                                                       : "-"});
+      }
+      t.rows.push_back(std::move(row));
     }
     opt.tables.push_back(std::move(t));
   }
@@ -253,8 +268,9 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
       t.title = fmt::format("Table 3, search:{} on {}: groups selected", c.variant, c.task);
       t.note = fmt::format("How many of the {} finished searches (seeds) ended with each group in the selected space "
                            "(accepted and not pruned; metric {}, {} grouping, K {}, "
-                           "dropout {}, pruning {}), then each seed's selected space and its score.",
-                           c.runs, v->metric, v->grouping, v->steps.at(c.task), v->dropout, v->prune ? "on" : "off");
+                           "dropout {}, pruning {}{}), then each seed's selected space and its score.",
+                           c.runs, v->metric, v->grouping, v->steps.at(c.task), v->dropout, v->prune ? "on" : "off",
+                           v->race.empty() ? "" : ", fast mode " + RaceText(v->race));
       t.header = {"seed"};
       for (const auto& [g, n] : c.groups) t.header.push_back(g);
       t.header.push_back("selected space");
