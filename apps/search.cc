@@ -133,9 +133,10 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     const std::string dir = out + "/" + job.dir;
     fmt::print("seed {}: selected space {} (score {:.2f}; groups added: {})\n", job.seed, r.selected_space.ToString(), r.score,
                r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")));
-    if (r.race != "none" && r.candidate_steps > 0 && !obspace::ReadSearchSteps(dir).empty()) {
+    const std::vector<obspace::SearchStep> steps =
+        r.race != "none" && r.candidate_steps > 0 ? obspace::ReadSearchSteps(dir) : std::vector<obspace::SearchStep>{};
+    if (!steps.empty()) {
       // What the fast mode saved on this seed: its candidates' steps against all of them trained to K.
-      const std::vector<obspace::SearchStep> steps = obspace::ReadSearchSteps(dir);
       int candidates = 0, stopped = 0;
       for (const obspace::SearchStep& st : steps) {
         if (st.index == 0) continue;
