@@ -154,8 +154,10 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
   }
   const obspace::RunSummary sum = mpi ? obspace::RunMpi(exp, opt) : obspace::RunLocal(exp, opt);
   if (!sum.is_root) return 0;
-  fmt::print("experiment {}: {} trials, {} already done, {} completed now, {} failed; store {}\n", exp.name, sum.total,
-             sum.already_done, sum.completed, sum.failed, obspace::StorePath(out));
+  fmt::print("experiment {}: {} trials, {} already done, {} completed now{}, {} failed; store {}\n", exp.name,
+             sum.total, sum.already_done, sum.completed,
+             sum.same_run > 0 ? fmt::format(" ({} the same run as another trial: record taken)", sum.same_run) : "",
+             sum.failed, obspace::StorePath(out));
   int robustness_failed = 0;
   if (exp.robustness) {
     // Stage 3: each finished trial's policy under failing sensors.

@@ -133,6 +133,25 @@ grep -q "Figure 3, " "$tmp/sa/report/report.html" 2>/dev/null && [ -f "$tmp/sa/r
 grep -q "search:s" "$tmp/sa/report/table.md" && ok search-space-in-grid || bad "search:s not in the grid table"
 grep -q "Search decisions, search:s on inverted_double_pendulum, seed 0" "$tmp/sa/report/table.md" \
   && grep -q "| 0 | (start) | rs | " "$tmp/sa/report/table.md" && ok report-has-search-decisions || bad "no decision table"
+# The paper's search and its fast mode in one experiment: a run both need is
+# trained once (the raced twin that was not stopped, the selected space's
+# 200k-step trial) and the numbers are those of the paper's search alone.
+sed 's/^  s: {steps: 1500, probe_episodes: 2}$/&\n  f: {steps: 1500, probe_episodes: 2, race: default}/; s/^spaces: \[rs, "search:s"\]$/spaces: [rs, "search:s", "search:f"]/; /^probes:/,/^  - {task/d' \
+  "$tmp/search.yaml" > "$tmp/twin.yaml"
+"$BIN" run "$tmp/twin.yaml" --out "$tmp/tw" --jobs 2 --no-report > "$tmp/tw.log" 2>&1; rc=$?
+"$BIN" export "$tmp/tw" --csv > /dev/null 2>&1; "$BIN" export "$tmp/sa" --csv > /dev/null 2>&1
+evals_of() { awk -F, -v s="$2" '$3 == s {print $5","$6","$7","$8}' "$1/csv/evaluations.csv"; }
+[ $rc = 0 ] && grep -q '^  f: ' "$tmp/twin.yaml" \
+  && cmp -s "$tmp/sa/searches/s/inverted_double_pendulum/seed-0/search.journal" "$tmp/tw/searches/s/inverted_double_pendulum/seed-0/search.journal" \
+  && [ -n "$(evals_of "$tmp/sa" search:s)" ] && [ "$(evals_of "$tmp/sa" search:s)" = "$(evals_of "$tmp/tw" search:s)" ] \
+  && ok "paper-and-fast-search-same-numbers" || bad "paper and fast search together: rc $rc: $(tail -3 "$tmp/tw.log")"
+sel_f=$(grep -o 'selected_space: .*' "$tmp/tw/searches/f/inverted_double_pendulum/seed-0/result.yaml" 2>/dev/null)
+if [ "$sel_f" = "$sel_a" ]; then
+  grep -q "(search:f seed 0) is the same run as trial" "$tmp/tw.log" && [ "$(evals_of "$tmp/tw" search:f)" = "$(evals_of "$tmp/sa" search:s)" ] \
+    && [ -f "$(ls -d "$tmp"/tw/trials/*/same_run.txt | head -1)" ] && ok same-selection-trained-once || bad "search:f not taken from search:s: $(grep -c 'same run' "$tmp/tw.log")"
+fi
+grep -q "candidate .*: the same run as trial .* (its record taken)" "$tmp/tw.log" \
+  && ok raced-twin-trained-once || bad "no candidate took its twin's run: $(grep -c candidate "$tmp/tw.log") candidate lines"
 # obspace search ends with a report of its folder: candidates' curves, decisions, selected space.
 "$BIN" search --task inverted_double_pendulum --steps 600 --set sac.learning_starts=100 --no-prune --out "$tmp/ss" > "$tmp/ss.log" 2>&1
 rc=$?

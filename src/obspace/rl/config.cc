@@ -372,6 +372,14 @@ std::string IdentityText(const TrainConfig& cfg) {
   return WriteFields(cfg, /*identity=*/true) + (content.empty() ? "" : "task_content: " + content + "\n");
 }
 
+std::string RunKey(const TrainConfig& cfg) {
+  TrainConfig c = cfg;
+  c.checkpoint_freq = 0;
+  c.log_interval = 1;
+  c.stop_below.clear();
+  return IdentityText(c);
+}
+
 TrainConfig FromYaml(const std::string& text) {
   // Stored configs may name tasks built outside the registry (checkpoints of custom tasks).
   return ResolveTrainConfig(FlattenYaml(YAML::Load(text)), /*check_task=*/false);

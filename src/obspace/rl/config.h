@@ -100,6 +100,12 @@ std::string ToYaml(const TrainConfig& cfg);
 // ToYaml's text.
 std::string IdentityText(const TrainConfig& cfg);
 
+// What two trials train alike share: IdentityText without the settings that
+// change no number of the record (checkpoint_freq, log_interval) and without
+// stop_below (a raced run is the whole run's prefix; study/same_runs.h says
+// when one run's record stands for another trial's).
+std::string RunKey(const TrainConfig& cfg);
+
 // Parses YAML text written by ToYaml.
 TrainConfig FromYaml(const std::string& text);
 

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "obspace/rl/lockstep.h"
+#include "obspace/study/same_runs.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
 #include "obspace/util/files.h"
@@ -131,7 +132,8 @@ void WarnIfOtherBlas(const ResultStore& store, const std::string& experiment) {
   if (!warning.empty()) spdlog::warn("{}: {}", experiment, warning);
 }
 
-std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum) {
+std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum,
+                                     const std::string& exp_dir, SameRunFollowers* followers) {
   std::vector<TrialSpec> specs;
   for (const Trial& t : exp.trials) {
     specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.SpaceLabel(), t.config.seed, t.config.total_steps,
@@ -143,24 +145,58 @@ std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, 
   sum.total = static_cast<int>(exp.trials.size());
   WarnIfOtherBlas(store, exp.name);
   std::vector<const Trial*> queue;
+  std::map<std::string, std::string> first_of_run;  // RunKey -> the queued trial that trains it
   for (const Trial& t : exp.trials) {
     const auto row = store.Trial(t.id);
     if (row && row->status == TrialStatus::kDone) {
       ++sum.already_done;
-    } else {
+    } else if (const std::optional<std::string> from = TakeSameRun(store, t.id, t.config, exp_dir)) {
+      ++sum.completed;
+      ++sum.same_run;
+      spdlog::info("{}: trial {} ({} seed {}) is the same run as trial {}: its record taken", exp.name, t.id,
+                   t.SpaceLabel(), t.config.seed, *from);
+    } else if (!followers) {
       queue.push_back(&t);
+    } else {
+      const auto [it, first] = first_of_run.emplace(RunKey(t.config), t.id);
+      if (first) {
+        queue.push_back(&t);
+      } else {
+        (*followers)[it->second].push_back(&t);
+      }
     }
   }
   return queue;
+}
+
+std::vector<const Trial*> SettleFollowers(ResultStore& store, const std::string& exp_dir, const std::string& id,
+                                          SameRunFollowers& followers,
+                                          RunSummary& sum, const std::function<void(const std::string&)>& print) {
+  const auto it = followers.find(id);
+  if (it == followers.end()) return {};
+  std::vector<const Trial*> left;
+  for (const Trial* f : it->second) {
+    if (const std::optional<std::string> from = TakeSameRun(store, f->id, f->config, exp_dir)) {
+      ++sum.completed;
+      ++sum.same_run;
+      print(fmt::format("done {} ({} {} seed {}): the same run as trial {}, its record taken", f->id, f->config.task,
+                        f->SpaceLabel(), f->config.seed, *from));
+    } else {
+      left.push_back(f);
+    }
+  }
+  followers.erase(it);
+  return left;
 }
 
 RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
   fs::create_directories(opt.exp_dir);
   auto store = ResultStore::Open(StorePath(opt.exp_dir));
   RunSummary sum;
-  const std::vector<const Trial*> queue = PrepareRun(exp, *store, sum);
+  SameRunFollowers followers;
+  const std::vector<const Trial*> queue = PrepareRun(exp, *store, sum, opt.exp_dir, &followers);
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  const std::vector<std::vector<const Trial*>> groups = LockstepGroups(queue, opt.lockstep, jobs);
+  std::vector<std::vector<const Trial*>> groups = LockstepGroups(queue, opt.lockstep, jobs);
   std::map<pid_t, Running> running;
   Overview view(exp.name, opt.quiet);
   size_t next = 0;
@@ -215,6 +251,12 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
           view.Print(fmt::format("FAILED {} ({}): {}", t->id, tag, why));
         }
         remaining_steps -= static_cast<double>(t->config.total_steps - r.start_step[k]);
+        // Trials of the same run take its record, or train after all (it failed).
+        const auto print = [&](const std::string& line) { view.Print(line); };
+        for (const Trial* f : SettleFollowers(*store, opt.exp_dir, t->id, followers, sum, print)) {
+          groups.push_back({f});
+          remaining_steps += static_cast<double>(f->config.total_steps);
+        }
       }
       continue;
     }

@@ -5,6 +5,7 @@
 #include <sys/types.h>
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct RunOptions {
 // Summary of one `obspace run`.
 struct RunSummary {
   int total = 0, already_done = 0, completed = 0, failed = 0;
+  int same_run = 0;  // of `completed`: records taken from the same run under another id (same_runs.h)
   bool is_root = true;  // false on MPI worker ranks (they report nothing)
 };
 
@@ -53,10 +55,26 @@ std::vector<std::vector<const Trial*>> LockstepGroups(const std::vector<const Tr
 // new trials will not repeat their numbers bit for bit.
 void WarnIfOtherBlas(const ResultStore& store, const std::string& experiment);
 
+// Trials of a run waiting for another trial of it that trains the same run
+// (RunKey): the id it waits for -> those that take its record.
+using SameRunFollowers = std::map<std::string, std::vector<const Trial*>>;
+
 // Registers the experiment and its trials in `store`, puts trials left
 // 'running' by a killed run back in the queue, counts the finished ones in
-// `sum`, and returns the trials still to run (in experiment order).
-std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum);
+// `sum`, and returns the trials still to run (in experiment order). A trial
+// whose run the store already holds under another id takes that record
+// (same_runs.h; counted completed; its run files linked from exp_dir's
+// trial folders). With `followers`, of the trials left that train the same
+// run only the first is returned; the others wait for it in `followers`.
+std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, RunSummary& sum,
+                                     const std::string& exp_dir, SameRunFollowers* followers = nullptr);
+
+// After trial `id` completed or failed: its followers take its record when
+// they can (counted completed in `sum`, a line each through `print`); returns
+// those that cannot (it failed) and must train themselves.
+std::vector<const Trial*> SettleFollowers(ResultStore& store, const std::string& exp_dir, const std::string& id,
+                                          SameRunFollowers& followers,
+                                          RunSummary& sum, const std::function<void(const std::string&)>& print);
 
 // Registers the experiment and its trials in the store, then runs every trial
 // that is not done, one child process per trial (each trains with one thread;

@@ -68,7 +68,8 @@ RunSummary Scheduler(const Experiment& exp, const RunOptions& opt, int size) {
   std::filesystem::create_directories(opt.exp_dir);
   auto store = ResultStore::Open(StorePath(opt.exp_dir));
   RunSummary sum;
-  const std::vector<const Trial*> pending = PrepareRun(exp, *store, sum);
+  SameRunFollowers followers;
+  const std::vector<const Trial*> pending = PrepareRun(exp, *store, sum, opt.exp_dir, &followers);
   std::deque<const Trial*> queue(pending.begin(), pending.end());
   if (!opt.quiet) {
     std::fprintf(stderr, "[%s] MPI: %d workers, %zu trials to run (%d already done)\n", exp.name.c_str(), size - 1,
@@ -96,6 +97,11 @@ RunSummary Scheduler(const Experiment& exp, const RunOptions& opt, int size) {
           store->MarkFailed(o.id, o.message);
           ++sum.failed;
         }
+        // Trials of the same run take its record, or train after all (it failed).
+        const auto print = [&](const std::string& line) {
+          if (!opt.quiet) std::fprintf(stderr, "[%s] %s\n", exp.name.c_str(), line.c_str());
+        };
+        for (const Trial* f : SettleFollowers(*store, opt.exp_dir, o.id, followers, sum, print)) queue.push_back(f);
         if (!opt.quiet) {
           std::fprintf(stderr, "[%s] rank %d %s %s | done %d/%d | running %d | queued %zu\n", exp.name.c_str(),
                        st.MPI_SOURCE, o.ok ? "done" : "FAILED", o.id.c_str(), sum.already_done + sum.completed,

@@ -23,6 +23,7 @@
 
 #include "obspace/rl/runtime.h"
 #include "obspace/search/sac_trainer.h"
+#include "obspace/study/same_runs.h"
 #include "obspace/study/search_journal.h"
 #include "obspace/study/stage_context.h"
 #include "obspace/study/store.h"
@@ -153,23 +154,27 @@ class StudyTrainer final : public Trainer {
     return wanted_.count(id) > 0;
   }
 
-  // Scores of a candidate: from the store when done, else trained in a child
+  // Scores of a candidate: from the store when done or when the store holds
+  // the same run under another id (same_runs.h), else trained in a child
   // process. nullopt when it was dropped from the wanted list before starting.
-  // Another search of this experiment training the same trial (a shared start
-  // space): this one gives its slot back, waits for it and reads the store (a
-  // failed run is tried again by the next search that needs it).
+  // Another search of this experiment training the same run (a shared start
+  // space, the other mode's twin of a candidate): this one gives its slot
+  // back, waits for it and looks again (a failed run is tried again by the
+  // next search that needs it; a raced twin that the other's record would
+  // have stopped trains itself).
   std::optional<Scores> RunCandidate(const Trial& t, int64_t priority) {
+    const std::string run = "run " + TrialId(RunKey(t.config));
     for (;;) {
       if (std::optional<Scores> s = StoredScores(t)) return s;
       if (!Wanted(t.id)) return std::nullopt;
       SlotGuard slot(*ctx_.slots, priority);
       if (!Wanted(t.id)) return std::nullopt;
-      if (!ctx_.claims.TryAcquire(t.id)) {
+      if (!ctx_.claims.TryAcquire(run)) {
         slot.Release();
-        ctx_.claims.WaitFree(t.id);
+        ctx_.claims.WaitFree(run);
         continue;
       }
-      const ClaimGuard claim(ctx_.claims, t.id);
+      const ClaimGuard claim(ctx_.claims, run);
       if (std::optional<Scores> s = StoredScores(t)) return s;
       return Train(t);
     }
@@ -183,6 +188,12 @@ class StudyTrainer final : public Trainer {
     const auto row = ctx_.store->Trial(t.id);
     if (row && row->status == TrialStatus::kDone) {
       ++ctx_.reused;
+      return ctx_.store->TrialScores(t.id);
+    }
+    if (const std::optional<std::string> from = TakeSameRun(*ctx_.store, t.id, t.config, ctx_.opt.exp_dir)) {
+      ++ctx_.reused;
+      ctx_.Print(fmt::format("[{}]   candidate {}: the same run as trial {} (its record taken)", tag_,
+                             t.config.space.ToString(), *from));
       return ctx_.store->TrialScores(t.id);
     }
     return std::nullopt;

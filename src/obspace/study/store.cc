@@ -649,6 +649,58 @@ void ResultStore::CompleteTrial(const std::string& id, const std::vector<Episode
   tx.Commit();
 }
 
+void ResultStore::CopyTrialRecord(const std::string& from, const std::string& to, const std::string& provenance) {
+  const std::optional<TrialRow> src = Trial(from);
+  if (!src || src->status != TrialStatus::kDone) {
+    throw std::invalid_argument(fmt::format("trial '{}' in results store '{}' is {}; only a done trial's record is copied",
+                                            from, path_, src ? TrialStatusName(src->status) : "unknown"));
+  }
+  Transaction tx(db_.get(), path_);
+  Stmt done(db_.get(), path_,
+            "UPDATE trials SET status = 'done', message = '', wall_seconds = ?, "
+            "updated = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?");
+  if (done.BindReal(1, src->wall_seconds).BindText(2, to).Run() == 0) {
+    throw std::invalid_argument(fmt::format("unknown trial '{}' in results store '{}'", to, path_));
+  }
+  Exec(db_.get(), path_, kProvenanceTable);
+  Stmt(db_.get(), path_, "INSERT OR REPLACE INTO trial_provenance(trial_id, provenance) VALUES (?, ?)")
+      .BindText(1, to)
+      .BindText(2, provenance)
+      .Run();
+  for (const char* table : {"episodes", "evaluations", "scores"}) {
+    Stmt(db_.get(), path_, fmt::format("DELETE FROM {} WHERE trial_id = ?", table)).BindText(1, to).Run();
+  }
+  Stmt(db_.get(), path_,
+       "INSERT INTO episodes(trial_id, idx, step, ret, length, terminated) "
+       "SELECT ?, idx, step, ret, length, terminated FROM episodes WHERE trial_id = ?")
+      .BindText(1, to)
+      .BindText(2, from)
+      .Run();
+  Stmt(db_.get(), path_,
+       "INSERT INTO evaluations(trial_id, step, mean, std, returns) "
+       "SELECT ?, step, mean, std, returns FROM evaluations WHERE trial_id = ?")
+      .BindText(1, to)
+      .BindText(2, from)
+      .Run();
+  Stmt(db_.get(), path_,
+       "INSERT INTO scores(trial_id, all_score, half_score, test_score, episodes) "
+       "SELECT ?, all_score, half_score, test_score, episodes FROM scores WHERE trial_id = ?")
+      .BindText(1, to)
+      .BindText(2, from)
+      .Run();
+  tx.Commit();
+}
+
+std::vector<TrialRow> ResultStore::DoneTrials(const std::string& task, uint64_t seed, int64_t steps) const {
+  Stmt s(db_.get(), path_,
+         fmt::format("{} WHERE t.status = 'done' AND t.task = ? AND t.seed = ? AND t.steps = ? ORDER BY t.id",
+                     SelectTrials(db_.get(), path_)));
+  s.BindText(1, task).BindInt(2, static_cast<int64_t>(seed)).BindInt(3, steps);
+  std::vector<TrialRow> out;
+  while (s.Step()) out.push_back(ReadTrial(s, path_));
+  return out;
+}
+
 int ResultStore::RequeueRunning() {
   Stmt s(db_.get(), path_,
          "UPDATE trials SET status = 'queued', "

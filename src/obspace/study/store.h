@@ -111,6 +111,16 @@ class ResultStore {
                      const std::vector<EvalResult>& evals, const Scores& scores,
                      double wall_seconds, const std::string& provenance = "");
 
+  // In one transaction: gives trial `to` the record of the done trial `from`
+  // (its episodes, evaluations, scores and wall time) and sets it done with
+  // `provenance`. Throws std::invalid_argument when either id is unknown or
+  // `from` is not done.
+  void CopyTrialRecord(const std::string& from, const std::string& to, const std::string& provenance);
+
+  // The done trials of every experiment of the store with this task, seed
+  // and steps (what may hold the same run as a new trial: study/same_runs.h).
+  std::vector<TrialRow> DoneTrials(const std::string& task, uint64_t seed, int64_t steps) const;
+
   // On startup after a crash: every running trial goes back to queued (its
   // attempts are kept). Returns how many.
   int RequeueRunning();

@@ -1,0 +1,234 @@
+// One run, many trial ids (study/same_runs.h): a trial takes the record of a
+// done trial that trains the same run, never one that trains another run, was
+// trained with other BLAS kernels, or that a race limit changes; two searches
+// that propose the same candidate (the paper's and the fast mode's) train it
+// once.
+#include "obspace/study/same_runs.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "obspace/study/experiment.h"
+#include "obspace/study/search_stage.h"
+#include "obspace/study/store.h"
+#include "obspace/util/provenance.h"
+
+namespace obspace {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempStore(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("obspace-same-" + name + "-" + std::to_string(getpid()) + ".sqlite");
+  fs::remove(p);
+  return p.string();
+}
+
+TrainConfig Config(const std::string& space, uint64_t seed) {
+  TrainConfig c = ResolveTrainConfig({{"task", "inverted_double_pendulum"}, {"sac_preset", "paper"}});
+  c.space = ParseSpaceSpec(space);
+  c.seed = seed;
+  c.total_steps = 1000;
+  return c;
+}
+
+// Episodes with return 10 * i at step 100 * i: running All 10 at 100, 55 at 1000.
+std::vector<EpisodeRecord> Rising() {
+  std::vector<EpisodeRecord> e;
+  for (int i = 1; i <= 10; ++i) e.push_back(EpisodeRecord{100 * i, 10.0 * i, 100, false});
+  return e;
+}
+
+// Registers `cfg` as trial `id` and completes it with Rising() under `provenance`.
+void Done(ResultStore& s, const std::string& id, const TrainConfig& cfg, const std::string& provenance) {
+  s.AddTrials({TrialSpec{id, "e", cfg.task, cfg.space.ToString(), cfg.seed, cfg.total_steps, ToYaml(cfg)}});
+  EvalResult ev;
+  ev.step = 1000;
+  ev.returns = {1.0, 2.0};
+  ev.mean = 1.5;
+  ev.std = 0.5;
+  s.CompleteTrial(id, Rising(), {ev}, Scores{55.0, 80.0, 1.5, 10}, 12.5, provenance);
+}
+
+void Queue(ResultStore& s, const std::string& id, const TrainConfig& cfg) {
+  s.AddTrials({TrialSpec{id, "e", cfg.task, cfg.space.ToString(), cfg.seed, cfg.total_steps, ToYaml(cfg)}});
+}
+
+const std::string kHere = ProvenanceLine(CurrentProvenance());
+
+TEST(SameRunsTest, RunKeyIgnoresOnlyWhatChangesNoNumber) {
+  const TrainConfig a = Config("rs", 0);
+  TrainConfig b = a;
+  b.checkpoint_freq = 12345;
+  b.log_interval = 7;
+  b.stop_below = {{500, 3.0}};
+  EXPECT_EQ(RunKey(a), RunKey(b));
+  for (auto change : std::vector<void (*)(TrainConfig&)>{
+           [](TrainConfig& c) { c.seed = 1; }, [](TrainConfig& c) { c.total_steps = 2000; },
+           [](TrainConfig& c) { c.eval_freq = 300; }, [](TrainConfig& c) { c.sac.learning_rate = 1e-3; },
+           [](TrainConfig& c) { c.space = ParseSpaceSpec("oai"); }}) {
+    TrainConfig c = a;
+    change(c);
+    EXPECT_NE(RunKey(a), RunKey(c)) << IdentityText(c);
+  }
+}
+
+TEST(SameRunsTest, StopsEarlyIsTheLearnersRule) {
+  TrainConfig c = Config("rs", 0);
+  EXPECT_FALSE(StopsEarly(c, Rising()));
+  c.stop_below = {{500, 20.0}};  // running All at 500: 30
+  EXPECT_FALSE(StopsEarly(c, Rising()));
+  c.stop_below = {{500, 31.0}};
+  EXPECT_TRUE(StopsEarly(c, Rising()));
+  c.stop_below = {{50, 1e9}};  // no episode by step 50: NaN never stops
+  EXPECT_FALSE(StopsEarly(c, Rising()));
+  c.stop_below = {{1000, 1e9}};  // a check at the last step ends the run where it ends anyway
+  EXPECT_FALSE(StopsEarly(c, Rising()));
+}
+
+TEST(SameRunsTest, TakesTheRecordOfTheSameRunOnly) {
+  const std::string path = TempStore("take");
+  auto s = ResultStore::Open(path);
+  s->PutExperiment("e", "");
+  const TrainConfig base = Config("rs", 0);
+  Done(*s, "src", base, kHere);
+
+  TrainConfig raced = base;  // the fast mode's twin: its limit does not stop the record
+  raced.stop_below = {{500, 20.0}};
+  raced.checkpoint_freq = 0;
+  Queue(*s, "twin", raced);
+  ASSERT_EQ(TakeSameRun(*s, "twin", raced), std::optional<std::string>("src"));
+  EXPECT_EQ(s->Trial("twin")->status, TrialStatus::kDone);
+  EXPECT_EQ(s->TrialScores("twin")->all, 55.0);
+  EXPECT_EQ(s->Episodes("twin").size(), 10u);
+  EXPECT_EQ(s->Evaluations("twin").size(), 1u);
+  EXPECT_EQ(s->Trial("twin")->wall_seconds, 12.5);
+  EXPECT_EQ(s->Trial("twin")->provenance, "same run as trial src; " + kHere);
+  EXPECT_EQ(ProvenanceBlas(s->Trial("twin")->provenance), ProvenanceBlas(kHere));
+
+  // A copy of the copy names the trial that trained it.
+  TrainConfig third = base;
+  third.log_interval = 250;
+  Queue(*s, "third", third);
+  ASSERT_TRUE(TakeSameRun(*s, "third", third));
+  EXPECT_EQ(s->Trial("third")->provenance, "same run as trial src; " + kHere);
+
+  // A limit the record falls below: the raced run would have stopped.
+  TrainConfig stopped = base;
+  stopped.stop_below = {{500, 31.0}};
+  Queue(*s, "stopped", stopped);
+  EXPECT_FALSE(TakeSameRun(*s, "stopped", stopped));
+  EXPECT_EQ(s->Trial("stopped")->status, TrialStatus::kQueued);
+
+  // Another run: other seed, other learning rate.
+  TrainConfig other = base;
+  other.sac.learning_rate = 1e-3;
+  Queue(*s, "other", other);
+  EXPECT_FALSE(TakeSameRun(*s, "other", other));
+  TrainConfig seed1 = base;
+  seed1.seed = 1;
+  Queue(*s, "seed1", seed1);
+  EXPECT_FALSE(TakeSameRun(*s, "seed1", seed1));
+  fs::remove(path);
+}
+
+TEST(SameRunsTest, NeverTakesARecordOfOtherKernelsOrAStoppedOne) {
+  const std::string path = TempStore("kernels");
+  auto s = ResultStore::Open(path);
+  s->PutExperiment("e", "");
+  const TrainConfig base = Config("rs", 0);
+  Done(*s, "old", base, "obspace 0.1.0 (abc); MuJoCo 2.2.2; OpenBLAS 0.3.21 DYNAMIC_ARCH Cooperlake");
+  Done(*s, "unrecorded", base, "");
+  TrainConfig fast = base;  // a raced record that did stop (its own limit, at 500)
+  fast.stop_below = {{500, 31.0}};
+  Done(*s, "raced", fast, kHere);
+  Queue(*s, "want", base);
+  EXPECT_FALSE(SameRunDone(*s, "want", base));
+  EXPECT_FALSE(TakeSameRun(*s, "want", base));
+  EXPECT_EQ(s->Trial("want")->status, TrialStatus::kQueued);
+  fs::remove(path);
+}
+
+// Scripted candidates that count each run (RunKey) they train; returns grow
+// with the space's text, so the fast mode's twins are never stopped.
+class RunCountingExecutor final : public StageExecutor {
+ public:
+  int slots() const override { return 2; }
+  TrialOutcome RunCandidate(const Trial& t) override {
+    {
+      std::lock_guard lock(mu_);
+      ++runs_[RunKey(t.config)];
+    }
+    const double level = 100.0 * static_cast<double>(t.config.space.ToString().size());
+    TrialOutcome o;
+    o.id = t.id;
+    o.ok = true;
+    double sum = 0.0;
+    for (int i = 1; i <= 10; ++i) {
+      o.episodes.push_back(EpisodeRecord{t.config.total_steps * i / 10, level * i / 10.0, 10, true});
+      sum += level * i / 10.0;
+    }
+    o.scores.all = o.scores.half = o.scores.test = sum / 10.0;
+    o.scores.episodes = 10;
+    o.provenance = kHere;
+    return o;
+  }
+  std::string RunProbe(const std::string&) override { return "no probes in this test"; }
+  std::map<std::string, int> runs() {
+    std::lock_guard lock(mu_);
+    return runs_;
+  }
+
+ private:
+  std::mutex mu_;
+  std::map<std::string, int> runs_;
+};
+
+TEST(SameRunsTest, PaperAndFastModeTrainEachCandidateOnce) {
+  const std::string dir = (fs::temp_directory_path() / ("obspace-same-pf-" + std::to_string(getpid()))).string();
+  fs::remove_all(dir);
+  const Experiment exp = ParseExperiment(R"(
+tasks: [inverted_double_pendulum]
+searches:
+  paper: {steps: 1000, prune: false}
+  fast: {steps: 1000, prune: false, race: default}
+seeds: 2
+sac_preset: paper
+)",
+                                         "same-pf");
+  RunOptions opt;
+  opt.exp_dir = dir;
+  opt.jobs = 2;
+  opt.quiet = true;
+  RunCountingExecutor exec;
+  const SearchStageSummary sum = RunSearchStage(exp, opt, &exec);
+  ASSERT_EQ(sum.completed, 4);
+  for (const SearchJobResult& r : sum.results) ASSERT_TRUE(r.ok) << r.message;
+  const std::map<std::string, int> runs = exec.runs();
+  ASSERT_FALSE(runs.empty());
+  for (const auto& [key, n] : runs) EXPECT_EQ(n, 1) << "trained " << n << " times:\n" << key;
+  // Both modes decided alike (nothing was stopped); the raced twins took the
+  // paper's records or gave theirs, and say so.
+  EXPECT_EQ(sum.results[0].selected_space.ToString(), sum.results[2].selected_space.ToString());
+  EXPECT_EQ(sum.results[1].selected_space.ToString(), sum.results[3].selected_space.ToString());
+  auto store = ResultStore::Open(dir + "/store.sqlite", ResultStore::Mode::kExisting);
+  int taken = 0;
+  for (const TrialRow& row : store->Trials("same-pf.search")) {
+    if (row.provenance.rfind("same run as trial ", 0) != 0) continue;
+    ++taken;
+    const std::string from = row.provenance.substr(18, 16);
+    EXPECT_EQ(RunKey(FromYaml(row.spec.config_yaml)), RunKey(FromYaml(store->Trial(from)->spec.config_yaml)));
+    EXPECT_EQ(store->TrialScores(row.spec.id)->all, store->TrialScores(from)->all);
+  }
+  EXPECT_GT(taken, 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace obspace
