@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
@@ -152,6 +153,70 @@ TEST(SameRunsTest, NeverTakesARecordOfOtherKernelsOrAStoppedOne) {
   EXPECT_FALSE(SameRunDone(*s, "want", base));
   EXPECT_FALSE(TakeSameRun(*s, "want", base));
   EXPECT_EQ(s->Trial("want")->status, TrialStatus::kQueued);
+  fs::remove(path);
+}
+
+TEST(SameRunsTest, TheKeyAsRegisteredAndTheWholeNumericsDecide) {
+  const std::string path = TempStore("registered");
+  auto s = ResultStore::Open(path);
+  s->PutExperiment("e", "");
+  const TrainConfig base = Config("rs", 0);
+  // Registered under another key (a task file edited since, say): its config
+  // alone would match, the key it was registered with does not.
+  s->AddTrials({TrialSpec{"stale", "e", base.task, "rs", 0, base.total_steps, ToYaml(base), "0123456789abcdef"}});
+  s->CompleteTrial("stale", Rising(), {}, Scores{55.0, 80.0, 1.5, 10}, 1.0, kHere);
+  EXPECT_EQ(s->StoredRunKey("stale"), "0123456789abcdef");
+  // Same BLAS, other MuJoCo; and a provenance of unknown kernels.
+  const std::string mujoco = kHere.substr(kHere.find("; MuJoCo ") + 9, kHere.find("; ", kHere.find("; MuJoCo ") + 2) -
+                                                                          kHere.find("; MuJoCo ") - 9);
+  std::string other_mujoco = kHere;
+  other_mujoco.replace(kHere.find("; MuJoCo ") + 9, mujoco.size(), "9.9.9");
+  Done(*s, "mujoco", base, other_mujoco);
+  Done(*s, "unknown", base, "obspace 0.1.0 (abc); MuJoCo " + mujoco + "; unknown");
+  Queue(*s, "want", base);
+  EXPECT_FALSE(SameRunDone(*s, "want", base));
+  // Registered with its own key: taken.
+  s->AddTrials({TrialSpec{"keyed", "e", base.task, "rs", 0, base.total_steps, ToYaml(base), TrialId(RunKey(base))}});
+  s->CompleteTrial("keyed", Rising(), {}, Scores{55.0, 80.0, 1.5, 10}, 1.0, kHere);
+  EXPECT_EQ(SameRunDone(*s, "want", base), std::optional<std::string>("keyed"));
+  fs::remove(path);
+}
+
+TEST(SameRunsTest, FollowersOfAFailedRunTrainOneAtATime) {
+  const std::string path = TempStore("followers");
+  auto s = ResultStore::Open(path);
+  s->PutExperiment("e", "");
+  std::vector<Trial> t(4);
+  for (size_t i = 0; i < t.size(); ++i) {
+    t[i].id = "t" + std::to_string(i);
+    t[i].config = Config("rs", 0);
+    t[i].label = "label" + std::to_string(i);
+    Queue(*s, t[i].id, t[i].config);
+  }
+  SameRunFollowers followers;
+  followers["t0"] = {&t[1], &t[2], &t[3]};
+  RunSummary sum;
+  std::vector<std::string> lines;
+  const auto print = [&](const std::string& l) { lines.push_back(l); };
+  s->MarkFailed("t0", "boom");
+  // t0 failed: t1 trains, t2 and t3 wait for it.
+  std::vector<const Trial*> next = SettleFollowers(*s, "", "t0", followers, sum, print);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next[0]->id, "t1");
+  ASSERT_EQ(followers.count("t1"), 1u);
+  EXPECT_EQ(followers["t1"].size(), 2u);
+  // t1 done: both take its record.
+  s->CompleteTrial("t1", Rising(), {}, Scores{55.0, 80.0, 1.5, 10}, 1.0, kHere);
+  EXPECT_TRUE(SettleFollowers(*s, "", "t1", followers, sum, print).empty());
+  EXPECT_EQ(sum.same_run, 2);
+  EXPECT_EQ(s->Trial("t3")->status, TrialStatus::kDone);
+  EXPECT_EQ(lines.size(), 2u);
+  EXPECT_TRUE(followers.empty());
+  // Followers left when a run ends (an outcome lost) are failed, with why.
+  followers["t1"] = {&t[0]};
+  EXPECT_EQ(FailFollowers(*s, followers, sum), 1);
+  EXPECT_EQ(s->Trial("t0")->status, TrialStatus::kFailed);
+  EXPECT_NE(s->Trial("t0")->message.find("t1"), std::string::npos);
   fs::remove(path);
 }
 

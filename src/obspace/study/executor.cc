@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "obspace/rl/lockstep.h"
+#include "obspace/study/experiment.h"
 #include "obspace/study/same_runs.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
@@ -137,7 +138,7 @@ std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, 
   std::vector<TrialSpec> specs;
   for (const Trial& t : exp.trials) {
     specs.push_back(TrialSpec{t.id, exp.name, t.config.task, t.SpaceLabel(), t.config.seed, t.config.total_steps,
-                              t.config_yaml});
+                              t.config_yaml, TrialId(RunKey(t.config))});
   }
   store.PutExperiment(exp.name, exp.source_yaml);
   store.AddTrials(specs);
@@ -186,7 +187,23 @@ std::vector<const Trial*> SettleFollowers(ResultStore& store, const std::string&
     }
   }
   followers.erase(it);
-  return left;
+  if (left.empty()) return {};
+  // It failed: the first of the others trains, the rest wait for that one.
+  if (left.size() > 1) followers[left.front()->id].assign(left.begin() + 1, left.end());
+  return {left.front()};
+}
+
+int FailFollowers(ResultStore& store, SameRunFollowers& followers, RunSummary& sum) {
+  int n = 0;
+  for (const auto& [id, waiting] : followers) {
+    for (const Trial* f : waiting) {
+      store.MarkFailed(f->id, fmt::format("its same run, trial {}, left no outcome; run again", id));
+      ++n;
+    }
+  }
+  followers.clear();
+  sum.failed += n;
+  return n;
 }
 
 RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
@@ -277,6 +294,7 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
               static_cast<int>(queued), sum.failed, sps, remaining_steps - running_remaining, false);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+  FailFollowers(*store, followers, sum);
   view.Show(sum.already_done + sum.completed, sum.total, 0, 0, sum.failed, 0.0, 0.0, true);
   view.End();
   return sum;

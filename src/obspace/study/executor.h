@@ -70,11 +70,16 @@ std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, 
                                      const std::string& exp_dir, SameRunFollowers* followers = nullptr);
 
 // After trial `id` completed or failed: its followers take its record when
-// they can (counted completed in `sum`, a line each through `print`); returns
-// those that cannot (it failed) and must train themselves.
+// they can (counted completed in `sum`, a line each through `print`). When
+// they cannot (it failed), returns the first of them to train, the others
+// now waiting for that one.
 std::vector<const Trial*> SettleFollowers(ResultStore& store, const std::string& exp_dir, const std::string& id,
                                           SameRunFollowers& followers,
                                           RunSummary& sum, const std::function<void(const std::string&)>& print);
+
+// Marks failed the followers still waiting when a run ends (their trial's
+// outcome was lost); returns how many (added to sum.failed).
+int FailFollowers(ResultStore& store, SameRunFollowers& followers, RunSummary& sum);
 
 // Registers the experiment and its trials in the store, then runs every trial
 // that is not done, one child process per trial (each trains with one thread;

@@ -124,6 +124,7 @@ RunSummary Scheduler(const Experiment& exp, const RunOptions& opt, int size) {
       --active;
     }
   }
+  FailFollowers(*store, followers, sum);
   return sum;
 }
 

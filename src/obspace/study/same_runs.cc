@@ -5,7 +5,9 @@
 #include <filesystem>
 
 #include "obspace/study/executor.h"
+#include "obspace/study/experiment.h"
 #include "obspace/study/store.h"
+#include "obspace/tasks/registry.h"
 #include "obspace/util/files.h"
 #include "obspace/util/provenance.h"
 
@@ -16,25 +18,43 @@ namespace fs = std::filesystem;
 
 const std::string kSameRunPrefix = "same run as trial ";
 
+// What of a provenance line decides the numbers a config gives: MuJoCo and
+// the BLAS kernels ("" when the line names neither: never a match).
+std::string Numerics(const std::string& provenance) {
+  const size_t mj = provenance.find("; MuJoCo ");
+  const std::string blas = ProvenanceBlas(provenance);
+  if (mj == std::string::npos || blas.empty() || blas == "unknown") return "";
+  return provenance.substr(mj + 2);
+}
+
 // The source folder's run files as hard links in `to` (copies where the file
 // system has none); the files of the spawned process (its trial.yaml, log,
-// outcome, progress, config) stay the source's own.
+// outcome, progress, config) stay the source's own. Best effort: the record
+// is in the store already, and a folder that cannot be linked only lacks
+// the files (a later stage that needs the policy says so).
 void LinkRunFiles(const std::string& from, const std::string& to, const std::string& from_id) {
-  fs::create_directories(to);
   std::error_code ec;
+  fs::create_directories(to, ec);
+  int linked = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(from, ec)) {
     const std::string name = e.path().filename().string();
-    if (!e.is_regular_file() || name == "trial.yaml" || name == "trial.log" || name == "outcome.txt" ||
+    std::error_code fe;
+    if (!e.is_regular_file(fe) || name == "trial.yaml" || name == "trial.log" || name == "outcome.txt" ||
         name == "progress" || name == "config.yaml" || name == "same_run.txt") {
       continue;
     }
     const fs::path dst = fs::path(to) / name;
-    fs::remove(dst);
-    std::error_code link_ec;
-    fs::create_hard_link(e.path(), dst, link_ec);
-    if (link_ec) fs::copy_file(e.path(), dst, fs::copy_options::overwrite_existing);
+    fs::remove(dst, fe);
+    fs::create_hard_link(e.path(), dst, fe);
+    if (fe) fs::copy_file(e.path(), dst, fs::copy_options::overwrite_existing, fe);
+    linked += fe ? 0 : 1;
   }
-  WriteFileAtomic(to + "/same_run.txt", "same run as trial " + from_id + " (its run files are linked here)\n");
+  try {
+    WriteFileAtomic(to + "/same_run.txt", kSameRunPrefix + from_id +
+                                              (linked > 0 ? " (its run files are linked here)\n"
+                                                          : " (its run folder was not here: no files linked)\n"));
+  } catch (const std::exception&) {
+  }
 }
 
 }  // namespace
@@ -48,17 +68,23 @@ bool StopsEarly(const TrainConfig& cfg, const std::vector<EpisodeRecord>& episod
 }
 
 std::optional<std::string> SameRunDone(const ResultStore& store, const std::string& id, const TrainConfig& want) {
-  const std::string key = RunKey(want);
-  const std::string blas = ProvenanceBlas(ProvenanceLine(CurrentProvenance()));
+  const std::string key = TrialId(RunKey(want));
+  const std::string numerics = Numerics(ProvenanceLine(CurrentProvenance()));
+  if (numerics.empty()) return std::nullopt;
   for (const TrialRow& row : store.DoneTrials(want.task, want.seed, want.total_steps)) {
-    if (row.spec.id == id || ProvenanceBlas(row.provenance) != blas) continue;
+    if (row.spec.id == id || Numerics(row.provenance) != numerics) continue;
     TrainConfig have;
     try {
       have = FromYaml(row.spec.config_yaml);
     } catch (const std::exception&) {
       continue;  // a config this build no longer reads is no match
     }
-    if (RunKey(have) != key) continue;
+    // The key it was registered with; without one a built-in task's key
+    // follows from the config, a task file's does not (its file may have
+    // changed since).
+    std::string have_key = store.StoredRunKey(row.spec.id);
+    if (have_key.empty() && !IsTaskFilePath(have.task)) have_key = TrialId(RunKey(have));
+    if (have_key != key) continue;
     if (have.stop_below.empty() && want.stop_below.empty()) return row.spec.id;
     const std::vector<EpisodeRecord> episodes = store.Episodes(row.spec.id);
     if (!StopsEarly(have, episodes) && !StopsEarly(want, episodes)) return row.spec.id;
@@ -70,8 +96,10 @@ std::optional<std::string> TakeSameRun(ResultStore& store, const std::string& id
                                        const std::string& exp_dir) {
   const std::optional<std::string> from = SameRunDone(store, id, want);
   if (!from) return std::nullopt;
-  if (!exp_dir.empty()) LinkRunFiles(TrialDir(exp_dir, *from), TrialDir(exp_dir, id), *from);
+  // The record first: a folder with the source's checkpoint but a queued
+  // trial would resume at the end under this process's name.
   store.CopyTrialRecord(*from, id, SameRunProvenance(*from, store.Trial(*from)->provenance));
+  if (!exp_dir.empty()) LinkRunFiles(TrialDir(exp_dir, *from), TrialDir(exp_dir, id), *from);
   return from;
 }
 

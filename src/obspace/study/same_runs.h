@@ -22,9 +22,12 @@ class ResultStore;
 bool StopsEarly(const TrainConfig& cfg, const std::vector<EpisodeRecord>& episodes);
 
 // The done trial (not `id`) whose record is what training `want` would
-// store: the same RunKey, trained with this process's BLAS kernels (by its
-// provenance: other kernels give other numbers), not stopped by its own race
-// limit, and not stopped by `want`'s on its episodes. nullopt when none is.
+// store: the same RunKey (as registered: ResultStore::StoredRunKey; for
+// trials registered without one, from its config, never for a task file),
+// trained with this process's MuJoCo and BLAS kernels (by its provenance:
+// others give other numbers; an unrecorded provenance is no match), not
+// stopped by its own race limit, and not stopped by `want`'s on its
+// episodes. nullopt when none is.
 std::optional<std::string> SameRunDone(const ResultStore& store, const std::string& id, const TrainConfig& want);
 
 // Copies SameRunDone's record to trial `id` (registered in the store) and

@@ -184,7 +184,7 @@ class StudyTrainer final : public Trainer {
   std::optional<Scores> StoredScores(const Trial& t) {
     std::lock_guard lock(ctx_.store_mu);
     ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space.ToString(), t.config.seed,
-                                     t.config.total_steps, t.config_yaml}});
+                                     t.config.total_steps, t.config_yaml, TrialId(RunKey(t.config))}});
     const auto row = ctx_.store->Trial(t.id);
     if (row && row->status == TrialStatus::kDone) {
       ++ctx_.reused;

@@ -67,11 +67,11 @@ class SlotGuard {
   bool held_ = true;
 };
 
-// What this process's searches and probes are producing now (candidate trial
-// ids, probe folders), so that two searches that need the same run (the
-// paper's and the fast mode's start space, an Algorithm 2 policy of the same
-// accepted space) train it once: the second waits for the first and reads
-// its result. Only a producer that holds a pool slot claims (TryAcquire), so
+// What this process's searches and probes are producing now (a candidate's
+// run: its RunKey's hash; probe folders), so that two searches that need the
+// same run (the paper's and the fast mode's start space or twin candidates,
+// an Algorithm 2 policy of the same accepted space) train it once: the
+// second waits for the first and reads or takes its result (same_runs.h). Only a producer that holds a pool slot claims (TryAcquire), so
 // a claim never waits behind a speculative prefetch's priority; one that
 // finds the run claimed gives its slot back and waits (WaitFree).
 class Claims {
@@ -117,7 +117,7 @@ struct StageContext {
   std::unique_ptr<ResultStore> store;
   std::mutex store_mu;
   std::unique_ptr<Slots> slots;
-  Claims claims;  // runs being produced now (one producer per trial id / probe folder)
+  Claims claims;  // runs being produced now (one producer per run: RunKey of a candidate, probe folder)
   StageExecutor* exec = nullptr;
   std::unique_ptr<StageExecutor> owned_exec;
   std::mutex print_mu;

@@ -78,6 +78,15 @@ CREATE TABLE scores(
 
 // Added after schema 1 was fixed: created by the first CompleteTrial that
 // has a provenance (older programs ignore it; readers treat it as optional).
+// Added 2026-12-18 the same way (stores of schema 1 gain it on first use):
+// each trial's run key as registered, which a stored config cannot give back
+// for a task file (its content may have changed since).
+constexpr const char* kRunKeyTable = R"sql(
+CREATE TABLE IF NOT EXISTS trial_run_keys(
+  trial_id TEXT PRIMARY KEY REFERENCES trials(id) ON DELETE CASCADE,
+  run_key TEXT NOT NULL);
+)sql";
+
 constexpr const char* kProvenanceTable = R"sql(
 CREATE TABLE IF NOT EXISTS trial_provenance(
   trial_id TEXT PRIMARY KEY REFERENCES trials(id) ON DELETE CASCADE,
@@ -516,6 +525,16 @@ int ResultStore::AddTrials(const std::vector<TrialSpec>& trials) {
               "strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))");
   std::set<std::string> known_experiments;
   int added = 0;
+  bool any_key = false;
+  for (const TrialSpec& t : trials) any_key = any_key || !t.run_key.empty();
+  if (any_key) Exec(db_.get(), path_, kRunKeyTable);
+  std::optional<Stmt> key;
+  if (any_key) key.emplace(db_.get(), path_, "INSERT OR IGNORE INTO trial_run_keys(trial_id, run_key) VALUES (?, ?)");
+  auto record_key = [&](const TrialSpec& t) {
+    if (t.run_key.empty()) return;
+    key->BindText(1, t.id).BindText(2, t.run_key).Run();
+    key->Reset();
+  };
   for (const TrialSpec& t : trials) {
     if (t.id.empty()) {
       throw std::invalid_argument(
@@ -538,6 +557,7 @@ int ResultStore::AddTrials(const std::vector<TrialSpec>& trials) {
             fmt::format("trial id '{}' is already stored as {}, not {}", t.id, stored, given));
       }
       find.Reset();
+      record_key(t);
       continue;
     }
     find.Reset();
@@ -561,6 +581,7 @@ int ResultStore::AddTrials(const std::vector<TrialSpec>& trials) {
         .BindText(7, t.config_yaml);
     added += insert.Run();
     insert.Reset();
+    record_key(t);
   }
   tx.Commit();
   return added;
@@ -699,6 +720,13 @@ std::vector<TrialRow> ResultStore::DoneTrials(const std::string& task, uint64_t 
   std::vector<TrialRow> out;
   while (s.Step()) out.push_back(ReadTrial(s, path_));
   return out;
+}
+
+std::string ResultStore::StoredRunKey(const std::string& id) const {
+  if (!HasTable(db_.get(), path_, "trial_run_keys")) return "";
+  Stmt s(db_.get(), path_, "SELECT run_key FROM trial_run_keys WHERE trial_id = ?");
+  s.BindText(1, id);
+  return s.Step() ? s.Text(0) : "";
 }
 
 int ResultStore::RequeueRunning() {

@@ -41,6 +41,7 @@ struct TrialSpec {
   uint64_t seed = 0;        // training seed
   int64_t steps = 0;        // total env steps to train
   std::string config_yaml;  // resolved TrainConfig as YAML
+  std::string run_key;      // hash of its RunKey as registered (a task file's content included); "" = not given
 };
 
 // A trial as stored, with its progress.
@@ -88,7 +89,8 @@ class ResultStore {
   void PutExperiment(const std::string& name, const std::string& yaml);
 
   // Inserts, as queued, the trials that are not yet in the store and never
-  // changes an existing trial's status. Returns how many were new. Throws
+  // changes an existing trial's status; records a given run_key for new and
+  // existing trials that have none yet. Returns how many were new. Throws
   // std::invalid_argument when a trial names an experiment not in the store,
   // or when an id already exists with a different experiment, task, space,
   // seed or steps (a hash collision or a caller bug). All or nothing.
@@ -120,6 +122,10 @@ class ResultStore {
   // The done trials of every experiment of the store with this task, seed
   // and steps (what may hold the same run as a new trial: study/same_runs.h).
   std::vector<TrialRow> DoneTrials(const std::string& task, uint64_t seed, int64_t steps) const;
+
+  // The run key hash the trial was registered with (AddTrials: TrialSpec::
+  // run_key, kept in the table trial_run_keys); "" when none was given.
+  std::string StoredRunKey(const std::string& id) const;
 
   // On startup after a crash: every running trial goes back to queued (its
   // attempts are kept). Returns how many.
