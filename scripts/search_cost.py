@@ -5,8 +5,10 @@ were accepted, the environment steps trained (start space + every candidate
 to K or to where it stopped + one Algorithm 2 policy of K steps per
 acceptance) and the training time (the store's wall_seconds of each
 candidate trial; a probe's from its probe.log). Runs shared by two searches
-of one store (the start space, a probe of the same space) count in each, so
-each mode's numbers are what it costs alone.
+of one store (the start space, a probe of the same space, a candidate whose
+record one mode took from the other's twin, with its wall time:
+src/obspace/study/same_runs.h) count in each, so each mode's numbers are
+what it costs alone.
   /usr/bin/python3 scripts/search_cost.py results/repro/hopper
   /usr/bin/python3 scripts/search_cost.py results/paper-search-idp results/fast-search-idp
 Each argument is a folder (all its searches) or FOLDER:SEARCH. Prints one
