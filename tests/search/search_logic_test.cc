@@ -64,6 +64,7 @@ class FakeTrainer final : public Trainer {
 
   ProbeResult Probe(const SpaceSpec& space, uint64_t seed) override {
     probe_calls.push_back(ProbeCall{ChannelsOf(space), space.ToString(), seed});
+    prefetch_before_probe.push_back(prefetch_calls.size());
     ProbeResult r;
     if (removed_) r.removed = removed_(ChannelsOf(space));
     return r;
@@ -84,6 +85,7 @@ class FakeTrainer final : public Trainer {
   std::vector<ProbeCall> probe_calls;
   std::vector<std::vector<std::string>> prefetch_calls;  // each call's spaces
   std::vector<size_t> prefetch_before_score;             // score calls made before it
+  std::vector<size_t> prefetch_before_probe;             // per probe call: prefetch calls made before it
   int64_t expected_seed = -1;  // checked when set
 
  private:
@@ -717,8 +719,14 @@ TEST(PrefetchTest, EveryScoredCandidateWasAnnouncedInProposalOrder) {
           << "seed " << seed << ": " << t.score_calls[i].space << " was not in the latest announcement";
     }
     // The start (with round 1), then one per round (acceptances + 1 rounds,
-    // round 1 again, already in flight), then the withdrawal.
-    EXPECT_EQ(t.prefetch_calls.size(), r.selected_groups.size() + 3) << "seed " << seed;
+    // round 1 again, already in flight), a withdrawal before each probe
+    // (the round is over), then the final withdrawal.
+    EXPECT_EQ(t.prefetch_calls.size(), 2 * r.selected_groups.size() + 3) << "seed " << seed;
+    ASSERT_EQ(t.prefetch_before_probe.size(), r.selected_groups.size());
+    for (size_t k : t.prefetch_before_probe) {
+      ASSERT_GT(k, 0u);
+      EXPECT_TRUE(t.prefetch_calls[k - 1].empty()) << "seed " << seed << ": a round still announced during a probe";
+    }
   }
 }
 

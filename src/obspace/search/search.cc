@@ -346,6 +346,9 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
         used.insert(g.name);
         res.selected_groups.push_back(g.name);
         if (opt.prune && fresh) {
+          // The round is over: its candidates not started yet are dropped
+          // now, not kept wanted (and started) while Algorithm 2 trains.
+          prefetch({});
           const ProbeResult pr = trainer.Probe(cand, opt.seed);
           step.pruned = pr.removed;
         }
