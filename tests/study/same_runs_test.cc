@@ -18,6 +18,7 @@
 #include "obspace/study/experiment.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
+#include "obspace/util/files.h"
 #include "obspace/util/provenance.h"
 
 namespace obspace {
@@ -229,6 +230,7 @@ class RunCountingExecutor final : public StageExecutor {
     {
       std::lock_guard lock(mu_);
       ++runs_[RunKey(t.config)];
+      checkpoint_freq_[t.id] = t.config.checkpoint_freq;
     }
     const double level = 100.0 * static_cast<double>(t.config.space.ToString().size());
     TrialOutcome o;
@@ -249,10 +251,15 @@ class RunCountingExecutor final : public StageExecutor {
     std::lock_guard lock(mu_);
     return runs_;
   }
+  std::map<std::string, int64_t> checkpoint_freq() {
+    std::lock_guard lock(mu_);
+    return checkpoint_freq_;
+  }
 
  private:
   std::mutex mu_;
   std::map<std::string, int> runs_;
+  std::map<std::string, int64_t> checkpoint_freq_;  // per trial id trained
 };
 
 TEST(SameRunsTest, PaperAndFastModeTrainEachCandidateOnce) {
@@ -293,6 +300,52 @@ sac_preset: paper
   }
   EXPECT_GT(taken, 2);
   fs::remove_all(dir);
+}
+
+TEST(SameRunsTest, CandidatesCheckpointUnderTheIdsTheyHadWithout) {
+  // The experiment's checkpoint_freq reaches the candidates (a stopped
+  // search resumes them), and their ids are those of checkpoint_freq 0.
+  std::string dirs[2];
+  std::map<std::string, int64_t> trained[2];
+  for (int k = 0; k < 2; ++k) {
+    dirs[k] = (fs::temp_directory_path() / ("obspace-same-ck" + std::to_string(k) + "-" + std::to_string(getpid())))
+                  .string();
+    fs::remove_all(dirs[k]);
+    const Experiment exp = ParseExperiment(std::string(R"(
+tasks: [inverted_double_pendulum]
+searches:
+  paper: {steps: 1000, prune: false}
+seeds: 1
+sac_preset: paper
+checkpoint_freq: )") + (k == 0 ? "0" : "250") + "\n",
+                                           "same-ck");
+    RunOptions opt;
+    opt.exp_dir = dirs[k];
+    opt.quiet = true;
+    RunCountingExecutor exec;
+    ASSERT_EQ(RunSearchStage(exp, opt, &exec).completed, 1);
+    trained[k] = exec.checkpoint_freq();
+  }
+  ASSERT_FALSE(trained[1].empty());
+  for (const auto& [id, freq] : trained[1]) EXPECT_EQ(freq, 250) << id;
+  // Each space both runs finished has one id in both stores.
+  std::map<std::string, std::string> id_of[2];
+  for (int k = 0; k < 2; ++k) {
+    auto store = ResultStore::Open(dirs[k] + "/store.sqlite", ResultStore::Mode::kExisting);
+    for (const TrialRow& row : store->Trials("same-ck.search"))
+      if (row.status == TrialStatus::kDone) id_of[k][row.spec.space] = row.spec.id;
+  }
+  int common = 0;
+  for (const auto& [space, id] : id_of[1]) {
+    if (!id_of[0].count(space)) continue;
+    ++common;
+    EXPECT_EQ(id, id_of[0][space]) << space;
+  }
+  EXPECT_GE(common, 2);
+  // The folder's settings record reads the same either way.
+  EXPECT_EQ(ReadTextFile(dirs[0] + "/searches/paper/inverted_double_pendulum/seed-0/search_job.txt"),
+            ReadTextFile(dirs[1] + "/searches/paper/inverted_double_pendulum/seed-0/search_job.txt"));
+  for (const std::string& d : dirs) fs::remove_all(d);
 }
 
 }  // namespace

@@ -339,7 +339,8 @@ class ExperimentParser {
             job.base = Resolve(task, v.start, seed, std::to_string(v.steps.at(task)));
             job.base.total_steps = v.steps.at(task);  // K is already scaled
             job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
-            job.base.checkpoint_freq = 0;
+            // Candidates checkpoint as the experiment's trials do (a stopped
+            // search resumes them), though their ids ignore it (search_stage.cc).
             if (v.critic_space) job.base.critic_space = v.critic_space;
             // A task file's folder is its task name (its path has slashes).
             job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, IsTaskFilePath(task) ? TaskSpecOf(task).name : task, seed);

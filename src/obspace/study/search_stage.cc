@@ -140,8 +140,12 @@ class StudyTrainer final : public Trainer {
     if (limits) t.config.stop_below = StopBelow(*limits);
     t.config_yaml = ToYaml(t.config);
     // Salted: a candidate never shares an id with a grid trial of the same
-    // config (ids belong to one experiment of the store).
-    t.id = TrialId(IdentityText(t.config) + "role: search candidate\n");
+    // config (ids belong to one experiment of the store). Its checkpoints
+    // change no number: the id is that of checkpoint_freq 0, what candidates
+    // had before they checkpointed, so stored ones keep their ids.
+    TrainConfig id_config = t.config;
+    id_config.checkpoint_freq = 0;
+    t.id = TrialId(IdentityText(id_config) + "role: search candidate\n");
     return t;
   }
 
@@ -257,7 +261,9 @@ std::string JobSettingsText(const SearchVariant& v, const SearchJob& job) {
       "threshold: {:.17g}\nprobe_steps: {}\nprobe_episodes: {}\nrace: {}\ncritic_space: {}\n",
       job.task, job.seed, job.base.total_steps, v.metric, v.grouping, groups, v.prune, v.dropout, v.threshold,
       v.probe_steps, v.probe_episodes, RaceText(v.race), v.critic_space ? v.critic_space->ToString() : "same");
-  std::istringstream training(IdentityText(job.base));
+  TrainConfig training_config = job.base;
+  training_config.checkpoint_freq = 0;  // changes no number (and was 0 when folders began recording it)
+  std::istringstream training(IdentityText(training_config));
   for (std::string line; std::getline(training, line);) text += "training: " + line + "\n";
   return text;
 }
