@@ -6,6 +6,7 @@
 #include "obspace/study/same_runs.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,6 +17,7 @@
 
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
+#include "obspace/study/search_journal.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/util/files.h"
@@ -225,7 +227,8 @@ TEST(SameRunsTest, FollowersOfAFailedRunTrainOneAtATime) {
 // with the space's text, so the fast mode's twins are never stopped.
 class RunCountingExecutor final : public StageExecutor {
  public:
-  int slots() const override { return 2; }
+  explicit RunCountingExecutor(int slots = 2) : slots_(slots) {}
+  int slots() const override { return slots_; }
   TrialOutcome RunCandidate(const Trial& t) override {
     {
       std::lock_guard lock(mu_);
@@ -257,6 +260,7 @@ class RunCountingExecutor final : public StageExecutor {
   }
 
  private:
+  int slots_;
   std::mutex mu_;
   std::map<std::string, int> runs_;
   std::map<std::string, int64_t> checkpoint_freq_;  // per trial id trained
@@ -346,6 +350,55 @@ checkpoint_freq: )") + (k == 0 ? "0" : "250") + "\n",
   EXPECT_EQ(ReadTextFile(dirs[0] + "/searches/paper/inverted_double_pendulum/seed-0/search_job.txt"),
             ReadTextFile(dirs[1] + "/searches/paper/inverted_double_pendulum/seed-0/search_job.txt"));
   for (const std::string& d : dirs) fs::remove_all(d);
+}
+
+TEST(SameRunsTest, ARoundDecidedFromTheStoreStartsNothingMore) {
+  // A second search of the same settings finds every candidate it needs in
+  // the store (returns grow with the space, so each round accepts its first
+  // candidate at once); the rest of each round must never start.
+  const std::string dir = (fs::temp_directory_path() / ("obspace-same-round-" + std::to_string(getpid()))).string();
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.exp_dir = dir;
+  opt.quiet = true;
+  const std::string one = R"(
+tasks: [inverted_double_pendulum]
+searches:
+  paper: {steps: 1000, prune: false}
+seeds: 1
+sac_preset: paper
+)";
+  RunCountingExecutor first;
+  ASSERT_EQ(RunSearchStage(ParseExperiment(one, "same-round"), opt, &first).completed, 1);
+  // Keep only the candidates the first search decided on (its journal): a
+  // candidate the second one starts (even one dropped at once) registers
+  // itself again.
+  {
+    std::string keep;
+    for (const SearchStep& st : ReadJournal(dir + "/searches/paper/inverted_double_pendulum/seed-0/search.journal"))
+      keep += (keep.empty() ? "'" : ", '") + st.space + "'";
+    ASSERT_FALSE(keep.empty());
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir + "/store.sqlite").c_str(), &db), SQLITE_OK);
+    const std::string sql = "DELETE FROM trials WHERE status != 'done' OR space NOT IN (" + keep + ")";
+    ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  const auto registered = [&] {
+    return ResultStore::Open(dir + "/store.sqlite", ResultStore::Mode::kExisting)->Trials("same-round.search").size();
+  };
+  const size_t before = registered();
+  std::string both = one;
+  both.insert(both.find("seeds:"), "  twin: {steps: 1000, prune: false}\n");
+  const Experiment two = ParseExperiment(both, "same-round");
+  ASSERT_EQ(two.searches.size(), 2u);
+  RunCountingExecutor second(8);  // a slot free for every speculative candidate at once
+  const SearchStageSummary sum = RunSearchStage(two, opt, &second);
+  ASSERT_EQ(sum.completed, 1);
+  EXPECT_TRUE(second.runs().empty()) << second.runs().size() << " candidates of finished rounds were trained";
+  EXPECT_EQ(registered(), before) << "candidates of finished rounds were started";
+  EXPECT_EQ(sum.results[0].selected_space.ToString(), sum.results[1].selected_space.ToString());
+  fs::remove_all(dir);
 }
 
 }  // namespace

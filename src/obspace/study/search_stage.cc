@@ -81,6 +81,14 @@ class StudyTrainer final : public Trainer {
  private:
   // The scores of trial `t`: from the store, a running prefetch, or trained now.
   Scores Run(const Trial& t, ScoreMetric metric) {
+    // A held-back part of a round (Announce): announced now, from `t` on.
+    std::vector<Trial> rest;
+    {
+      std::lock_guard lock(mu_);
+      const auto d = std::find_if(deferred_.begin(), deferred_.end(), [&](const Trial& x) { return x.id == t.id; });
+      if (d != deferred_.end()) rest.assign(d, deferred_.end());
+    }
+    if (!rest.empty()) Announce(std::move(rest));
     for (;;) {
       std::shared_future<std::optional<Scores>> f;
       {
@@ -103,12 +111,30 @@ class StudyTrainer final : public Trainer {
   }
 
   void Start(const std::vector<SpaceSpec>& spaces, uint64_t seed, const RaceLimits* limits) {
+    std::vector<Trial> trials;
+    for (const SpaceSpec& sp : spaces) trials.push_back(MakeTrial(sp, seed, limits));
+    Announce(std::move(trials));
+  }
+
+  // Makes `trials` (a round, in proposal order) the wanted ones and starts
+  // them in the pool's free slots, the first before the others. When the
+  // first one's result is in the store already (a resumed search, the other
+  // mode's twin), the search decides it at once and may accept it, which
+  // ends the round: the others are then held back until the search asks for
+  // one of them, so that no free slot starts a candidate of a round that is
+  // over in the moment before the search withdraws it.
+  void Announce(std::vector<Trial> trials) {
+    const bool first_known = !trials.empty() && StoredScores(trials.front(), /*count=*/false).has_value();
     std::lock_guard lock(mu_);
     wanted_.clear();
-    for (size_t i = 0; i < spaces.size(); ++i) {
-      const Trial t = MakeTrial(spaces[i], seed, limits);
-      wanted_.insert(t.id);
-      if (!inflight_.count(t.id)) inflight_.emplace(t.id, Launch(t, static_cast<int64_t>(i)));
+    deferred_.clear();
+    for (size_t i = 0; i < trials.size(); ++i) {
+      if (first_known && i > 0) {
+        deferred_.push_back(trials[i]);
+        continue;
+      }
+      wanted_.insert(trials[i].id);
+      if (!inflight_.count(trials[i].id)) inflight_.emplace(trials[i].id, Launch(trials[i], static_cast<int64_t>(i)));
     }
   }
 
@@ -184,18 +210,19 @@ class StudyTrainer final : public Trainer {
     }
   }
 
-  // The stored scores when the trial is done (registering it first).
-  std::optional<Scores> StoredScores(const Trial& t) {
+  // The stored scores when the trial is done (registering it first; `count`:
+  // as a reused candidate).
+  std::optional<Scores> StoredScores(const Trial& t, bool count = true) {
     std::lock_guard lock(ctx_.store_mu);
     ctx_.store->AddTrials({TrialSpec{t.id, ctx_.candidates, t.config.task, t.config.space.ToString(), t.config.seed,
                                      t.config.total_steps, t.config_yaml, TrialId(RunKey(t.config))}});
     const auto row = ctx_.store->Trial(t.id);
     if (row && row->status == TrialStatus::kDone) {
-      ++ctx_.reused;
+      if (count) ++ctx_.reused;
       return ctx_.store->TrialScores(t.id);
     }
     if (const std::optional<std::string> from = TakeSameRun(*ctx_.store, t.id, t.config, ctx_.opt.exp_dir)) {
-      ++ctx_.reused;
+      if (count) ++ctx_.reused;
       ctx_.Print(fmt::format("[{}]   candidate {}: the same run as trial {} (its record taken)", tag_,
                              t.config.space.ToString(), *from));
       return ctx_.store->TrialScores(t.id);
@@ -228,6 +255,7 @@ class StudyTrainer final : public Trainer {
   std::string tag_;
   std::mutex mu_;
   std::set<std::string> wanted_;
+  std::vector<Trial> deferred_;  // the held-back rest of a round whose first candidate was in the store
   std::map<std::string, std::shared_future<std::optional<Scores>>> inflight_;
 };
 
