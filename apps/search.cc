@@ -62,7 +62,9 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   e << YAML::Key << "tasks" << YAML::Value << YAML::Flow << std::vector<std::string>{ref};
   e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << seeds;
   e << YAML::Key << "sac_preset" << YAML::Value << preset << YAML::Key << "eval_freq" << YAML::Value << 0;
-  e << YAML::Key << "checkpoint_freq" << YAML::Value << 0 << YAML::Key << "test_episodes" << YAML::Value << 10;
+  // Candidates checkpoint every 50k steps (the default), so an interrupted
+  // search resumes them; their ids ignore it.
+  e << YAML::Key << "test_episodes" << YAML::Value << 10;
   if (!sets.empty()) {
     e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
     for (const std::string& s : sets) {
