@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <atomic>
 #include <condition_variable>
@@ -134,7 +135,22 @@ class StudyTrainer final : public Trainer {
         continue;
       }
       wanted_.insert(trials[i].id);
-      if (!inflight_.count(trials[i].id)) inflight_.emplace(trials[i].id, Launch(trials[i], static_cast<int64_t>(i)));
+      auto it = inflight_.find(trials[i].id);
+      if (it != inflight_.end() && DroppedUnstarted(it->second)) {
+        inflight_.erase(it);  // dropped with an earlier round: this round wants it again
+        it = inflight_.end();
+      }
+      if (it == inflight_.end()) inflight_.emplace(trials[i].id, Launch(trials[i], static_cast<int64_t>(i)));
+    }
+  }
+
+  // Whether a launch ended without starting (its round was withdrawn first).
+  static bool DroppedUnstarted(const std::shared_future<std::optional<Scores>>& f) {
+    if (f.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+    try {
+      return !f.get().has_value();
+    } catch (const std::exception&) {
+      return false;  // a failed run: Run() reports it when the search asks
     }
   }
 
