@@ -1,0 +1,9 @@
+search: paper
+task: hopper
+seed: 0
+metric: all
+grouping: semantic
+K: 100000
+selected_groups: [C_1_dot, contact, C_1, cartesian]
+selected_space: "rs,c1_dot,c_i"
+score: 673.02174185064507
