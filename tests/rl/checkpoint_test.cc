@@ -21,6 +21,8 @@
 #include "obspace/rl/learner.h"
 #include "obspace/torch/torch_sac.h"
 #include "obspace/tasks/registry.h"
+#include "obspace/util/files.h"
+#include "obspace/util/provenance.h"
 #include "obspace/util/tensor_archive.h"
 #include "common/point_mass.h"
 
@@ -317,6 +319,75 @@ TEST(Checkpoint, AFailedWriteNamesTheFileAndKeepsTheLastGoodOne) {
   SacLearner back(HopperConfig(200));
   back.LoadCheckpoint(path);
   EXPECT_EQ(back.steps_done(), 200);
+  std::filesystem::remove(path);
+}
+
+// A resumed run's record names every program that trained it: one line when
+// one program did (the same one resumed), the last program's line then each
+// earlier one's with its steps otherwise; an old checkpoint without the
+// history names its last saver only, and a malformed history never costs
+// the checkpoint.
+TEST(Checkpoint, ResumedRunRecordNamesEachProgram) {
+  const std::string here = ProvenanceLine(CurrentProvenance());
+  SacLearner a(HopperConfig(300));
+  a.Learn();
+  EXPECT_EQ(a.ProvenanceRecordLine(), here);
+  const std::string path = TempPath("history.pt");
+  a.SaveCheckpoint(path);
+  {
+    SacLearner b(HopperConfig(400));
+    b.LoadCheckpoint(path);
+    b.Learn();
+    EXPECT_EQ(b.ProvenanceRecordLine(), here);  // one program: the plain line
+  }
+  const std::string other = "obspace 0.1.0 (0123abc); MuJoCo 2.2.2; OpenBLAS 0.3.21 Cooperlake";
+  // Rewrites one text entry of the checkpoint ("" drops it).
+  const auto rewrite = [&](const std::string& key, const std::string& text) {
+    TensorArchive ar = TensorArchive::ReadFile(path);
+    if (text.empty()) {
+      ar.Erase(key);
+    } else {
+      ar.PutText(key, text);
+    }
+    WriteFileAtomic(path, ar.Serialize());
+  };
+  rewrite("provenance_history", "0 300 " + other + "\n");
+  {
+    SacLearner b(HopperConfig(400));
+    b.LoadCheckpoint(path);
+    EXPECT_EQ(b.steps_done(), 300);
+    b.Learn();
+    EXPECT_EQ(b.ProvenanceRecordLine(), here + " | steps 0-300: " + other);
+    const std::vector<std::string> lines = ProvenanceLines(b.ProvenanceRecordLine());
+    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_EQ(lines[0], here);
+    EXPECT_EQ(lines[1], other);
+    // Saved again, the history keeps both programs for the next resume.
+    const std::string again = TempPath("history_again.pt");
+    b.SaveCheckpoint(again);
+    SacLearner c(HopperConfig(500));
+    c.LoadCheckpoint(again);
+    c.Learn();
+    EXPECT_EQ(c.ProvenanceRecordLine(), here + " | steps 0-300: " + other);
+    std::filesystem::remove(again);
+  }
+  // As written before 2026-12-18: only the last saver, no history.
+  rewrite("provenance_history", "");
+  rewrite("provenance", "obspace: 0.1.0\ncommit: 0123abc\nmujoco: 2.2.2\nblas: OpenBLAS 0.3.21 Cooperlake\n");
+  {
+    SacLearner b(HopperConfig(400));
+    b.LoadCheckpoint(path);
+    b.Learn();
+    EXPECT_EQ(b.ProvenanceRecordLine(), here + " | steps up to 300: " + other);
+  }
+  rewrite("provenance_history", "garbage\n");
+  {
+    SacLearner b(HopperConfig(400));
+    b.LoadCheckpoint(path);  // the checkpoint is still used
+    EXPECT_EQ(b.steps_done(), 300);
+    const std::string record = b.ProvenanceRecordLine();
+    EXPECT_EQ(record.rfind(here + " | steps up to 300: unknown (unreadable provenance", 0), 0u) << record;
+  }
   std::filesystem::remove(path);
 }
 

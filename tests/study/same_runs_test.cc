@@ -142,6 +142,8 @@ TEST(SameRunsTest, TakesTheRecordOfTheSameRunOnly) {
   fs::remove(path);
 }
 
+// Also a run resumed under a build of other kernels; one resumed under another
+// commit with the same kernels is the same run.
 TEST(SameRunsTest, NeverTakesARecordOfOtherKernelsOrAStoppedOne) {
   const std::string path = TempStore("kernels");
   auto s = ResultStore::Open(path);
@@ -152,10 +154,18 @@ TEST(SameRunsTest, NeverTakesARecordOfOtherKernelsOrAStoppedOne) {
   TrainConfig fast = base;  // a raced record that did stop (its own limit, at 500)
   fast.stop_below = {{500, 31.0}};
   Done(*s, "raced", fast, kHere);
+  // Resumed from a checkpoint of a build with other kernels: mixed numbers.
+  const std::string cooper_line = "obspace 0.1.0 (abc); MuJoCo 2.2.2; OpenBLAS 0.3.21 DYNAMIC_ARCH Cooperlake";
+  Done(*s, "resumed_mixed", base, kHere + " | steps 0-300: " + cooper_line);
   Queue(*s, "want", base);
   EXPECT_FALSE(SameRunDone(*s, "want", base));
   EXPECT_FALSE(TakeSameRun(*s, "want", base));
   EXPECT_EQ(s->Trial("want")->status, TrialStatus::kQueued);
+  // Resumed under another commit with this process's kernels: the same numbers.
+  const size_t open = kHere.find(" ("), close = kHere.find(")");
+  const std::string other_commit = kHere.substr(0, open) + " (0123abc" + kHere.substr(close);
+  Done(*s, "resumed_same", base, kHere + " | steps 0-300: " + other_commit);
+  EXPECT_EQ(TakeSameRun(*s, "want", base), std::optional<std::string>("resumed_same"));
   fs::remove(path);
 }
 

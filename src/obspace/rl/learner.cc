@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <yaml-cpp/yaml.h>
+
 #include "obspace/rl/runtime.h"
 #include "obspace/rl/sac_archive.h"
 #include "obspace/util/provenance.h"
@@ -186,11 +188,20 @@ void SacLearner::WriteFiles() const {
   for (const auto& p : parts_) p->WriteFiles(run_dir_);
 }
 
+std::string SacLearner::ProvenanceRecordLine() const {
+  std::vector<ProvenanceSegment> segments = earlier_;
+  AppendSegment(segments, {resumed_at_, t_, ProvenanceLine(CurrentProvenance())});
+  return ProvenanceRecord(segments);
+}
+
 void SacLearner::SaveCheckpoint(const std::string& path) const {
   TensorArchive ar("checkpoint");
   PutBackend(ar, *backend_);
   ar.PutText("config", ToYaml(cfg_));
   ar.PutText("provenance", ProvenanceYaml(CurrentProvenance()));
+  std::vector<ProvenanceSegment> segments = earlier_;
+  AppendSegment(segments, {resumed_at_, t_, ProvenanceLine(CurrentProvenance())});
+  ar.PutText("provenance_history", SegmentsText(segments));
   buffer_->Save(ar);
   env_->Save(ar);
   ar.PutI64("loop", std::vector<int64_t>{t_, ep_length_});
@@ -276,6 +287,29 @@ void SacLearner::RestoreFrom(const TensorArchive& ar) {
   const auto u = ar.F64("last_update");
   last_update_ = {u.at(0), u.at(1), u.at(2), u.at(3), u.at(4), u.at(5)};
   for (auto& p : parts_) p->Load(ar);
+  // Who trained the steps so far: checkpoints before 2026-12-18 name only
+  // the program that saved them last. An unreadable history costs the
+  // record its earlier programs, never the checkpoint.
+  earlier_.clear();
+  try {
+    if (ar.Has("provenance_history")) {
+      earlier_ = ParseSegments(ar.Text("provenance_history"));
+    } else if (ar.Has("provenance")) {
+      const YAML::Node p = YAML::Load(ar.Text("provenance"));
+      Provenance saver;
+      saver.obspace = p["obspace"].as<std::string>("unknown");
+      saver.commit = p["commit"].as<std::string>("unknown");
+      saver.mujoco = p["mujoco"].as<std::string>("unknown");
+      saver.blas = p["blas"].as<std::string>("unknown");
+      earlier_ = {{-1, t_, ProvenanceLine(saver)}};
+    }
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    for (char& c : why)
+      if (c == '\n' || c == '\r') c = ' ';
+    earlier_ = {{-1, t_, "unknown (unreadable provenance in the checkpoint: " + why + ")"}};
+  }
+  resumed_at_ = t_;
 }
 
 }  // namespace obspace

@@ -16,6 +16,7 @@
 #include "obspace/rl/config.h"
 #include "obspace/rl/replay_buffer.h"
 #include "obspace/env/env.h"
+#include "obspace/util/provenance.h"
 
 namespace obspace {
 
@@ -79,6 +80,11 @@ class SacLearner {
   // The format: an obspace archive (util/tensor_archive.h, docs/checkpoint.md).
   void LoadCheckpoint(const std::string& path);
 
+  // Who trained this run: the record's provenance (util/provenance.h,
+  // ProvenanceRecord) of the programs that trained its steps so far, this
+  // one's last; a run resumed from a checkpoint of another build names each.
+  std::string ProvenanceRecordLine() const;
+
   // Rewrites every part's file in the run folder (nothing without one).
   void WriteFiles() const;
 
@@ -121,6 +127,10 @@ class SacLearner {
   std::vector<float> obs_, next_obs_, squashed_, env_action_;
   std::vector<float> critic_obs_, critic_next_obs_;  // the critic's view of obs_, next_obs_ (empty if symmetric)
   UpdateStats last_update_;
+  // The programs that trained the steps before this one resumed (from the
+  // checkpoint), and the step it resumed at.
+  std::vector<ProvenanceSegment> earlier_;
+  int64_t resumed_at_ = 0;
   // The parts, called in this order: episodes, progress, evaluation, checkpoint.
   std::vector<std::unique_ptr<LearnerPart>> parts_;
   EpisodeLog* episodes_ = nullptr;

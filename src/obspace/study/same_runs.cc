@@ -18,13 +18,21 @@ namespace fs = std::filesystem;
 
 const std::string kSameRunPrefix = "same run as trial ";
 
-// What of a provenance line decides the numbers a config gives: MuJoCo and
-// the BLAS kernels ("" when the line names neither: never a match).
+// What of a provenance record decides the numbers a config gives: MuJoCo and
+// the BLAS kernels, the same for every program of a resumed run ("" when a
+// program names neither, or two differ: never a match).
 std::string Numerics(const std::string& provenance) {
-  const size_t mj = provenance.find("; MuJoCo ");
-  const std::string blas = ProvenanceBlas(provenance);
-  if (mj == std::string::npos || blas.empty() || blas == "unknown") return "";
-  return provenance.substr(mj + 2);
+  const std::vector<std::string> lines = ProvenanceLines(provenance);
+  std::string numerics;
+  for (const std::string& line : lines) {
+    const size_t mj = line.find("; MuJoCo ");
+    const std::string blas = ProvenanceBlas(line);
+    if (mj == std::string::npos || blas.empty() || blas == "unknown") return "";
+    const std::string n = line.substr(mj + 2);
+    if (!numerics.empty() && n != numerics) return "";
+    numerics = n;
+  }
+  return numerics;
 }
 
 // The source folder's run files as hard links in `to` (copies where the file

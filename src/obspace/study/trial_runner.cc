@@ -152,7 +152,7 @@ void Finish(SacLearner& learner, TrialOutcome& o) {
   o.scores = learner.ComputeScores();
   o.episodes = learner.episodes();
   o.evals = learner.evaluations();
-  o.provenance = ProvenanceLine(CurrentProvenance());
+  o.provenance = learner.ProvenanceRecordLine();
   o.ok = true;
 }
 

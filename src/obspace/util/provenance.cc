@@ -6,6 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <map>
+#include <sstream>
+#include <stdexcept>
 
 #ifndef OBSPACE_GIT_COMMIT
 #define OBSPACE_GIT_COMMIT "unknown"
@@ -44,7 +46,80 @@ std::string ProvenanceLine(const Provenance& p) {
   return line;
 }
 
-std::string ProvenanceBlas(const std::string& line) {
+namespace {
+
+const std::string kEarlier = " | steps ";
+
+}  // namespace
+
+std::string SegmentsText(const std::vector<ProvenanceSegment>& segments) {
+  std::string text;
+  for (const ProvenanceSegment& s : segments) text += fmt::format("{} {} {}\n", s.from, s.to, s.line);
+  return text;
+}
+
+std::vector<ProvenanceSegment> ParseSegments(const std::string& text) {
+  std::vector<ProvenanceSegment> out;
+  std::istringstream in(text);
+  std::string row;
+  while (std::getline(in, row)) {
+    if (row.empty()) continue;
+    std::istringstream r(row);
+    ProvenanceSegment s;
+    if (!(r >> s.from >> s.to) || r.get() != ' ' || !std::getline(r, s.line) || s.line.empty() || s.to < s.from) {
+      throw std::invalid_argument("malformed provenance segment '" + row +
+                                  "' (valid: '<from step> <to step> <provenance line>')");
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void AppendSegment(std::vector<ProvenanceSegment>& segments, ProvenanceSegment s) {
+  if (!segments.empty() && segments.back().line == s.line) {
+    segments.back().to = s.to;
+    return;
+  }
+  segments.push_back(std::move(s));
+}
+
+std::string ProvenanceRecord(const std::vector<ProvenanceSegment>& segments) {
+  if (segments.empty()) return "";
+  const std::string& last = segments.back().line;
+  bool one = true;
+  for (const ProvenanceSegment& s : segments) one = one && s.line == last;
+  if (one) return last;
+  std::string record = last;
+  for (size_t i = 0; i + 1 < segments.size(); ++i) {
+    const ProvenanceSegment& s = segments[i];
+    record += s.from < 0 ? fmt::format(" | steps up to {}: {}", s.to, s.line)
+                         : fmt::format("{}{}-{}: {}", kEarlier, s.from, s.to, s.line);
+  }
+  return record;
+}
+
+std::vector<std::string> ProvenanceLines(const std::string& record) {
+  std::vector<std::string> lines;
+  if (record.empty()) return lines;
+  size_t start = 0;
+  while (true) {
+    const size_t bar = record.find(kEarlier, start);
+    std::string part = record.substr(start, bar == std::string::npos ? std::string::npos : bar - start);
+    if (start > 0) {
+      const size_t colon = part.find(": ");
+      part = colon == std::string::npos ? "" : part.substr(colon + 2);
+    }
+    lines.push_back(part);
+    if (bar == std::string::npos) break;
+    start = bar + 3;  // past " | "
+  }
+  return lines;
+}
+
+std::string ProvenanceBlas(const std::string& record) {
+  const std::vector<std::string> lines = ProvenanceLines(record);
+  if (lines.empty()) return "";
+  const std::string& line = lines.front();
   const size_t mj = line.find("; MuJoCo ");
   if (mj == std::string::npos) return "";
   const size_t sep = line.find("; ", mj + 2);
@@ -58,11 +133,15 @@ std::string ProvenanceBlas(const std::string& line) {
 std::string BlasMismatchWarning(const std::vector<std::string>& lines, const std::string& current_blas) {
   std::map<std::string, int> other;
   int n = 0;
-  for (const std::string& line : lines) {
-    const std::string blas = ProvenanceBlas(line);
-    if (blas.empty() || blas == "unknown" || blas == current_blas) continue;
-    ++other[blas];
-    ++n;
+  for (const std::string& record : lines) {
+    // A resumed run counts once, under the first other kernels it names.
+    for (const std::string& line : ProvenanceLines(record)) {
+      const std::string blas = ProvenanceBlas(line);
+      if (blas.empty() || blas == "unknown" || blas == current_blas) continue;
+      ++other[blas];
+      ++n;
+      break;
+    }
   }
   if (n == 0) return "";
   std::string names;

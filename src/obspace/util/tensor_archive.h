@@ -42,6 +42,11 @@ class TensorArchive {
   void PutBytes(const std::string& name, const std::string& bytes) { Put(name, "u8", bytes.data(), bytes.size(), 1); }
 
   bool Has(const std::string& name) const { return texts_.count(name) || arrays_.count(name); }
+  // Drops an entry (nothing when there is none).
+  void Erase(const std::string& name) {
+    texts_.erase(name);
+    arrays_.erase(name);
+  }
   // Readers throw ArchiveError naming the entry when it is missing or of
   // another type.
   std::string Text(const std::string& name) const;
