@@ -25,6 +25,7 @@
 #include "obspace/util/provenance.h"
 #include "obspace/util/tensor_archive.h"
 #include "common/point_mass.h"
+#include "common/stop_at.h"
 
 namespace obspace {
 
@@ -58,16 +59,6 @@ std::string TempPath(const std::string& name) {
   std::filesystem::remove(path);
   return path;
 }
-
-// Stops training after step `at`.
-class StopAt : public TrainCallback {
- public:
-  explicit StopAt(int64_t at) : at_(at) {}
-  bool OnStep(int64_t step) override { return step < at_; }
-
- private:
-  int64_t at_;
-};
 
 template <typename F>
 std::string InvalidArgumentMessage(F f) {

@@ -59,6 +59,10 @@ ProbeResult TrainAndProbe(const TrainConfig& base, const SpaceSpec& space, uint6
   cfg.eval_freq = 0;
   SacLearner learner(cfg);
   learner.Learn();
+  return ProbeTrainedPolicy(learner, probe);
+}
+
+ProbeResult ProbeTrainedPolicy(SacLearner& learner, const ProbeOptions& probe) {
   std::shared_ptr<const ObservationSpace> eval_space = learner.space();
   if (probe.corruption) {
     SpaceSpec spec = eval_space->spec();

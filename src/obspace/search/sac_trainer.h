@@ -9,6 +9,8 @@
 
 namespace obspace {
 
+class SacLearner;
+
 struct SacTrainerOptions {
   TrainConfig base;           // task, SAC settings; total_steps = the search's K
   double dropout = 0.1;       // Algorithm 2's input dropout (the paper: 0.1); 0 = the "no dropout" ablation
@@ -32,5 +34,8 @@ class SacTrainer final : public Trainer {
 // the body of `obspace probe` and of SacTrainer::Probe.
 ProbeResult TrainAndProbe(const TrainConfig& base, const SpaceSpec& space, uint64_t seed, double dropout,
                           int64_t steps, const ProbeOptions& probe);
+// The test part of it: the Dropout-Permutation test of a trained dropout
+// policy (its deterministic policy; the ranges of its replay buffer).
+ProbeResult ProbeTrainedPolicy(SacLearner& learner, const ProbeOptions& probe);
 
 }  // namespace obspace

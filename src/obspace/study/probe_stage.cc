@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "obspace/search/sac_trainer.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/stage_context.h"
+#include "obspace/study/trial_runner.h"
 #include "obspace/util/files.h"
 
 namespace obspace {
@@ -92,9 +94,22 @@ int RunProbeChild(const std::string& dir) {
     popt.episodes = n["episodes"].as<int>();
     popt.threshold = n["threshold"].as<double>();
     popt.per_dimension = n["per_dimension"] && n["per_dimension"].as<bool>();
+    // The dropout policy's training checkpoints in <dir>/run every
+    // checkpoint_freq steps (outside the request's identity: a request
+    // written before 2026-12-18 has none and trains in one go), so a stopped
+    // probe resumes there; the checkpoint goes once the result is written.
+    TrainConfig train = cfg;
+    train.checkpoint_freq = n["checkpoint_freq"] ? n["checkpoint_freq"].as<int64_t>() : 0;
+    const std::string run_dir = dir + "/run";
     const auto t0 = std::chrono::steady_clock::now();
-    const ProbeResult r =
-        TrainAndProbe(cfg, cfg.space, cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
+    ProbeResult r;
+    if (train.checkpoint_freq > 0) {
+      const std::unique_ptr<SacLearner> learner = OpenRunLearner("probe " + dir, train, run_dir);
+      learner->Learn();
+      r = ProbeTrainedPolicy(*learner, popt);
+    } else {
+      r = TrainAndProbe(cfg, cfg.space, cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     YAML::Emitter e;
     // What it cost (the dropout policy's training and the test), for search cost accounting.
@@ -117,6 +132,8 @@ int RunProbeChild(const std::string& dir) {
     }
     e << YAML::EndSeq << YAML::EndMap;
     WriteFileAtomic(dir + "/probe_result.yaml", std::string(e.c_str()) + "\n");
+    std::error_code ec;
+    fs::remove(run_dir + "/checkpoint.ckpt", ec);  // its replay buffer is not needed any more
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "obspace: error: probe in '%s': %s\n", dir.c_str(), e.what());

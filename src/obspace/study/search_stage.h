@@ -109,8 +109,10 @@ std::string ProbeResultPath(const std::string& exp_dir, const ProbeSpec& p, doub
 ProbeResult ReadProbeResult(const std::string& path);
 
 // The child side of a probe: reads <dir>/probe.yaml (written by the stage),
-// trains the dropout policy, runs the Dropout-Permutation test and writes
-// <dir>/probe_result.yaml. Returns the process exit code.
+// trains the dropout policy (checkpointing in <dir>/run every
+// checkpoint_freq steps and resuming from there), runs the
+// Dropout-Permutation test and writes <dir>/probe_result.yaml. Returns the
+// process exit code.
 int RunProbeChild(const std::string& dir);
 
 }  // namespace obspace

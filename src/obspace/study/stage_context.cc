@@ -91,6 +91,7 @@ std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& p
 // result): trains cfg.total_steps with input dropout, then tests.
 ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, const ProbeOptions& popt,
                             const std::string& tag) {
+  const int64_t checkpoint_freq = cfg.checkpoint_freq;  // the request normalizes it out
   const std::string request = ProbeRequest(cfg, dropout, popt);
   const std::string dir = ctx.opt.exp_dir + "/probes/" + TrialId(request);
   const std::string result = dir + "/probe_result.yaml";
@@ -107,7 +108,8 @@ ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, 
     const ClaimGuard claim(ctx.claims, dir);
     if (fs::exists(result)) break;
     fs::create_directories(dir);
-    WriteFileAtomic(dir + "/probe.yaml", request);
+    // How often the child checkpoints changes no number: not in the request's hash.
+    WriteFileAtomic(dir + "/probe.yaml", request + fmt::format("checkpoint_freq: {}\n", checkpoint_freq));
     ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space.ToString(), dropout, cfg.total_steps));
     const std::string why = ctx.exec->RunProbe(dir);
     if (!why.empty() || !fs::exists(result)) {

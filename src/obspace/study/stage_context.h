@@ -136,12 +136,15 @@ std::string WaitChild(pid_t pid, const std::string& log);
 // Sets the context's executor (the given one or a local pool) and its slots.
 void UseExecutor(StageContext& ctx, StageExecutor* exec);
 
-// The probe.yaml text of a request (cfg normalized for the probe's training);
-// its hash names the request's folder.
+// The probe request of cfg (normalized for the probe's training: no
+// evaluations, no checkpoints); its hash names the request's folder.
 std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& popt);
 
 // Algorithm 2 on cfg.space as a child process of the pool (or its stored
-// result): trains cfg.total_steps with input dropout, then tests.
+// result): trains cfg.total_steps with input dropout, then tests. Its
+// probe.yaml is the request plus cfg.checkpoint_freq, how often the child
+// checkpoints the dropout policy's training in <folder>/run (so a stopped
+// probe resumes where it was; 0: no checkpoints).
 ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, const ProbeOptions& popt,
                             const std::string& tag);
 

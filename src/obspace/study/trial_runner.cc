@@ -120,16 +120,14 @@ TrialOutcome DeserializeOutcome(const std::string& text) {
   return o;
 }
 
-namespace {
-
-// A learner for run_dir, resumed from its checkpoint when there is one.
-std::unique_ptr<SacLearner> OpenLearner(const std::string& id, const TrainConfig& config, const std::string& run_dir) {
+std::unique_ptr<SacLearner> OpenRunLearner(const std::string& label, const TrainConfig& config,
+                                           const std::string& run_dir) {
   std::filesystem::create_directories(run_dir);
   auto learner = std::make_unique<SacLearner>(config, run_dir);
   const std::string ckpt = run_dir + "/checkpoint.ckpt";
   if (!std::filesystem::exists(ckpt) && std::filesystem::exists(run_dir + "/checkpoint.pt")) {
-    std::fprintf(stderr, "trial %s: %s/checkpoint.pt is a LibTorch checkpoint of an older obspace, which this version "
-                 "does not read; it is kept and the trial starts from step 0\n", id.c_str(), run_dir.c_str());
+    std::fprintf(stderr, "%s: %s/checkpoint.pt is a LibTorch checkpoint of an older obspace, which this version "
+                 "does not read; it is kept and the run starts from step 0\n", label.c_str(), run_dir.c_str());
   }
   if (std::filesystem::exists(ckpt)) {
     try {
@@ -137,16 +135,18 @@ std::unique_ptr<SacLearner> OpenLearner(const std::string& id, const TrainConfig
     } catch (const UnreadableCheckpoint& e) {
       // A torn checkpoint would fail every rerun: keep it, start over.
       const std::string aside = SetAsideCheckpoint(ckpt);
-      std::fprintf(stderr, "trial %s: %s; moved it to %s and restarting from step 0\n", id.c_str(), e.what(),
+      std::fprintf(stderr, "%s: %s; moved it to %s and restarting from step 0\n", label.c_str(), e.what(),
                    aside.c_str());
       learner = std::make_unique<SacLearner>(config, run_dir);
       return learner;
     }
-    std::fprintf(stderr, "trial %s: resuming from checkpoint at step %lld\n", id.c_str(),
+    std::fprintf(stderr, "%s: resuming from checkpoint at step %lld\n", label.c_str(),
                  static_cast<long long>(learner->steps_done()));
   }
   return learner;
 }
+
+namespace {
 
 void Finish(SacLearner& learner, TrialOutcome& o) {
   o.scores = learner.ComputeScores();
@@ -163,7 +163,7 @@ TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const st
   o.id = id;
   const double t0 = Now();
   try {
-    auto learner = OpenLearner(id, config, run_dir);
+    auto learner = OpenRunLearner("trial " + id, config, run_dir);
     ProgressWriter progress(run_dir + "/progress", config.total_steps);
     learner->Learn(&progress);
     progress.Write(learner->steps_done());
@@ -190,7 +190,7 @@ std::vector<TrialOutcome> RunTrialGroup(const std::vector<std::string>& ids, con
   for (size_t i = 0; i < n; ++i) {
     out[i].id = ids[i];
     try {
-      learners[i] = OpenLearner(ids[i], configs[i], run_dirs[i]);
+      learners[i] = OpenRunLearner("trial " + ids[i], configs[i], run_dirs[i]);
       progress[i] = std::make_unique<ProgressWriter>(run_dirs[i] + "/progress", configs[i].total_steps);
       members.push_back({learners[i].get(), progress[i].get()});
       member_of.push_back(i);

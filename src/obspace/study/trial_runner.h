@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct TrialOutcome {
   std::vector<EvalResult> evals;
   Scores scores;
   double wall_seconds = 0.0;
-  std::string provenance;  // ProvenanceLine of the program that trained it (empty: not recorded)
+  std::string provenance;  // ProvenanceRecord of the programs that trained it (empty: not recorded)
 };
 
 // Text serialization (exact: doubles printed with 17 significant digits).
@@ -31,6 +32,13 @@ TrialOutcome DeserializeOutcome(const std::string& text);
 // writes run_dir/progress ("<step> <total>") for the live overview.
 // Exceptions become a failed outcome.
 TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const std::string& run_dir);
+
+// A learner for `run_dir` (created if missing), resumed from its
+// checkpoint.ckpt when there is one; an unreadable checkpoint is moved aside
+// (said on stderr, naming `label`) and the run starts from step 0. Throws
+// std::invalid_argument for a checkpoint of another run.
+std::unique_ptr<SacLearner> OpenRunLearner(const std::string& label, const TrainConfig& config,
+                                           const std::string& run_dir);
 
 // Trains several trials in this process in lockstep (rl/lockstep.h): the
 // same outcomes, checkpoints and files as RunTrial on each, one start-up for
