@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
   bool se_fast = false;
   search_cmd->add_option("--race", se_race,
                          "The fast mode's rule: fraction:margin checks against the incumbent's curve, e.g. "
-                         "0.25:0.1,0.5:0; default = that; none = the paper's search (docs/search.md)")
+                         "0.25:0.1,0.5:0.05; default = that; none = the paper's search (docs/search.md)")
       ->capture_default_str();
   search_cmd->add_flag("--fast", se_fast, "The fast mode with the default race (--race default)");
   std::string se_critic;

@@ -3,11 +3,13 @@
 # K = 30k, semantic groups, metric All, pruning at d = 0.1, 10 seeds), so
 # each seed's decisions compare one to one with the paper's search run by
 # the same program (experiments/paper_search_idp.yaml; docs/search.md).
+# Its rule is the default of its time (until 2026-12-18); the default since
+# runs beside the paper's search in experiments/paper_search_idp.yaml.
 # Rerun: build/obspace run experiments/fast_search_idp.yaml --out results/fast-search-idp
 name: fast-search-idp
 tasks: [inverted_double_pendulum]
 searches:
-  fast: {steps: 30000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: default}
+  fast: {steps: 30000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: "0.25:0.1,0.5:0"}
 seeds: 10
 sac_preset: paper
 eval_freq: 5000

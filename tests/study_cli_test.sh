@@ -220,7 +220,7 @@ searches:
 seeds: 1
 YAML
 out=$("$BIN" run "$tmp/fastexp.yaml" --dry-run --out "$tmp/fastexp" 2>&1)
-grep "search paper" <<<"$out" | grep -vq race && grep "search fast" <<<"$out" | grep -q "race 0.25:0.1,0.5:0, critic gc" \
+grep "search paper" <<<"$out" | grep -vq race && grep "search fast" <<<"$out" | grep -q "race 0.25:0.1,0.5:0.05, critic gc" \
   && ok dry-run-names-search-mode || bad "dry-run search lines: $out"
 
 # An asymmetric critic and the robustness stage: both critics train, each

@@ -338,8 +338,9 @@ def search(task: str = "inverted_double_pendulum", steps: int = 30000, seeds: in
     "searches" hold every decision. `extra` are further CLI flags;
     `critic_space` fixes the critics' space for every candidate; `fast`
     stops losing candidates early with the default race rule, `race` with
-    a rule of your own ("0.25:0.1,0.5:0": at K/4 stop more than 10% behind
-    the incumbent, at K/2 any behind; docs/search.md), and the decisions
+    a rule of your own ("0.25:0.1,0.5:0.05", the default: at K/4 stop more
+    than 10% behind the incumbent, at K/2 more than 5%; docs/search.md),
+    and the decisions
     then carry stopped_at, race_score and race_limit."""
     out = out or f"runs/search-{os.path.basename(str(task)).replace('.yaml', '')}{'-fast' if fast or race else ''}"
     critic = ["--critic-space", critic_space] if critic_space else []

@@ -100,8 +100,8 @@ SearchOptions Options(std::vector<ChannelGroupSpec> groups, bool fast) {
 }
 
 TEST(Race, ParseAndText) {
-  EXPECT_EQ(RaceText(DefaultRace()), "0.25:0.1,0.5:0");
-  EXPECT_EQ(RaceText(ParseRace("default")), "0.25:0.1,0.5:0");
+  EXPECT_EQ(RaceText(DefaultRace()), "0.25:0.1,0.5:0.05");
+  EXPECT_EQ(RaceText(ParseRace("default")), "0.25:0.1,0.5:0.05");
   EXPECT_TRUE(ParseRace("none").empty());
   EXPECT_EQ(RaceText(ParseRace("0.2:0.05,0.4:0,0.6:0")), "0.2:0.05,0.4:0,0.6:0");
   for (const char* bad : {"0.5", "0.5:-1", "1.5:0", "0.5:0,0.25:0", "x:0", "0.5:0;0.6:0"}) {
@@ -111,7 +111,7 @@ TEST(Race, ParseAndText) {
     } catch (const std::invalid_argument& e) {
       const std::string msg = e.what();
       EXPECT_NE(msg.find(bad), std::string::npos) << msg;
-      EXPECT_NE(msg.find("e.g. 0.25:0.1,0.5:0"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("e.g. 0.25:0.1,0.5:0.05"), std::string::npos) << msg;
     }
   }
 }
@@ -165,11 +165,10 @@ TEST(Race, FarBehindIsRejectedAtTheFirstCheckAndCloseButAheadIsKept) {
 }
 
 TEST(Race, ALateBloomerBehindAtHalfTimeIsTheRulesCost) {
-  // C ends ahead of the incumbent (final All 105.3 > 100) but is behind it
-  // at K/2: the fast mode rejects it there; the paper's search accepts it.
-  // This is what the default rule trades (docs/search.md: no such candidate
-  // in the reproduction's 49 IDP decisions).
-  const Curve late = [](int64_t s) { return s <= 500 ? 95.0 : 115.0; };
+  // C ends ahead of the incumbent but is 10% behind it at K/2: the fast mode
+  // rejects it there; the paper's search accepts it. This is what the
+  // default rule trades (docs/search.md, "The trade-off").
+  const Curve late = [](int64_t s) { return s <= 500 ? 90.0 : 125.0; };
   RacingTrainer fast_t({{"start", Flat(100)}, {"contact", late}});
   RacingTrainer paper_t({{"start", Flat(100)}, {"contact", late}});
   const auto groups = std::vector<ChannelGroupSpec>{{"C", {"contact"}}};
@@ -178,6 +177,24 @@ TEST(Race, ALateBloomerBehindAtHalfTimeIsTheRulesCost) {
   EXPECT_EQ(paper.selected_groups, std::vector<std::string>{"C"});
   EXPECT_TRUE(fast.selected_groups.empty());
   EXPECT_EQ(fast.steps.at(1).stopped_at, 500);
+}
+
+TEST(Race, TheDefaultKeepsACandidateAFewPercentBehindAtHalfTime) {
+  // As Hopper seed 1's C_1 dot (2% behind at K/2, 3% ahead at K): the
+  // default's 5% margin at K/2 lets it finish, and both modes accept it;
+  // the rule without that margin (the default until 2026-12-18) stops it.
+  const Curve close = [](int64_t s) { return s <= 500 ? 97.0 : 110.0; };
+  const auto groups = std::vector<ChannelGroupSpec>{{"C", {"c1_dot"}}};
+  RacingTrainer fast_t({{"start", Flat(100)}, {"c1_dot", close}});
+  const SearchResult fast = RunSearch(fast_t, Options(groups, true));
+  EXPECT_EQ(fast.selected_groups, std::vector<std::string>{"C"});
+  EXPECT_EQ(fast.steps.at(1).stopped_at, 0);
+  SearchOptions old = Options(groups, true);
+  old.race = ParseRace("0.25:0.1,0.5:0");
+  RacingTrainer old_t({{"start", Flat(100)}, {"c1_dot", close}});
+  const SearchResult stopped = RunSearch(old_t, old);
+  EXPECT_TRUE(stopped.selected_groups.empty());
+  EXPECT_EQ(stopped.steps.at(1).stopped_at, 500);
 }
 
 TEST(Race, SameDecisionsAsThePapersSearchWhenCurvesKeepTheirOrder) {
@@ -249,7 +266,7 @@ TEST(Race, AJournalOfAnotherRuleOrKIsRefused) {
   j.on_step = [&](const SearchStep& s) { written.push_back(s); };
   RunSearch(t, Options(groups, true), &j);
   ASSERT_FALSE(written.empty());
-  EXPECT_EQ(written[0].race, "0.25:0.1,0.5:0 K 1000");
+  EXPECT_EQ(written[0].race, "0.25:0.1,0.5:0.05 K 1000");
   SearchJournal again;
   again.replay = written;
   SearchOptions other = Options(groups, true);

@@ -32,7 +32,7 @@ bool Same(const SearchStep& a, const std::string& group, const std::string& spac
 
 }  // namespace
 
-std::vector<RaceCheck> DefaultRace() { return {{0.25, 0.10}, {0.5, 0.0}}; }
+std::vector<RaceCheck> DefaultRace() { return {{0.25, 0.10}, {0.5, 0.05}}; }
 
 std::vector<RaceCheck> ParseRace(const std::string& text) {
   if (text == "default" || text == "fast") return DefaultRace();
@@ -41,7 +41,7 @@ std::vector<RaceCheck> ParseRace(const std::string& text) {
   const auto bad = [&](const std::string& why) {
     throw std::invalid_argument("race '" + text + "': " + why +
                                 "; valid: default, none, or fraction:margin pairs with increasing fractions in (0, 1) "
-                                "and margins >= 0, e.g. 0.25:0.1,0.5:0");
+                                "and margins >= 0, e.g. 0.25:0.1,0.5:0.05");
   };
   size_t start = 0;
   while (start <= text.size()) {

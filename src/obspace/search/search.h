@@ -52,10 +52,11 @@ struct RaceCheck {
   double fraction = 0.5;  // of K, in (0, 1)
   double margin = 0.0;    // >= 0: how far behind the incumbent a candidate may be
 };
-// The default rule, from the reproduction's IDP search records: a quarter of
-// K with a 10% margin, then half of K with none.
+// The default rule, from the search records of InvertedDoublePendulum and
+// Hopper (docs/search.md, "The trade-off"): a quarter of K with a 10%
+// margin, then half of K with 5% (until 2026-12-18: 0.25:0.1,0.5:0).
 std::vector<RaceCheck> DefaultRace();
-// "default", "none" (the paper's search: empty) or "0.25:0.1,0.5:0"
+// "default", "none" (the paper's search: empty) or "0.25:0.1,0.5:0.05"
 // (fraction:margin, increasing fractions). Throws std::invalid_argument.
 std::vector<RaceCheck> ParseRace(const std::string& text);
 std::string RaceText(const std::vector<RaceCheck>& race);  // "none" when empty
