@@ -6,7 +6,11 @@
 # K = 100k (paper: 200k), 3 seeds, then each seed's selected space for 200k
 # steps beside RS and OAI (the grid's trial ids are unchanged by adding them).
 # The search `fast` is issue 17's fast mode with the same seeds and settings,
-# so each seed's decisions compare one to one (docs/search.md); candidates
+# so each seed's decisions compare one to one (docs/search.md), under the
+# rule that was the default until 2026-12-18 (0.25:0.1,0.5:0); `fast2` under
+# the default since (0.25:0.1,0.5:0.05), chosen from these records and
+# IDP's (docs/search.md, "The trade-off"); its candidates that the race does
+# not stop take the paper's record (one run, many ids); candidates
 # and probes of equal config (the start space, Algorithm 2 policies) are
 # shared by the two searches through the store.
 # Rerun: build/obspace run experiments/repro/hopper.yaml --out results/repro/hopper
@@ -14,7 +18,8 @@ name: repro-hopper
 tasks: [hopper]
 searches:
   paper: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05}
-  fast: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: default}
+  fast: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: "0.25:0.1,0.5:0"}
+  fast2: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: "0.25:0.1,0.5:0.05"}
 spaces: [rs, oai, ours, ours+x, rs+c, "search:paper", "search:fast"]
 seeds: 3
 steps: 200000

@@ -1,0 +1,11 @@
+search: fast
+task: hopper
+seed: 1
+metric: all
+grouping: semantic
+K: 100000
+selected_groups: [cartesian]
+selected_space: "q_jt,theta,theta_dot,c_i"
+score: 368.72924379561772
+race: "0.25:0.1,0.5:0"
+candidate_steps: 550000
