@@ -17,6 +17,7 @@
 #include "obspace/study/search_stage.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/study/store.h"
+#include "obspace/util/provenance.h"
 #include "obspace/search/search.h"
 #ifdef OBSPACE_WITH_TORCH
 #include "obspace/torch/torch_backend.h"
@@ -29,8 +30,9 @@ int main(int argc, char** argv) {
   obspace::RegisterTorchBackend();
 #endif
   CLI::App app{"obspace: find the observation space a deep-RL policy should see"};
-  app.set_version_flag("--version", std::string("obspace 0.1.0 (MuJoCo ") +
-                                        obspace::MujocoVersion() + ")");
+  // The program's provenance line (version, the commit it was configured at,
+  // MuJoCo, BLAS): what each trial it trains records.
+  app.set_version_flag("--version", obspace::ProvenanceLine(obspace::CurrentProvenance()));
   app.require_subcommand(1);
 
   auto* tasks = app.add_subcommand("tasks", "List the registered tasks with their dimensions");

@@ -61,6 +61,15 @@ if [ ! -x "$bin" ]; then
   git worktree remove --force "$src"
 fi
 
+# The binary must be what its folder says: a copy built in a tree configured
+# at another commit (or with local changes) would record that commit in every
+# trial's provenance.
+names=$("$bin" --version 2>/dev/null || true)
+case "$names" in
+  *"($commit"*) case "$names" in *+dirty*) echo "repro.sh: $bin was built from uncommitted changes ($names); rm -r build-repro/$commit and rerun to build it from the commit" >&2; exit 2 ;; esac ;;
+  *) echo "repro.sh: $bin names itself '$names', not commit $commit; rm -r build-repro/$commit and rerun to build it from the commit" >&2; exit 2 ;;
+esac
+
 for e in "$@"; do
   out="results/repro/$e"
   mkdir -p "$out"
