@@ -12,7 +12,7 @@ what it costs alone.
   /usr/bin/python3 scripts/search_cost.py results/repro/hopper
   /usr/bin/python3 scripts/search_cost.py results/paper-search-idp results/fast-search-idp
 Each argument is a folder (all its searches) or FOLDER:SEARCH. Prints one
-table (markdown) and, with two searches, the decisions they share and agree
+table (markdown) and, for each search against the paper's (or the first), the decisions they share and agree
 on, seed by seed.
 """
 import datetime, os, re, sqlite3, sys
@@ -169,8 +169,10 @@ for r in rows:
 for name, t in tot.items():
     print(f"| **{name}, all seeds** | | | {t[0]} | {t[1]} | {t[2]} | {t[3]/1e6:.2f}M | {t[4]/3600:.2f} h | |")
 names = list(tot)
-if len(names) == 2:
-    a, b = sorted(names, key=lambda n: n != "paper")  # the paper's search as the baseline when there is one
+# Each search against the paper's when there is one (else against the first).
+base = "paper" if "paper" in names else (names[0] if names else None)
+for b in [n for n in names if n != base]:
+    a = base
     print(f"\n{b} against {a}: env steps {tot[b][3]/tot[a][3]:.3f}, training time {tot[b][4]/tot[a][4]:.3f} "
           f"(throughput {tot[a][3]/max(tot[a][4], 1e-9):.0f} and {tot[b][3]/max(tot[b][4], 1e-9):.0f} steps/s: "
           "times compare only where both ran under the same load)")
@@ -189,3 +191,9 @@ if len(names) == 2:
         print(f"{key[0]} seed {key[1]}: {a} `{ra[8]}`, {b} `{rb[8]}`; shared decisions {len(common)}, agreeing "
               f"{sum(da[s] == db_[s] for s in common)}")
     print(f"same selection in {same} seeds; {agree} of {shared} shared decisions agree")
+    done = [(r[1], r[2]) for r in rows if r[0] == a and r[8] != "(running)"]
+    done = [k for k in done if any(r[0] == b and (r[1], r[2]) == k and r[8] != "(running)" for r in rows)]
+    if done:
+        ea = sum(r[6] for r in rows if r[0] == a and (r[1], r[2]) in done)
+        eb = sum(r[6] for r in rows if r[0] == b and (r[1], r[2]) in done)
+        print(f"seeds finished in both ({len(done)}): env steps {eb/1e6:.2f}M against {ea/1e6:.2f}M, {eb/ea:.3f}")
