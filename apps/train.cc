@@ -167,6 +167,7 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
     obspace::PutBackend(ar, learner.backend());
     ar.PutText("config", obspace::ToYaml(cfg));
     ar.PutText("provenance", obspace::ProvenanceYaml(obspace::CurrentProvenance()));
+    ar.PutText("provenance_record", learner.ProvenanceRecordLine());  // every build that trained it
     obspace::WriteFileAtomic(run_dir + "/policy.ckpt", ar.Serialize());
   }
   fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner.steps_done(),

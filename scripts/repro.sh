@@ -63,11 +63,17 @@ fi
 
 # The binary must be what its folder says: a copy built in a tree configured
 # at another commit (or with local changes) would record that commit in every
-# trial's provenance.
-names=$("$bin" --version 2>/dev/null || true)
+# trial's provenance. Binaries of commits before 24e0f20 do not name their
+# commit in --version and are not checked.
+if ! names=$("$bin" --version 2>&1); then
+  echo "repro.sh: $bin does not run ($names)" >&2; exit 2
+fi
+c12=$(git rev-parse --short=12 "$commit")
 case "$names" in
-  *"($commit"*) case "$names" in *+dirty*) echo "repro.sh: $bin was built from uncommitted changes ($names); rm -r build-repro/$commit and rerun to build it from the commit" >&2; exit 2 ;; esac ;;
-  *) echo "repro.sh: $bin names itself '$names', not commit $commit; rm -r build-repro/$commit and rerun to build it from the commit" >&2; exit 2 ;;
+  *"($c12)"*) ;;
+  *"($c12+dirty)"*) echo "repro.sh: $bin was built from uncommitted changes ($names); when nothing runs from it, remove build-repro/$commit/obspace and rerun to build it from the commit" >&2; exit 2 ;;
+  *"); MuJoCo "*) echo "repro.sh: $bin names itself '$names', not commit $c12; when nothing runs from it, remove build-repro/$commit/obspace and rerun to build it from the commit" >&2; exit 2 ;;
+  *) echo "repro.sh: $bin predates binaries that name their commit ('$names'); not checked" ;;
 esac
 
 for e in "$@"; do

@@ -7,7 +7,7 @@
 name: fast-search-idp
 tasks: [inverted_double_pendulum]
 searches:
-  fast: {steps: 30000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: default}
+  fast: {steps: 30000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: "0.25:0.1,0.5:0"}
 seeds: 10
 sac_preset: paper
 eval_freq: 5000

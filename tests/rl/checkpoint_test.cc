@@ -317,7 +317,7 @@ TEST(Checkpoint, AFailedWriteNamesTheFileAndKeepsTheLastGoodOne) {
 // one program did (the same one resumed), the last program's line then each
 // earlier one's with its steps otherwise; an old checkpoint without the
 // history names its last saver only, and a malformed history never costs
-// the checkpoint.
+// the checkpoint. The training seconds of earlier processes come along.
 TEST(Checkpoint, ResumedRunRecordNamesEachProgram) {
   const std::string here = ProvenanceLine(CurrentProvenance());
   SacLearner a(HopperConfig(300));
@@ -325,9 +325,11 @@ TEST(Checkpoint, ResumedRunRecordNamesEachProgram) {
   EXPECT_EQ(a.ProvenanceRecordLine(), here);
   const std::string path = TempPath("history.pt");
   a.SaveCheckpoint(path);
+  EXPECT_EQ(a.earlier_seconds(), 0.0);
   {
     SacLearner b(HopperConfig(400));
     b.LoadCheckpoint(path);
+    EXPECT_GT(b.earlier_seconds(), 0.0);  // a's training time comes along
     b.Learn();
     EXPECT_EQ(b.ProvenanceRecordLine(), here);  // one program: the plain line
   }
@@ -362,12 +364,14 @@ TEST(Checkpoint, ResumedRunRecordNamesEachProgram) {
     EXPECT_EQ(c.ProvenanceRecordLine(), here + " | steps 0-300: " + other);
     std::filesystem::remove(again);
   }
-  // As written before 2026-12-18: only the last saver, no history.
+  // As written before 2026-12-18: only the last saver, no history, no time.
   rewrite("provenance_history", "");
+  rewrite("train_seconds", "");
   rewrite("provenance", "obspace: 0.1.0\ncommit: 0123abc\nmujoco: 2.2.2\nblas: OpenBLAS 0.3.21 Cooperlake\n");
   {
     SacLearner b(HopperConfig(400));
     b.LoadCheckpoint(path);
+    EXPECT_EQ(b.earlier_seconds(), 0.0);
     b.Learn();
     EXPECT_EQ(b.ProvenanceRecordLine(), here + " | steps up to 300: " + other);
   }

@@ -202,6 +202,8 @@ void SacLearner::SaveCheckpoint(const std::string& path) const {
   std::vector<ProvenanceSegment> segments = earlier_;
   AppendSegment(segments, {resumed_at_, t_, ProvenanceLine(CurrentProvenance())});
   ar.PutText("provenance_history", SegmentsText(segments));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - segment_start_).count();
+  ar.PutF64("train_seconds", std::vector<double>{earlier_seconds_ + seconds});
   buffer_->Save(ar);
   env_->Save(ar);
   ar.PutI64("loop", std::vector<int64_t>{t_, ep_length_});
@@ -310,6 +312,8 @@ void SacLearner::RestoreFrom(const TensorArchive& ar) {
     earlier_ = {{-1, t_, "unknown (unreadable provenance in the checkpoint: " + why + ")"}};
   }
   resumed_at_ = t_;
+  earlier_seconds_ = ar.Has("train_seconds") ? ar.F64("train_seconds").at(0) : 0.0;
+  segment_start_ = std::chrono::steady_clock::now();
 }
 
 }  // namespace obspace

@@ -3,6 +3,7 @@
 // evaluate and checkpoint; the paper's scores; the checkpoint as a whole.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -84,6 +85,10 @@ class SacLearner {
   // ProvenanceRecord) of the programs that trained its steps so far, this
   // one's last; a run resumed from a checkpoint of another build names each.
   std::string ProvenanceRecordLine() const;
+  // Seconds the earlier programs of this run trained it, up to the
+  // checkpoint it resumed from (0 for a fresh run, and for a checkpoint
+  // written before 2026-12-18, which does not say).
+  double earlier_seconds() const { return earlier_seconds_; }
 
   // Rewrites every part's file in the run folder (nothing without one).
   void WriteFiles() const;
@@ -131,6 +136,8 @@ class SacLearner {
   // checkpoint), and the step it resumed at.
   std::vector<ProvenanceSegment> earlier_;
   int64_t resumed_at_ = 0;
+  double earlier_seconds_ = 0.0;
+  std::chrono::steady_clock::time_point segment_start_ = std::chrono::steady_clock::now();
   // The parts, called in this order: episodes, progress, evaluation, checkpoint.
   std::vector<std::unique_ptr<LearnerPart>> parts_;
   EpisodeLog* episodes_ = nullptr;

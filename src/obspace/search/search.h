@@ -129,7 +129,7 @@ struct SearchStep {
   std::vector<double> running;
   int64_t stopped_at = 0;
   double race_score = 0.0, race_limit = 0.0;
-  std::string race;  // the rule and K it raced under ("0.25:0.1,0.5:0 K 30000"; empty: not raced)
+  std::string race;  // the rule and K it raced under ("0.25:0.1,0.5:0.05 K 30000"; empty: not raced)
 };
 
 struct SearchResult {

@@ -103,14 +103,16 @@ int RunProbeChild(const std::string& dir) {
     const std::string run_dir = dir + "/run";
     const auto t0 = std::chrono::steady_clock::now();
     ProbeResult r;
+    double earlier = 0.0;  // what earlier processes of a resumed probe trained
     if (train.checkpoint_freq > 0) {
       const std::unique_ptr<SacLearner> learner = OpenRunLearner("probe " + dir, train, run_dir);
+      earlier = learner->earlier_seconds();
       learner->Learn();
       r = ProbeTrainedPolicy(*learner, popt);
     } else {
       r = TrainAndProbe(cfg, cfg.space, cfg.seed, cfg.sac.dropout, cfg.total_steps, popt);
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + earlier;
     YAML::Emitter e;
     // What it cost (the dropout policy's training and the test), for search cost accounting.
     e << YAML::BeginMap << YAML::Key << "train_steps" << YAML::Value << cfg.total_steps << YAML::Key << "wall_seconds"

@@ -28,7 +28,10 @@ std::string Numerics(const std::string& provenance) {
     const size_t mj = line.find("; MuJoCo ");
     const std::string blas = ProvenanceBlas(line);
     if (mj == std::string::npos || blas.empty() || blas == "unknown") return "";
-    const std::string n = line.substr(mj + 2);
+    // MuJoCo's part, then the BLAS as ProvenanceBlas normalizes it (lines of
+    // 9a75c15 named the library twice).
+    const size_t end = line.find("; ", mj + 2);
+    const std::string n = line.substr(mj + 2, end == std::string::npos ? std::string::npos : end - mj - 2) + "; " + blas;
     if (!numerics.empty() && n != numerics) return "";
     numerics = n;
   }

@@ -162,8 +162,10 @@ TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const st
   TrialOutcome o;
   o.id = id;
   const double t0 = Now();
+  double earlier = 0.0;  // what earlier processes of a resumed run trained
   try {
     auto learner = OpenRunLearner("trial " + id, config, run_dir);
+    earlier = learner->earlier_seconds();
     ProgressWriter progress(run_dir + "/progress", config.total_steps);
     learner->Learn(&progress);
     progress.Write(learner->steps_done());
@@ -172,7 +174,7 @@ TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const st
     o.ok = false;
     o.message = e.what();
   }
-  o.wall_seconds = Now() - t0;
+  o.wall_seconds = Now() - t0 + earlier;
   return o;
 }
 
@@ -213,9 +215,10 @@ std::vector<TrialOutcome> RunTrialGroup(const std::vector<std::string>& ids, con
       out[i].message = e.what();
     }
   }
-  // Every member ran from the group's start to its end.
+  // Every member ran from the group's start to its end (plus what earlier
+  // processes of a resumed member trained).
   const double wall = Now() - t0;
-  for (TrialOutcome& o : out) o.wall_seconds = wall;
+  for (size_t i = 0; i < n; ++i) out[i].wall_seconds = wall + (learners[i] ? learners[i]->earlier_seconds() : 0.0);
   return out;
 }
 
