@@ -1,0 +1,11 @@
+search: fast2
+task: inverted_double_pendulum
+seed: 3
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: []
+selected_space: "rs"
+score: 871.36304056417703
+race: "0.25:0.1,0.5:0.05"
+candidate_steps: 82500

@@ -1,0 +1,11 @@
+search: fast2
+task: inverted_double_pendulum
+seed: 4
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [cartesian]
+selected_space: "q_jt,q_jt_dot,c1_ddot,c_i"
+score: 862.44531526857611
+race: "0.25:0.1,0.5:0.05"
+candidate_steps: 120000

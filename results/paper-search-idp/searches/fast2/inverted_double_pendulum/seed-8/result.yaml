@@ -1,0 +1,11 @@
+search: fast2
+task: inverted_double_pendulum
+seed: 8
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [C_1]
+selected_space: "q_jt,q_jt_dot,c1_ddot"
+score: 837.65926367588588
+race: "0.25:0.1,0.5:0.05"
+candidate_steps: 142500
