@@ -52,6 +52,7 @@ class StudyTrainer final : public Trainer {
       std::lock_guard lock(mu_);
       wanted_.clear();
     }
+    ctx_.slots->Poke();  // waiters for a slot see that they are not wanted
     for (auto& [id, f] : inflight_) f.wait();
   }
 
@@ -126,22 +127,25 @@ class StudyTrainer final : public Trainer {
   // over in the moment before the search withdraws it.
   void Announce(std::vector<Trial> trials) {
     const bool first_known = !trials.empty() && StoredScores(trials.front(), /*count=*/false).has_value();
-    std::lock_guard lock(mu_);
-    wanted_.clear();
-    deferred_.clear();
-    for (size_t i = 0; i < trials.size(); ++i) {
-      if (first_known && i > 0) {
-        deferred_.push_back(trials[i]);
-        continue;
+    {
+      std::lock_guard lock(mu_);
+      wanted_.clear();
+      deferred_.clear();
+      for (size_t i = 0; i < trials.size(); ++i) {
+        if (first_known && i > 0) {
+          deferred_.push_back(trials[i]);
+          continue;
+        }
+        wanted_.insert(trials[i].id);
+        auto it = inflight_.find(trials[i].id);
+        if (it != inflight_.end() && DroppedUnstarted(it->second)) {
+          inflight_.erase(it);  // dropped with an earlier round: this round wants it again
+          it = inflight_.end();
+        }
+        if (it == inflight_.end()) inflight_.emplace(trials[i].id, Launch(trials[i], static_cast<int64_t>(i)));
       }
-      wanted_.insert(trials[i].id);
-      auto it = inflight_.find(trials[i].id);
-      if (it != inflight_.end() && DroppedUnstarted(it->second)) {
-        inflight_.erase(it);  // dropped with an earlier round: this round wants it again
-        it = inflight_.end();
-      }
-      if (it == inflight_.end()) inflight_.emplace(trials[i].id, Launch(trials[i], static_cast<int64_t>(i)));
     }
+    ctx_.slots->Poke();  // the earlier round's waiters for a slot drop out
   }
 
   // Whether a launch ended without starting (its round was withdrawn first).
@@ -213,8 +217,10 @@ class StudyTrainer final : public Trainer {
     for (;;) {
       if (std::optional<Scores> s = StoredScores(t)) return s;
       if (!Wanted(t.id)) return std::nullopt;
-      SlotGuard slot(*ctx_.slots, priority);
-      if (!Wanted(t.id)) return std::nullopt;
+      // Dropped while waiting (its round withdrawn, the search over): out
+      // without a slot, so a finished search does not wait for one.
+      SlotGuard slot(*ctx_.slots, priority, [&] { return !Wanted(t.id); });
+      if (!slot.held() || !Wanted(t.id)) return std::nullopt;
       if (!ctx_.claims.TryAcquire(run)) {
         slot.Release();
         ctx_.claims.WaitFree(run);

@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -27,13 +28,28 @@ namespace obspace {
 class Slots {
  public:
   explicit Slots(int n) : free_(n) {}
-  void Acquire(int64_t priority) {
+  void Acquire(int64_t priority) { Acquire(priority, [] { return false; }); }
+  // Waits for a slot (lowest priority first, then first come), or until
+  // `cancelled()` is true, checked whenever the slots change and after
+  // Poke(); false when cancelled (no slot taken). `cancelled` must not
+  // take a lock that is held while calling into these slots.
+  bool Acquire(int64_t priority, const std::function<bool()>& cancelled) {
     std::unique_lock lock(mu_);
     const std::pair<int64_t, uint64_t> me{priority, seq_++};
     waiting_.insert(me);
-    cv_.wait(lock, [&] { return free_ > 0 && *waiting_.begin() == me; });
+    bool stop = false;
+    cv_.wait(lock, [&] {
+      stop = cancelled();
+      return stop || (free_ > 0 && *waiting_.begin() == me);
+    });
     waiting_.erase(me);
-    --free_;
+    if (!stop) --free_;
+    cv_.notify_all();
+    return !stop;
+  }
+  // Wakes the waiters to look at their `cancelled` again.
+  void Poke() {
+    std::lock_guard lock(mu_);
     cv_.notify_all();
   }
   void Release() {
@@ -53,6 +69,10 @@ class Slots {
 class SlotGuard {
  public:
   SlotGuard(Slots& s, int64_t priority) : s_(s) { s_.Acquire(priority); }
+  // A slot unless `cancelled()` comes true first (then held() is false).
+  SlotGuard(Slots& s, int64_t priority, const std::function<bool()>& cancelled)
+      : s_(s), held_(s_.Acquire(priority, cancelled)) {}
+  bool held() const { return held_; }
   ~SlotGuard() { Release(); }
   // Gives the slot back before the end of the scope (once).
   void Release() {
