@@ -188,20 +188,20 @@ void SacLearner::WriteFiles() const {
   for (const auto& p : parts_) p->WriteFiles(run_dir_);
 }
 
-std::string SacLearner::ProvenanceRecordLine() const {
+std::vector<ProvenanceSegment> SacLearner::Segments() const {
   std::vector<ProvenanceSegment> segments = earlier_;
   AppendSegment(segments, {resumed_at_, t_, ProvenanceLine(CurrentProvenance())});
-  return ProvenanceRecord(segments);
+  return segments;
 }
+
+std::string SacLearner::ProvenanceRecordLine() const { return ProvenanceRecord(Segments()); }
 
 void SacLearner::SaveCheckpoint(const std::string& path) const {
   TensorArchive ar("checkpoint");
   PutBackend(ar, *backend_);
   ar.PutText("config", ToYaml(cfg_));
   ar.PutText("provenance", ProvenanceYaml(CurrentProvenance()));
-  std::vector<ProvenanceSegment> segments = earlier_;
-  AppendSegment(segments, {resumed_at_, t_, ProvenanceLine(CurrentProvenance())});
-  ar.PutText("provenance_history", SegmentsText(segments));
+  ar.PutText("provenance_history", SegmentsText(Segments()));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - segment_start_).count();
   ar.PutF64("train_seconds", std::vector<double>{earlier_seconds_ + seconds});
   buffer_->Save(ar);

@@ -111,6 +111,8 @@ class SacLearner {
 
  private:
   void RestoreFrom(const TensorArchive& ar);
+  // The programs that trained this run so far, this one's stretch last.
+  std::vector<ProvenanceSegment> Segments() const;
   void ToEnvAction(std::span<const float> squashed, std::span<float> env_action) const;
   // The training env's critic observation into `dst` (nothing without a critic space).
   void CopyCriticObservation(std::vector<float>& dst) const;
