@@ -138,6 +138,12 @@ grep -q "Table 3, search:s" "$tmp/sa/report/table.md" 2>/dev/null && ok report-h
 grep -q "Figure 3, " "$tmp/sa/report/report.html" 2>/dev/null && [ -f "$tmp/sa/report/importance_inverted_double_pendulum_oai_noise.png" ] \
   && ok report-has-figure3 || bad "no Figure 3 in the report: $(ls "$tmp/sa/report" 2>/dev/null)"
 [ -f "$tmp/sa/report/curves_inverted_double_pendulum_selected_vs_rs.png" ] && ok report-has-panel || bad "no panel figure"
+# Before the trial stage makes the store (a folder of probes alone, still
+# running), the report shows the probes finished so far.
+mkdir -p "$tmp/po" && cp "$tmp/sa/run.yaml" "$tmp/sa/experiment.yaml" "$tmp/po/" && cp -r "$tmp/sa/probes" "$tmp/po/"
+"$BIN" report "$tmp/po" > "$tmp/po.log" 2>&1 && grep -q "Figure 3, " "$tmp/po/report/table.md" \
+  && ! grep -q "Aggregate across tasks" "$tmp/po/report/table.md" && [ ! -e "$tmp/po/store.sqlite" ] \
+  && ok report-of-probes-without-store || bad "report of probes without a store: $(tail -2 "$tmp/po.log")"
 grep -q "search:s" "$tmp/sa/report/table.md" && ok search-space-in-grid || bad "search:s not in the grid table"
 grep -q "Search decisions, search:s on inverted_double_pendulum, seed 0" "$tmp/sa/report/table.md" \
   && grep -q "| 0 | (start) | rs | " "$tmp/sa/report/table.md" && ok report-has-search-decisions || bad "no decision table"

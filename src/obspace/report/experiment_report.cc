@@ -280,13 +280,19 @@ std::string ExperimentNameOf(const std::string& dir) { return ReadResultFolder(d
 std::string WriteExperimentReport(const std::string& exp_dir) {
   const ResultFolder folder = ReadResultFolder(exp_dir);
   const std::string& name = folder.name;
-  auto store = ResultStore::Open(StorePath(exp_dir), ResultStore::Mode::kExisting);
+  // An experiment of probes alone has no store until its probe stage ends
+  // (the trial stage makes it): its report is the probes finished so far.
+  std::unique_ptr<ResultStore> store;
+  if (folder.search_folder || std::filesystem::exists(StorePath(exp_dir)))
+    store = ResultStore::Open(StorePath(exp_dir), ResultStore::Mode::kExisting);
   std::vector<RunCurve> runs;
-  for (const TrialRow& row : store->Trials(name)) {
-    if (row.status != TrialStatus::kDone) continue;
-    RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}, row.spec.steps};
-    for (const EvalPoint& e : store->Evaluations(row.spec.id)) c.points.push_back({e.step, e.mean});
-    if (!c.points.empty()) runs.push_back(std::move(c));
+  if (store) {
+    for (const TrialRow& row : store->Trials(name)) {
+      if (row.status != TrialStatus::kDone) continue;
+      RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}, row.spec.steps};
+      for (const EvalPoint& e : store->Evaluations(row.spec.id)) c.points.push_back({e.step, e.mean});
+      if (!c.points.empty()) runs.push_back(std::move(c));
+    }
   }
   ReportOptions opt;
   opt.title = "obspace: " + name;

@@ -287,18 +287,21 @@ std::string RenderHtml(const HtmlPage& page) {
     h += "</tbody>\n</table>\n</section>\n";
   }
 
-  h += "<section id=\"aggregate\">\n<h2>Aggregate across tasks</h2>\n";
-  h += "<p class=\"note\">IQM over all runs of a space of final returns min-max normalized per "
-       "task over all runs of the report (0 = worst run of the task, 1 = best); a space missing "
-       "a task is aggregated over the tasks it has.</p>\n";
-  h += "<table class=\"aggregate\">\n<thead><tr><th>space</th><th>tasks</th><th>runs</th>"
-       "<th>normalized final return IQM [95% CI]</th></tr></thead>\n<tbody>\n";
-  for (const SpaceAggregate& a : page.aggregates) {
-    h += "<tr><td>" + Swatch(page.all_spaces, a.space) + HtmlEscape(a.space) + "</td>";
-    h += fmt::format("<td class=\"num\">{}</td><td class=\"num\">{}</td>", a.n_tasks, a.n_runs);
-    h += "<td class=\"num\">" + FormatInterval(a.normalized_iqm) + "</td></tr>\n";
+  // A report of probes alone has no runs: no aggregate to show.
+  if (!page.aggregates.empty()) {
+    h += "<section id=\"aggregate\">\n<h2>Aggregate across tasks</h2>\n";
+    h += "<p class=\"note\">IQM over all runs of a space of final returns min-max normalized per "
+         "task over all runs of the report (0 = worst run of the task, 1 = best); a space missing "
+         "a task is aggregated over the tasks it has.</p>\n";
+    h += "<table class=\"aggregate\">\n<thead><tr><th>space</th><th>tasks</th><th>runs</th>"
+         "<th>normalized final return IQM [95% CI]</th></tr></thead>\n<tbody>\n";
+    for (const SpaceAggregate& a : page.aggregates) {
+      h += "<tr><td>" + Swatch(page.all_spaces, a.space) + HtmlEscape(a.space) + "</td>";
+      h += fmt::format("<td class=\"num\">{}</td><td class=\"num\">{}</td>", a.n_tasks, a.n_runs);
+      h += "<td class=\"num\">" + FormatInterval(a.normalized_iqm) + "</td></tr>\n";
+    }
+    h += "</tbody>\n</table>\n</section>\n";
   }
-  h += "</tbody>\n</table>\n</section>\n";
   for (size_t i = 0; i < page.tables.size(); ++i) {
     const ReportTable& tb = page.tables[i];
     h += fmt::format("<section class=\"extra\" id=\"table-{}\">\n<h2>{}</h2>\n", i, HtmlEscape(tb.title));
@@ -344,13 +347,15 @@ std::string RenderMarkdown(const std::string& title, const std::vector<CellStats
           FormatInterval(c.final_mean) + " | " + FormatInterval(c.final_iqm) + " | " +
           FormatInterval(c.auc_mean) + " |\n";
   }
-  md += "\n## Aggregate across tasks\n\n";
-  md += "IQM of final returns min-max normalized per task over all runs of the report.\n\n";
-  md += "| space | tasks | runs | normalized final return IQM [95% CI] |\n";
-  md += "|---|---:|---:|---:|\n";
-  for (const SpaceAggregate& a : aggregates) {
-    md += "| " + MarkdownEscape(a.space) + fmt::format(" | {} | {} | ", a.n_tasks, a.n_runs) +
-          FormatInterval(a.normalized_iqm) + " |\n";
+  if (!aggregates.empty()) {
+    md += "\n## Aggregate across tasks\n\n";
+    md += "IQM of final returns min-max normalized per task over all runs of the report.\n\n";
+    md += "| space | tasks | runs | normalized final return IQM [95% CI] |\n";
+    md += "|---|---:|---:|---:|\n";
+    for (const SpaceAggregate& a : aggregates) {
+      md += "| " + MarkdownEscape(a.space) + fmt::format(" | {} | {} | ", a.n_tasks, a.n_runs) +
+            FormatInterval(a.normalized_iqm) + " |\n";
+    }
   }
   for (const ReportTable& tb : tables) {
     md += "\n## " + MarkdownEscape(tb.title) + "\n\n";
