@@ -44,7 +44,15 @@ snapshot_of() {
 }
 if [ "$snapshot" = 1 ]; then
   for e in "$@"; do
-    [ -f "results/repro/$e/store.sqlite" ] && snapshot_of "$e" && echo "repro.sh: snapshot of $e"
+    if [ -f "results/repro/$e/store.sqlite" ]; then
+      snapshot_of "$e" && echo "repro.sh: snapshot of $e"
+    elif [ -d "results/repro/$e/probes" ]; then
+      # Probes alone, still running: no store yet, the report of those finished.
+      bin=build/obspace
+      [ -x "$bin" ] || bin="build-repro/$(cat "results/repro/$e/binary_commit.txt")/obspace"
+      "$bin" report "results/repro/$e" >/dev/null && echo "repro.sh: snapshot of $e (probes so far; no store yet)" \
+        || echo "repro.sh: report of $e failed (see $bin report results/repro/$e)" >&2
+    fi
   done
   exit 0
 fi

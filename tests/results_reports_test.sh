@@ -33,9 +33,11 @@ fi
 gnuplot_of() { grep -o -m1 "Produced by GNUPLOT[^<]*" "$1" 2>/dev/null; }
 
 n=0
-for store in "$tmp"/results/*/store.sqlite "$tmp"/results/repro/*/store.sqlite; do
-  [ -f "$store" ] || continue
-  dir=$(dirname "$store")
+# Folders with a store, and folders of probes alone (no store until their
+# trial stage runs) that have a committed report.
+for dir in "$tmp"/results/*/ "$tmp"/results/repro/*/; do
+  dir=${dir%/}
+  [ -f "$dir/store.sqlite" ] || { [ -d "$dir/report" ] && [ -d "$dir/probes" ]; } || continue
   name=${dir#"$tmp"/}
   n=$((n + 1))
   if [ ! -d "$dir/report" ]; then echo "FAIL $name: has a store but no committed report/"; fail=1; continue; fi
@@ -70,6 +72,6 @@ for store in "$tmp"/results/*/store.sqlite "$tmp"/results/repro/*/store.sqlite; 
     fail=1
   fi
 done
-if [ "$n" = 0 ]; then echo "FAIL no results folder with a store under $ROOT/results"; fail=1; fi
+if [ "$n" = 0 ]; then echo "FAIL no results folder with a store or a report under $ROOT/results"; fail=1; fi
 [ "$fail" = 0 ] && echo "ok   $n results folders checked" || echo "FAIL among $n results folders checked"
 exit $fail

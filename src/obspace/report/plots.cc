@@ -273,15 +273,13 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
 std::string WriteImportanceHeatmap(const std::vector<std::string>& rows, const std::vector<std::string>& cols,
                                    const std::vector<std::vector<double>>& values, const std::string& title,
                                    const std::string& out_base) {
-  const std::string data = out_base + ".dat";
-  {
-    std::string f;
-    for (size_t r = 0; r < rows.size(); ++r) {
-      for (size_t c = 0; c < cols.size(); ++c) f += fmt::format("{} {} {}\n", c, r, values[r][c]);
-      f += "\n";
-    }
-    WriteFileAtomic(data, f);
+  // The matrix as an inline datablock: the figure leaves no data file behind.
+  std::string data = "$m << EOD\n";
+  for (size_t r = 0; r < rows.size(); ++r) {
+    for (size_t c = 0; c < cols.size(); ++c) data += fmt::format("{} {} {}\n", c, r, values[r][c]);
+    data += "\n";
   }
+  data += "EOD\n";
   double lim = 0.05;
   for (const auto& row : values)
     for (double v : row) lim = std::max(lim, std::min(1.0, std::abs(v)));
@@ -289,7 +287,7 @@ std::string WriteImportanceHeatmap(const std::vector<std::string>& rows, const s
     std::string o;
     for (char ch : s) {
       if (ch == '"' || ch == '\\') o += '\\';
-      o += (ch == '_') ? ' ' : ch;  // gnuplot's enhanced text would subscript after '_'
+      o += ch;
     }
     return o;
   };
@@ -301,11 +299,12 @@ std::string WriteImportanceHeatmap(const std::vector<std::string>& rows, const s
       "set title \"{}\"\nset xlabel \"dropout rate\"\nset ytics ({})\nset xtics ({})\n"
       "set xrange [-0.5:{}]\nset yrange [{}:-0.5]\nset cbrange [{}:{}]\nset cblabel \"importance\"\n"
       "set palette defined (0 \"#c0392b\", 1 \"#f7f7f7\", 2 \"#1e8449\")\nunset key\n"
-      "plot \"{}\" using 1:2:3 with image, \"{}\" using 1:2:(sprintf(\"%.2f\",$3)) with labels font \",8\"\n",
-      quote(title), tics_y, tics_x, cols.size() - 0.5, rows.size() - 0.5, -lim, lim, data, data);
-  RunGnuplot(fmt::format("set terminal pngcairo size 720,{}\nset output \"{}.png\"\n{}set terminal svg size 720,{}\n"
-                         "set output \"{}.svg\"\nreplot\n",
-                         height, out_base, body, height, out_base),
+      "plot $m using 1:2:3 with image, $m using 1:2:(sprintf(\"%.2f\",$3)) with labels font \",8\"\n",
+      quote(title), tics_y, tics_x, cols.size() - 0.5, rows.size() - 0.5, -lim, lim);
+  // noenhanced: labels such as q_jt[thigh_joint] keep their underscores.
+  RunGnuplot(data + fmt::format("set terminal pngcairo noenhanced size 720,{}\nset output \"{}.png\"\n{}"
+                                "set terminal svg noenhanced size 720,{}\nset output \"{}.svg\"\nreplot\n",
+                                height, out_base, body, height, out_base),
              "the heatmap " + out_base);
   return out_base + ".png";
 }
