@@ -406,6 +406,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
     AddRobustness(exp_dir, order, opt);
   }
   if (runs.empty() && opt.tables.empty()) {
+    if (!store) throw std::invalid_argument("no results store at '" + StorePath(exp_dir) + "' (made by obspace run)");
     throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");
   }
   return WriteReport(runs, exp_dir + "/report", opt);
