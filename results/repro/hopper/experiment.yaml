@@ -20,7 +20,9 @@ searches:
   paper: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05}
   fast: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: "0.25:0.1,0.5:0"}
   fast2: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: "0.25:0.1,0.5:0.05"}
-spaces: [rs, oai, ours, ours+x, rs+c, "search:paper", "search:fast"]
+# Item 5, Figure 2a (C4): RS, OAI and Ours with a history of N = 2 ("@h2"),
+# beside the no-history runs above (added after items 2 and 4 finished).
+spaces: [rs, oai, ours, ours+x, rs+c, "search:paper", "search:fast", "rs@h2", "oai@h2", "ours@h2"]
 seeds: 3
 steps: 200000
 sac_preset: paper
@@ -36,3 +38,4 @@ figures:
   - {title: "Figure 1 spaces", spaces: [rs, oai, ours, rs+c]}
   - {title: "Figure 2b Ours and Ours+x", spaces: [ours, ours+x]}
   - {title: "Figure 4 searched space", spaces: [rs, oai, "search:paper"]}
+  - {title: "Figure 2a history", spaces: [rs, "rs@h2", oai, "oai@h2", ours, "ours@h2"]}
