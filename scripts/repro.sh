@@ -38,20 +38,18 @@ done
 snapshot_of() {
   local out="results/repro/$1" bin="build-repro/$(cat "results/repro/$1/binary_commit.txt")/obspace"
   [ -x build/obspace ] && bin=build/obspace
-  sqlite3 "$out/store.sqlite" "PRAGMA wal_checkpoint(TRUNCATE);" >/dev/null
-  "$bin" export "$out" --csv >/dev/null
+  # A folder of probes alone has no store until its probe stage ends: its
+  # report is the probes finished so far.
+  if [ -f "$out/store.sqlite" ]; then
+    sqlite3 "$out/store.sqlite" "PRAGMA wal_checkpoint(TRUNCATE);" >/dev/null
+    "$bin" export "$out" --csv >/dev/null
+  fi
   "$bin" report "$out" >/dev/null || echo "repro.sh: report of $1 failed (see $bin report $out)" >&2
 }
 if [ "$snapshot" = 1 ]; then
   for e in "$@"; do
-    if [ -f "results/repro/$e/store.sqlite" ]; then
+    if [ -f "results/repro/$e/store.sqlite" ] || [ -d "results/repro/$e/probes" ]; then
       snapshot_of "$e" && echo "repro.sh: snapshot of $e"
-    elif [ -d "results/repro/$e/probes" ]; then
-      # Probes alone, still running: no store yet, the report of those finished.
-      bin=build/obspace
-      [ -x "$bin" ] || bin="build-repro/$(cat "results/repro/$e/binary_commit.txt")/obspace"
-      "$bin" report "results/repro/$e" >/dev/null && echo "repro.sh: snapshot of $e (probes so far; no store yet)" \
-        || echo "repro.sh: report of $e failed (see $bin report results/repro/$e)" >&2
     fi
   done
   exit 0
