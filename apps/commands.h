@@ -28,7 +28,7 @@ int CmdRollout(const std::string& task, const std::string& model, const obspace:
 int CmdChannels(const std::string& task, bool markdown, bool check, int steps, uint64_t seed);
 
 // --space text or --space-file YAML, plus --history.
-obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file, int history);
+obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file, int history, const std::string& task);
 
 int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollout, uint64_t seed);
 
@@ -78,5 +78,9 @@ void RejectEmptyValues(const CLI::App& cmd);
 
 // Refuses a backend this program does not have, before anything is written.
 void RequireBackend(const obspace::TrainConfig& c);
+// Loads each config's task (a task file fully: its reward terms, presets,
+// groups) and builds its spaces on it, so that a bad task or space is
+// refused before any folder is made. Tasks are loaded once each.
+void CheckBuilds(const std::vector<const obspace::TrainConfig*>& configs);
 
 }  // namespace obspace::cli

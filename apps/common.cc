@@ -66,6 +66,16 @@ void RejectEmptyValues(const CLI::App& cmd) {
 }
 
 // Refuses a backend this program does not have, before anything is written.
+void CheckBuilds(const std::vector<const obspace::TrainConfig*>& configs) {
+  std::map<std::string, std::shared_ptr<const obspace::TaskModel>> tasks;
+  for (const obspace::TrainConfig* c : configs) {
+    auto& tm = tasks[c->task];
+    if (!tm) tm = obspace::TaskModel::Load(c->task);
+    obspace::ObservationSpace::Build(*tm, c->space);
+    if (c->critic_space) obspace::ObservationSpace::Build(*tm, *c->critic_space);
+  }
+}
+
 void RequireBackend(const obspace::TrainConfig& c) {
   if (!obspace::SacBackendAvailable(c.sac.backend)) {
     throw std::invalid_argument("sac.backend=" + c.sac.backend +

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "obspace/env/space_on_task.h"
 #include "obspace/rl/config.h"
 #include "obspace/rl/robustness.h"
 #include "obspace/sim/model.h"
@@ -24,6 +25,23 @@
 #endif
 
 using namespace obspace::cli;  // NOLINT: the commands
+
+namespace {
+
+// Every --seed: an integer in 0..2^53 - 1, checked on the text (CLI11 would
+// wrap "-3" to 2^64 - 3).
+const CLI::Validator kSeedCheck(
+    [](std::string& v) {
+      try {
+        obspace::ParseSeed("--seed", v);
+        return std::string();
+      } catch (const std::invalid_argument& e) {
+        return std::string(e.what());
+      }
+    },
+    "SEED");
+
+}  // namespace
 
 int main(int argc, char** argv) {
 #ifdef OBSPACE_WITH_TORCH
@@ -47,7 +65,7 @@ int main(int argc, char** argv) {
   rollout->add_option("--task", task, "Task name, Gymnasium id or task file (.yaml), or 'all'")->capture_default_str();
   rollout->add_option("--model", model, "MJCF file replacing the task's built-in model");
   rollout->add_option("--episodes", episodes, "Episodes per task")->capture_default_str();
-  rollout->add_option("--seed", seed, "Seed of the first episode")->capture_default_str();
+  rollout->add_option("--seed", seed, "Seed of the first episode")->check(kSeedCheck)->capture_default_str();
   std::string ro_space = "oai", ro_space_file;
   int ro_history = 0;
   rollout->add_option("--space", ro_space, "Observation space: preset or channel list")->capture_default_str();
@@ -63,7 +81,7 @@ int main(int argc, char** argv) {
   channels->add_flag("--check", ch_check,
                      "Roll out random actions and flag every dimension that is constant, non-finite or outside its bounds");
   channels->add_option("--steps", ch_steps, "Random-action env steps of --check")->capture_default_str();
-  channels->add_option("--seed", ch_seed, "Seed of --check")->capture_default_str();
+  channels->add_option("--seed", ch_seed, "Seed of --check")->check(kSeedCheck)->capture_default_str();
   channels->add_flag("--markdown", ch_markdown, "Print the table (no task) as Markdown, as in docs/observations.md");
 
   auto* space_cmd = app.add_subcommand("space", "Print an observation space's layout (and observations)");
@@ -76,7 +94,7 @@ int main(int argc, char** argv) {
   space_cmd->add_option("--space-file", sp_file, "YAML file with a space (overrides --space)");
   space_cmd->add_option("--history", sp_history, "History length N (o_t..o_{t-N+1}, a_{t-1}..)");
   space_cmd->add_option("--rollout", sp_rollout, "Print this many observations of a random rollout");
-  space_cmd->add_option("--seed", sp_seed, "Seed of the rollout")->capture_default_str();
+  space_cmd->add_option("--seed", sp_seed, "Seed of the rollout")->check(kSeedCheck)->capture_default_str();
 
   auto* train = app.add_subcommand("train", "Train one SAC agent");
   std::string tr_config, tr_run, tr_task, tr_space, tr_steps, tr_seed, tr_preset, tr_backend;
@@ -105,7 +123,7 @@ int main(int argc, char** argv) {
   uint64_t pl_seed = 12345;
   play->add_option("--run", pl_run, "Run folder written by obspace train")->required();
   play->add_option("--episodes", pl_episodes, "Episodes")->capture_default_str();
-  play->add_option("--seed", pl_seed, "Seed of the first episode")->capture_default_str();
+  play->add_option("--seed", pl_seed, "Seed of the first episode")->check(kSeedCheck)->capture_default_str();
   bool pl_robust = false;
   std::vector<std::string> pl_corruptions;
   play->add_flag("--robustness", pl_robust,
@@ -166,7 +184,7 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("--steps", pb_steps, "Training steps of each dropout policy")->capture_default_str();
   probe_cmd->add_option("--episodes", pb_opt.episodes, "Evaluation episodes per score")->capture_default_str();
   probe_cmd->add_option("--threshold", pb_opt.threshold, "Remove channels with importance below this")->capture_default_str();
-  probe_cmd->add_option("--seed", pb_seed, "Seed")->capture_default_str();
+  probe_cmd->add_option("--seed", pb_seed, "Seed")->check(kSeedCheck)->capture_default_str();
   probe_cmd->add_option("--sac", pb_preset, "SAC preset")->capture_default_str();
   probe_cmd->add_option("--set", pb_sets, "Training override key=value (repeatable)");
   probe_cmd->add_option("--out", pb_out, "Output folder");
@@ -197,7 +215,7 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--threshold", se_opt.threshold, "Importance threshold of Algorithm 2")->capture_default_str();
   search_cmd->add_option("--probe-steps", se_probe_steps, "Training steps of Algorithm 2's policy (0 = K)")->capture_default_str();
   search_cmd->add_flag("--no-prune", se_no_prune, "Skip Algorithm 2 (ablation)");
-  search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->capture_default_str();
+  search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->check(kSeedCheck)->capture_default_str();
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
   std::string se_race = "none";
@@ -221,7 +239,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version print as CLI11 does; a bad flag is one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "obspace: error: %s (see --help)\n", e.what());
+    return e.get_exit_code();
   }
   try {
     obspace::InstallMujocoHandlers();
@@ -229,7 +250,7 @@ int main(int argc, char** argv) {
     if (*config_cmd) return CmdConfig(cf_markdown);
     if (*rollout) {
       CheckHistoryFlag(ro_history);
-      return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history), episodes, seed);
+      return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history, task), episodes, seed);
     }
     if (*channels) return CmdChannels(ch_task, ch_markdown, ch_check, ch_steps, ch_seed);
     if (*train) {
@@ -247,8 +268,8 @@ int main(int argc, char** argv) {
     if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed, pl_robust, pl_corruptions);
     if (*run_cmd) {
       RejectEmptyValues(*run_cmd);
-      if (run_cmd->count("--jobs") && run_jobs < 1)
-        throw std::invalid_argument(fmt::format("--jobs={} must be >= 1 (leave it out for one per core)", run_jobs));
+      if (run_cmd->count("--jobs") && (run_jobs < 1 || run_jobs > 1024))
+        throw std::invalid_argument(fmt::format("--jobs={} must be in 1..1024 (leave it out for one per core)", run_jobs));
       if (run_lockstep < 1 || run_lockstep > 64)
         throw std::invalid_argument(fmt::format("--lockstep={} must be in 1..64 (1 = off)", run_lockstep));
       return CmdRun(run_file, run_scale, run_jobs, run_lockstep, run_dry, run_out, run_no_report, run_wait);
@@ -260,7 +281,7 @@ int main(int argc, char** argv) {
       base.seed = pb_seed;
       if (!std::isfinite(pb_opt.threshold))
         throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", pb_opt.threshold));
-      if (pb_opt.episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", pb_opt.episodes));
+      if (pb_opt.episodes < 1 || pb_opt.episodes > 100000) throw std::invalid_argument(fmt::format("--episodes={} must be in 1..100000", pb_opt.episodes));
       if (!pb_corruption.empty()) {
         try {
           pb_opt.corruption = obspace::ParseCorruption(pb_corruption);
@@ -268,13 +289,13 @@ int main(int argc, char** argv) {
           throw std::invalid_argument(std::string("--") + e.what());
         }
       }
-      return CmdProbe(base, obspace::ParseSpaceSpec(pb_space), ParseRates(pb_rates), pb_opt, pb_out);
+      return CmdProbe(base, obspace::ParseSpaceOnTask(pb_space, base.task), ParseRates(pb_rates), pb_opt, pb_out);
     }
     if (*search_cmd) {
-      if (se_seeds < 1) throw std::invalid_argument(fmt::format("--seeds={} must be >= 1", se_seeds));
+      if (se_seeds < 1 || se_seeds > 1000) throw std::invalid_argument(fmt::format("--seeds={} must be in 1..1000", se_seeds));
       RejectEmptyValues(*search_cmd);
-      if (search_cmd->count("--jobs") && se_jobs < 1)
-        throw std::invalid_argument(fmt::format("--jobs={} must be >= 1 (leave it out for one per core)", se_jobs));
+      if (search_cmd->count("--jobs") && (se_jobs < 1 || se_jobs > 1024))
+        throw std::invalid_argument(fmt::format("--jobs={} must be in 1..1024 (leave it out for one per core)", se_jobs));
       obspace::ParseScoreMetric(se_metric);
       if (!std::isfinite(se_opt.threshold))
         throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", se_opt.threshold));
@@ -327,7 +348,7 @@ int main(int argc, char** argv) {
     }
     if (*space_cmd) {
       CheckHistoryFlag(sp_history);
-      return CmdSpace(sp_task, ResolveSpace(sp_text, sp_file, sp_history), sp_rollout, sp_seed);
+      return CmdSpace(sp_task, ResolveSpace(sp_text, sp_file, sp_history, sp_task), sp_rollout, sp_seed);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "obspace: error: %s\n", e.what());

@@ -48,7 +48,7 @@ using obspace::TaskModel;
 
 int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness,
             const std::vector<std::string>& corruptions) {
-  if (episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", episodes));
+  if (episodes < 1 || episodes > 100000) throw std::invalid_argument(fmt::format("--episodes={} must be in 1..100000", episodes));
   const std::unique_ptr<obspace::LoadedPolicy> lp = obspace::LoadPolicy(run_dir);
   const obspace::TrainConfig& cfg = lp->config;
   if (robustness) {

@@ -95,7 +95,7 @@ std::string CorruptionText(const obspace::Corruption& c) {
 int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
              const obspace::ProbeOptions& popt, std::string out) {
   if (out.empty()) {
-    out = fmt::format("runs/probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed);
+    out = "runs/" + obspace::SafeFolderName(fmt::format("probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed));
     // A probe under a corruption has a folder of its own.
     if (popt.corruption) out += "-corrupted-" + CorruptionText(*popt.corruption);
   }

@@ -47,7 +47,7 @@ using obspace::TaskModel;
 
 int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
                int episodes, uint64_t seed) {
-  if (episodes < 1) throw std::invalid_argument(fmt::format("--episodes={} must be >= 1", episodes));
+  if (episodes < 1 || episodes > 100000) throw std::invalid_argument(fmt::format("--episodes={} must be in 1..100000", episodes));
   if (!model.empty() && task == "all") {
     throw std::invalid_argument("--model needs one --task (it replaces that task's built-in model)");
   }

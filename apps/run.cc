@@ -74,6 +74,14 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
   for (const obspace::Trial& t : exp.trials) RequireBackend(t.config);
   for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
   for (const obspace::ProbeSpec& p : exp.probes) RequireBackend(p.base);
+  {
+    // Every task and space is checked before the folder exists.
+    std::vector<const obspace::TrainConfig*> configs;
+    for (const obspace::Trial& t : exp.trials) configs.push_back(&t.config);
+    for (const obspace::SearchJob& j : exp.search_jobs) configs.push_back(&j.base);
+    for (const obspace::ProbeSpec& p : exp.probes) configs.push_back(&p.base);
+    CheckBuilds(configs);
+  }
   const bool mpi = obspace::LaunchedUnderMpi();
   // Rank 0 (or the local pool) is the folder's only writer; it checks the
   // folder while holding it, and writes nothing before the folder is known

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/report/plots.h"
@@ -89,7 +90,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   }
   if (start != "rs") {
     try {
-      e << YAML::Key << "start" << YAML::Value << obspace::ParseSpaceSpec(start).ToString();
+      e << YAML::Key << "start" << YAML::Value << obspace::ParseSpaceOnTask(start, ref).ToString();
     } catch (const std::invalid_argument& ex) {
       throw std::invalid_argument("--start '" + start + "': " + ex.what());
     }
@@ -116,6 +117,11 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
                             : fmt::format("runs/search-{}-{}-{}{}", name, metric, grouping, fast);
   }
   for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
+  {
+    std::vector<const obspace::TrainConfig*> configs;
+    for (const obspace::SearchJob& j : exp.search_jobs) configs.push_back(&j.base);
+    CheckBuilds(configs);  // the task file and the start space, before the folder exists
+  }
   const obspace::FolderLock lock(out, wait);
   // A folder of other settings is refused before its record is touched.
   for (const obspace::SearchJob& j : exp.search_jobs) obspace::CheckSearchJobFolder(exp, j, out);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/report/plots.h"
@@ -46,8 +47,10 @@ namespace obspace::cli {
 using obspace::TaskModel;
 
 // --space text or --space-file YAML, plus --history.
-obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file, int history) {
-  obspace::SpaceSpec spec = file.empty() ? obspace::ParseSpaceSpec(text) : obspace::LoadSpaceSpecFile(file);
+obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file, int history, const std::string& task) {
+  // A task file's own presets are read on its task ("all": the paper's only).
+  obspace::SpaceSpec spec = file.empty() ? obspace::ParseSpaceOnTask(text, task == "all" ? std::string() : task)
+                                         : obspace::LoadSpaceSpecFile(file);
   if (history > 0) spec.history = history;
   return spec;
 }

@@ -88,9 +88,11 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
     std::string space = cfg.space.ToString();
     for (char& c : space)
       if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
-    run_dir = fmt::format("runs/{}-{}-s{}", obspace::TaskSpecOf(cfg.task).name, space, cfg.seed);
+    run_dir = "runs/" + obspace::SafeFolderName(fmt::format("{}-{}-s{}", obspace::TaskSpecOf(cfg.task).name, space, cfg.seed));
   }
   RequireBackend(cfg);
+  // The task file and the spaces are checked before the folder exists.
+  CheckBuilds({&cfg});
   // Every check of the folder below is made while holding it.
   const obspace::FolderLock lock(run_dir, wait);
   const std::string ckpt = run_dir + "/checkpoint.ckpt";

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "obspace/env/env.h"
+#include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/sim/model.h"
 #include "obspace/tasks/registry.h"
@@ -32,7 +33,7 @@ class CoreEnv {
   CoreEnv(const std::string& task, const std::string& space, int history, const std::string& model) {
     InstallMujocoHandlers();
     task_ = TaskModel::Load(task, model);
-    SpaceSpec spec = ParseSpaceSpec(space);
+    SpaceSpec spec = ParseSpaceOnTask(space, *task_);
     if (history < 0 || history > kMaxHistory) {
       throw py::value_error("history=" + std::to_string(history) + " must be in 0.." + std::to_string(kMaxHistory) +
                             " (0 = as in the space)");

@@ -43,6 +43,12 @@ add_test(NAME hardening_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardenin
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(hardening_checks PROPERTIES TIMEOUT 600)
 
+# Hardening, round two: names from files stay out of paths, bounded numbers,
+# a task file's own presets everywhere, validation before any folder, seeds.
+add_test(NAME hardening2_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening2_test.sh $<TARGET_FILE:obspace>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(hardening2_checks PROPERTIES TIMEOUT 600)
+
 # The Python package (python/tests): the Gymnasium API contract, values,
 # layout, results loading; gymnasium's check_env when it is installed.
 if(OBSPACE_BUILD_PYTHON)

@@ -59,6 +59,6 @@ doc_table=$(sed -n '/<!-- obspace config --markdown: begin -->/,/<!-- obspace co
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --markdown)" ]; then echo "ok   docs-config-table"; else echo "FAIL docs/sac.md's key table differs from obspace config --markdown"; fail=1; fi
 doc_table=$(sed -n '/<!-- obspace channels --markdown: begin -->/,/<!-- obspace channels --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; then echo "ok   docs-channel-table"; else echo "FAIL docs/observations.md's channel table differs from obspace channels --markdown"; fail=1; fi
-check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: > 0' -- "$BIN" config
+check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in \(0, 1\]' -- "$BIN" config
 rm -rf "$tmp"
 exit $fail

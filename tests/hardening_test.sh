@@ -19,8 +19,8 @@ check history-zero-is-as-in-space 0 "history 1" -- "$BIN" space --task hopper --
 check empty-steps 1 "steps='' needs a value" -- "$BIN" train --task $idp --steps "" --run "$tmp/e"
 one_line_error empty-steps "$BIN" train --task $idp --steps "" --run "$tmp/e"
 [ ! -e "$tmp/e" ] && echo "ok   empty-steps wrote nothing" || { echo "FAIL empty-steps made $tmp/e"; fail=1; }
-check run-jobs-zero 1 "jobs=0 must be >= 1" -- "$BIN" run "$SRC/experiments/quick.yaml" --jobs 0 --out "$tmp/j"
-check search-jobs-zero 1 "jobs=0 must be >= 1" -- "$BIN" search --jobs 0 --out "$tmp/j"
+check run-jobs-zero 1 "jobs=0 must be in 1..1024" -- "$BIN" run "$SRC/experiments/quick.yaml" --jobs 0 --out "$tmp/j"
+check search-jobs-zero 1 "jobs=0 must be in 1..1024" -- "$BIN" search --jobs 0 --out "$tmp/j"
 check search-threshold-inf 1 "threshold=inf must be a finite number" -- "$BIN" search --threshold inf --out "$tmp/j"
 printf 'tasks: [%s]\nspaces: [rs]\nseeds: 1\nsteps: 1000\nseeds: 2\n' $idp > "$tmp/dup.yaml"
 check duplicate-key 1 "key 'seeds' is given twice \(lines 3 and 5\)" -- "$BIN" run "$tmp/dup.yaml" --dry-run

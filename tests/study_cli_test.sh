@@ -151,7 +151,15 @@ grep -q "Search decisions, search:s on inverted_double_pendulum, seed 0" "$tmp/s
 # The paper's search and its fast mode in one experiment: a run both need is
 # trained once (the raced twin that was not stopped, the selected space's
 # 200k-step trial) and the numbers are those of the paper's search alone.
-sed 's/^  s: {steps: 1500, probe_episodes: 2}$/&\n  f: {steps: 1500, probe_episodes: 2, race: default}/; s/^spaces: \[rs, "search:s"\]$/spaces: [rs, "search:s", "search:f"]/; /^probes:/,/^  - {task/d' \
+# The fast mode races under a margin of twice the incumbent's running All
+# (0.5:2): on IDP, whose returns are positive, no candidate can stop, so
+# every raced candidate is its paper twin and both searches select the same
+# space on any CPU (which space does not matter). The search `o` starts
+# from oai@h2 with its one group already in it (no candidate): it selects
+# oai@h2, a space the search from RS (history 1) can never select, so its
+# trial is not search:s's (its numbers differ): both branches, whatever the
+# kernels' numbers.
+sed 's/^  s: {steps: 1500, probe_episodes: 2}$/&\n  f: {steps: 1500, probe_episodes: 2, race: "0.5:2"}\n  o: {steps: 1500, probe_episodes: 2, start: "oai@h2", grouping: custom, groups: {inside: [oai]}, prune: false}/; s/^spaces: \[rs, "search:s"\]$/spaces: [rs, "search:s", "search:f", "search:o"]/; /^probes:/,/^  - {task/d' \
   "$tmp/search.yaml" > "$tmp/twin.yaml"
 "$BIN" run "$tmp/twin.yaml" --out "$tmp/tw" --jobs 2 --no-report > "$tmp/tw.log" 2>&1; rc=$?
 "$BIN" export "$tmp/tw" --csv > /dev/null 2>&1; "$BIN" export "$tmp/sa" --csv > /dev/null 2>&1
@@ -161,10 +169,14 @@ evals_of() { awk -F, -v s="$2" '$3 == s {print $5","$6","$7","$8}' "$1/csv/evalu
   && [ -n "$(evals_of "$tmp/sa" search:s)" ] && [ "$(evals_of "$tmp/sa" search:s)" = "$(evals_of "$tmp/tw" search:s)" ] \
   && ok "paper-and-fast-search-same-numbers" || bad "paper and fast search together: rc $rc: $(tail -3 "$tmp/tw.log")"
 sel_f=$(grep -o 'selected_space: .*' "$tmp/tw/searches/f/inverted_double_pendulum/seed-0/result.yaml" 2>/dev/null)
-if [ "$sel_f" = "$sel_a" ]; then
-  grep -q "(search:f seed 0) is the same run as trial" "$tmp/tw.log" && [ "$(evals_of "$tmp/tw" search:f)" = "$(evals_of "$tmp/sa" search:s)" ] \
-    && [ -f "$(ls -d "$tmp"/tw/trials/*/same_run.txt | head -1)" ] && ok same-selection-trained-once || bad "search:f not taken from search:s: $(grep -c 'same run' "$tmp/tw.log")"
-fi
+[ -n "$sel_f" ] && [ "$sel_f" = "$sel_a" ] && ok "fast-search-never-stopped-same-selection" || bad "search:f selected '$sel_f', search:s '$sel_a'"
+grep -qE "search:f seed 0\)(:| is) the same run as trial" "$tmp/tw.log" && [ "$(evals_of "$tmp/tw" search:f)" = "$(evals_of "$tmp/sa" search:s)" ] \
+  && [ -f "$(ls -d "$tmp"/tw/trials/*/same_run.txt | head -1)" ] && ok same-selection-trained-once \
+  || bad "search:f not taken from search:s: $(grep 'same run' "$tmp/tw.log" | head -3)"
+sel_o=$(grep -o 'selected_space: .*' "$tmp/tw/searches/o/inverted_double_pendulum/seed-0/result.yaml" 2>/dev/null)
+{ [ "$sel_o" = 'selected_space: "oai@h2"' ] || [ "$sel_o" = 'selected_space: oai@h2' ]; } \
+  && [ -n "$(evals_of "$tmp/tw" search:o)" ] && [ "$(evals_of "$tmp/tw" search:o)" != "$(evals_of "$tmp/tw" search:s)" ] \
+  && ok other-selection-not-taken-from-search-s || bad "search:o ('$sel_o'): $(grep 'search:o' "$tmp/tw.log" | tail -3)"
 grep -q "candidate .*: the same run as trial .* (its record taken)" "$tmp/tw.log" \
   && ok raced-twin-trained-once || bad "no candidate took its twin's run: $(grep -c candidate "$tmp/tw.log") candidate lines"
 # obspace search ends with a report of its folder: candidates' curves, decisions, selected space.
@@ -203,12 +215,14 @@ err=$("$BIN" run "$tmp/bad3.yaml" --dry-run 2>&1); rc=$?
 [ $rc != 0 ] && grep -q "search:x" <<<"$err" && [ "$(wc -l <<<"$err")" = 1 ] && ok unknown-search-error || bad "unknown search: $err"
 
 # The fast search mode for real (IDP, K = 1500): the search record has the
-# race's columns and at least one candidate stopped early, a rerun is done
+# race's columns and says how many candidates stopped early as the log does
+# (how many stop depends on the CPU's numbers: race_test.cc drives stops
+# with scripted curves), a rerun is done
 # before, a paper-mode folder is not taken for it, and a bad rule is one line.
 "$BIN" search --task inverted_double_pendulum --steps 1500 --fast --no-prune --jobs 2 --out "$tmp/fast" > "$tmp/fast1.log" 2>&1; rc=$?
 fcsv="$tmp/fast/searches/search/inverted_double_pendulum/seed-0/search.csv"
 stopped=$(tail -n +2 "$fcsv" 2>/dev/null | awk -F, '$(NF-2) > 0' | wc -l)
-[ $rc = 0 ] && head -1 "$fcsv" | grep -q "stopped_at,race_score,race_limit" && [ "$stopped" -ge 1 ] \
+[ $rc = 0 ] && head -1 "$fcsv" | grep -q "stopped_at,race_score,race_limit" \
   && grep -q "candidate_steps" "$tmp/fast/searches/search/inverted_double_pendulum/seed-0/result.yaml" \
   && grep -q "fast mode: $stopped of [0-9]* candidates stopped early" "$tmp/fast1.log" \
   && grep -q "| stopped at | running All there / limit |" "$tmp/fast/report/table.md" \

@@ -60,7 +60,7 @@ grep -q 'feet' "$csv" 2>/dev/null && grep -q 'root_velocity' "$csv" && ok file-s
 # A rerun continues from the folder: nothing is retrained.
 "$BIN" search --task "$task" --steps 500 --set sac.learning_starts=100 --probe-steps 500 --out "$tmp/search" \
   > "$tmp/search2.log" 2>&1
-[ "$(grep -o 'selected_space: .*' "$result")" = "$sel" ] && ! grep -q "step 0:.*score" "$tmp/search2.log" \
+[ "$(grep -o 'selected_space: .*' "$result")" = "$sel" ] && ! grep -q "step 0:" "$tmp/search2.log" \
   && ok file-search-resumes || { echo "FAIL file-search-resumes: $(tail -5 "$tmp/search2.log")"; fail=1; }
 
 # Editing the robot changes its trial ids (the identity hashes the files).

@@ -75,6 +75,28 @@ class Box:
         return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
 
 
+# Seeds as the CLI takes them: integers in 0..2**53 - 1.
+MAX_SEED = 2**53 - 1
+
+
+def _check_seed(seed, what="seed"):
+    """seed as an int (None stays None): TypeError for a wrong type,
+    ValueError naming the value when out of 0..MAX_SEED."""
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"{what}={seed!r} must be an int or None, not {type(seed).__name__}")
+    if not 0 <= int(seed) <= MAX_SEED:
+        raise ValueError(f"{what}={seed!r} must be in 0..{MAX_SEED} (2**53 - 1) or None")
+    return int(seed)
+
+
+def _check_str(value, what, optional=False):
+    if (value is None and optional) or isinstance(value, str):
+        return value
+    raise TypeError(f"{what}={value!r} must be a str{' or None' if optional else ''}, not {type(value).__name__}")
+
+
 def _box(low, high, shape, seed=None):
     shape = tuple(int(s) for s in shape)
     # Bounds as arrays of the full shape (gymnasium's Box refuses a 0-d array with a shape).
@@ -139,6 +161,12 @@ class ObspaceEnv(_EnvBase):
                  seed: Optional[int] = None, render_mode: Optional[str] = None):
         if render_mode is not None:
             raise ValueError(f"render_mode={render_mode!r}: obspace environments do not render (valid: None)")
+        _check_str(task, "task")
+        _check_str(space, "space")
+        _check_str(model, "model", optional=True)
+        if isinstance(history, bool) or not isinstance(history, (int, np.integer)):
+            raise TypeError(f"history={history!r} must be an int, not {type(history).__name__}")
+        seed = _check_seed(seed)
         self._core = _core.CoreEnv(task, space, int(history), model or "")
         # Unbounded, as Gymnasium's MuJoCo environments; the channels' nominal
         # bounds (what `obspace channels --check` checks) are nominal_low/high.
@@ -158,9 +186,7 @@ class ObspaceEnv(_EnvBase):
             seed, self._first_seed = self._first_seed, None
         elif seed is not None:
             self._first_seed = None
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
-            raise ValueError(f"seed={seed!r} must be a non-negative integer or None")
-        seed = None if seed is None else int(seed)
+        seed = _check_seed(seed)
         if _gym is not None:
             super().reset(seed=seed)  # seeds self.np_random as Gymnasium does
         obs = self._core.reset(seed)
@@ -169,7 +195,11 @@ class ObspaceEnv(_EnvBase):
     def step(self, action):
         if self._closed:
             raise RuntimeError("step() on a closed environment")
-        return self._core.step(np.asarray(action, dtype=np.float32))
+        try:
+            a = np.asarray(action, dtype=np.float32)
+        except (TypeError, ValueError) as e:
+            raise TypeError(f"action={action!r} is not an array of numbers ({e})") from None
+        return self._core.step(a)
 
     def close(self):
         self._closed = True
@@ -322,6 +352,9 @@ def train(task: str = "hopper", space: str = "oai", steps: int = 100000, seed: i
     returns load(run). `sets` are config overrides, e.g. {"eval_freq": 5000};
     `critic_space` gives the critics their own space (e.g. "gc", the
     privileged state: an asymmetric critic)."""
+    if seed is None:
+        raise TypeError("seed=None: train needs an int seed in 0..2**53 - 1")
+    seed = _check_seed(seed)
     run = run or f"runs/{os.path.basename(str(task)).replace('.yaml', '')}-{space}-s{seed}"
     critic = ["--critic-space", critic_space] if critic_space else []
     _run(["train", "--task", task, "--space", space, "--steps", str(steps), "--seed", str(seed), "--sac", sac,

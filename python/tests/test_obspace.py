@@ -147,6 +147,41 @@ class Errors(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "seed"):
             obspace.make("hopper").reset(seed=-1)
 
+    def test_errors_are_python_exceptions_of_one_line(self):
+        env = obspace.make("hopper")
+        cases = [
+            (ValueError, r"seed=1180591620717411303424 must be in 0\.\.9007199254740991", lambda: env.reset(seed=2**70)),
+            (ValueError, r"seed=-3 must be in", lambda: obspace.make("hopper", seed=-3)),
+            (TypeError, r"seed='a' must be an int or None, not str", lambda: env.reset(seed="a")),
+            (TypeError, r"seed=1\.5 must be an int", lambda: env.reset(seed=1.5)),
+            (TypeError, r"task=3 must be a str, not int", lambda: obspace.make(3)),
+            (TypeError, r"space=None must be a str", lambda: obspace.make("hopper", space=None)),
+            (TypeError, r"history='2' must be an int", lambda: obspace.make("hopper", history="2")),
+            (TypeError, r"action='x' is not an array of numbers", lambda: env.step("x")),
+            (TypeError, r"seed=None: train needs an int seed", lambda: obspace.train("hopper", seed=None)),
+        ]
+        for kind, pattern, call in cases:
+            with self.assertRaisesRegex(kind, pattern) as cm:
+                call()
+            self.assertEqual(len(str(cm.exception).splitlines()), 1, str(cm.exception))
+        self.assertEqual(obspace.make("hopper").reset(seed=obspace.MAX_SEED)[0].shape, (11,))
+
+    def test_a_task_files_own_preset(self):
+        models = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "models")
+        with tempfile.TemporaryDirectory() as d:
+            shutil.copy(os.path.join(models, "strider.xml"), os.path.join(d, "strider.xml"))
+            with open(os.path.join(models, "tasks", "strider.yaml")) as f:
+                text = f.read().replace("model: ../strider.xml", "model: strider.xml")
+            text = text.replace("presets:\n", "presets:\n  imu: [sensor:imu_gyro, sensor:imu_acc]\n")
+            path = os.path.join(d, "robot.yaml")
+            with open(path, "w") as f:
+                f.write(text)
+            env = obspace.make(path, space="imu")
+            self.assertEqual(env.layout.names, ["sensor:imu_gyro", "sensor:imu_acc"])
+            self.assertEqual(env.reset(seed=0)[0].shape, (6,))
+            with self.assertRaisesRegex(ValueError, "task 'strider' presets: imu, rs"):
+                obspace.make(path, space="imux")
+
 
 class Values(unittest.TestCase):
     def test_hopper_observation_is_gyms_formula_of_the_state(self):

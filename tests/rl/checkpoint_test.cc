@@ -125,6 +125,17 @@ void ExpectSameRun(SacLearner& a, SacLearner& b) {
     EXPECT_TRUE(sa[i].second == sb[i].second) << sa[i].first << " differs";
 }
 
+// A step near `at` where no episode of `full` (the same seed's uninterrupted
+// run) ends, so a stop there falls inside an episode whatever the CPU's
+// numbers make the episodes' lengths.
+int64_t MidEpisodeStep(const SacLearner& full, int64_t at) {
+  for (;; ++at) {
+    bool ends = false;
+    for (const EpisodeRecord& e : full.episodes()) ends = ends || e.step == at;
+    if (!ends) return at;
+  }
+}
+
 // Parameterized by the backend; the uninterrupted run is trained once per backend.
 class HopperCheckpoint : public testing::TestWithParam<std::string> {
  protected:
@@ -144,14 +155,15 @@ std::map<std::string, std::unique_ptr<SacLearner>> HopperCheckpoint::full_;
 
 TEST_P(HopperCheckpoint, StopSaveLoadContinueIsBitIdentical) {
   const std::string path = TempPath(GetParam() + "_half.pt");
+  const int64_t half = MidEpisodeStep(Full(), kSteps / 2);
   {
     SacLearner first(Config(kSteps));
-    StopAt stop(kSteps / 2);
-    ASSERT_EQ(first.Learn(&stop), kSteps / 2);
-    // The stop must fall inside an episode, so the env and the episode's
+    StopAt stop(half);
+    ASSERT_EQ(first.Learn(&stop), half);
+    // The stop falls inside an episode, so the env and the episode's
     // running return travel through the checkpoint too.
     ASSERT_FALSE(first.episodes().empty());
-    ASSERT_LT(first.episodes().back().step, kSteps / 2);
+    ASSERT_LT(first.episodes().back().step, half);
     ASSERT_EQ(first.evaluations().size(), 1u);  // one evaluation before the stop, two after
     first.SaveCheckpoint(path);
   }
@@ -159,7 +171,7 @@ TEST_P(HopperCheckpoint, StopSaveLoadContinueIsBitIdentical) {
   ASSERT_FALSE(std::filesystem::exists(path + ".tmp"));
   SacLearner resumed(Config(kSteps));
   resumed.LoadCheckpoint(path);
-  EXPECT_EQ(resumed.steps_done(), kSteps / 2);
+  EXPECT_EQ(resumed.steps_done(), half);
   EXPECT_EQ(resumed.Learn(), kSteps);
   ASSERT_EQ(Full().evaluations().size(), 3u);
   ExpectSameRun(Full(), resumed);
@@ -431,9 +443,10 @@ TEST_P(HopperCheckpoint, AsymmetricCriticResumesBitIdentical) {
   const std::string path = TempPath(GetParam() + "_asym.pt");
   {
     SacLearner first(cfg);
-    StopAt stop(kSteps / 2);
-    ASSERT_EQ(first.Learn(&stop), kSteps / 2);
-    ASSERT_LT(first.episodes().back().step, kSteps / 2);
+    const int64_t half = MidEpisodeStep(full, kSteps / 2);
+    StopAt stop(half);
+    ASSERT_EQ(first.Learn(&stop), half);
+    ASSERT_LT(first.episodes().back().step, half);
     first.SaveCheckpoint(path);
   }
   SacLearner resumed(cfg);

@@ -463,7 +463,7 @@ INSTANTIATE_TEST_SUITE_P(
                 {"reward[0].weight", "'much' is not a number"}},
         BadFile{"bad_noise", "model: slider.xml\nreward: [{term: alive}]\nreset: {qpos_noise: {gauss: 1}}\n",
                 {"reset.qpos_noise.gauss", "unknown key", "uniform, normal"}},
-        BadFile{"bad_frame_skip", "model: slider.xml\nframe_skip: 0\nreward: [{term: alive}]\n", {"frame_skip", "0 must be >= 1"}},
+        BadFile{"bad_frame_skip", "model: slider.xml\nframe_skip: 0\nreward: [{term: alive}]\n", {"frame_skip", "0 is outside [1, 1000]"}},
         BadFile{"no_reward", "model: slider.xml\n", {"reward", "missing"}},
         BadFile{"duplicate_term_name", "model: slider.xml\nreward: [{term: alive}, {term: alive, weight: 2}]\n",
                 {"reward[1].name", "'alive' is the name of another term"}}),

@@ -239,7 +239,7 @@ void AddRobustness(const std::string& exp_dir, const std::vector<std::string>& s
         if (!ls.x.empty()) series.push_back(std::move(ls));
       }
       if (series.empty()) continue;
-      std::filesystem::create_directories(exp_dir + "/report");
+      MakeDirInside(exp_dir, exp_dir + "/report");
       const std::string base = exp_dir + "/report/robustness_" + SanitizeFileName(task) + "_" + sw.kind;
       const FigureFiles f = PlotLevelCurves(series, fmt::format("{}: return under {}", task, sw.kind),
                                             LevelAxisLabel(sw.kind), "mean return (mean over seeds)", base);
@@ -349,7 +349,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
     }
     AddDecisionTables(exp, exp_dir, opt);
     // Figure 3: importance per dimension (rows) by dropout rate (columns).
-    std::filesystem::create_directories(exp_dir + "/report");
+    MakeDirInside(exp_dir, exp_dir + "/report");
     for (const ProbeSpec& p : exp.probes) {
       std::vector<ProbeResult> res;
       std::vector<std::string> cols;

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <functional>
 #include <stdexcept>
 
+#include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/tasks/registry.h"
 
@@ -59,6 +61,26 @@ int64_t ParseInt(const std::string& key, const std::string& v) {
   return static_cast<int64_t>(x);
 }
 
+}  // namespace
+
+uint64_t ParseSeed(const std::string& what, const std::string& text) {
+  std::string s;
+  for (char c : text)
+    if (c != '_') s += c;
+  double x = -1;
+  try {
+    x = ParseDouble(what, s);
+  } catch (const std::invalid_argument&) {
+    x = -1;  // not a number: the seed's own message below
+  }
+  if (x != std::floor(x) || x < 0 || x > static_cast<double>(kMaxSeed)) {
+    throw std::invalid_argument(fmt::format("{}='{}' is invalid: a seed is an integer in 0..{} (2^53 - 1)", what, text, kMaxSeed));
+  }
+  return static_cast<uint64_t>(x);
+}
+
+namespace {
+
 std::vector<int> ParseIntList(const std::string& key, const std::string& v) {
   std::string s;
   for (char c : v)
@@ -88,7 +110,12 @@ std::string IntList(const std::vector<int>& v) {
         [](const TrainConfig& c) { return c.member; }, ok}
 #define INT_FIELD(key, member, valid, doc, ok)                                                                   \
   Field{key, "integer", valid, doc,                                                                           \
-        [](TrainConfig& c, const std::string& v) { c.member = static_cast<decltype(c.member)>(ParseInt(key, v)); }, \
+        [](TrainConfig& c, const std::string& v) {                                                           \
+          const int64_t x = ParseInt(key, v);                                                                 \
+          if (!std::in_range<decltype(c.member)>(x))                                                          \
+            throw std::invalid_argument(fmt::format("{}={} is invalid: must be {}", key, v, valid));          \
+          c.member = static_cast<decltype(c.member)>(x);                                                      \
+        },                                                                                                     \
         [](const TrainConfig& c) { return std::to_string(c.member); }, ok}
 #define DBL_FIELD(key, member, valid, doc, ok) \
   Field{key, "number", valid, doc, [](TrainConfig& c, const std::string& v) { c.member = ParseDouble(key, v); }, \
@@ -102,7 +129,7 @@ const std::vector<Field>& Fields() {
             "observation space, its history included, e.g. ours@h2",
             [](TrainConfig& c, const std::string& v) {
               try {
-                c.space = ParseSpaceSpec(v);
+                c.space = ParseSpaceOnTask(v, c.task);  // the task is set first (ResolveTrainConfig)
               } catch (const std::invalid_argument& e) {
                 throw std::invalid_argument(fmt::format("space='{}': {}", v, e.what()));
               }
@@ -119,7 +146,7 @@ const std::vector<Field>& Fields() {
                 return;
               }
               try {
-                c.critic_space = ParseSpaceSpec(v);
+                c.critic_space = ParseSpaceOnTask(v, c.task);
               } catch (const std::invalid_argument& e) {
                 throw std::invalid_argument(fmt::format("critic_space='{}': {} (or 'same': the actor's space)", v, e.what()));
               }
@@ -142,16 +169,19 @@ const std::vector<Field>& Fields() {
               if (n > 0) c.space.history = static_cast<int>(n);
             },
             [](const TrainConfig&) { return std::string("0"); }, nullptr, nullptr, /*identity_only=*/true},
-      INT_FIELD("total_steps", total_steps, ">= 1", "env steps to train", CHECK(c.total_steps >= 1)),
-      INT_FIELD("seed", seed, ">= 0", "seeds env, actions, minibatches and network init", nullptr),
+      INT_FIELD("total_steps", total_steps, "in 1..10000000000", "env steps to train",
+                CHECK(c.total_steps >= 1 && c.total_steps <= 10'000'000'000)),
+      Field{"seed", "integer", "in 0..9007199254740991 (2^53 - 1)", "seeds env, actions, minibatches and network init",
+            [](TrainConfig& c, const std::string& v) { c.seed = ParseSeed("seed", v); },
+            [](const TrainConfig& c) { return std::to_string(c.seed); }, CHECK(c.seed <= kMaxSeed)},
       INT_FIELD("threads", threads, "in [1, 256]", "OpenBLAS / LibTorch threads (one trial per core: 1)",
                 CHECK(c.threads >= 1 && c.threads <= 256)),
       INT_FIELD("eval_freq", eval_freq, ">= 0", "env steps between deterministic evaluations (0 = never)",
                 CHECK(c.eval_freq >= 0)),
-      INT_FIELD("eval_episodes", eval_episodes, ">= 1", "episodes per evaluation (fixed seeds)",
-                CHECK(c.eval_episodes >= 1)),
-      INT_FIELD("test_episodes", test_episodes, ">= 0", "episodes of the final Test score (the paper's)",
-                CHECK(c.test_episodes >= 0)),
+      INT_FIELD("eval_episodes", eval_episodes, "in 1..100000", "episodes per evaluation (fixed seeds)",
+                CHECK(c.eval_episodes >= 1 && c.eval_episodes <= 100000)),
+      INT_FIELD("test_episodes", test_episodes, "in 0..100000", "episodes of the final Test score (the paper's)",
+                CHECK(c.test_episodes >= 0 && c.test_episodes <= 100000)),
       INT_FIELD("log_interval", log_interval, ">= 1", "env steps between progress.csv rows",
                 CHECK(c.log_interval >= 1)),
       INT_FIELD("checkpoint_freq", checkpoint_freq, ">= 0", "env steps between checkpoints (0 = only at the end)",
@@ -198,19 +228,20 @@ const std::vector<Field>& Fields() {
       STR_FIELD("sac.backend", sac.backend, "fused, torch",
                 "fused: OpenBLAS engine; torch: LibTorch (the obspace-torch binary)",
                 CHECK(c.sac.backend == "fused" || c.sac.backend == "torch")),
-      DBL_FIELD("sac.learning_rate", sac.learning_rate, "> 0", "Adam step size of actor, critics and temperature",
-                CHECK(c.sac.learning_rate > 0)),
-      INT_FIELD("sac.buffer_size", sac.buffer_size, ">= 1", "replay capacity in transitions (capped at total_steps)",
-                CHECK(c.sac.buffer_size >= 1)),
-      INT_FIELD("sac.batch_size", sac.batch_size, ">= 1", "minibatch size", CHECK(c.sac.batch_size >= 1)),
+      DBL_FIELD("sac.learning_rate", sac.learning_rate, "in (0, 1]", "Adam step size of actor, critics and temperature",
+                CHECK(c.sac.learning_rate > 0 && c.sac.learning_rate <= 1)),
+      INT_FIELD("sac.buffer_size", sac.buffer_size, "in 1..1000000000", "replay capacity in transitions (capped at total_steps)",
+                CHECK(c.sac.buffer_size >= 1 && c.sac.buffer_size <= 1'000'000'000)),
+      INT_FIELD("sac.batch_size", sac.batch_size, "in 1..65536", "minibatch size",
+                CHECK(c.sac.batch_size >= 1 && c.sac.batch_size <= 65536)),
       DBL_FIELD("sac.tau", sac.tau, "in (0, 1]", "Polyak coefficient of the target critics",
                 CHECK(c.sac.tau > 0 && c.sac.tau <= 1)),
       DBL_FIELD("sac.gamma", sac.gamma, "in [0, 1]", "discount", CHECK(c.sac.gamma >= 0 && c.sac.gamma <= 1)),
       INT_FIELD("sac.learning_starts", sac.learning_starts, ">= 0", "uniform random actions before learning",
                 CHECK(c.sac.learning_starts >= 0)),
       INT_FIELD("sac.train_freq", sac.train_freq, ">= 1", "env steps between updates", CHECK(c.sac.train_freq >= 1)),
-      INT_FIELD("sac.gradient_steps", sac.gradient_steps, ">= 0", "updates per train_freq",
-                CHECK(c.sac.gradient_steps >= 0)),
+      INT_FIELD("sac.gradient_steps", sac.gradient_steps, "in 0..1000", "updates per train_freq",
+                CHECK(c.sac.gradient_steps >= 0 && c.sac.gradient_steps <= 1000)),
       INT_FIELD("sac.target_update_interval", sac.target_update_interval, ">= 1", "updates between Polyak steps",
                 CHECK(c.sac.target_update_interval >= 1)),
       Field{"sac.hidden", "list", "one or more layer sizes in [1, 65536]", "hidden layers of actor and each critic",

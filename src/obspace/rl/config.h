@@ -61,6 +61,13 @@ struct TrainConfig {
 // Applies a named preset to `sac`: "sb3" (defaults), "sb3-zoo" (learning_starts
 // 10000, the RL Zoo's MuJoCo setting), "paper" (lr 3e-3; [64, 64] for
 // InvertedDoublePendulum, [256, 256] otherwise). Throws on an unknown name.
+// Seeds are integers in 0..kMaxSeed (2^53 - 1: exact in every reader of
+// YAML, JSON and Python floats). ParseSeed reads one ("3", "2e5") and throws
+// std::invalid_argument naming `what` and the value otherwise ("-1" included:
+// never wrapped to 2^64 - 1).
+inline constexpr uint64_t kMaxSeed = (uint64_t{1} << 53) - 1;
+uint64_t ParseSeed(const std::string& what, const std::string& text);
+
 void ApplySacPreset(const std::string& preset, const std::string& task, SacConfig& sac);
 
 // Sets one field from text, e.g. ("sac.learning_rate", "1e-3") or ("total_steps", "2e5").

@@ -41,7 +41,7 @@ std::vector<RaceCheck> ParseRace(const std::string& text) {
   const auto bad = [&](const std::string& why) {
     throw std::invalid_argument("race '" + text + "': " + why +
                                 "; valid: default, none, or fraction:margin pairs with increasing fractions in (0, 1) "
-                                "and margins >= 0, e.g. 0.25:0.1,0.5:0.05");
+                                "and margins in [0, 10], e.g. 0.25:0.1,0.5:0.05");
   };
   size_t start = 0;
   while (start <= text.size()) {
@@ -60,7 +60,7 @@ std::vector<RaceCheck> ParseRace(const std::string& text) {
       bad("item '" + item + "' is not two numbers");
     }
     if (!(c.fraction > 0.0 && c.fraction < 1.0)) bad("fraction in '" + item + "' is outside (0, 1)");
-    if (!(c.margin >= 0.0) || !std::isfinite(c.margin)) bad("margin in '" + item + "' is not >= 0");
+    if (!(c.margin >= 0.0 && c.margin <= 10.0)) bad("margin in '" + item + "' is outside [0, 10]");
     if (!out.empty() && c.fraction <= out.back().fraction) bad("fractions must increase");
     out.push_back(c);
     start = end + 1;
@@ -176,6 +176,20 @@ std::vector<ChannelGroupSpec> RandomGroups(const mjModel& m, const DefaultObserv
   return out;
 }
 
+std::vector<int64_t> RaceCheckSteps(const std::vector<RaceCheck>& race, int64_t steps) {
+  std::vector<int64_t> check_steps;
+  for (const RaceCheck& c : race) {
+    const int64_t s = std::max<int64_t>(1, std::llround(c.fraction * static_cast<double>(steps)));
+    if (!check_steps.empty() && s <= check_steps.back()) {
+      throw std::invalid_argument(fmt::format("search: race '{}' has two checks at step {} with K = {}; use fewer "
+                                              "checks or a larger K",
+                                              RaceText(race), s, steps));
+    }
+    check_steps.push_back(s);
+  }
+  return check_steps;
+}
+
 SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal* journal) {
   if (opt.start.channels.empty()) throw std::invalid_argument("search: the start space is empty");
   const bool racing = !opt.race.empty();
@@ -186,16 +200,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
   if (racing && opt.steps < 1) throw std::invalid_argument("search: the fast mode needs K (SearchOptions::steps)");
   // The race's check steps, and the incumbent's running All at each (the
   // curve of the trial whose score is the best score).
-  std::vector<int64_t> check_steps;
-  for (const RaceCheck& c : opt.race) {
-    const int64_t s = std::max<int64_t>(1, std::llround(c.fraction * static_cast<double>(opt.steps)));
-    if (!check_steps.empty() && s <= check_steps.back()) {
-      throw std::invalid_argument(fmt::format("search: race '{}' has two checks at step {} with K = {}; use fewer "
-                                              "checks or a larger K",
-                                              RaceText(opt.race), s, opt.steps));
-    }
-    check_steps.push_back(s);
-  }
+  const std::vector<int64_t> check_steps = RaceCheckSteps(opt.race, opt.steps);
   // What a journal of this race must have been written under.
   const std::string race_key = racing ? fmt::format("{} K {}", RaceText(opt.race), opt.steps) : "";
   std::vector<double> incumbent;

@@ -60,6 +60,9 @@ std::vector<RaceCheck> DefaultRace();
 // (fraction:margin, increasing fractions). Throws std::invalid_argument.
 std::vector<RaceCheck> ParseRace(const std::string& text);
 std::string RaceText(const std::vector<RaceCheck>& race);  // "none" when empty
+// The race's check steps with K = `steps` (fraction times K, at least 1);
+// throws std::invalid_argument when two checks fall on one step.
+std::vector<int64_t> RaceCheckSteps(const std::vector<RaceCheck>& race, int64_t steps);
 
 // The limits a racing candidate trains under: stop after steps[i] when its
 // running All is below stop_below[i] (-inf: no stop at that check).

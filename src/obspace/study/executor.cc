@@ -90,7 +90,7 @@ pid_t SpawnTrialGroup(const RunOptions& opt, const std::vector<const Trial*>& gr
   std::vector<std::string> args = {"obspace", "trial", "--exp-dir", opt.exp_dir};
   for (const Trial* t : group) {
     const std::string dir = TrialDir(opt.exp_dir, t->id);
-    fs::create_directories(dir);
+    MakeDirInside(opt.exp_dir, dir);
     WriteFileAtomic(dir + "/trial.yaml", t->config_yaml);
     fs::remove(dir + "/outcome.txt");
     args.push_back("--id");

@@ -14,10 +14,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "obspace/env/space_on_task.h"
 #include "obspace/obs/channel.h"
 #include "obspace/obs/space.h"
 #include "obspace/search/search.h"
 #include "obspace/tasks/registry.h"
+#include "obspace/util/files.h"
 #include "obspace/util/yaml.h"
 
 namespace obspace {
@@ -72,7 +74,13 @@ std::vector<uint64_t> ParseSeeds(const YAML::Node& n, const std::function<void(c
   std::vector<uint64_t> seeds;
   if (!n) return {0};
   if (n.IsSequence()) {
-    for (const auto& s : n) seeds.push_back(s.as<uint64_t>());
+    for (const auto& s : n) {
+      try {
+        seeds.push_back(ParseSeed(key, s.Scalar()));
+      } catch (const std::invalid_argument& e) {
+        bad(e.what());
+      }
+    }
     if (seeds.empty()) bad("'" + key + "' must not be an empty list");
     return seeds;
   }
@@ -165,6 +173,12 @@ class ExperimentParser {
       if (!kKeys.count(k)) bad("unknown key '" + k + "'; valid keys: " + Join(kKeys));
     }
     exp.name = root["name"] ? Scalar(root["name"]) : name;
+    // The name makes the default folder (runs/<name>): never a path.
+    try {
+      CheckFolderName("name", exp.name);
+    } catch (const std::invalid_argument& e) {
+      bad(e.what());
+    }
     exp.source_yaml = yaml_text;
     exp.scale = scale;
     if (!root["tasks"] || !root["tasks"].IsSequence() || root["tasks"].size() == 0) bad("'tasks' must be a non-empty list");
@@ -185,7 +199,7 @@ class ExperimentParser {
         continue;
       }
       try {
-        spaces.push_back({SpaceSpecFromYaml(s), ""});
+        spaces.push_back({SpaceOf(s), ""});
       } catch (const std::exception& e) {
         bad(std::string("space: ") + e.what());
       }
@@ -219,11 +233,17 @@ class ExperimentParser {
     }
   }
 
+  // A space entry: text is read with the paper's presets and, where those
+  // do not name an item, a task file's own presets (env/space_on_task.h).
+  SpaceSpec SpaceOf(const YAML::Node& n) const {
+    return n.IsScalar() ? ParseSpaceOnTasks(Scalar(n), tasks) : SpaceSpecFromYaml(n);
+  }
+
   // One critic space entry: "same" (unset) or a space.
   std::optional<SpaceSpec> CriticSpace(const YAML::Node& n, const std::string& where) const {
     if (n.IsScalar() && (Scalar(n) == "same" || Scalar(n).empty())) return std::nullopt;
     try {
-      return SpaceSpecFromYaml(n);
+      return SpaceOf(n);
     } catch (const std::exception& e) {
       bad(where + ": " + e.what() + " (or 'same': the actor's space)");
     }
@@ -265,6 +285,11 @@ class ExperimentParser {
         v.name = Scalar(kv.first);
         const YAML::Node n = kv.second;
         const std::string where = "searches." + v.name;
+        try {
+          CheckFolderName("search name", v.name);  // searches/<name>/...
+        } catch (const std::invalid_argument& e) {
+          bad(e.what());
+        }
         if (!n.IsMap() && !n.IsNull()) bad("'" + where + "' must be a map of settings");
         if (n.IsMap()) {
           for (const auto& f : n) {
@@ -302,7 +327,7 @@ class ExperimentParser {
           if (v.grouping != "semantic" && v.grouping != "random" && !(v.grouping == "custom" && !v.groups.empty())) {
             bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
           }
-          if (n["start"]) v.start = SpaceSpecFromYaml(n["start"]);
+          if (n["start"]) v.start = SpaceOf(n["start"]);
           if (n["critic_space"]) v.critic_space = CriticSpace(n["critic_space"], where + ".critic_space");
           if (n["race"]) {
             v.race = ParseRace(Scalar(n["race"]));
@@ -315,7 +340,8 @@ class ExperimentParser {
           if (!std::isfinite(v.threshold)) bad(fmt::format("{}.threshold={} must be a finite number", where, v.threshold));
           if (n["probe_steps"]) v.probe_steps = Scaled(ParseCount(Scalar(n["probe_steps"]), where + ".probe_steps", bad), scale);
           if (n["probe_episodes"]) v.probe_episodes = n["probe_episodes"].as<int>();
-          if (v.probe_episodes < 1) bad(fmt::format("{}.probe_episodes={} must be >= 1", where, v.probe_episodes));
+          if (v.probe_episodes < 1 || v.probe_episodes > 100000)
+            bad(fmt::format("{}.probe_episodes={} must be in 1..100000", where, v.probe_episodes));
         } catch (const std::invalid_argument& e) {
           const std::string msg = e.what();
           if (msg.rfind("experiment '", 0) == 0) throw;
@@ -326,6 +352,13 @@ class ExperimentParser {
           const std::string k = StepsText(n["steps"], task, "200000", bad, where + ".steps");
           v.steps[task] = Scaled(ParseCount(k, where + ".steps", bad), scale);
           if (v.steps[task] < 1) bad(fmt::format("{}.steps={} must be >= 1", where, k));
+          // The race's checks must fall on distinct steps of this K (refused
+          // here, before any folder exists).
+          try {
+            RaceCheckSteps(v.race, v.steps[task]);
+          } catch (const std::invalid_argument& e) {
+            bad(fmt::format("{} on {}: {}", where, task, e.what()));
+          }
         }
         variant_index[v.name] = exp.searches.size();
         exp.searches.push_back(std::move(v));
@@ -420,15 +453,22 @@ class ExperimentParser {
         }
         SpaceSpec space;
         try {
-          space = SpaceSpecFromYaml(n["space"]);
+          space = n["space"].IsScalar() ? ParseSpaceOnTask(Scalar(n["space"]), task) : SpaceSpecFromYaml(n["space"]);
         } catch (const std::exception& e) {
           bad(std::string("probes: space: ") + e.what());
         }
-        const uint64_t seed = n["seed"] ? n["seed"].as<uint64_t>() : 0;
+        const uint64_t seed = n["seed"] ? ParseSeed("probes.seed", Scalar(n["seed"])) : 0;
         const std::string steps = n["steps"] ? Scalar(n["steps"]) : "200000";
         ParseCount(steps, "probes.steps", bad);
         p.base = Resolve(task, space, seed, steps);
         p.name = n["name"] ? Scalar(n["name"]) : task + " " + space.ToString();
+        if (n["name"]) {
+          try {
+            CheckFolderName("probes: name", p.name);
+          } catch (const std::invalid_argument& e) {
+            bad(e.what());
+          }
+        }
         if (n["dropout"]) {
           p.dropouts.clear();
           const YAML::Node d = n["dropout"];
@@ -466,7 +506,7 @@ class ExperimentParser {
           std::string text = Scalar(sp);
           if (text.rfind(kSearchPrefix, 0) != 0 && !known.count(text)) {
             try {
-              text = SpaceSpecFromYaml(sp).ToString();
+              text = SpaceOf(sp).ToString();
             } catch (const std::exception& e) {
               bad(std::string("figures: ") + e.what());
             }

@@ -21,6 +21,7 @@
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
+#include "obspace/util/files.h"
 
 namespace obspace {
 namespace {
@@ -141,7 +142,7 @@ class MpiStageExecutor final : public StageExecutor {
   explicit MpiStageExecutor(int workers) : workers_(workers) {}
   int slots() const override { return workers_; }
   TrialOutcome RunCandidate(const Trial& t) override {
-    std::filesystem::create_directories(TrialDir(exp_dir, t.id));
+    MakeDirInside(exp_dir, TrialDir(exp_dir, t.id));
     const std::string reply = Submit(kTagWork, t.id + "\n" + t.config_yaml);
     try {
       return DeserializeOutcome(reply);

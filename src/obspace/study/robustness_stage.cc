@@ -84,7 +84,7 @@ RobustnessStageSummary RunRobustnessStage(const Experiment& exp, const std::stri
   std::set<std::string> done;
   for (const TrialRow& row : store->Trials(exp.name))
     if (row.status == TrialStatus::kDone) done.insert(row.spec.id);
-  std::filesystem::create_directories(exp_dir + "/robustness");
+  MakeDirInside(exp_dir, exp_dir + "/robustness");
   for (const Trial& t : exp.trials) {
     if (!done.count(t.id)) continue;
     const std::string out = ResultPath(exp_dir, t.id);

@@ -371,7 +371,7 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
   const SearchVariant& v = ctx.exp->searches.at(job.variant);
   const std::string dir = ctx.opt.exp_dir + "/" + job.dir;
   CheckSearchJobFolder(*ctx.exp, job, ctx.opt.exp_dir);
-  fs::create_directories(dir);
+  MakeDirInside(ctx.opt.exp_dir, dir);
   if (!fs::exists(dir + "/search_job.txt")) WriteFileAtomic(dir + "/search_job.txt", JobSettingsText(v, job));
   SearchJobResult done = ReadSearchJobResult(dir);
   if (done.ok && done.race != RaceText(v.race)) {

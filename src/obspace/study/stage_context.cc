@@ -107,7 +107,7 @@ ProbeResult RunProbeRequest(StageContext& ctx, TrainConfig cfg, double dropout, 
     }
     const ClaimGuard claim(ctx.claims, dir);
     if (fs::exists(result)) break;
-    fs::create_directories(dir);
+    MakeDirInside(ctx.opt.exp_dir, dir);
     // How often the child checkpoints changes no number: not in the request's hash.
     WriteFileAtomic(dir + "/probe.yaml", request + fmt::format("checkpoint_freq: {}\n", checkpoint_freq));
     ctx.Print(fmt::format("[{}]   probe of {} (dropout {}, {} steps)", tag, cfg.space.ToString(), dropout, cfg.total_steps));

@@ -274,6 +274,21 @@ double Number(const Where& w, const std::string& key, const YAML::Node& n) {
   return x;
 }
 
+// A number that must be finite and within [lo, hi] (weights, coefficients,
+// targets, noise scales): the range is in the error.
+double Bounded(const Where& w, const std::string& key, const YAML::Node& n, double lo, double hi) {
+  const double x = Number(w, key, n);
+  if (!(x >= lo && x <= hi)) w.Fail(key, fmt::format("{} is outside [{:g}, {:g}]", n.Scalar(), lo, hi));
+  return x;
+}
+// How large a reward weight, coefficient or target may be: far beyond any
+// reward's scale, and still finite in every sum of a 1000-step episode.
+constexpr double kMaxCoefficient = 1e6;
+// Frame skip and episode length: MuJoCo steps per env step, env steps per episode.
+constexpr int kMaxFrameSkip = 1000;
+constexpr int kMaxEpisodeSteps = 10'000'000;
+
+
 // ---------------------------------------------------------------------------
 // The rules.
 
@@ -466,17 +481,17 @@ std::vector<double> Coefficients(const Where& w, const std::string& key, const Y
   std::vector<double> out(count, dflt);
   if (!n) return out;
   if (n.IsScalar()) {
-    std::fill(out.begin(), out.end(), Number(w, key, n));
+    std::fill(out.begin(), out.end(), Bounded(w, key, n, -kMaxCoefficient, kMaxCoefficient));
   } else if (n.IsSequence()) {
     if (n.size() != count) w.Fail(key, fmt::format("has {} entries, the selection has {}", n.size(), count));
-    for (size_t i = 0; i < count; ++i) out[i] = Number(w, key + "[" + std::to_string(i) + "]", n[i]);
+    for (size_t i = 0; i < count; ++i) out[i] = Bounded(w, key + "[" + std::to_string(i) + "]", n[i], -kMaxCoefficient, kMaxCoefficient);
   } else if (axes && n.IsMap()) {
     std::fill(out.begin(), out.end(), 0.0);
     for (const auto& kv : n) {
       const std::string a = kv.first.as<std::string>();
       const int i = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
       if (i < 0) w.Fail(key + "." + a, "not an axis; valid: x, y, z");
-      out[i] = Number(w, key + "." + a, kv.second);
+      out[i] = Bounded(w, key + "." + a, kv.second, -kMaxCoefficient, kMaxCoefficient);
     }
   } else {
     w.Fail(key, "must be a number or a list of numbers");
@@ -492,7 +507,7 @@ Term ParseTerm(const Where& w, const std::string& key, const YAML::Node& n, cons
   Term t;
   t.kind = info->kind;
   t.name = n["name"] ? n["name"].as<std::string>() : kind;
-  if (n["weight"]) t.weight = Number(w, key + ".weight", n["weight"]);
+  if (n["weight"]) t.weight = Bounded(w, key + ".weight", n["weight"], -kMaxCoefficient, kMaxCoefficient);
   switch (t.kind) {
     case TermKind::kForwardVelocity:
     case TermKind::kHealthy:
@@ -571,6 +586,11 @@ std::vector<NamedChannels> ParseNamedLists(const Where& w, const std::string& ke
     NamedChannels nc;
     nc.name = kv.first.as<std::string>();
     const std::string k = key + "." + nc.name;
+    try {
+      CheckFolderName("the name", nc.name);  // a preset's name is a space's text, which names run folders
+    } catch (const std::invalid_argument& e) {
+      w.Fail(k, e.what());
+    }
     const YAML::Node& items = kv.second;
     if (!items.IsSequence() || items.size() == 0) w.Fail(k, "must be a non-empty list of channel or preset names");
     for (size_t i = 0; i < items.size(); ++i) {
@@ -617,13 +637,23 @@ TaskSpec ParseSpec(const Where& w, const YAML::Node& root, const std::string& pa
   TaskSpec spec;
   const std::string stem = std::filesystem::path(path.starts_with("builtin:") ? path.substr(8) : path).stem().string();
   spec.name = root["name"] ? root["name"].as<std::string>() : stem;
+  // Run and search folders are named after the task: never a path.
+  try {
+    CheckFolderName("the task's name", spec.name);
+  } catch (const std::invalid_argument& e) {
+    w.Fail("name", e.what());
+  }
   spec.gym_id = root["gym_id"] ? root["gym_id"].as<std::string>() : "";
   if (!root["model"]) w.Fail("model", "missing: the MJCF file of the robot (relative to the task file)");
   spec.model_file = root["model"].as<std::string>();
-  if (root["frame_skip"]) spec.frame_skip = root["frame_skip"].as<int>();
-  if (spec.frame_skip < 1) w.Fail("frame_skip", fmt::format("{} must be >= 1", spec.frame_skip));
-  if (root["max_episode_steps"]) spec.max_episode_steps = root["max_episode_steps"].as<int>();
-  if (spec.max_episode_steps < 1) w.Fail("max_episode_steps", fmt::format("{} must be >= 1", spec.max_episode_steps));
+  if (root["frame_skip"]) spec.frame_skip = static_cast<int>(Bounded(w, "frame_skip", root["frame_skip"], 1, kMaxFrameSkip));
+  if (root["frame_skip"] && spec.frame_skip != Number(w, "frame_skip", root["frame_skip"]))
+    w.Fail("frame_skip", root["frame_skip"].Scalar() + " is not an integer in 1.." + std::to_string(kMaxFrameSkip));
+  if (root["max_episode_steps"]) {
+    spec.max_episode_steps = static_cast<int>(Bounded(w, "max_episode_steps", root["max_episode_steps"], 1, kMaxEpisodeSteps));
+    if (spec.max_episode_steps != Number(w, "max_episode_steps", root["max_episode_steps"]))
+      w.Fail("max_episode_steps", root["max_episode_steps"].Scalar() + " is not an integer in 1.." + std::to_string(kMaxEpisodeSteps));
+  }
   if (root["paper_hidden"]) {
     spec.paper_hidden = root["paper_hidden"].as<std::vector<int>>();
     if (spec.paper_hidden.empty()) w.Fail("paper_hidden", "must be a non-empty list of layer widths");
@@ -638,8 +668,7 @@ FileTask::Noise ParseNoise(const Where& w, const std::string& key, const YAML::N
   CheckKeys(w, key, n, {"uniform", "normal"});
   if (n.size() != 1) w.Fail(key, "give one of uniform: s (U(-s, s)) or normal: s (s * N(0, 1))");
   const bool uniform = static_cast<bool>(n["uniform"]);
-  scale = Number(w, key + (uniform ? ".uniform" : ".normal"), uniform ? n["uniform"] : n["normal"]);
-  if (!(scale >= 0)) w.Fail(key, fmt::format("scale {} must be >= 0", scale));
+  scale = Bounded(w, key + (uniform ? ".uniform" : ".normal"), uniform ? n["uniform"] : n["normal"], 0.0, 1e3);
   return uniform ? FileTask::Noise::kUniform : FileTask::Noise::kNormal;
 }
 

@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
@@ -84,12 +85,56 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes) {
 }
 
 void AppendToFile(const std::string& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // O_NOFOLLOW: a log that is a symlink (out of its folder) is not written through.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) Fail(path, errno);
   int err = WriteAll(fd, text);
   if (err == 0 && ::fsync(fd) != 0 && errno != EINVAL) err = errno;
   if (::close(fd) != 0 && err == 0) err = errno;
   if (err != 0) Fail(path, err);
+}
+
+void CheckFolderName(const std::string& what, const std::string& name) {
+  auto bad = [&](const std::string& why) {
+    throw std::invalid_argument(what + " '" + name + "' " + why +
+                                " (it names a folder: use letters, digits and '_', '-', '.', '+', ',', '@')");
+  };
+  if (name.empty()) bad("is empty");
+  if (name == "." || name == "..") bad("is not a folder name");
+  if (name.find('/') != std::string::npos || name.find('\\') != std::string::npos) bad("holds a path separator");
+  if (name.find("..") != std::string::npos) bad("holds '..'");
+  for (const char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) bad("holds a control character");
+}
+
+std::string SafeFolderName(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const bool ctrl = static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    out += (c == '/' || c == '\\' || ctrl) ? '_' : c;
+  }
+  for (size_t at = out.find(".."); at != std::string::npos; at = out.find("..", at)) out.replace(at, 2, "__");
+  return out.empty() ? "_" : out;
+}
+
+void MakeDirInside(const std::string& root, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(root, ec);
+  if (ec) throw std::runtime_error("cannot create folder '" + root + "': " + ec.message());
+  const fs::path r = fs::canonical(root, ec);
+  if (ec) throw std::runtime_error("cannot resolve folder '" + root + "': " + ec.message());
+  // Resolve before creating: a symlink on the way is not followed to make
+  // folders outside.
+  const fs::path d = fs::weakly_canonical(dir, ec);
+  if (ec) throw std::runtime_error("cannot resolve folder '" + dir + "': " + ec.message());
+  const auto [end, at] = std::mismatch(r.begin(), r.end(), d.begin(), d.end());
+  if (end != r.end()) {
+    throw std::runtime_error("folder '" + dir + "' leads outside '" + root + "' (to '" + d.string() +
+                             "', through a symlink): obspace writes only inside the folder it was given");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create folder '" + dir + "': " + ec.message());
 }
 
 FolderLock::FolderLock(const std::string& dir, bool wait) {

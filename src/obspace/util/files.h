@@ -21,6 +21,22 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes);
 // WriteFileAtomic on any error.
 void AppendToFile(const std::string& path, const std::string& text);
 
+// Refuses a name that comes from a file (an experiment's, a task's, a
+// search variant's, a preset's) and that a path would be built from: empty,
+// "." or "..", or holding '/', '\\', "..", or a control character. `what`
+// names it ("experiment name"); throws std::invalid_argument with one line.
+void CheckFolderName(const std::string& what, const std::string& name);
+
+// `text` as one folder name: '/', '\\' and control characters become '_'
+// and ".." becomes "__" (a default folder name built from a space's text).
+std::string SafeFolderName(const std::string& text);
+
+// Creates `dir` (and its parents) and checks that it lies inside `root`
+// once symlinks are resolved: a symlink in a results folder that points out
+// of it is refused, not written through. Throws std::runtime_error naming
+// both folders.
+void MakeDirInside(const std::string& root, const std::string& dir);
+
 // An exclusive lock on a folder (an OS file lock on <dir>/.obspace.lock,
 // released by the kernel when the holder exits or is killed, so no stale
 // lock survives kill -9). The holder's pid is written into the lock file.
