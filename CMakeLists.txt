@@ -31,6 +31,10 @@ else()
   set(OBSPACE_BUILD_BENCH OFF)
 endif()
 find_package(BLAS REQUIRED)
+# oneDNN (Debian's libdnnl-dev, 2.6): the fused engine's default GEMM kernel
+# (rl/gemm.h); it runs on GNU OpenMP, whose thread count the engine sets.
+find_package(dnnl REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 # tcmalloc keeps large blocks instead of returning them to the OS after every
@@ -80,7 +84,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/util/provenance.cc
 target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
                                          SQLite::SQLite3 Threads::Threads
                                          ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS}
-                                         MPI::MPI_CXX)
+                                         MPI::MPI_CXX DNNL::dnnl ${OpenMP_gomp_LIBRARY})
 # The allocator of obspace's own programs (the CLI, tests, benchmarks). The
 # Python module does not link it: a malloc replaced after Python started
 # would free memory glibc allocated.

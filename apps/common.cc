@@ -21,6 +21,7 @@
 #include "obspace/report/plots.h"
 #include "obspace/rl/backend.h"
 #include "obspace/rl/config.h"
+#include "obspace/rl/gemm.h"
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
 #include "obspace/rl/sac_archive.h"
@@ -65,7 +66,6 @@ void RejectEmptyValues(const CLI::App& cmd) {
   }
 }
 
-// Refuses a backend this program does not have, before anything is written.
 void CheckBuilds(const std::vector<const obspace::TrainConfig*>& configs) {
   std::map<std::string, std::shared_ptr<const obspace::TaskModel>> tasks;
   for (const obspace::TrainConfig* c : configs) {
@@ -76,7 +76,10 @@ void CheckBuilds(const std::vector<const obspace::TrainConfig*>& configs) {
   }
 }
 
+// Refuses a backend this program does not have, or bf16 on a CPU without
+// bf16 units, before anything is written.
 void RequireBackend(const obspace::TrainConfig& c) {
+  if (c.sac.backend == "fused" && c.sac.precision == "bf16") obspace::RequireBf16Units();
   if (!obspace::SacBackendAvailable(c.sac.backend)) {
     throw std::invalid_argument("sac.backend=" + c.sac.backend +
                                 ": the LibTorch backend is not in this program; run obspace-torch, built beside obspace");

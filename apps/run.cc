@@ -50,6 +50,13 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
            bool wait) {
   obspace::Experiment exp = obspace::LoadExperiment(file, scale);
   if (out.empty()) out = scale == 1.0 ? "runs/" + exp.name : fmt::format("runs/{}-scale{}", exp.name, scale);
+  // A folder made before oneDNN became the default kernel (its run.yaml
+  // names no `gemm`) continues with OpenBLAS, the kernel that trained it.
+  std::string gemm = obspace::kDefaultGemm;
+  if (std::filesystem::exists(out + "/run.yaml")) {
+    gemm = obspace::ReadResultFolder(out).gemm;
+    if (gemm != obspace::kDefaultGemm) exp = obspace::LoadExperiment(file, scale, gemm);
+  }
   if (dry_run) {
     fmt::print("experiment {}: {} trials{} (scale {}), folder {}\n", exp.name, exp.trials.size() + exp.pending.size(),
                exp.search_jobs.empty() ? "" : fmt::format(" after {} searches", exp.search_jobs.size()), scale, out);
@@ -105,7 +112,8 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
     obspace::WriteFileAtomic(out + "/experiment.yaml", exp.source_yaml);
     YAML::Emitter e;
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << exp.name << YAML::Key << "scale" << YAML::Value
-      << fmt::format("{}", scale) << YAML::Key << "source" << YAML::Value << file << YAML::EndMap;
+      << fmt::format("{}", scale) << YAML::Key << "source" << YAML::Value << file << YAML::Key << "gemm"
+      << YAML::Value << gemm << YAML::EndMap;
     obspace::WriteFileAtomic(run_yaml, std::string(e.c_str()) + "\n");
   }
   obspace::RunOptions opt;

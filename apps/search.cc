@@ -66,15 +66,27 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   // Candidates checkpoint every 50k steps (the default), so an interrupted
   // search resumes them; their ids ignore it.
   e << YAML::Key << "test_episodes" << YAML::Value << 10;
-  if (!sets.empty()) {
-    e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
-    for (const std::string& s : sets) {
-      const size_t eq = s.find('=');
-      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
-      e << YAML::Key << s.substr(0, eq) << YAML::Value << s.substr(eq + 1);
-    }
-    e << YAML::EndMap;
+  if (out.empty()) {
+    const std::string fast = race == "none" ? "" : "-fast";
+    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}{}-s{}", name, metric, grouping, fast, seeds[0])
+                            : fmt::format("runs/search-{}-{}-{}{}", name, metric, grouping, fast);
   }
+  // The GEMM kernel is written into the folder's search.yaml; a folder whose
+  // search.yaml names none was made before oneDNN became the default and
+  // continues with OpenBLAS, the kernel that trained it.
+  const std::string before = obspace::ReadTextFile(out + "/search.yaml");
+  const std::string gemm =
+      !before.empty() && before.find("sac.gemm") == std::string::npos ? "openblas" : obspace::kDefaultGemm;
+  bool gemm_given = false;
+  e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
+    e << YAML::Key << s.substr(0, eq) << YAML::Value << s.substr(eq + 1);
+    gemm_given = gemm_given || s.substr(0, eq) == "sac.gemm";
+  }
+  if (!gemm_given) e << YAML::Key << "sac.gemm" << YAML::Value << gemm;
+  e << YAML::EndMap;
   e << YAML::Key << "searches" << YAML::Value << YAML::BeginMap << YAML::Key << "search" << YAML::Value
     << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << steps << YAML::Key << "metric" << YAML::Value << metric
     << YAML::Key << "grouping" << YAML::Value << grouping << YAML::Key << "prune" << YAML::Value << prune << YAML::Key
@@ -111,11 +123,6 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   }
   e << YAML::EndMap << YAML::EndMap << YAML::EndMap;
   const obspace::Experiment exp = obspace::ParseExperiment(std::string(e.c_str()) + "\n", "search");
-  if (out.empty()) {
-    const std::string fast = race == "none" ? "" : "-fast";
-    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}{}-s{}", name, metric, grouping, fast, seeds[0])
-                            : fmt::format("runs/search-{}-{}-{}{}", name, metric, grouping, fast);
-  }
   for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
   {
     std::vector<const obspace::TrainConfig*> configs;

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -50,9 +51,16 @@ obspace::KeyValues ReadConfigFile(const std::string& config_file) {
   return obspace::FlattenYaml(obspace::LoadYamlFile(config_file, "config"));
 }
 
-// A config as the key=value pairs of its config.yaml.
+// A config as the key=value pairs of its config.yaml, with the keys
+// config.yaml leaves out at their omitted value (sac.gemm: openblas).
 obspace::KeyValues FlatConfig(const obspace::TrainConfig& c) {
-  return obspace::FlattenYaml(YAML::Load(obspace::ToYaml(c)));
+  obspace::KeyValues kvs = obspace::FlattenYaml(YAML::Load(obspace::ToYaml(c)));
+  for (const obspace::ConfigKey& k : obspace::ConfigKeys()) {
+    if (k.omitted_as.empty()) continue;
+    const bool given = std::any_of(kvs.begin(), kvs.end(), [&](const auto& kv) { return kv.first == k.key; });
+    if (!given) kvs.emplace_back(k.key, k.omitted_as);
+  }
+  return kvs;
 }
 
 // Keys whose values differ between two configs, as "key: old -> new".

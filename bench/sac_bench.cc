@@ -2,8 +2,11 @@
 // fused: hand-written update over OpenBLAS) against the single-thread sgemm
 // roofline, measured in the same run, and end-to-end training steps/s.
 //
-//   build/bench/sac_bench [updates=300] [train_steps=3000] [--both]
+//   build/bench/sac_bench [updates=300] [train_steps=3000] [--both] [--engine]
 //
+// --engine runs only the last section: the GEMM kernels' peak rates and
+// end-to-end training steps/s of openblas-fp32, onednn-fp32 and onednn-bf16,
+// ending with the `engine:` line (docs/performance.md).
 // --both runs everything again in a second process with OPENBLAS_CORETYPE
 // and OPENBLAS_L2_SIZE unset (OpenBLAS's own kernel choice for this CPU).
 //
@@ -30,6 +33,7 @@
 
 #include "obspace/rl/backend.h"
 #include "obspace/rl/fused_sac.h"
+#include "obspace/rl/gemm.h"
 #include "obspace/rl/learner.h"
 #include "obspace/rl/lockstep.h"
 #include "obspace/rl/runtime.h"
@@ -42,20 +46,39 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Best single-thread sgemm rate (GFLOP/s) over a few shapes.
-double SgemmRate(int m, int n, int k) {
+// Best single-thread rate (GFLOP/s) of `product(a, b, c)` on m x n x k.
+template <typename Product>
+double BestRate(int m, int n, int k, Product product) {
   std::vector<float> a(static_cast<size_t>(m) * k, 0.5f), b(static_cast<size_t>(k) * n, 0.25f),
       c(static_cast<size_t>(m) * n, 0.0f);
   double best = 0.0;
   for (int rep = 0; rep < 5; ++rep) {
     const int iters = std::max(1, static_cast<int>(2e9 / (2.0 * m * n * k)));
     const auto t0 = Clock::now();
-    for (int i = 0; i < iters; ++i)
-      cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, m, n, k, 1.0f, a.data(), k, b.data(), n, 0.0f,
-                  c.data(), n);
+    for (int i = 0; i < iters; ++i) product(a.data(), b.data(), c.data());
     best = std::max(best, 2.0 * m * n * k * iters / Seconds(t0) / 1e9);
   }
   return best;
+}
+
+// Best single-thread sgemm rate (GFLOP/s).
+double SgemmRate(int m, int n, int k) {
+  return BestRate(m, n, k, [&](const float* a, const float* b, float* c) {
+    cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, m, n, k, 1.0f, a, k, b, n, 0.0f, c, n);
+  });
+}
+
+// Best single-thread rate (GFLOP/s) of obspace's GEMM layer at m x n x k
+// (C = A B^T, as the forward products): oneDNN fp32 or bf16, conversions
+// of the fp32 operands to bf16 included.
+double LayerRate(const std::string& gemm, const std::string& precision, int m, int n, int k) {
+  obspace::Gemm g(obspace::ParseGemmKernel(gemm), obspace::ParseGemmPrecision(precision));
+  return BestRate(m, n, k, [&](const float* a, const float* b, float* c) { g.Multiply(false, true, m, n, k, a, k, b, k, c, n); });
+}
+
+// What oneDNN picked for the SAC shapes at `precision` ("brg:avx512_core").
+std::string OneDnnIsa(const std::string& precision) {
+  return obspace::Gemm(obspace::GemmKernel::kOneDnn, obspace::ParseGemmPrecision(precision)).Isa();
 }
 
 struct Flops {
@@ -104,9 +127,12 @@ obspace::Batch BenchBatch(obspace::Rng& rng, int rows, int obs, int act) {
   return b;
 }
 
-double UpdatesPerSecond(const std::string& backend, int obs, int act, const std::vector<int>& hidden, int updates) {
+double UpdatesPerSecond(const std::string& backend, int obs, int act, const std::vector<int>& hidden, int updates,
+                         const std::string& gemm = "openblas", const std::string& precision = "fp32") {
   obspace::SacConfig cfg;
   cfg.backend = backend;
+  cfg.gemm = gemm;
+  cfg.precision = precision;
   cfg.hidden = hidden;
   cfg.learning_rate = 3e-4;
   const auto owned = obspace::MakeSacBackend(cfg, obs, act, 1);
@@ -129,6 +155,7 @@ double UpdatesPerSecond(const std::string& backend, int obs, int act, const std:
 double LockstepUpdatesPerSecond(int S, int obs, int act, const std::vector<int>& hidden, int updates) {
   obspace::SacConfig cfg;
   cfg.backend = "fused";
+  cfg.gemm = "openblas";
   cfg.hidden = hidden;
   cfg.learning_rate = 3e-4;
   std::vector<std::unique_ptr<obspace::SacBackend>> agents;
@@ -153,6 +180,7 @@ double LockstepUpdatesPerSecond(int S, int obs, int act, const std::vector<int>&
 double ActLatencyUs(const std::string& backend, int obs, int act, const std::vector<int>& hidden) {
   obspace::SacConfig cfg;
   cfg.backend = backend;
+  cfg.gemm = "openblas";
   cfg.hidden = hidden;
   const auto owned = obspace::MakeSacBackend(cfg, obs, act, 1);
   obspace::SacBackend& sac = *owned;
@@ -185,12 +213,15 @@ double TorchActLatencyUs(int obs, int act, const std::vector<int>& hidden) {
 // all members' steps together (segments of `steps` steps per member, marked
 // by the member that steps last).
 double TrainStepsPerSecond(const std::string& backend, const std::string& task, const std::vector<int>& hidden,
-                           int steps, int S = 1) {
+                           int steps, int S = 1, const std::string& gemm = "openblas",
+                           const std::string& precision = "fp32") {
   constexpr int kWarm = 200;
   std::vector<std::unique_ptr<obspace::SacLearner>> learners;
   for (int s = 0; s < S; ++s) {
     obspace::TrainConfig cfg;
     cfg.sac.backend = backend;
+    cfg.sac.gemm = gemm;
+    cfg.sac.precision = precision;
     cfg.task = task;
     cfg.space = obspace::ParseSpaceSpec("oai");
     cfg.seed = s;
@@ -232,10 +263,12 @@ int main(int argc, char** argv) {
   // OPENBLAS_L2_SIZE unset (OpenBLAS reads them when it loads, so that is a
   // second process: this program re-executed).
   std::vector<char*> args;
-  bool both = false;
+  bool both = false, engine_only = false;
   for (int i = 0; i < argc; ++i) {
     if (i > 0 && std::string(argv[i]) == "--both") {
       both = true;
+    } else if (i > 0 && std::string(argv[i]) == "--engine") {
+      engine_only = true;
     } else {
       args.push_back(argv[i]);
     }
@@ -244,7 +277,7 @@ int main(int argc, char** argv) {
   const int updates = n > 1 ? std::atoi(args[1]) : 300;
   const int train_steps = n > 2 ? std::atoi(args[2]) : 3000;
   if (updates < 1 || train_steps < 1 || n > 3) {
-    fmt::print(stderr, "usage: sac_bench [updates>=1] [train_steps>=1] [--both]\n");
+    fmt::print(stderr, "usage: sac_bench [updates>=1] [train_steps>=1] [--both] [--engine]\n");
     return 2;
   }
   const bool rerun = both && (std::getenv("OPENBLAS_CORETYPE") || std::getenv("OPENBLAS_L2_SIZE"));
@@ -266,7 +299,9 @@ int main(int argc, char** argv) {
   };
   const Case cases[] = {{"hopper [256,256]", "hopper", 11, 3, {256, 256}, 0.70, 0.88},
                         {"idp [64,64]", "inverted_double_pendulum", 11, 1, {64, 64}, 0.22, 0.68}};
-  // Torch backend (the reference), as before.
+  if (!engine_only) {
+  // Torch backend (the reference), as before (the fused backend's sections
+  // below use its OpenBLAS kernel, as before; the engine section compares kernels).
   fmt::print("\n{:<18} {:>10} {:>10} {:>11} {:>13} {:>10} {:>9}  {}\n", "networks", "MFLOP std", "updates/s",
              "roofline/s", "frac (std)", "frac need", "target", "");
   std::vector<double> torch_ups;
@@ -331,6 +366,28 @@ int main(int argc, char** argv) {
     const double together = TrainStepsPerSecond("fused", c.task, c.hidden, std::max(1, train_steps / 3 / kS), kS);
     fmt::print("{:<18} {:>14.1f} {:>16.1f} {:>8.3f}\n", c.name, together, single, together / single);
   }
+  }  // !engine_only
+  // The engine's GEMM kernels (issue 30): peak rates at 256^3 and end-to-end
+  // training steps/s of each path, all in this run on this core.
+  const bool has_bf16 = !obspace::CpuBf16Units().empty();
+  fmt::print("\nGEMM layer 256^3 single thread: openblas {:.1f} GFLOP/s, onednn fp32 {:.1f}, onednn bf16 {} (CPU: {})\n",
+             SgemmRate(256, 256, 256), LayerRate("onednn", "fp32", 256, 256, 256),
+             has_bf16 ? fmt::format("{:.1f}", LayerRate("onednn", "bf16", 256, 256, 256)) : std::string("n/a"),
+             obspace::CpuMatrixUnits());
+  fmt::print("\n{:<18} {:>16} {:>16} {:>16}\n", "end to end", "openblas-fp32", "onednn-fp32", "onednn-bf16");
+  std::vector<std::pair<double, double>> ratios;
+  for (const Case& c : cases) {
+    const double ob = TrainStepsPerSecond("fused", c.task, c.hidden, train_steps, 1, "openblas", "fp32");
+    const double of = TrainStepsPerSecond("fused", c.task, c.hidden, train_steps, 1, "onednn", "fp32");
+    const double bf = has_bf16 ? TrainStepsPerSecond("fused", c.task, c.hidden, train_steps, 1, "onednn", "bf16") : 0.0;
+    fmt::print("{:<18} {:>16.1f} {:>16.1f} {:>16}\n", c.name, ob, of, has_bf16 ? fmt::format("{:.1f}", bf) : "n/a");
+    ratios.push_back({of / ob, bf / ob});
+  }
+  auto bf16_text = [&](double r) { return has_bf16 ? fmt::format("{:.2f}x", r) : std::string("n/a"); };
+  fmt::print("engine: isa {}{} | [256,256] onednn-fp32 {:.2f}x bf16 {} | [64,64] onednn-fp32 {:.2f}x bf16 {} "
+             "(end-to-end steps/s over openblas-fp32, same run)\n",
+             OneDnnIsa("fp32"), has_bf16 ? ", bf16 " + OneDnnIsa("bf16") : "", ratios[0].first,
+             bf16_text(ratios[0].second), ratios[1].first, bf16_text(ratios[1].second));
   if (rerun) {
     fmt::print("\n--- the same run with OPENBLAS_CORETYPE and OPENBLAS_L2_SIZE unset ---\n\n");
     std::fflush(stdout);

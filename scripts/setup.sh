@@ -13,6 +13,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev            # MuJoCo 2.2.2 (its CMake package needs qhull headers)
   libtorch-dev                          # LibTorch (CPU) for the SAC learner
   libopenblas-dev libopenblas0          # fast BLAS (the reference BLAS is 15-30x slower)
+  libdnnl-dev                           # oneDNN: the fused engine's default GEMM (AVX-512, AMX, bf16)
   libgoogle-perftools-dev               # tcmalloc
   libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -124,4 +124,28 @@ check experiment-seed-negative 1 "seeds='-1' is invalid" -- "$BIN" run seeds.yam
   && "$BIN" train --task $idp --seed 9007199254740991 --steps 300 --set sac.learning_starts=100 --set eval_freq=0 --set test_episodes=1 --run smax --resume > /dev/null 2>&1 \
   && ok seed-max-train-play-resume || bad "the largest seed: $(cat smax/config.yaml 2>/dev/null | grep seed)"
 nothing_made seeds "$tmp/sn" "$tmp/se"
+
+# 6. The engine's GEMM kernel (issue 30): onednn fp32 by default, named in
+# the run's provenance and config; bf16 where the CPU has bf16 units and
+# refused in one line elsewhere (OBSPACE_HIDE_BF16=1 stands in for such a
+# CPU); a run resumed under another kernel is refused.
+small=(--task $idp --set sac.learning_starts=100 --set eval_freq=0 --set test_episodes=1)
+"$BIN" train "${small[@]}" --steps 300 --run eng > eng.log 2>&1; rc=$?
+[ $rc = 0 ] && grep -q "gemm: onednn" eng/config.yaml && grep -aq "; GEMM onednn fp32 brg:" eng/policy.ckpt \
+  && ok engine-default-onednn || bad "default engine: rc $rc: $(grep -i gemm eng/config.yaml eng/scores.yaml 2>&1 | head -3)"
+check engine-resume-other-kernel 1 "sac.gemm: onednn -> openblas" -- "$BIN" train "${small[@]}" --steps 400 --set sac.gemm=openblas --run eng --resume
+"$BIN" train "${small[@]}" --steps 300 --set sac.gemm=openblas --run engob > /dev/null 2>&1 \
+  && ! grep -q "gemm" engob/config.yaml && ! grep -aq "GEMM" engob/policy.ckpt \
+  && ok engine-openblas-as-before || bad "openblas run: $(grep -i gemm engob/config.yaml engob/scores.yaml 2>&1 | head -3)"
+check engine-bf16-openblas 1 "sac.precision=bf16 is invalid: must be fp32, or bf16 with sac.backend=fused and sac.gemm=onednn" -- "$BIN" train "${small[@]}" --set sac.precision=bf16 --set sac.gemm=openblas --run "$tmp/b1"
+check engine-bf16-hidden 1 "sac.precision=bf16 needs a CPU with AMX-BF16 or AVX512-BF16; this one has " -- env OBSPACE_HIDE_BF16=1 "$BIN" train "${small[@]}" --set sac.precision=bf16 --run "$tmp/b2"
+one_line_error engine-bf16-hidden env OBSPACE_HIDE_BF16=1 "$BIN" train "${small[@]}" --set sac.precision=bf16 --run "$tmp/b2"
+nothing_made engine-refusals "$tmp/b1" "$tmp/b2"
+if grep -qwE "avx512_bf16|amx_bf16" /proc/cpuinfo; then
+  "$BIN" train "${small[@]}" --steps 300 --set sac.precision=bf16 --run engbf > /dev/null 2>&1 \
+    && grep -q "precision: bf16" engbf/config.yaml && grep -aq "; GEMM onednn bf16 [^\"]*bf16" engbf/policy.ckpt \
+    && ok engine-bf16-trains || bad "bf16 run: $(grep -i 'gemm\|precision' engbf/config.yaml engbf/scores.yaml 2>&1 | head -3)"
+else
+  echo "skip engine-bf16-trains: this CPU has no AVX512-BF16 or AMX (lscpu)"
+fi
 exit $fail

@@ -5,6 +5,8 @@
 # Differs from the paper: Gymnasium's InvertedDoublePendulum-v4 dynamics
 # (MuJoCo 2.2.2) instead of Gym -v2; evaluation every 5k steps (10 episodes).
 # Rerun: build/obspace run experiments/repro/idp.yaml --out results/repro/idp
+# sac.gemm: openblas: the kernel that trained the committed results (the
+# default became onednn on 2026-12-19; docs/performance.md).
 name: repro-idp
 tasks: [inverted_double_pendulum]
 searches:
@@ -13,6 +15,7 @@ spaces: [rs, gc, mc, oai, rs+c, rs+cp, ours, "search:search"]
 seeds: 10
 steps: 100000
 sac_preset: paper
+set: {sac.gemm: openblas}
 eval_freq: 5000
 eval_episodes: 10
 test_episodes: 10

@@ -7,13 +7,15 @@
 # Differs from the paper: the learning rate (the point of the check) and 3
 # seeds instead of 10.
 # Rerun: build/obspace run experiments/repro/idp_lr1e-3.yaml --out results/repro/idp_lr1e-3
+# sac.gemm: openblas: the kernel that trained the committed results (the
+# default became onednn on 2026-12-19; docs/performance.md).
 name: repro-idp-lr1e-3
 tasks: [inverted_double_pendulum]
 spaces: [rs, gc, mc, oai]
 seeds: 3
 steps: 100000
 sac_preset: paper
-set: {sac.learning_rate: 1e-3}
+set: {sac.learning_rate: 1e-3, sac.gemm: openblas}
 eval_freq: 5000
 eval_episodes: 10
 test_episodes: 10

@@ -331,9 +331,15 @@ TEST(Checkpoint, AFailedWriteNamesTheFileAndKeepsTheLastGoodOne) {
 // history names its last saver only, and a malformed history never costs
 // the checkpoint. The training seconds of earlier processes come along.
 TEST(Checkpoint, ResumedRunRecordNamesEachProgram) {
-  const std::string here = ProvenanceLine(CurrentProvenance());
   SacLearner a(HopperConfig(300));
   a.Learn();
+  // The program's line, then the engine's GEMM kernel (the default: oneDNN
+  // fp32 and the implementation it picked; OpenBLAS runs add nothing).
+  const std::string engine = a.backend().EngineText();
+  const std::string here = ProvenanceLine(CurrentProvenance()) + (engine.empty() ? "" : "; " + engine);
+  if (a.backend().name() == "fused") {
+    EXPECT_EQ(engine.rfind("GEMM onednn fp32 ", 0), 0u) << engine;
+  }
   EXPECT_EQ(a.ProvenanceRecordLine(), here);
   const std::string path = TempPath("history.pt");
   a.SaveCheckpoint(path);

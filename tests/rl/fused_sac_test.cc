@@ -37,6 +37,7 @@ struct Case {
   bool tied_twins = false;
   std::optional<double> ent_coef;  // fixed entropy coefficient (unset: learned)
   int critic = 0;  // the critics' own observation width (asymmetric); 0: obs
+  std::string gemm = "onednn";  // the fused engine's kernel (the default; OpenBlas suite: openblas)
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -51,6 +52,7 @@ SacConfig Config(const Case& c) {
   cfg.init_temperature = 0.5;
   cfg.ent_coef = c.ent_coef;
   cfg.tau = 0.05;
+  cfg.gemm = c.gemm;
   return cfg;
 }
 
@@ -219,6 +221,15 @@ INSTANTIATE_TEST_SUITE_P(
                     // Asymmetric critics: wider (privileged state) and narrower than the actor's input.
                     Case{"critic_wider", 15, 3, {64, 64}, 0.2, -20.0, 2.0, false, std::nullopt, 27},
                     Case{"critic_narrower", 19, 2, {32, 16}, 0.0, -20.0, 2.0, false, std::nullopt, 6}),
+    [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// The OpenBLAS kernel (the engine's before 2026-12-19, still used by the
+// committed experiments) against the same reference.
+INSTANTIATE_TEST_SUITE_P(
+    OpenBlas, FusedMatchesTorch,
+    testing::Values(Case{"hopper_256", 11, 3, {256, 256}, 0.0, -20.0, 2.0, false, std::nullopt, 0, "openblas"},
+                    Case{"idp_64_dropout", 11, 1, {64, 64}, 0.2, -20.0, 2.0, false, std::nullopt, 0, "openblas"},
+                    Case{"critic_wider", 15, 3, {64, 64}, 0.2, -20.0, 2.0, false, std::nullopt, 27, "openblas"}),
     [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(FusedSac, ComparisonDetectsADifferentUpdate) {

@@ -235,8 +235,10 @@ TEST(ExperimentStagesTest, TrialIdsStayThoseOfEarlierVersions) {
   // Committed results (results/) are found again by id: these ids were
   // printed by `obspace run experiments/quick.yaml --dry-run` at commit
   // 4bfff83, before sac.ent_coef existed. A config key added since must not
-  // change them.
-  const Experiment e = ParseExperiment(R"(
+  // change them. A folder made before oneDNN became the default kernel
+  // (2026-12-19) reads its file with sac.gemm openblas and keeps them; the
+  // same file in a new folder trains on oneDNN, under ids of its own.
+  const std::string text = R"(
 tasks: [inverted_double_pendulum]
 spaces: [rs, gc, oai, ours]
 seeds: 3
@@ -247,12 +249,19 @@ eval_episodes: 5
 test_episodes: 5
 log_interval: 1000
 checkpoint_freq: 5000
-)",
-                                       "quick", 1.0);
+)";
+  const Experiment e = ParseExperiment(text, "quick", 1.0, "openblas");
   ASSERT_EQ(e.trials.size(), 12u);
   EXPECT_EQ(e.trials[0].id, "2f0aadaaea919dac");
   EXPECT_EQ(e.trials[1].id, "5874c965bdc33ba1");
   EXPECT_EQ(e.trials[3].id, "a958c2bc97029e3f");
+  EXPECT_EQ(e.trials[0].config.sac.gemm, "openblas");
+  const Experiment now = ParseExperiment(text, "quick", 1.0);
+  EXPECT_EQ(now.trials[0].config.sac.gemm, "onednn");
+  EXPECT_NE(now.trials[0].id, e.trials[0].id);
+  // The file's own setting wins over the folder's.
+  const Experiment pinned = ParseExperiment(text + "set: {sac.gemm: openblas}\n", "quick", 1.0);
+  EXPECT_EQ(pinned.trials[0].id, "2f0aadaaea919dac");
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
+#include "obspace/rl/gemm.h"
 #include "obspace/study/search_journal.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
@@ -64,7 +65,9 @@ void Queue(ResultStore& s, const std::string& id, const TrainConfig& cfg) {
   s.AddTrials({TrialSpec{id, "e", cfg.task, cfg.space.ToString(), cfg.seed, cfg.total_steps, ToYaml(cfg)}});
 }
 
-const std::string kHere = ProvenanceLine(CurrentProvenance());
+// The provenance line of a run of this program with the default engine
+// (oneDNN fp32): the program's line, then its GEMM kernel.
+const std::string kHere = ProvenanceLine(CurrentProvenance()) + "; " + GemmProvenance("fused", "onednn", "fp32");
 
 TEST(SameRunsTest, RunKeyIgnoresOnlyWhatChangesNoNumber) {
   const TrainConfig a = Config("rs", 0);

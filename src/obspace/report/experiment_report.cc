@@ -261,6 +261,7 @@ ResultFolder ReadResultFolder(const std::string& dir) {
     if (!n["name"]) throw std::invalid_argument("'" + run + "' has no 'name' (made by obspace run)");
     f.name = n["name"].as<std::string>();
     f.scale = n["scale"] ? n["scale"].as<double>() : 1.0;
+    if (n["gemm"]) f.gemm = n["gemm"].as<std::string>();
     f.source_file = "experiment.yaml";
   } else if (std::filesystem::exists(search)) {
     const YAML::Node n = LoadYamlFile(search, "search folder record");
@@ -299,7 +300,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
   // Figures and searches of the experiment file: panels and Table 3.
   const std::string source = exp_dir + "/" + folder.source_file;
   if (std::filesystem::exists(source)) {
-    const Experiment exp = ParseExperiment(ReadTextFile(source), name, folder.scale);
+    const Experiment exp = ParseExperiment(ReadTextFile(source), name, folder.scale, folder.gemm);
     if (folder.search_folder) {
       AddCandidateCurves(*store, SearchCandidatesName(exp), runs);
       opt.value_label = "training episode return";
@@ -400,7 +401,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
   {
     std::vector<std::string> order;
     if (std::filesystem::exists(source)) {
-      for (const Trial& t : ParseExperiment(ReadTextFile(source), name, folder.scale).trials)
+      for (const Trial& t : ParseExperiment(ReadTextFile(source), name, folder.scale, folder.gemm).trials)
         if (std::find(order.begin(), order.end(), t.SpaceLabel()) == order.end()) order.push_back(t.SpaceLabel());
     }
     AddRobustness(exp_dir, order, opt);

@@ -16,6 +16,10 @@ struct ResultFolder {
   std::string source_file;  // the experiment file as given: experiment.yaml or search.yaml
   double scale = 1.0;       // --scale of `obspace run`
   bool search_folder = false;
+  // The GEMM kernel of trials whose experiment file sets none: run.yaml's
+  // `gemm` ("openblas" when it has none: folders made before 2026-12-19);
+  // search folders name theirs in search.yaml's `set` ("openblas" otherwise).
+  std::string gemm = "openblas";
 };
 
 // Reads run.yaml (experiment folder) or search.yaml (search folder); throws

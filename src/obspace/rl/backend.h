@@ -67,6 +67,10 @@ class SacBackend {
 
   virtual int64_t num_updates() const = 0;
   virtual std::string name() const = 0;
+  // The matmul kernel and precision for provenance ("GEMM onednn fp32
+  // brg:avx512_core"); "" for the kernels of runs before 2026-12-19 (fused
+  // OpenBLAS fp32, LibTorch), whose provenance lines stay as they were.
+  virtual std::string EngineText() const { return ""; }
 };
 
 // Builds the backend named by cfg.backend ("fused" or "torch"); networks

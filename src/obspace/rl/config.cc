@@ -226,8 +226,23 @@ const std::vector<Field>& Fields() {
                 "base hyperparameters, applied before every sac.* key (docs/sac.md)",
                 CHECK(c.sac_preset == "sb3" || c.sac_preset == "sb3-zoo" || c.sac_preset == "paper")),
       STR_FIELD("sac.backend", sac.backend, "fused, torch",
-                "fused: OpenBLAS engine; torch: LibTorch (the obspace-torch binary)",
+                "fused: the hand-written engine (sac.gemm kernels); torch: LibTorch (the obspace-torch binary)",
                 CHECK(c.sac.backend == "fused" || c.sac.backend == "torch")),
+      // After trial ids were first derived (2026-12-19): left out at openblas,
+      // the kernel of every run before, so their ids and configs stay valid.
+      Field{"sac.gemm", "text", "onednn, openblas",
+            "the fused engine's GEMM kernel: onednn (oneDNN matmul, this CPU's fastest units) or openblas "
+            "(cblas_sgemm, the kernel of runs before 2026-12-19)",
+            [](TrainConfig& c, const std::string& v) { c.sac.gemm = v; }, [](const TrainConfig& c) { return c.sac.gemm; },
+            CHECK(c.sac.gemm == "onednn" || c.sac.gemm == "openblas"), "openblas"},
+      Field{"sac.precision", "text", "fp32, or bf16 with sac.backend=fused and sac.gemm=onednn",
+            "the fused engine's matmul inputs: fp32, or bf16 with fp32 accumulation and fp32 master weights "
+            "(sac.gemm=onednn on a CPU with AMX or AVX512-BF16)",
+            [](TrainConfig& c, const std::string& v) { c.sac.precision = v; },
+            [](const TrainConfig& c) { return c.sac.precision; },
+            CHECK(c.sac.precision == "fp32" ||
+                  (c.sac.precision == "bf16" && c.sac.gemm == "onednn" && c.sac.backend == "fused")),
+            "fp32"},
       DBL_FIELD("sac.learning_rate", sac.learning_rate, "in (0, 1]", "Adam step size of actor, critics and temperature",
                 CHECK(c.sac.learning_rate > 0 && c.sac.learning_rate <= 1)),
       INT_FIELD("sac.buffer_size", sac.buffer_size, "in 1..1000000000", "replay capacity in transitions (capped at total_steps)",
@@ -357,7 +372,7 @@ void Validate(const TrainConfig& c, bool check_task) {
 std::vector<ConfigKey> ConfigKeys() {
   const TrainConfig defaults;
   std::vector<ConfigKey> out;
-  for (const Field& f : Fields()) out.push_back({f.key, f.type, f.get(defaults), f.valid, f.doc});
+  for (const Field& f : Fields()) out.push_back({f.key, f.type, f.get(defaults), f.valid, f.doc, f.omit_at ? f.omit_at : ""});
   return out;
 }
 
@@ -412,8 +427,16 @@ std::string RunKey(const TrainConfig& cfg) {
 }
 
 TrainConfig FromYaml(const std::string& text) {
+  KeyValues kvs = FlattenYaml(YAML::Load(text));
+  // A stored config leaves out a key at its omit_at value (ToYaml), which is
+  // not always today's default (sac.gemm: openblas before 2026-12-19).
+  for (const Field& f : Fields()) {
+    if (f.omit_at == nullptr) continue;
+    const bool given = std::any_of(kvs.begin(), kvs.end(), [&](const auto& kv) { return kv.first == f.key; });
+    if (!given) kvs.emplace_back(f.key, f.omit_at);
+  }
   // Stored configs may name tasks built outside the registry (checkpoints of custom tasks).
-  return ResolveTrainConfig(FlattenYaml(YAML::Load(text)), /*check_task=*/false);
+  return ResolveTrainConfig(kvs, /*check_task=*/false);
 }
 
 }  // namespace obspace

@@ -20,6 +20,8 @@ namespace obspace {
 // (sb3/sac/sac.py, v2.x) unless noted.
 struct SacConfig {
   std::string backend = "fused";        // learner backend: fused (OpenBLAS, hand-written update) or torch (LibTorch)
+  std::string gemm = "onednn";          // the fused engine's GEMM kernel: onednn or openblas (rl/gemm.h)
+  std::string precision = "fp32";       // the fused engine's matmul inputs: fp32 or bf16 (onednn, bf16 CPUs)
   double learning_rate = 3e-4;          // Adam step size for actor, critics and temperature (SB3)
   int64_t buffer_size = 1'000'000;      // replay capacity in transitions (SB3); capped at total steps
   int batch_size = 256;                 // minibatch size (SB3)
@@ -87,6 +89,7 @@ TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task = true);
 // One config key as the docs show it (the table in config.cc is the only list).
 struct ConfigKey {
   std::string key, type, default_text, valid, doc;
+  std::string omitted_as;  // the value a stored config means by leaving the key out ("" when it is always written)
 };
 // Every key in order, with its default in a default TrainConfig (the sb3
 // preset; `obspace config` prints them; docs/sac.md has ConfigKeysMarkdown()).

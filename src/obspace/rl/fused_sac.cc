@@ -30,18 +30,18 @@ size_t Take(size_t& cursor, size_t n) {
 }
 
 // Z [B x N] (ldz) = X [B x K] (ldx) * W^T, W [N x K] row-major.
-inline void GemmXWt(int B, int N, int K, const float* X, int ldx, const float* W, float* Z, int ldz) {
-  cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasTrans, B, N, K, 1.0f, X, ldx, W, K, 0.0f, Z, ldz);
+inline void GemmXWt(Gemm& g, int B, int N, int K, const float* X, int ldx, const float* W, float* Z, int ldz) {
+  g.Multiply(false, true, B, N, K, X, ldx, W, K, Z, ldz);
 }
 
 // dX [B x K] (ldx) = dZ [B x N] (ldz) * W, W [N x K].
-inline void GemmDzW(int B, int N, int K, const float* dZ, int ldz, const float* W, float* dX, int ldx) {
-  cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, B, K, N, 1.0f, dZ, ldz, W, K, 0.0f, dX, ldx);
+inline void GemmDzW(Gemm& g, int B, int N, int K, const float* dZ, int ldz, const float* W, float* dX, int ldx) {
+  g.Multiply(false, false, B, K, N, dZ, ldz, W, K, dX, ldx);
 }
 
 // dW [N x K] = dZ^T [N x B] * X [B x K].
-inline void GemmDzTX(int B, int N, int K, const float* dZ, int ldz, const float* X, int ldx, float* dW) {
-  cblas_sgemm(CblasRowMajor, CblasTrans, CblasNoTrans, N, K, B, 1.0f, dZ, ldz, X, ldx, 0.0f, dW, K);
+inline void GemmDzTX(Gemm& g, int B, int N, int K, const float* dZ, int ldz, const float* X, int ldx, float* dW) {
+  g.Multiply(true, false, N, K, B, dZ, ldz, X, ldx, dW, K);
 }
 
 // The elementwise kernels below are compiled for AVX-512, AVX2 and baseline
@@ -273,6 +273,7 @@ AlignedFloats::AlignedFloats(size_t n) : n_(n) {
 
 FusedSac::FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed, int critic_obs_dim)
     : cfg_(cfg),
+      gemm_(ParseGemmKernel(cfg.gemm), ParseGemmPrecision(cfg.precision)),
       obs_dim_(obs_dim),
       act_dim_(act_dim),
       critic_obs_dim_(critic_obs_dim > 0 ? critic_obs_dim : obs_dim),
@@ -466,14 +467,14 @@ void FusedSac::ActorForward(const float* obs, const float* mask, int B) {
   int in = O;
   for (int l = 0; l < L_; ++l) {
     const int h = hidden_[l];
-    GemmXWt(B, h, in, x, in, P + aw_[l], ha_[l].data(), h);
+    GemmXWt(gemm_, B, h, in, x, in, P + aw_[l], ha_[l].data(), h);
     BiasRelu(ha_[l].data(), P + ab_[l], B, h);
     x = ha_[l].data();
     in = h;
   }
   const int A2 = 2 * act_dim_;
   float* heads = heads_.data();
-  GemmXWt(B, A2, in, x, in, P + ahw_, heads, A2);
+  GemmXWt(gemm_, B, A2, in, x, in, P + ahw_, heads, A2);
   const float* b = P + ahb_;
   for (int r = 0; r < B; ++r)
     for (int j = 0; j < A2; ++j) heads[r * A2 + j] += b[j];
@@ -528,12 +529,12 @@ void FusedSac::CriticForward(const float* P, int B) {
   const int OA = critic_obs_dim_ + act_dim_;
   const int H0 = hidden_[0];
   // Both twins' first layers in one GEMM: B x 2H0.
-  GemmXWt(B, 2 * H0, OA, xc_.data(), OA, P + cw_[0][0], hc_[0].data(), 2 * H0);
+  GemmXWt(gemm_, B, 2 * H0, OA, xc_.data(), OA, P + cw_[0][0], hc_[0].data(), 2 * H0);
   BiasRelu(hc_[0].data(), P + cb_[0], B, 2 * H0);
   for (int l = 1; l < L_; ++l) {
     const int h = hidden_[l], p = hidden_[l - 1];
     for (int k = 0; k < 2; ++k)
-      GemmXWt(B, h, p, hc_[l - 1].data() + k * p, 2 * p, P + cw_[l][k], hc_[l].data() + k * h, 2 * h);
+      GemmXWt(gemm_, B, h, p, hc_[l - 1].data() + k * p, 2 * p, P + cw_[l][k], hc_[l].data() + k * h, 2 * h);
     BiasRelu(hc_[l].data(), P + cb_[l], B, 2 * h);
   }
   const int H = hidden_.back();
@@ -561,13 +562,13 @@ void FusedSac::CriticBackwardWeights(int B) {
   for (int l = L_ - 1; l >= 1; --l) {
     const int h = hidden_[l], p = hidden_[l - 1];
     for (int k = 0; k < 2; ++k) {
-      GemmDzTX(B, h, p, dhc_[l].data() + k * h, 2 * h, hc_[l - 1].data() + k * p, 2 * p, G + cw_[l][k]);
-      GemmDzW(B, h, p, dhc_[l].data() + k * h, 2 * h, P + cw_[l][k], dhc_[l - 1].data() + k * p, 2 * p);
+      GemmDzTX(gemm_, B, h, p, dhc_[l].data() + k * h, 2 * h, hc_[l - 1].data() + k * p, 2 * p, G + cw_[l][k]);
+      GemmDzW(gemm_, B, h, p, dhc_[l].data() + k * h, 2 * h, P + cw_[l][k], dhc_[l - 1].data() + k * p, 2 * p);
     }
     ReluBackBias(dhc_[l - 1].data(), hc_[l - 1].data(), G + cb_[l - 1], B, 2 * p);
   }
   const int OA = critic_obs_dim_ + act_dim_;
-  GemmDzTX(B, 2 * hidden_[0], OA, dhc_[0].data(), 2 * hidden_[0], xc_.data(), OA, G + cw_[0][0]);
+  GemmDzTX(gemm_, B, 2 * hidden_[0], OA, dhc_[0].data(), 2 * hidden_[0], xc_.data(), OA, G + cw_[0][0]);
 }
 
 void FusedSac::CriticBackwardToAction(int B) {
@@ -578,13 +579,13 @@ void FusedSac::CriticBackwardToAction(int B) {
   for (int l = L_ - 1; l >= 1; --l) {
     const int h = hidden_[l], p = hidden_[l - 1];
     for (int k = 0; k < 2; ++k)
-      GemmDzW(B, h, p, dhc_[l].data() + k * h, 2 * h, P + cw_[l][k], dhc_[l - 1].data() + k * p, 2 * p);
+      GemmDzW(gemm_, B, h, p, dhc_[l].data() + k * h, 2 * h, P + cw_[l][k], dhc_[l - 1].data() + k * p, 2 * p);
     ReluBack(dhc_[l - 1].data(), hc_[l - 1].data(), static_cast<size_t>(B) * 2 * p);
   }
   // Only the action columns of the first layer: dA = dZ0 [B x 2H0] * W0[:, O:O+A].
   const int OA = critic_obs_dim_ + act_dim_, H0 = hidden_[0];
-  cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, B, act_dim_, 2 * H0, 1.0f, dhc_[0].data(), 2 * H0,
-              P + cw_[0][0] + critic_obs_dim_, OA, 0.0f, da_.data(), act_dim_);
+  gemm_.Multiply(false, false, B, act_dim_, 2 * H0, dhc_[0].data(), 2 * H0, P + cw_[0][0] + critic_obs_dim_, OA,
+                 da_.data(), act_dim_);
 }
 
 void FusedSac::ActorBackward(int B) {
@@ -592,17 +593,17 @@ void FusedSac::ActorBackward(int B) {
   float* G = actor_g_.data();
   const int A2 = 2 * act_dim_, H = hidden_.back();
   // Heads: weight gradient [2A x H], input gradient, bias gradient.
-  GemmDzTX(B, A2, H, dheads_.data(), A2, ha_[L_ - 1].data(), H, G + ahw_);
-  GemmDzW(B, A2, H, dheads_.data(), A2, P + ahw_, dha_[L_ - 1].data(), H);
+  GemmDzTX(gemm_, B, A2, H, dheads_.data(), A2, ha_[L_ - 1].data(), H, G + ahw_);
+  GemmDzW(gemm_, B, A2, H, dheads_.data(), A2, P + ahw_, dha_[L_ - 1].data(), H);
   for (int l = L_ - 1; l >= 0; --l) {
     const int h = hidden_[l];
     ReluBackBias(dha_[l].data(), ha_[l].data(), G + ab_[l], B, h);
     if (l > 0) {
       const int p = hidden_[l - 1];
-      GemmDzTX(B, h, p, dha_[l].data(), h, ha_[l - 1].data(), p, G + aw_[l]);
-      GemmDzW(B, h, p, dha_[l].data(), h, P + aw_[l], dha_[l - 1].data(), p);
+      GemmDzTX(gemm_, B, h, p, dha_[l].data(), h, ha_[l - 1].data(), p, G + aw_[l]);
+      GemmDzW(gemm_, B, h, p, dha_[l].data(), h, P + aw_[l], dha_[l - 1].data(), p);
     } else {
-      GemmDzTX(B, h, obs_dim_, dha_[0].data(), h, x_in_, obs_dim_, G + aw_[0]);
+      GemmDzTX(gemm_, B, h, obs_dim_, dha_[0].data(), h, x_in_, obs_dim_, G + aw_[0]);
     }
   }
 }

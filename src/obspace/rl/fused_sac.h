@@ -27,6 +27,7 @@
 #include <memory>
 #include <vector>
 
+#include "obspace/rl/gemm.h"
 #include "obspace/rl/backend.h"
 
 namespace obspace {
@@ -65,6 +66,9 @@ class FusedSac final : public SacBackend {
   void SetGeneratorState(const std::string& bytes) override;
   int64_t num_updates() const override { return num_updates_; }
   std::string name() const override { return "fused"; }
+  std::string EngineText() const override {
+    return GemmProvenance("fused", GemmKernelName(gemm_.kernel()), GemmPrecisionName(gemm_.precision()));
+  }
 
   // The generator of the update's dropout masks and eps.
   const Rng& noise_rng() const { return rng_; }
@@ -105,6 +109,7 @@ class FusedSac final : public SacBackend {
   void ActorBackward(int B);
 
   SacConfig cfg_;
+  Gemm gemm_;  // every batch GEMM of the update (sac.gemm, sac.precision)
   int obs_dim_, act_dim_;
   int critic_obs_dim_;  // C: the critics' observation width (obs_dim_ unless asymmetric)
   std::vector<int> hidden_;

@@ -190,7 +190,10 @@ void SacLearner::WriteFiles() const {
 
 std::vector<ProvenanceSegment> SacLearner::Segments() const {
   std::vector<ProvenanceSegment> segments = earlier_;
-  AppendSegment(segments, {resumed_at_, t_, ProvenanceLine(CurrentProvenance())});
+  // The engine's GEMM kernel follows the program's line when it is not the
+  // OpenBLAS one of runs before 2026-12-19 (their lines are unchanged).
+  const std::string engine = backend_->EngineText();
+  AppendSegment(segments, {resumed_at_, t_, ProvenanceLine(CurrentProvenance()) + (engine.empty() ? "" : "; " + engine)});
   return segments;
 }
 

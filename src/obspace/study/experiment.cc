@@ -149,8 +149,9 @@ namespace {
 // in its own step; `bad` throws naming the experiment.
 class ExperimentParser {
  public:
-  ExperimentParser(const YAML::Node& root, const std::string& yaml_text, const std::string& name, double scale)
-      : root(root), yaml_text(yaml_text), name(name), scale(scale) {
+  ExperimentParser(const YAML::Node& root, const std::string& yaml_text, const std::string& name, double scale,
+                   const std::string& default_gemm)
+      : root(root), yaml_text(yaml_text), name(name), scale(scale), default_gemm(default_gemm) {
     bad = [this](const std::string& what) { throw std::invalid_argument("experiment '" + this->name + "': " + what); };
   }
 
@@ -215,6 +216,8 @@ class ExperimentParser {
       }
     }
     seeds = ParseSeeds(root["seeds"], bad, "seeds");
+    // The folder's GEMM kernel, unless the file sets its own (`set:`, later).
+    common.emplace_back("sac.gemm", default_gemm);
     for (const char* k : kTrainKeys)
       if (root[k]) common.emplace_back(k, Scalar(root[k]));
     if (root["set"]) {
@@ -594,6 +597,7 @@ class ExperimentParser {
   std::vector<SpaceEntry> spaces;
   std::vector<std::optional<SpaceSpec>> critics = {std::nullopt};  // `critic_spaces` (default: same)
   std::vector<uint64_t> seeds;
+  std::string default_gemm;                  // sac.gemm where the file sets none (the folder's: study/experiment.h)
   KeyValues common;                          // training keys every trial shares
   std::map<std::string, size_t> variant_index;  // search name -> index in exp.searches
 };
@@ -601,19 +605,20 @@ class ExperimentParser {
 
 }  // namespace
 
-Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale) {
+Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale,
+                           const std::string& default_gemm) {
   const std::string what = "experiment '" + name + "'";
   if (!(scale > 0.0 && scale <= 1.0)) throw std::invalid_argument(fmt::format("{}: --scale={} must be in (0, 1]", what, scale));
   const YAML::Node root = LoadYamlText(yaml_text, what);
-  return WithKeyPaths(root, what, [&] { return ExperimentParser(root, yaml_text, name, scale).Parse(); });
+  return WithKeyPaths(root, what, [&] { return ExperimentParser(root, yaml_text, name, scale, default_gemm).Parse(); });
 }
 
-Experiment LoadExperiment(const std::string& path, double scale) {
+Experiment LoadExperiment(const std::string& path, double scale, const std::string& default_gemm) {
   std::ifstream f(path);
   if (!f) throw std::invalid_argument("cannot read experiment file '" + path + "'");
   std::stringstream ss;
   ss << f.rdbuf();
-  return ParseExperiment(ss.str(), std::filesystem::path(path).stem().string(), scale);
+  return ParseExperiment(ss.str(), std::filesystem::path(path).stem().string(), scale, default_gemm);
 }
 
 }  // namespace obspace

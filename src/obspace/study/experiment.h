@@ -130,8 +130,14 @@ void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selecte
 // `scale` (0 < scale <= 1) multiplies steps, eval_freq, log_interval,
 // checkpoint_freq and learning_starts (each at least 1) for a quick look.
 // Throws std::invalid_argument naming the file, the key and the bad value.
-Experiment LoadExperiment(const std::string& path, double scale = 1.0);
-Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale = 1.0);
+//
+// `default_gemm` is the sac.gemm of trials whose file sets none: a folder's
+// own (FolderGemm; "openblas" for folders made before 2026-12-19, so they
+// continue with the kernel that trained them), else today's default.
+inline const char* const kDefaultGemm = "onednn";
+Experiment LoadExperiment(const std::string& path, double scale = 1.0, const std::string& default_gemm = kDefaultGemm);
+Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale = 1.0,
+                           const std::string& default_gemm = kDefaultGemm);
 
 // Stable trial id of a resolved config.
 std::string TrialId(const std::string& config_yaml);

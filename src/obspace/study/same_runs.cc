@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "obspace/rl/gemm.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
 #include "obspace/study/store.h"
@@ -80,7 +81,9 @@ bool StopsEarly(const TrainConfig& cfg, const std::vector<EpisodeRecord>& episod
 
 std::optional<std::string> SameRunDone(const ResultStore& store, const std::string& id, const TrainConfig& want) {
   const std::string key = TrialId(RunKey(want));
-  const std::string numerics = Numerics(ProvenanceLine(CurrentProvenance()));
+  // The numerics `want` gets here: the program's, then its GEMM kernel's.
+  const std::string engine = GemmProvenance(want.sac.backend, want.sac.gemm, want.sac.precision);
+  const std::string numerics = Numerics(ProvenanceLine(CurrentProvenance()) + (engine.empty() ? "" : "; " + engine));
   if (numerics.empty()) return std::nullopt;
   for (const TrialRow& row : store.DoneTrials(want.task, want.seed, want.total_steps)) {
     if (row.spec.id == id || Numerics(row.provenance) != numerics) continue;

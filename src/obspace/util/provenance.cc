@@ -136,7 +136,9 @@ std::string BlasMismatchWarning(const std::vector<std::string>& lines, const std
   for (const std::string& record : lines) {
     // A resumed run counts once, under the first other kernels it names.
     for (const std::string& line : ProvenanceLines(record)) {
-      const std::string blas = ProvenanceBlas(line);
+      // The BLAS alone: a fused run on oneDNN names its GEMM kernel after it.
+      std::string blas = ProvenanceBlas(line);
+      if (const size_t g = blas.find("; GEMM "); g != std::string::npos) blas.erase(g);
       if (blas.empty() || blas == "unknown" || blas == current_blas) continue;
       ++other[blas];
       ++n;

@@ -47,13 +47,14 @@ std::string ProvenanceRecord(const std::vector<ProvenanceSegment>& segments);
 // record, the last program's first for a resumed one; {} for "".
 std::vector<std::string> ProvenanceLines(const std::string& record);
 
-// The BLAS part of a ProvenanceLine (what follows "MuJoCo ...; "), "" when the
+// The BLAS part of a ProvenanceLine (what follows "MuJoCo ...; ", with the
+// "; GEMM <kernel> <precision> <isa>" of a fused run on oneDNN), "" when the
 // line has none (an empty provenance: a trial trained before 2026-12-17).
 // Of a record with several programs: the last program's.
 std::string ProvenanceBlas(const std::string& line);
 
 // When some of `lines` (the provenance of finished trials) name BLAS kernels
-// other than `current_blas`, one line saying how many and which, and that
+// other than `current_blas` (a GEMM part left out), one line saying how many and which, and that
 // new trials will not repeat their numbers bit for bit (OpenBLAS's kernels
 // round sums by core: docs/reproduction.md, "Numerics"); "" otherwise.
 // Lines without a BLAS part, or with an unknown one, are not counted; a

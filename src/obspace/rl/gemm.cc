@@ -1,0 +1,190 @@
+#include "obspace/rl/gemm.h"
+
+#include <cblas.h>
+#include <omp.h>
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
+#include <dnnl.hpp>
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+#include <vector>
+
+namespace obspace {
+
+std::string GemmKernelName(GemmKernel k) { return k == GemmKernel::kOneDnn ? "onednn" : "openblas"; }
+std::string GemmPrecisionName(GemmPrecision p) { return p == GemmPrecision::kBf16 ? "bf16" : "fp32"; }
+
+GemmKernel ParseGemmKernel(const std::string& text) {
+  if (text == "openblas") return GemmKernel::kOpenBlas;
+  if (text == "onednn") return GemmKernel::kOneDnn;
+  throw std::invalid_argument("sac.gemm='" + text + "' is not a GEMM kernel; valid: onednn, openblas");
+}
+
+GemmPrecision ParseGemmPrecision(const std::string& text) {
+  if (text == "fp32") return GemmPrecision::kFp32;
+  if (text == "bf16") return GemmPrecision::kBf16;
+  throw std::invalid_argument("sac.precision='" + text + "' is not a precision; valid: fp32, bf16");
+}
+
+namespace {
+
+struct CpuFeatures {
+  bool avx2 = false, avx512f = false, avx512_bf16 = false, amx_bf16 = false;
+};
+
+CpuFeatures ReadCpu() {
+  CpuFeatures f;
+#if defined(__x86_64__)
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (__get_cpuid_count(7, 0, &a, &b, &c, &d)) {
+    f.avx2 = (b >> 5) & 1;
+    f.avx512f = (b >> 16) & 1;
+    f.amx_bf16 = (d >> 22) & 1;
+    const unsigned max_sub = a;
+    if (max_sub >= 1 && __get_cpuid_count(7, 1, &a, &b, &c, &d)) f.avx512_bf16 = (a >> 5) & 1;
+  }
+#endif
+  return f;
+}
+
+}  // namespace
+
+// OBSPACE_HIDE_BF16=1 (tests): the CPU is taken to have no bf16 units, so
+// the refusal is tested on machines that have them.
+static bool HideBf16() {
+  const char* v = std::getenv("OBSPACE_HIDE_BF16");
+  return v != nullptr && std::string(v) == "1";
+}
+
+std::string CpuBf16Units() {
+  if (HideBf16()) return "";
+  const CpuFeatures f = ReadCpu();
+  return f.amx_bf16 ? "amx_bf16" : f.avx512_bf16 ? "avx512_bf16" : "";
+}
+
+std::string CpuMatrixUnits() {
+  const CpuFeatures f = ReadCpu();
+  if (!HideBf16() && f.amx_bf16) return "AMX-BF16";
+  if (!HideBf16() && f.avx512_bf16) return "AVX512-BF16";
+  if (f.avx512f) return "AVX-512 without AVX512-BF16 or AMX";
+  if (f.avx2) return "AVX2, no AVX-512, AVX512-BF16 or AMX";
+  return "neither AVX2 nor AVX-512";
+}
+
+void RequireBf16Units() {
+  if (!CpuBf16Units().empty()) return;
+  throw std::invalid_argument("sac.precision=bf16 needs a CPU with AMX-BF16 or AVX512-BF16; this one has " +
+                              CpuMatrixUnits() + " (use sac.precision=fp32)");
+}
+
+// The oneDNN side: one matmul primitive (and, for bf16, one reorder per
+// operand into a dense bf16 copy) per shape, strides and transposes, made on
+// first use and reused; memory objects are rebound to the caller's pointers.
+struct Gemm::OneDnn {
+  using Key = std::tuple<bool, bool, int, int, int, int, int, int>;
+  struct Entry {
+    dnnl::matmul mm;
+    dnnl::memory a, b, c;                 // the caller's fp32 operands (handles set per call)
+    dnnl::memory a16, b16;                // bf16 copies (bf16 only)
+    dnnl::reorder to_a16, to_b16;
+  };
+  dnnl::engine eng{dnnl::engine::kind::cpu, 0};
+  dnnl::stream strm{eng};
+  std::map<Key, Entry> entries;
+  std::set<std::string> impls;
+
+  Entry& Get(bool bf16, bool ta, bool tb, int M, int N, int K, int lda, int ldb, int ldc) {
+    const Key key{ta, tb, M, N, K, lda, ldb, ldc};
+    auto it = entries.find(key);
+    if (it != entries.end()) return it->second;
+    using dt = dnnl::memory::data_type;
+    using dims = dnnl::memory::dims;
+    // op(A) is M x K: A stored K x M (row stride lda) when transposed.
+    const dims a_str = ta ? dims{1, lda} : dims{lda, 1};
+    const dims b_str = tb ? dims{1, ldb} : dims{ldb, 1};
+    const dnnl::memory::desc a_md({M, K}, dt::f32, a_str), b_md({K, N}, dt::f32, b_str), c_md({M, N}, dt::f32, dims{ldc, 1});
+    Entry e;
+    e.a = dnnl::memory(a_md, eng, DNNL_MEMORY_NONE);
+    e.b = dnnl::memory(b_md, eng, DNNL_MEMORY_NONE);
+    e.c = dnnl::memory(c_md, eng, DNNL_MEMORY_NONE);
+    dnnl::matmul::primitive_desc pd;
+    if (bf16) {
+      // Dense bf16 copies in the operands' own orientation (reorders read the strides).
+      const dims a16_str = ta ? dims{1, M} : dims{K, 1};
+      const dims b16_str = tb ? dims{1, K} : dims{N, 1};
+      const dnnl::memory::desc a16_md({M, K}, dt::bf16, a16_str), b16_md({K, N}, dt::bf16, b16_str);
+      e.a16 = dnnl::memory(a16_md, eng);
+      e.b16 = dnnl::memory(b16_md, eng);
+      e.to_a16 = dnnl::reorder(e.a, e.a16);
+      e.to_b16 = dnnl::reorder(e.b, e.b16);
+      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, b16_md, c_md), eng);
+    } else {
+      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a_md, b_md, c_md), eng);
+    }
+    impls.insert(pd.impl_info_str());
+    e.mm = dnnl::matmul(pd);
+    return entries.emplace(key, std::move(e)).first->second;
+  }
+};
+
+Gemm::Gemm(GemmKernel kernel, GemmPrecision precision, int threads) : kernel_(kernel), precision_(precision) {
+  if (precision == GemmPrecision::kBf16 && kernel != GemmKernel::kOneDnn) {
+    throw std::invalid_argument("sac.precision=bf16 needs sac.gemm=onednn (OpenBLAS has no bf16 GEMM here)");
+  }
+  if (precision == GemmPrecision::kBf16) RequireBf16Units();
+  if (kernel == GemmKernel::kOneDnn) {
+    // oneDNN runs on OpenMP here: one thread per trial (no oversubscription in the pool).
+    omp_set_num_threads(threads < 1 ? 1 : threads);
+    dnnl_ = std::make_unique<OneDnn>();
+    // What oneDNN picks on this CPU, known before the first product: the
+    // implementation of a [256 x 256] x [256 x 256] forward product.
+    dnnl_->Get(precision == GemmPrecision::kBf16, false, true, 256, 256, 256, 256, 256, 256);
+    isa_ = *dnnl_->impls.begin();
+  }
+}
+
+Gemm::~Gemm() = default;
+
+void Gemm::Multiply(bool trans_a, bool trans_b, int M, int N, int K, const float* A, int lda, const float* B, int ldb,
+                    float* C, int ldc) {
+  if (kernel_ == GemmKernel::kOpenBlas) {
+    cblas_sgemm(CblasRowMajor, trans_a ? CblasTrans : CblasNoTrans, trans_b ? CblasTrans : CblasNoTrans, M, N, K, 1.0f,
+                A, lda, B, ldb, 0.0f, C, ldc);
+    return;
+  }
+  const bool bf16 = precision_ == GemmPrecision::kBf16;
+  OneDnn::Entry& e = dnnl_->Get(bf16, trans_a, trans_b, M, N, K, lda, ldb, ldc);
+  e.a.set_data_handle(const_cast<float*>(A));
+  e.b.set_data_handle(const_cast<float*>(B));
+  e.c.set_data_handle(C);
+  if (bf16) {
+    e.to_a16.execute(dnnl_->strm, e.a, e.a16);
+    e.to_b16.execute(dnnl_->strm, e.b, e.b16);
+    e.mm.execute(dnnl_->strm, {{DNNL_ARG_SRC, e.a16}, {DNNL_ARG_WEIGHTS, e.b16}, {DNNL_ARG_DST, e.c}});
+  } else {
+    e.mm.execute(dnnl_->strm, {{DNNL_ARG_SRC, e.a}, {DNNL_ARG_WEIGHTS, e.b}, {DNNL_ARG_DST, e.c}});
+  }
+  dnnl_->strm.wait();
+}
+
+std::string GemmProvenance(const std::string& backend, const std::string& gemm, const std::string& precision) {
+  if (backend != "fused" || gemm == "openblas") return "";
+  // One probe per precision and process (a primitive's creation).
+  static std::mutex mu;
+  static std::map<std::string, std::string> isa;
+  std::lock_guard lock(mu);
+  auto it = isa.find(precision);
+  if (it == isa.end()) it = isa.emplace(precision, Gemm(ParseGemmKernel(gemm), ParseGemmPrecision(precision)).Isa()).first;
+  return "GEMM " + gemm + " " + precision + " " + it->second;
+}
+
+std::string Gemm::Isa() const { return kernel_ == GemmKernel::kOpenBlas ? "openblas" : isa_; }
+
+}  // namespace obspace
