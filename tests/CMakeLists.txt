@@ -43,6 +43,9 @@ add_test(NAME hardening_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardenin
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(hardening_checks PROPERTIES TIMEOUT 600)
 
+# The statistics behind docs/reproduction.md's verdicts regenerate from the committed CSVs.
+add_test(NAME claim_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claim_stats_test.sh ${PROJECT_SOURCE_DIR})
+
 # Hardening, round two: names from files stay out of paths, bounded numbers,
 # a task file's own presets everywhere, validation before any folder, seeds.
 add_test(NAME hardening2_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening2_test.sh $<TARGET_FILE:obspace>

@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""The tests behind docs/reproduction.md's verdicts, from the committed CSV
+exports (results/repro/<folder>/csv/evaluations.csv): for each comparison a
+verdict rests on, the seeds on each side, each side's mean AUC, the effect
+(the AUC ratio A / B), Welch's t-test and the exact two-sided permutation test
+over seeds, and the verdict under the rule written on the page:
+
+  confirmed      the difference points the claim's way and both tests give
+                 p <= 0.10 (the smallest a permutation test of 3 against 3
+                 seeds can give is 0.10)
+  consistent     it points the claim's way, not significantly
+  not confirmed  it points the other way, not significantly
+  contradicted   it points the other way and both tests give p <= 0.10
+
+"The claim's way" is +1 (A above B), -1 (A below B) or 0 for "no notable
+difference" claims, which are judged as: consistent when neither test gives
+p <= 0.10, not confirmed otherwise.
+
+AUC is the report's: the trapezoid area under a run's evaluation curve over
+its steps divided by the step range (the time-averaged return).
+
+  scripts/claim_stats.py            the Markdown table (docs/reproduction.md)
+  scripts/claim_stats.py --check    also checks the statistics on known cases
+Needs Python 3 and the standard library only.
+"""
+import csv
+import itertools
+import math
+import os
+import sys
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+ALPHA = 0.10
+
+# (claim, folder, task, space A, space B, the claim's way, what the claim says of A vs B)
+COMPARISONS = [
+    ("C1", "hopper", "hopper", "ours", "rs", +1, "Ours learns faster than RS"),
+    ("C1", "hopper", "hopper", "oai", "rs", +1, "RS learns worst (OAI)"),
+    ("C1", "hopper", "hopper", "ours", "oai", +1, "Ours above OAI"),
+    ("C1", "idp", "inverted_double_pendulum", "ours", "rs", 0, "every space learns well on IDP"),
+    ("C1", "idp", "inverted_double_pendulum", "oai", "rs", 0, "every space learns well on IDP"),
+    ("C2", "idp", "inverted_double_pendulum", "gc", "mc", 0, "GC and MC do not differ notably"),
+    ("C3", "idp", "inverted_double_pendulum", "rs+cp", "rs", 0, "RS+CP changes little"),
+    ("C3", "hopper", "hopper", "rs+c", "rs", 0, "RS+C changes little"),
+    ("C4", "hopper", "hopper", "rs@h2", "rs", +1, "history helps RS"),
+    ("C4", "hopper", "hopper", "oai@h2", "oai", +1, "history helps OAI"),
+    ("C4", "hopper", "hopper", "ours@h2", "ours", +1, "history helps Ours"),
+    ("C5", "hopper", "hopper", "ours+x", "ours", -1, "Ours+x slows Hopper"),
+    ("C8", "hopper", "hopper", "search:paper", "rs", +1, "the searched space above RS"),
+    ("C8", "hopper", "hopper", "search:paper", "oai", 0, "the searched space comparable to OAI"),
+    ("C8", "idp", "inverted_double_pendulum", "search:search", "rs", 0, "the searched space comparable to RS"),
+]
+
+
+def read_auc(folder):
+    """{(task, space): {seed: AUC}} of a results folder's evaluations."""
+    path = os.path.join(ROOT, "results", "repro", folder, "csv", "evaluations.csv")
+    curves = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            key = (row["task"], row["space"], int(row["seed"]), row["trial_id"])
+            curves.setdefault(key, []).append((int(row["step"]), float(row["mean"])))
+    out = {}
+    for (task, space, seed, _), pts in curves.items():
+        pts.sort()
+        if len(pts) < 2:
+            continue
+        area = sum((s1 - s0) * (m0 + m1) / 2 for (s0, m0), (s1, m1) in zip(pts, pts[1:]))
+        out.setdefault((task, space), {})[seed] = area / (pts[-1][0] - pts[0][0])
+    return out
+
+
+def mean(x):
+    return sum(x) / len(x)
+
+
+def var(x):
+    m = mean(x)
+    return sum((v - m) ** 2 for v in x) / (len(x) - 1)
+
+
+def betacf(a, b, x):
+    """Continued fraction of the incomplete beta function (modified Lentz)."""
+    tiny = 1e-300
+    qab, qap, qam = a + b, a + 1.0, a - 1.0
+    c, d = 1.0, 1.0 - qab * x / qap
+    d = 1.0 / (d if abs(d) > tiny else tiny)
+    h = d
+    for m in range(1, 300):
+        m2 = 2 * m
+        aa = m * (b - m) * x / ((qam + m2) * (a + m2))
+        d = 1.0 + aa * d
+        d = 1.0 / (d if abs(d) > tiny else tiny)
+        c = 1.0 + aa / c
+        c = c if abs(c) > tiny else tiny
+        h *= d * c
+        aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))
+        d = 1.0 + aa * d
+        d = 1.0 / (d if abs(d) > tiny else tiny)
+        c = 1.0 + aa / c
+        c = c if abs(c) > tiny else tiny
+        delta = d * c
+        h *= delta
+        if abs(delta - 1.0) < 1e-15:
+            break
+    return h
+
+
+def betainc(a, b, x):
+    """The regularized incomplete beta function I_x(a, b)."""
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    lbeta = math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log(1.0 - x)
+    if x < (a + 1.0) / (a + b + 2.0):
+        return math.exp(lbeta) * betacf(a, b, x) / a
+    return 1.0 - math.exp(lbeta) * betacf(b, a, 1.0 - x) / b
+
+
+def welch(a, b):
+    """Welch's t, its degrees of freedom and the two-sided p-value."""
+    va, vb = var(a) / len(a), var(b) / len(b)
+    if va + vb == 0.0:
+        return float("inf"), float("nan"), 0.0 if mean(a) != mean(b) else 1.0
+    t = (mean(a) - mean(b)) / math.sqrt(va + vb)
+    df = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1))
+    p = betainc(df / 2.0, 0.5, df / (df + t * t))
+    return t, df, p
+
+
+def permutation(a, b):
+    """Exact two-sided permutation p of the difference of means: the share of
+    all splits of the pooled seeds into groups of len(a) and len(b) whose
+    |difference| is at least the observed one."""
+    pooled = list(a) + list(b)
+    observed = abs(mean(a) - mean(b))
+    n, hits = 0, 0
+    for idx in itertools.combinations(range(len(pooled)), len(a)):
+        chosen = set(idx)
+        x = [pooled[i] for i in idx]
+        y = [pooled[i] for i in range(len(pooled)) if i not in chosen]
+        n += 1
+        hits += abs(mean(x) - mean(y)) >= observed - 1e-9 * max(1.0, observed)
+    return hits / n
+
+
+def verdict(way, diff, p_welch, p_perm):
+    significant = p_welch <= ALPHA and p_perm <= ALPHA
+    if way == 0:
+        return "not confirmed" if significant else "consistent"
+    if diff * way > 0:
+        return "confirmed" if significant else "consistent"
+    return "contradicted" if significant else "not confirmed"
+
+
+def check():
+    # Welch against values computed by hand: equal variances and sizes give
+    # Student's t with df = 2n - 2; t = 2.0 at df = 4 has p = 0.1161.
+    t, df, p = welch([1.0, 2.0, 3.0], [3.0, 4.0, 5.0])
+    assert abs(t + 2.449489742783178) < 1e-12 and abs(df - 4.0) < 1e-12, (t, df)
+    assert abs(p - 0.0704) < 1e-4, p
+    assert abs(betainc(2.0, 0.5, 0.5) - 0.1161165235168156) < 1e-9
+    # 3 against 3 seeds, all of one above all of the other: p = 2/20.
+    assert abs(permutation([10, 11, 12], [1, 2, 3]) - 0.1) < 1e-12
+    assert abs(permutation([1, 2, 3], [1, 2, 3]) - 1.0) < 1e-12
+    print("claim_stats: checks passed")
+
+
+def main():
+    if "--check" in sys.argv:
+        check()
+    folders = {}
+    print("| claim | task | A vs B (what the claim says) | seeds A / B | AUC A | AUC B | ratio A/B | Welch t (df), p | permutation p | verdict |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for claim, folder, task, sa, sb, way, says in COMPARISONS:
+        if folder not in folders:
+            folders[folder] = read_auc(folder)
+        auc = folders[folder]
+        a, b = auc.get((task, sa), {}), auc.get((task, sb), {})
+        if len(a) < 2 or len(b) < 2:
+            print(f"| {claim} | {task} | {sa} vs {sb} ({says}) | {len(a)} / {len(b)} | | | | | | not yet run |")
+            continue
+        xa, xb = list(a.values()), list(b.values())
+        t, df, pw = welch(xa, xb)
+        pp = permutation(xa, xb)
+        v = verdict(way, mean(xa) - mean(xb), pw, pp)
+        print(f"| {claim} | {task} | {sa} vs {sb} ({says}) | {len(xa)} / {len(xb)} | {mean(xa):.1f} | {mean(xb):.1f} | "
+              f"{mean(xa) / mean(xb):.2f} | {t:+.2f} ({df:.1f}), {pw:.3f} | {pp:.3f} | {v} |")
+
+
+if __name__ == "__main__":
+    main()
