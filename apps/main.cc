@@ -18,6 +18,7 @@
 #include "obspace/study/search_stage.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/study/store.h"
+#include "obspace/util/files.h"
 #include "obspace/util/provenance.h"
 #include "obspace/search/search.h"
 #ifdef OBSPACE_WITH_TORCH
@@ -335,7 +336,11 @@ int main(int argc, char** argv) {
     }
     if (*export_cmd) {
       const std::string name = obspace::ExperimentNameOf(exp_dir_arg);
-      if (exp_out.empty()) exp_out = exp_dir_arg + "/csv";
+      if (exp_out.empty()) {
+        // The default folder is inside the experiment's: not written through a symlink out of it.
+        exp_out = exp_dir_arg + "/csv";
+        obspace::MakeDirInside(exp_dir_arg, exp_out);
+      }
       auto store = obspace::ResultStore::Open(obspace::StorePath(exp_dir_arg), obspace::ResultStore::Mode::kExisting);
       try {
         store->ExportCsv(name, exp_out);

@@ -58,6 +58,16 @@ printf 'name: sym\ntasks: [%s]\nspaces: [rs]\nseeds: 1\nsteps: 300\nsac_preset: 
 "$BIN" run sym.yaml --out ex --no-report > sym.log 2>&1; rc=$?
 [ $rc != 0 ] && [ -z "$(ls -A outside)" ] && grep -q "leads outside" sym.log && ok symlink-not-followed \
   || bad "symlinked trials/: rc $rc, outside holds '$(ls -A outside)': $(tail -2 sym.log)"
+# The CSV export's default folder: not written through a symlink out of it.
+mkdir -p outside3 && cp -r ex exc 2>/dev/null; rm -rf exc/trials exc/csv
+if [ -f exc/store.sqlite ]; then
+  ln -s "$tmp/outside3" exc/csv
+  "$BIN" export exc --csv > exc.log 2>&1; rc=$?
+  [ $rc != 0 ] && [ -z "$(ls -A outside3)" ] && grep -q "leads outside" exc.log && ok export-symlink-not-followed \
+    || bad "symlinked csv/: rc $rc, outside3 holds '$(ls -A outside3)': $(tail -1 exc.log)"
+else
+  bad "no store in the refused symlink run to export"
+fi
 # The same for a search folder whose searches/ leads out of it.
 mkdir -p outside2 sf
 ln -s "$tmp/outside2" sf/searches
