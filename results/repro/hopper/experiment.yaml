@@ -22,7 +22,12 @@ searches:
   fast2: {steps: 100000, metric: all, grouping: semantic, dropout: 0.1, threshold: 0.05, race: "0.25:0.1,0.5:0.05"}
 # Item 5, Figure 2a (C4): RS, OAI and Ours with a history of N = 2 ("@h2"),
 # beside the no-history runs above (added after items 2 and 4 finished).
-spaces: [rs, oai, ours, ours+x, rs+c, "search:paper", "search:fast", "rs@h2", "oai@h2", "ours@h2"]
+# Then C5's other probes (Figure 2b): Ours plus t, the frame counter, the
+# previous action, the cumulative contact count or a noise channel, which
+# the paper finds do not slow Hopper (added after Figure 2a was queued).
+# Then GC, MC and RS+CP (C2 and C3 on locomotion; issue 31, item 3).
+spaces: [rs, oai, ours, ours+x, rs+c, "search:paper", "search:fast", "rs@h2", "oai@h2", "ours@h2",
+         "ours,t", "ours,frame", "ours,prev_action", "ours,contact_count", "ours,noise", gc, mc, rs+cp]
 seeds: 3
 steps: 200000
 sac_preset: paper
@@ -35,7 +40,8 @@ checkpoint_freq: 25000
 # Figure 2b's Ours against Ours+x, and Figure 4 (each seed's searched space
 # against RS and OAI).
 figures:
-  - {title: "Figure 1 spaces", spaces: [rs, oai, ours, rs+c]}
+  - {title: "Figure 1 spaces", spaces: [rs, gc, mc, oai, rs+c, rs+cp, ours]}
   - {title: "Figure 2b Ours and Ours+x", spaces: [ours, ours+x]}
   - {title: "Figure 4 searched space", spaces: [rs, oai, "search:paper"]}
   - {title: "Figure 2a history", spaces: [rs, "rs@h2", oai, "oai@h2", ours, "ours@h2"]}
+  - {title: "Figure 2b probes", spaces: [ours, ours+x, "ours,t", "ours,frame", "ours,prev_action", "ours,contact_count", "ours,noise"]}

@@ -1,0 +1,22 @@
+# Reproduction on Walker2d and HalfCheetah (issue 31, item 1): the seven
+# Figure 1 spaces and Ours+x, lr 3e-3, [256,256], as Hopper's item 2
+# (experiments/repro/hopper.yaml). RS, OAI and Ours (claim C1) come first in
+# each task's list, so they finish first.
+# Differs from the paper: 3 seeds instead of 10, 200k steps instead of 1M,
+# Gymnasium's Walker2d-v4 and HalfCheetah-v4 (MuJoCo 2.2.2) instead of Gym -v2.
+# About 18 core-hours (48 trials at ~150 steps/s per core).
+# Rerun: build/obspace run experiments/repro/locomotion.yaml --out results/repro/locomotion
+name: repro-locomotion
+tasks: [walker2d, half_cheetah]
+spaces: [rs, oai, ours, gc, mc, rs+c, rs+cp, ours+x]
+seeds: 3
+steps: 200000
+sac_preset: paper
+eval_freq: 10000
+eval_episodes: 10
+test_episodes: 10
+log_interval: 5000
+checkpoint_freq: 25000
+figures:
+  - {title: "Figure 1 spaces", spaces: [rs, gc, mc, oai, rs+c, rs+cp, ours]}
+  - {title: "Figure 2b Ours and Ours+x", spaces: [ours, ours+x]}

@@ -1,0 +1,3 @@
+name: repro-locomotion
+scale: 1
+source: experiments/repro/locomotion.yaml
