@@ -34,7 +34,7 @@ namespace {
 const CLI::Validator kSeedCheck(
     [](std::string& v) {
       try {
-        obspace::ParseSeed("--seed", v);
+        v = std::to_string(obspace::ParseSeed("--seed", v));  // what CLI11 converts: "010" is 10, "2e5" 200000
         return std::string();
       } catch (const std::invalid_argument& e) {
         return std::string(e.what());
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   rollout->add_option("--task", task, "Task name, Gymnasium id or task file (.yaml), or 'all'")->capture_default_str();
   rollout->add_option("--model", model, "MJCF file replacing the task's built-in model");
   rollout->add_option("--episodes", episodes, "Episodes per task")->capture_default_str();
-  rollout->add_option("--seed", seed, "Seed of the first episode")->check(kSeedCheck)->capture_default_str();
+  rollout->add_option("--seed", seed, "Seed of the first episode")->transform(kSeedCheck)->capture_default_str();
   std::string ro_space = "oai", ro_space_file;
   int ro_history = 0;
   rollout->add_option("--space", ro_space, "Observation space: preset or channel list")->capture_default_str();
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   channels->add_flag("--check", ch_check,
                      "Roll out random actions and flag every dimension that is constant, non-finite or outside its bounds");
   channels->add_option("--steps", ch_steps, "Random-action env steps of --check")->capture_default_str();
-  channels->add_option("--seed", ch_seed, "Seed of --check")->check(kSeedCheck)->capture_default_str();
+  channels->add_option("--seed", ch_seed, "Seed of --check")->transform(kSeedCheck)->capture_default_str();
   channels->add_flag("--markdown", ch_markdown, "Print the table (no task) as Markdown, as in docs/observations.md");
 
   auto* space_cmd = app.add_subcommand("space", "Print an observation space's layout (and observations)");
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   space_cmd->add_option("--space-file", sp_file, "YAML file with a space (overrides --space)");
   space_cmd->add_option("--history", sp_history, "History length N (o_t..o_{t-N+1}, a_{t-1}..)");
   space_cmd->add_option("--rollout", sp_rollout, "Print this many observations of a random rollout");
-  space_cmd->add_option("--seed", sp_seed, "Seed of the rollout")->check(kSeedCheck)->capture_default_str();
+  space_cmd->add_option("--seed", sp_seed, "Seed of the rollout")->transform(kSeedCheck)->capture_default_str();
 
   auto* train = app.add_subcommand("train", "Train one SAC agent");
   std::string tr_config, tr_run, tr_task, tr_space, tr_steps, tr_seed, tr_preset, tr_backend;
@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
   uint64_t pl_seed = 12345;
   play->add_option("--run", pl_run, "Run folder written by obspace train")->required();
   play->add_option("--episodes", pl_episodes, "Episodes")->capture_default_str();
-  play->add_option("--seed", pl_seed, "Seed of the first episode")->check(kSeedCheck)->capture_default_str();
+  play->add_option("--seed", pl_seed, "Seed of the first episode")->transform(kSeedCheck)->capture_default_str();
   bool pl_robust = false;
   std::vector<std::string> pl_corruptions;
   play->add_flag("--robustness", pl_robust,
@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("--steps", pb_steps, "Training steps of each dropout policy")->capture_default_str();
   probe_cmd->add_option("--episodes", pb_opt.episodes, "Evaluation episodes per score")->capture_default_str();
   probe_cmd->add_option("--threshold", pb_opt.threshold, "Remove channels with importance below this")->capture_default_str();
-  probe_cmd->add_option("--seed", pb_seed, "Seed")->check(kSeedCheck)->capture_default_str();
+  probe_cmd->add_option("--seed", pb_seed, "Seed")->transform(kSeedCheck)->capture_default_str();
   probe_cmd->add_option("--sac", pb_preset, "SAC preset")->capture_default_str();
   probe_cmd->add_option("--set", pb_sets, "Training override key=value (repeatable)");
   probe_cmd->add_option("--out", pb_out, "Output folder");
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--threshold", se_opt.threshold, "Importance threshold of Algorithm 2")->capture_default_str();
   search_cmd->add_option("--probe-steps", se_probe_steps, "Training steps of Algorithm 2's policy (0 = K)")->capture_default_str();
   search_cmd->add_flag("--no-prune", se_no_prune, "Skip Algorithm 2 (ablation)");
-  search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->check(kSeedCheck)->capture_default_str();
+  search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->transform(kSeedCheck)->capture_default_str();
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
   std::string se_race = "none";

@@ -74,9 +74,11 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   // The GEMM kernel is written into the folder's search.yaml; a folder whose
   // search.yaml names none was made before oneDNN became the default and
   // continues with OpenBLAS, the kernel that trained it.
-  const std::string before = obspace::ReadTextFile(out + "/search.yaml");
-  const std::string gemm =
-      !before.empty() && before.find("sac.gemm") == std::string::npos ? "openblas" : obspace::kDefaultGemm;
+  std::string gemm = obspace::kDefaultGemm;
+  if (std::filesystem::exists(out + "/search.yaml")) {
+    const YAML::Node before = obspace::LoadYamlFile(out + "/search.yaml", "search folder record");
+    gemm = before["set"] && before["set"]["sac.gemm"] ? before["set"]["sac.gemm"].as<std::string>() : "openblas";
+  }
   bool gemm_given = false;
   e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
   for (const std::string& s : sets) {

@@ -152,6 +152,7 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
                    wanted.total_steps);
       }
       cfg = wanted;
+      RequireBackend(cfg);  // the resumed run's kernel and precision, before anything is moved
     }
   }
   if (set_aside) {

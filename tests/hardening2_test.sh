@@ -133,6 +133,9 @@ check experiment-seed-negative 1 "seeds='-1' is invalid" -- "$BIN" run seeds.yam
   && grep -q "^seed: 9007199254740991" smax/config.yaml && "$BIN" play --run smax --episodes 1 > /dev/null 2>&1 \
   && "$BIN" train --task $idp --seed 9007199254740991 --steps 300 --set sac.learning_starts=100 --set eval_freq=0 --set test_episodes=1 --run smax --resume > /dev/null 2>&1 \
   && ok seed-max-train-play-resume || bad "the largest seed: $(cat smax/config.yaml 2>/dev/null | grep seed)"
+ret() { "$BIN" rollout --task hopper --episodes 1 --seed "$1" | tail -1 | awk '{$NF = ""; print}'; }  # without steps/s
+a=$(ret 010); b=$(ret 10); c=$(ret 2e1); d=$(ret 20)
+[ -n "$a" ] && [ "$a" = "$b" ] && [ "$c" = "$d" ] && [ "$a" != "$c" ] && ok "seed-text-as-parsed (010 is 10, 2e1 is 20)" || bad "seed text: '$a' vs '$b', '$c' vs '$d'"
 nothing_made seeds "$tmp/sn" "$tmp/se"
 
 # 6. The engine's GEMM kernel (issue 30): onednn fp32 by default, named in
@@ -151,6 +154,16 @@ check engine-bf16-openblas 1 "sac.precision=bf16 is invalid: must be fp32, or bf
 check engine-bf16-hidden 1 "sac.precision=bf16 needs a CPU with AMX-BF16 or AVX512-BF16; this one has " -- env OBSPACE_HIDE_BF16=1 "$BIN" train "${small[@]}" --set sac.precision=bf16 --run "$tmp/b2"
 one_line_error engine-bf16-hidden env OBSPACE_HIDE_BF16=1 "$BIN" train "${small[@]}" --set sac.precision=bf16 --run "$tmp/b2"
 nothing_made engine-refusals "$tmp/b1" "$tmp/b2"
+# A search folder made before oneDNN became the default (its search.yaml
+# names no sac.gemm) keeps OpenBLAS on every rerun, not only the first.
+# (made here on OpenBLAS, then its search.yaml stripped of the key, as
+# such folders were written).
+"$BIN" search --task $idp --steps 300 --set sac.learning_starts=100 --set sac.gemm=openblas --no-prune --out so > /dev/null 2>&1
+sed -i '/sac.gemm/d' so/search.yaml
+"$BIN" search --task $idp --steps 300 --set sac.learning_starts=100 --no-prune --out so > so1.log 2>&1; r1=$?
+"$BIN" search --task $idp --steps 300 --set sac.learning_starts=100 --no-prune --out so > so2.log 2>&1; r2=$?
+[ $r1 = 0 ] && [ $r2 = 0 ] && grep -q "sac.gemm: openblas" so/search.yaml && ok old-search-folder-keeps-openblas \
+  || bad "old search folder: rc $r1 $r2, $(grep gemm so/search.yaml): $(tail -1 so2.log)"
 if grep -qwE "avx512_bf16|amx_bf16" /proc/cpuinfo; then
   "$BIN" train "${small[@]}" --steps 300 --set sac.precision=bf16 --run engbf > /dev/null 2>&1 \
     && grep -q "precision: bf16" engbf/config.yaml && grep -aq "; GEMM onednn bf16 [^\"]*bf16" engbf/policy.ckpt \

@@ -3,6 +3,7 @@
 // tasks/ (docs/architecture.md).
 #include "obspace/env/space_on_task.h"
 
+#include <optional>
 #include <stdexcept>
 
 namespace obspace {
@@ -40,12 +41,29 @@ SpaceSpec ParseSpaceOnTasks(std::string_view text, const std::vector<std::string
   try {
     return ParseSpaceSpec(text);
   } catch (const std::invalid_argument&) {
+    // Every task that reads the text must read it as the same channels: one
+    // entry serves every task of the grid.
+    std::optional<SpaceSpec> found;
+    std::string found_on;
     for (const std::string& t : tasks) {
+      std::optional<SpaceSpec> here;
       try {
-        return ParseSpaceOnTask(text, t);
+        here = ParseSpaceOnTask(text, t);
       } catch (const std::invalid_argument&) {
+        continue;
+      }
+      if (found && here->ToString() != found->ToString()) {
+        throw std::invalid_argument("space '" + std::string(text) + "' is '" + found->ToString() + "' on " + found_on +
+                                    " and '" + here->ToString() + "' on " + t +
+                                    ": a task's own preset must name the same channels on every task of the grid "
+                                    "(spell the channels, or give each task its own experiment)");
+      }
+      if (!found) {
+        found = here;
+        found_on = t;
       }
     }
+    if (found) return *found;
     throw;
   }
 }

@@ -115,6 +115,9 @@ struct Gemm::OneDnn {
     e.b = dnnl::memory(b_md, eng, DNNL_MEMORY_NONE);
     e.c = dnnl::memory(c_md, eng, DNNL_MEMORY_NONE);
     dnnl::matmul::primitive_desc pd;
+    // Strict: an fp32 product stays fp32 whatever ONEDNN_DEFAULT_FPMATH_MODE says.
+    dnnl::primitive_attr attr;
+    attr.set_fpmath_mode(dnnl::fpmath_mode::strict);
     if (bf16) {
       // Dense bf16 copies in the operands' own orientation (reorders read the strides).
       const dims a16_str = ta ? dims{1, M} : dims{K, 1};
@@ -124,9 +127,9 @@ struct Gemm::OneDnn {
       e.b16 = dnnl::memory(b16_md, eng);
       e.to_a16 = dnnl::reorder(e.a, e.a16);
       e.to_b16 = dnnl::reorder(e.b, e.b16);
-      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, b16_md, c_md), eng);
+      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, b16_md, c_md), attr, eng);
     } else {
-      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a_md, b_md, c_md), eng);
+      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a_md, b_md, c_md), attr, eng);
     }
     impls.insert(pd.impl_info_str());
     e.mm = dnnl::matmul(pd);
@@ -147,6 +150,14 @@ Gemm::Gemm(GemmKernel kernel, GemmPrecision precision, int threads) : kernel_(ke
     // implementation of a [256 x 256] x [256 x 256] forward product.
     dnnl_->Get(precision == GemmPrecision::kBf16, false, true, 256, 256, 256, 256, 256, 256);
     isa_ = *dnnl_->impls.begin();
+    // cpuid may say yes while oneDNN cannot use the units (ONEDNN_MAX_CPU_ISA,
+    // an OS without AVX-512 state): then it emulates, which bf16 never does here.
+    if (precision == GemmPrecision::kBf16 && isa_.find("bf16") == std::string::npos && isa_.find("amx") == std::string::npos) {
+      throw std::invalid_argument("sac.precision=bf16: oneDNN would run bf16 as '" + isa_ +
+                                  "', not on bf16 units (ONEDNN_MAX_CPU_ISA set, or AVX-512 state off?); use sac.precision=fp32");
+    }
+    const dnnl_version_t* v = dnnl_version();
+    isa_ += " (oneDNN " + std::to_string(v->major) + "." + std::to_string(v->minor) + "." + std::to_string(v->patch) + ")";
   }
 }
 
