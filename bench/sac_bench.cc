@@ -2,11 +2,15 @@
 // fused: hand-written update over OpenBLAS) against the single-thread sgemm
 // roofline, measured in the same run, and end-to-end training steps/s.
 //
-//   build/bench/sac_bench [updates=300] [train_steps=3000] [--both] [--engine]
+//   build/bench/sac_bench [updates=300] [train_steps=3000] [--both] [--engine] [--profile]
 //
 // --engine runs only the last section: the GEMM kernels' peak rates and
 // end-to-end training steps/s of openblas-fp32, onednn-fp32 and onednn-bf16,
 // ending with the `engine:` line (docs/performance.md).
+// --profile runs only a profile of train_steps training steps of each path:
+// microseconds per step in env stepping, acting, replay, and the update
+// split into matrix products, bf16 conversions, Adam, noise and the other
+// elementwise work (rl/step_profile.h).
 // --both runs everything again in a second process with OPENBLAS_CORETYPE
 // and OPENBLAS_L2_SIZE unset (OpenBLAS's own kernel choice for this CPU).
 //
@@ -21,6 +25,8 @@
 #include <cblas.h>
 #include <unistd.h>
 #include <fmt/core.h>
+
+#include <dnnl.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -74,6 +80,42 @@ double SgemmRate(int m, int n, int k) {
 double LayerRate(const std::string& gemm, const std::string& precision, int m, int n, int k) {
   obspace::Gemm g(obspace::ParseGemmKernel(gemm), obspace::ParseGemmPrecision(precision));
   return BestRate(m, n, k, [&](const float* a, const float* b, float* c) { g.Multiply(false, true, m, n, k, a, k, b, k, c, n); });
+}
+
+// Best single-thread rate (GFLOP/s) of S independent m x n x k products
+// (C_s = A_s B_s^T) made as one batched oneDNN matmul ([S, m, k] x [S, k, n]),
+// operands already in the precision (no conversions): what stacking S
+// seeds' products into one call could gain over S calls (S = 1).
+double BatchedRate(const std::string& precision, int S, int m, int n, int k) {
+  using dt = dnnl::memory::data_type;
+  const dt t = precision == "bf16" ? dt::bf16 : dt::f32;
+  dnnl::engine eng(dnnl::engine::kind::cpu, 0);
+  dnnl::stream strm(eng);
+  const dnnl::memory::desc a_md({S, m, k}, t, dnnl::memory::dims{m * k, k, 1});
+  const dnnl::memory::desc b_md({S, k, n}, t, dnnl::memory::dims{n * k, 1, k});  // B^T: each B_s is n x k row-major
+  const dnnl::memory::desc c_md({S, m, n}, dt::f32, dnnl::memory::dims{m * n, n, 1});
+  dnnl::primitive_attr attr;
+  attr.set_fpmath_mode(dnnl::fpmath_mode::strict);
+  const dnnl::matmul mm(dnnl::matmul::primitive_desc(dnnl::matmul::desc(a_md, b_md, c_md), attr, eng));
+  dnnl::memory a(a_md, eng), b(b_md, eng), c(c_md, eng);
+  // Any finite values: bf16 1.0 is 0x3f80, fp32 0.5.
+  if (t == dt::bf16) {
+    std::fill_n(static_cast<uint16_t*>(a.get_data_handle()), static_cast<size_t>(S) * m * k, uint16_t{0x3f80});
+    std::fill_n(static_cast<uint16_t*>(b.get_data_handle()), static_cast<size_t>(S) * k * n, uint16_t{0x3f80});
+  } else {
+    std::fill_n(static_cast<float*>(a.get_data_handle()), static_cast<size_t>(S) * m * k, 0.5f);
+    std::fill_n(static_cast<float*>(b.get_data_handle()), static_cast<size_t>(S) * k * n, 0.5f);
+  }
+  double best = 0.0;
+  const double flop = 2.0 * S * m * n * k;
+  for (int rep = 0; rep < 5; ++rep) {
+    const int iters = std::max(1, static_cast<int>(2e9 / flop));
+    const auto t0 = Clock::now();
+    for (int i = 0; i < iters; ++i) mm.execute(strm, {{DNNL_ARG_SRC, a}, {DNNL_ARG_WEIGHTS, b}, {DNNL_ARG_DST, c}});
+    strm.wait();
+    best = std::max(best, flop * iters / Seconds(t0) / 1e9);
+  }
+  return best;
 }
 
 // What oneDNN picked for the SAC shapes at `precision` ("brg:avx512_core").
@@ -206,6 +248,28 @@ double TorchActLatencyUs(int obs, int act, const std::vector<int>& hidden) {
   return 1e6 * Seconds(t0) / n;
 }
 
+// A training run of the benchmarks: OAI, learning from step 100, no
+// evaluation, log or checkpoint.
+obspace::TrainConfig BenchTrainConfig(const std::string& backend, const std::string& task,
+                                      const std::vector<int>& hidden, int64_t total_steps, uint64_t seed,
+                                      const std::string& gemm, const std::string& precision) {
+  obspace::TrainConfig cfg;
+  cfg.sac.backend = backend;
+  cfg.sac.gemm = gemm;
+  cfg.sac.precision = precision;
+  cfg.task = task;
+  cfg.space = obspace::ParseSpaceSpec("oai");
+  cfg.seed = seed;
+  cfg.total_steps = total_steps;
+  cfg.eval_freq = 0;
+  cfg.test_episodes = 0;
+  cfg.log_interval = 1000000;
+  cfg.checkpoint_freq = 0;
+  cfg.sac.hidden = hidden;
+  cfg.sac.learning_starts = 100;
+  return cfg;
+}
+
 // Training steps/s after learning_starts: the best of three segments of
 // `steps` steps, the same statistic as UpdatesPerSecond's best of three (a
 // single measurement would compare a VM's slow moments against its fast ones).
@@ -218,21 +282,8 @@ double TrainStepsPerSecond(const std::string& backend, const std::string& task, 
   constexpr int kWarm = 200;
   std::vector<std::unique_ptr<obspace::SacLearner>> learners;
   for (int s = 0; s < S; ++s) {
-    obspace::TrainConfig cfg;
-    cfg.sac.backend = backend;
-    cfg.sac.gemm = gemm;
-    cfg.sac.precision = precision;
-    cfg.task = task;
-    cfg.space = obspace::ParseSpaceSpec("oai");
-    cfg.seed = s;
-    cfg.total_steps = kWarm + 3 * steps;
-    cfg.eval_freq = 0;
-    cfg.test_episodes = 0;
-    cfg.log_interval = 1000000;
-    cfg.checkpoint_freq = 0;
-    cfg.sac.hidden = hidden;
-    cfg.sac.learning_starts = 100;
-    learners.push_back(std::make_unique<obspace::SacLearner>(cfg));
+    learners.push_back(std::make_unique<obspace::SacLearner>(
+        BenchTrainConfig(backend, task, hidden, kWarm + 3 * steps, s, gemm, precision)));
   }
   struct Segments : obspace::TrainCallback {
     int warm, steps;
@@ -255,6 +306,47 @@ double TrainStepsPerSecond(const std::string& backend, const std::string& task, 
   return best;
 }
 
+// A profile of `steps` training steps after learning_starts (and 200 steps
+// of warm-up): where each step's time goes, by phase (rl/step_profile.h).
+obspace::StepProfile ProfileSteps(const std::string& task, const std::vector<int>& hidden, int steps,
+                                  const std::string& gemm, const std::string& precision) {
+  obspace::SacLearner learner(BenchTrainConfig("fused", task, hidden, 300 + steps, 0, gemm, precision));
+  learner.set_progress(false);
+  obspace::StepProfile prof;
+  learner.BeginLearn();
+  for (int t = 0; t < 300; ++t) learner.Step();
+  learner.set_profile(&prof);
+  while (learner.Step()) {
+  }
+  learner.set_profile(nullptr);
+  learner.EndLearn();
+  return prof;
+}
+
+// The profile table: microseconds per training step by phase, and each
+// phase's share of the step, for the three paths of each case.
+void PrintProfile(const std::string& name, const std::string& task, const std::vector<int>& hidden, int steps,
+                  bool has_bf16) {
+  fmt::print("\n{:<18} {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7}  {}\n",
+             fmt::format("profile {}", name), "step us", "env", "act", "replay", "update", "gemm", "convert", "adam",
+             "other", "noise", "rest", "(us per training step)");
+  for (const auto& [gemm, precision] : std::vector<std::pair<std::string, std::string>>{
+           {"openblas", "fp32"}, {"onednn", "fp32"}, {"onednn", "bf16"}}) {
+    if (precision == "bf16" && !has_bf16) continue;
+    const obspace::StepProfile p = ProfileSteps(task, hidden, steps, gemm, precision);
+    const double n = static_cast<double>(p.steps), us = 1e6 / n;
+    const double total = p.act + p.env + p.store + p.sample + p.update + p.rest;
+    const double other = p.update - p.gemm - p.convert - p.adam - p.noise;
+    fmt::print("{:<18} {:>7.0f} {:>7.1f} {:>7.1f} {:>7.1f} | {:>7.0f} {:>7.0f} {:>7.1f} {:>7.1f} {:>7.1f} | {:>7.1f} {:>7.1f}\n",
+               gemm + "-" + precision, total * us, p.env * us, p.act * us, (p.store + p.sample) * us, p.update * us,
+               p.gemm * us, p.convert * us, p.adam * us, other * us, p.noise * us, p.rest * us);
+    fmt::print("{:<18} {:>7} {:>6.1f}% {:>6.1f}% {:>6.1f}% | {:>6.1f}% {:>6.1f}% {:>6.1f}% {:>6.1f}% {:>6.1f}% | {:>6.1f}% {:>6.1f}%\n",
+               "  share", "", 100 * p.env / total, 100 * p.act / total, 100 * (p.store + p.sample) / total,
+               100 * p.update / total, 100 * p.gemm / total, 100 * p.convert / total, 100 * p.adam / total,
+               100 * other / total, 100 * p.noise / total, 100 * p.rest / total);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -263,12 +355,14 @@ int main(int argc, char** argv) {
   // OPENBLAS_L2_SIZE unset (OpenBLAS reads them when it loads, so that is a
   // second process: this program re-executed).
   std::vector<char*> args;
-  bool both = false, engine_only = false;
+  bool both = false, engine_only = false, profile_only = false;
   for (int i = 0; i < argc; ++i) {
     if (i > 0 && std::string(argv[i]) == "--both") {
       both = true;
     } else if (i > 0 && std::string(argv[i]) == "--engine") {
       engine_only = true;
+    } else if (i > 0 && std::string(argv[i]) == "--profile") {
+      profile_only = true;
     } else {
       args.push_back(argv[i]);
     }
@@ -277,7 +371,7 @@ int main(int argc, char** argv) {
   const int updates = n > 1 ? std::atoi(args[1]) : 300;
   const int train_steps = n > 2 ? std::atoi(args[2]) : 3000;
   if (updates < 1 || train_steps < 1 || n > 3) {
-    fmt::print(stderr, "usage: sac_bench [updates>=1] [train_steps>=1] [--both] [--engine]\n");
+    fmt::print(stderr, "usage: sac_bench [updates>=1] [train_steps>=1] [--both] [--engine] [--profile]\n");
     return 2;
   }
   const bool rerun = both && (std::getenv("OPENBLAS_CORETYPE") || std::getenv("OPENBLAS_L2_SIZE"));
@@ -299,6 +393,11 @@ int main(int argc, char** argv) {
   };
   const Case cases[] = {{"hopper [256,256]", "hopper", 11, 3, {256, 256}, 0.70, 0.88},
                         {"idp [64,64]", "inverted_double_pendulum", 11, 1, {64, 64}, 0.22, 0.68}};
+  if (profile_only) {
+    const bool has_bf16 = !obspace::CpuBf16Units().empty();
+    for (const Case& c : cases) PrintProfile(c.name, c.task, c.hidden, train_steps, has_bf16);
+    return 0;
+  }
   if (!engine_only) {
   // Torch backend (the reference), as before (the fused backend's sections
   // below use its OpenBLAS kernel, as before; the engine section compares kernels).
@@ -349,7 +448,7 @@ int main(int argc, char** argv) {
   }
   // Lockstep: S agents updated together on this core; all agents' updates (and
   // env steps) per second against one agent's, both measured here.
-  constexpr int kS = 8;
+  constexpr int kS = 8;  // lockstep group size (also in the engine section)
   fmt::print("\n{:<18} {:>14} {:>16} {:>8} {:>9}  {}\n", fmt::format("lockstep S={}", kS), "seed-updates/s",
              "single upd/s", "ratio", "target", "");
   for (const Case& c : cases) {
@@ -382,6 +481,34 @@ int main(int argc, char** argv) {
     const double bf = has_bf16 ? TrainStepsPerSecond("fused", c.task, c.hidden, train_steps, 1, "onednn", "bf16") : 0.0;
     fmt::print("{:<18} {:>16.1f} {:>16.1f} {:>16}\n", c.name, ob, of, has_bf16 ? fmt::format("{:.1f}", bf) : "n/a");
     ratios.push_back({of / ob, bf / ob});
+  }
+  // Lockstep on oneDNN: S learners interleaved on this core (rl/lockstep.h;
+  // each keeps its own products, so the matrices stay as they are) against
+  // one learner, end to end; and what batching S seeds' products into one
+  // call would give at the GEMM level (rates with operands already in the
+  // precision).
+  constexpr int kS = 8;
+  fmt::print("\n{:<18} {:>10} {:>14} {:>14} {:>8}\n", fmt::format("lockstep S={}", kS), "path", "seed-steps/s",
+             "single steps/s", "ratio");
+  for (const Case& c : cases) {
+    for (const char* precision : {"fp32", "bf16"}) {
+      if (std::string(precision) == "bf16" && !has_bf16) continue;
+      const int seg = std::max(1, train_steps / 3);
+      const double single = TrainStepsPerSecond("fused", c.task, c.hidden, seg, 1, "onednn", precision);
+      const double together = TrainStepsPerSecond("fused", c.task, c.hidden, std::max(1, seg / kS), kS, "onednn", precision);
+      fmt::print("{:<18} {:>10} {:>14.1f} {:>14.1f} {:>7.2f}x\n", c.name, std::string("onednn-") + precision, together,
+                 single, together / single);
+    }
+  }
+  fmt::print("\n{:<18} {:>10} {:>12} {:>14} {:>8}  {}\n", "batched GEMM", "precision", "S=1 GFLOP/s",
+             fmt::format("S={} GFLOP/s", kS), "ratio", "(one [S,m,k] x [S,k,n] call, m = batch 256)");
+  for (const auto& [n, k] : std::vector<std::pair<int, int>>{{256, 256}, {64, 64}}) {
+    for (const char* precision : {"fp32", "bf16"}) {
+      if (std::string(precision) == "bf16" && !has_bf16) continue;
+      const double one = BatchedRate(precision, 1, 256, n, k), many = BatchedRate(precision, kS, 256, n, k);
+      fmt::print("{:<18} {:>10} {:>12.1f} {:>14.1f} {:>7.2f}x\n", fmt::format("256x{}x{}", n, k), precision, one,
+                 many, many / one);
+    }
   }
   auto bf16_text = [&](double r) { return has_bf16 ? fmt::format("{:.2f}x", r) : std::string("n/a"); };
   fmt::print("engine: isa {}{} | [256,256] onednn-fp32 {:.2f}x bf16 {} | [64,64] onednn-fp32 {:.2f}x bf16 {} "

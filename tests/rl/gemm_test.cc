@@ -107,6 +107,42 @@ TEST(Gemm, Bf16StaysWithinItsRoundingPerLayer) {
   std::printf("oneDNN bf16 picked %s on %s\n", g.Isa().c_str(), CpuBf16Units().c_str());
 }
 
+// A B operand inside a shadowed parameter array is read from its bf16 copy:
+// the same bits as converting B at the call, for every shape and stride;
+// after WeightsChanged the copy follows new values, and without it the copy
+// stays as it was (which is why the engine says so after each change).
+TEST(Gemm, Bf16WeightShadowGivesTheSameBits) {
+  if (CpuBf16Units().empty()) GTEST_SKIP() << "this CPU has " << CpuMatrixUnits() << ": no bf16 units to test";
+  Rng rng(11);
+  for (const Shape& s : kShapes) {
+    const int a_rows = s.ta ? s.K : s.M, a_cols = s.ta ? s.M : s.K;
+    const int b_rows = s.tb ? s.N : s.K, b_cols = s.tb ? s.K : s.N;
+    const int lda = a_cols + s.pad, ldb = b_cols + s.pad, ldc = s.N + s.pad;
+    const auto A = Random(rng, static_cast<size_t>(a_rows) * lda);
+    // B sits at an offset inside a larger parameter array, as the engine's do.
+    const size_t off = 48, nb = static_cast<size_t>(b_rows) * ldb;
+    std::vector<float> params = Random(rng, off + nb + 32);
+    Gemm plain(GemmKernel::kOneDnn, GemmPrecision::kBf16), shadowed(GemmKernel::kOneDnn, GemmPrecision::kBf16);
+    shadowed.ShadowWeights(params.data(), params.size());
+    auto product = [&](Gemm& g) {
+      std::vector<float> C(static_cast<size_t>(s.M) * ldc, 0.0f);
+      g.Multiply(s.ta, s.tb, s.M, s.N, s.K, A.data(), lda, params.data() + off, ldb, C.data(), ldc);
+      return C;
+    };
+    const std::string what = std::to_string(s.M) + "x" + std::to_string(s.N) + "x" + std::to_string(s.K) +
+                             " ta " + std::to_string(s.ta) + " tb " + std::to_string(s.tb) + " pad " +
+                             std::to_string(s.pad);
+    EXPECT_EQ(product(shadowed), product(plain)) << what;
+    const std::vector<float> before = product(shadowed);
+    for (size_t i = off; i < off + nb; ++i) params[i] = -2.0f * params[i] + 0.5f;
+    EXPECT_EQ(product(shadowed), before) << "no WeightsChanged: the copy is the old one, " << what;
+    shadowed.WeightsChanged(params.data());
+    const std::vector<float> after = product(shadowed);
+    EXPECT_EQ(after, product(plain)) << what;
+    EXPECT_NE(after, before) << what;
+  }
+}
+
 // Cosine of the parameter changes of two engines from the same state.
 double UpdateCosine(const std::vector<float>& before, const std::vector<float>& a, const std::vector<float>& b) {
   double ab = 0.0, aa = 0.0, bb = 0.0;

@@ -17,6 +17,7 @@
 #include "obspace/rl/config.h"
 #include "obspace/rl/replay_buffer.h"
 #include "obspace/rl/sac_state.h"
+#include "obspace/rl/step_profile.h"
 #include "obspace/util/rng.h"
 
 namespace obspace {
@@ -71,6 +72,9 @@ class SacBackend {
   // brg:avx512_core"); "" for the kernels of runs before 2026-12-19 (fused
   // OpenBLAS fp32, LibTorch), whose provenance lines stay as they were.
   virtual std::string EngineText() const { return ""; }
+  // Where the update's time goes, added to p when not null (sac_bench
+  // --profile); backends that do not break it down ignore it.
+  virtual void set_profile(StepProfile* p) { (void)p; }
 };
 
 // Builds the backend named by cfg.backend ("fused" or "torch"); networks

@@ -299,6 +299,11 @@ FusedSac::FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed
   act_h1_ = AlignedFloats(widest);
   act_heads_ = AlignedFloats(2 * act_dim_);
   Reserve(cfg.batch_size);
+  // bf16: the products read bf16 copies of the parameters, remade once after
+  // each change (UpdateCore), not converted at every product.
+  gemm_.ShadowWeights(actor_.data(), actor_size_);
+  gemm_.ShadowWeights(critic_.data(), critic_size_);
+  gemm_.ShadowWeights(target_.data(), critic_size_);
   // The same initial weights as TorchSac for this seed (LibTorch's default
   // initialization, reproduced without LibTorch: rl/sac_init.h).
   ImportState(InitialSacState(cfg, obs_dim, act_dim, seed, critic_obs_dim_));
@@ -609,6 +614,7 @@ void FusedSac::ActorBackward(int B) {
 }
 
 UpdateStats FusedSac::Update(const Batch& batch) {
+  ProfileClock clock(profile_);
   Reserve(batch.size);
   // Draw order: keep mask (only with dropout) and eps for next_obs, then for obs.
   const size_t nm = static_cast<size_t>(batch.size) * obs_dim_, ne = static_cast<size_t>(batch.size) * act_dim_;
@@ -617,6 +623,7 @@ UpdateStats FusedSac::Update(const Batch& batch) {
   FillNormal(rng_, eps_next_.data(), ne, bm_.data());
   if (drop) FillKeep(rng_, mask_cur_.data(), nm, 1.0 - cfg_.dropout);
   FillNormal(rng_, eps_cur_.data(), ne, bm_.data());
+  clock.Lap(&StepProfile::noise);
   return UpdateCore(batch);
 }
 
@@ -647,6 +654,11 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
   const float* critic_next_obs = batch.CriticNextObs();
   const float invB = 1.0f / static_cast<float>(B);
   UpdateStats st;
+  // Parameters may have changed since the last update (Import, or the last
+  // update's own steps): bf16 copies are remade when first read.
+  gemm_.WeightsChanged(actor_.data());
+  gemm_.WeightsChanged(critic_.data());
+  gemm_.WeightsChanged(target_.data());
   const float alpha = std::exp(log_alpha_);  // this update's entropy coefficient
   st.alpha = alpha;
 
@@ -686,12 +698,15 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
   // not change in between).
   const AdamCoeffs ck = MakeAdamCoeffs(critic_opt_.step, cfg_.learning_rate);
   const bool polyak = (num_updates_ + 1) % cfg_.target_update_interval == 0;
+  ProfileClock adam_clock(profile_);
   if (polyak) {
     AdamPolyakLoop(critic_.data(), critic_g_.data(), critic_opt_.m.data(), critic_opt_.v.data(), target_.data(),
                    critic_size_, ck, static_cast<float>(1.0 - cfg_.tau), static_cast<float>(cfg_.tau));
   } else {
     AdamLoop(critic_.data(), critic_g_.data(), critic_opt_.m.data(), critic_opt_.v.data(), critic_size_, ck);
   }
+  adam_clock.Lap(&StepProfile::adam);
+  gemm_.WeightsChanged(critic_.data());  // step 3 reads the updated critics
 
   // 3. Actor loss mean(alpha logp - min(q1, q2)) through the updated critics,
   //    which are frozen: only d/da flows back through them.
@@ -732,8 +747,10 @@ UpdateStats FusedSac::UpdateCore(const Batch& batch) {
   }
   ActorBackward(B);
   ++actor_opt_.step;
+  adam_clock = ProfileClock(profile_);
   AdamLoop(actor_.data(), actor_g_.data(), actor_opt_.m.data(), actor_opt_.v.data(), actor_size_,
            MakeAdamCoeffs(actor_opt_.step, cfg_.learning_rate));
+  adam_clock.Lap(&StepProfile::adam);
 
   // 4. Temperature: loss -mean(log_alpha (logp + target_entropy)); a fixed
   // entropy coefficient (sac.ent_coef) skips it.

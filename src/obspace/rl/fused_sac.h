@@ -70,6 +70,11 @@ class FusedSac final : public SacBackend {
     return GemmProvenance("fused", GemmKernelName(gemm_.kernel()), GemmPrecisionName(gemm_.precision()));
   }
 
+  void set_profile(StepProfile* p) override {
+    profile_ = p;
+    gemm_.set_profile(p);
+  }
+
   // The generator of the update's dropout masks and eps.
   const Rng& noise_rng() const { return rng_; }
 
@@ -109,6 +114,7 @@ class FusedSac final : public SacBackend {
   void ActorBackward(int B);
 
   SacConfig cfg_;
+  StepProfile* profile_ = nullptr;
   Gemm gemm_;  // every batch GEMM of the update (sac.gemm, sac.precision)
   int obs_dim_, act_dim_;
   int critic_obs_dim_;  // C: the critics' observation width (obs_dim_ unless asymmetric)

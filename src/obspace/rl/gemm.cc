@@ -8,6 +8,7 @@
 
 #include <dnnl.hpp>
 
+#include <cstdint>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -88,20 +89,38 @@ void RequireBf16Units() {
 // operand into a dense bf16 copy) per shape, strides and transposes, made on
 // first use and reused; memory objects are rebound to the caller's pointers.
 struct Gemm::OneDnn {
-  using Key = std::tuple<bool, bool, int, int, int, int, int, int>;
+  using Key = std::tuple<bool, bool, int, int, int, int, int, int, bool>;  // ..., B read from a weight shadow
   struct Entry {
     dnnl::matmul mm;
     dnnl::memory a, b, c;                 // the caller's fp32 operands (handles set per call)
     dnnl::memory a16, b16;                // bf16 copies (bf16 only)
     dnnl::reorder to_a16, to_b16;
   };
+  // A parameter array's bf16 copy (ShadowWeights), remade when stale.
+  struct Shadow {
+    const float* base;
+    size_t n;
+    dnnl::memory f32, bf16;
+    dnnl::reorder convert;
+    bool stale = true;
+  };
   dnnl::engine eng{dnnl::engine::kind::cpu, 0};
   dnnl::stream strm{eng};
   std::map<Key, Entry> entries;
   std::set<std::string> impls;
+  std::vector<Shadow> shadows;
 
-  Entry& Get(bool bf16, bool ta, bool tb, int M, int N, int K, int lda, int ldb, int ldc) {
-    const Key key{ta, tb, M, N, K, lda, ldb, ldc};
+  // The shadow holding p, or null.
+  Shadow* ShadowOf(const float* p) {
+    for (Shadow& s : shadows)
+      if (p >= s.base && p < s.base + s.n) return &s;
+    return nullptr;
+  }
+
+  // bf16 with b_shadow: B is read in bf16 from a shadow, with B's own
+  // strides (no conversion at the call).
+  Entry& Get(bool bf16, bool ta, bool tb, int M, int N, int K, int lda, int ldb, int ldc, bool b_shadow = false) {
+    const Key key{ta, tb, M, N, K, lda, ldb, ldc, b_shadow};
     auto it = entries.find(key);
     if (it != entries.end()) return it->second;
     using dt = dnnl::memory::data_type;
@@ -124,10 +143,16 @@ struct Gemm::OneDnn {
       const dims b16_str = tb ? dims{1, K} : dims{N, 1};
       const dnnl::memory::desc a16_md({M, K}, dt::bf16, a16_str), b16_md({K, N}, dt::bf16, b16_str);
       e.a16 = dnnl::memory(a16_md, eng);
-      e.b16 = dnnl::memory(b16_md, eng);
       e.to_a16 = dnnl::reorder(e.a, e.a16);
-      e.to_b16 = dnnl::reorder(e.b, e.b16);
-      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, b16_md, c_md), attr, eng);
+      if (b_shadow) {
+        const dnnl::memory::desc bs_md({K, N}, dt::bf16, b_str);
+        e.b16 = dnnl::memory(bs_md, eng, DNNL_MEMORY_NONE);
+        pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, bs_md, c_md), attr, eng);
+      } else {
+        e.b16 = dnnl::memory(b16_md, eng);
+        e.to_b16 = dnnl::reorder(e.b, e.b16);
+        pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, b16_md, c_md), attr, eng);
+      }
     } else {
       pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a_md, b_md, c_md), attr, eng);
     }
@@ -165,24 +190,54 @@ Gemm::~Gemm() = default;
 
 void Gemm::Multiply(bool trans_a, bool trans_b, int M, int N, int K, const float* A, int lda, const float* B, int ldb,
                     float* C, int ldc) {
+  ProfileClock clock(profile_);
   if (kernel_ == GemmKernel::kOpenBlas) {
     cblas_sgemm(CblasRowMajor, trans_a ? CblasTrans : CblasNoTrans, trans_b ? CblasTrans : CblasNoTrans, M, N, K, 1.0f,
                 A, lda, B, ldb, 0.0f, C, ldc);
+    clock.Lap(&StepProfile::gemm);
     return;
   }
   const bool bf16 = precision_ == GemmPrecision::kBf16;
-  OneDnn::Entry& e = dnnl_->Get(bf16, trans_a, trans_b, M, N, K, lda, ldb, ldc);
+  OneDnn::Shadow* shadow = bf16 ? dnnl_->ShadowOf(B) : nullptr;
+  OneDnn::Entry& e = dnnl_->Get(bf16, trans_a, trans_b, M, N, K, lda, ldb, ldc, shadow != nullptr);
   e.a.set_data_handle(const_cast<float*>(A));
   e.b.set_data_handle(const_cast<float*>(B));
   e.c.set_data_handle(C);
   if (bf16) {
     e.to_a16.execute(dnnl_->strm, e.a, e.a16);
-    e.to_b16.execute(dnnl_->strm, e.b, e.b16);
+    if (shadow) {
+      if (shadow->stale) {
+        shadow->convert.execute(dnnl_->strm, shadow->f32, shadow->bf16);
+        shadow->stale = false;
+      }
+      e.b16.set_data_handle(static_cast<uint16_t*>(shadow->bf16.get_data_handle()) + (B - shadow->base));
+    } else {
+      e.to_b16.execute(dnnl_->strm, e.b, e.b16);
+    }
+    if (profile_) dnnl_->strm.wait();
+    clock.Lap(&StepProfile::convert);
     e.mm.execute(dnnl_->strm, {{DNNL_ARG_SRC, e.a16}, {DNNL_ARG_WEIGHTS, e.b16}, {DNNL_ARG_DST, e.c}});
   } else {
     e.mm.execute(dnnl_->strm, {{DNNL_ARG_SRC, e.a}, {DNNL_ARG_WEIGHTS, e.b}, {DNNL_ARG_DST, e.c}});
   }
   dnnl_->strm.wait();
+  clock.Lap(&StepProfile::gemm);
+}
+
+void Gemm::ShadowWeights(const float* base, size_t n) {
+  if (precision_ != GemmPrecision::kBf16 || n == 0) return;
+  using dt = dnnl::memory::data_type;
+  const dnnl::memory::dims dims{static_cast<dnnl::memory::dim>(n)};
+  OneDnn::Shadow s{base, n};
+  s.f32 = dnnl::memory({dims, dt::f32, dnnl::memory::format_tag::a}, dnnl_->eng, const_cast<float*>(base));
+  s.bf16 = dnnl::memory({dims, dt::bf16, dnnl::memory::format_tag::a}, dnnl_->eng);
+  s.convert = dnnl::reorder(s.f32, s.bf16);
+  dnnl_->shadows.push_back(std::move(s));
+}
+
+void Gemm::WeightsChanged(const float* base) {
+  if (precision_ != GemmPrecision::kBf16) return;
+  if (OneDnn::Shadow* s = dnnl_->ShadowOf(base)) s->stale = true;
 }
 
 std::string GemmProvenance(const std::string& backend, const std::string& gemm, const std::string& precision) {

@@ -15,8 +15,11 @@
 // One thread: oneDNN's OpenMP runtime is set to `threads` (one trial per core).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
+
+#include "obspace/rl/step_profile.h"
 
 namespace obspace {
 
@@ -62,6 +65,21 @@ class Gemm {
   void Multiply(bool trans_a, bool trans_b, int M, int N, int K, const float* A, int lda, const float* B, int ldb,
                 float* C, int ldc);
 
+  // bf16 only (no effect in fp32): a parameter array of n floats whose bf16
+  // copy the products read when their B operand lies inside it, instead of
+  // converting B at every call. Weights are B in the forward (X W^T) and
+  // input-gradient (dZ W) products, so one copy per array serves both.
+  // WeightsChanged(base) says its fp32 values changed: the copy is remade,
+  // one pass over the array, at the next product that reads it. The bits
+  // are those of a conversion at each call (the same rounding), so the
+  // numbers do not change. `base` must stay valid while the Gemm lives.
+  void ShadowWeights(const float* base, size_t n);
+  void WeightsChanged(const float* base);
+
+  // Time spent in products (and bf16 conversions) goes to p's gemm (and
+  // convert) when p is not null (sac_bench --profile).
+  void set_profile(StepProfile* p) { profile_ = p; }
+
   GemmKernel kernel() const { return kernel_; }
   GemmPrecision precision() const { return precision_; }
   // The kernel in one word for provenance: "openblas", or the
@@ -75,6 +93,7 @@ class Gemm {
   GemmPrecision precision_;
   std::unique_ptr<OneDnn> dnnl_;
   std::string isa_;
+  StepProfile* profile_ = nullptr;
 };
 
 }  // namespace obspace

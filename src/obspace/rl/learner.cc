@@ -119,6 +119,7 @@ void SacLearner::BeginLearn() {
 bool SacLearner::Step(TrainCallback* cb) {
   const SacConfig& sc = cfg_.sac;
   if (t_ >= cfg_.total_steps || stopped_early_) return false;
+  ProfileClock clock(profile_);
   // Uniform random actions until learning_starts (SB3), then the policy.
   if (t_ < sc.learning_starts) {
     for (float& a : squashed_) a = static_cast<float>(action_rng_.Uniform(-1.0, 1.0));
@@ -126,7 +127,9 @@ bool SacLearner::Step(TrainCallback* cb) {
     backend_->Act(obs_, /*deterministic=*/false, action_rng_, squashed_);
   }
   ToEnvAction(squashed_, env_action_);
+  clock.Lap(&StepProfile::act);
   const StepResult r = env_->Step(env_action_);
+  clock.Lap(&StepProfile::env);
   ++t_;
   ep_return_ += r.reward;
   ++ep_length_;
@@ -141,21 +144,30 @@ bool SacLearner::Step(TrainCallback* cb) {
     if (cb) cb->OnEpisode(rec);
     ep_return_ = 0.0;
     ep_length_ = 0;
+    clock.Lap(&StepProfile::store);
     auto o = env_->Reset();
     std::copy(o.begin(), o.end(), obs_.begin());
     CopyCriticObservation(critic_obs_);
+    clock.Lap(&StepProfile::env);
   } else {
     obs_.swap(next_obs_);
     critic_obs_.swap(critic_next_obs_);
+    clock.Lap(&StepProfile::store);
   }
   if (t_ > sc.learning_starts && t_ % sc.train_freq == 0) {
     for (int g = 0; g < sc.gradient_steps; ++g) {
       buffer_->Sample(sample_rng_, batch_);
+      clock.Lap(&StepProfile::sample);
       last_update_ = backend_->Update(batch_);
+      clock.Lap(&StepProfile::update);
+      if (profile_) ++profile_->updates;
     }
   }
   for (auto& p : parts_) p->OnStep(*this, cb);
-  if (cb && !cb->OnStep(t_)) return false;
+  const bool go_on = !cb || cb->OnStep(t_);
+  clock.Lap(&StepProfile::rest);
+  if (profile_) ++profile_->steps;
+  if (!go_on) return false;
   // The fast search's race: stop here when the episodes so far score below
   // the limit (the same test the search repeats on the stored episodes).
   for (const auto& [step, limit] : cfg_.stop_below) {

@@ -64,6 +64,12 @@ class SacLearner {
   // The live console progress line on a terminal (on by default; lockstep
   // groups turn it off). Log lines to a file or pipe are written either way.
   void set_progress(bool on) { progress_->set_console(on); }
+  // Adds each step's time by phase to p (null: nothing timed; sac_bench
+  // --profile). Changes no number.
+  void set_profile(StepProfile* p) {
+    profile_ = p;
+    backend_->set_profile(p);
+  }
 
   // Deterministic policy of the current actor.
   Policy DeterministicPolicy();
@@ -123,6 +129,7 @@ class SacLearner {
   std::shared_ptr<const ObservationSpace> space_, critic_space_;
   std::unique_ptr<Env> env_, eval_env_;
   std::unique_ptr<SacBackend> backend_;
+  StepProfile* profile_ = nullptr;
   std::unique_ptr<ReplayBuffer> buffer_;
   Batch batch_;
   Rng action_rng_, sample_rng_;
