@@ -53,15 +53,7 @@ obspace::KeyValues ReadConfigFile(const std::string& config_file) {
 
 // A config as the key=value pairs of its config.yaml, with the keys
 // config.yaml leaves out at their omitted value (sac.gemm: openblas).
-obspace::KeyValues FlatConfig(const obspace::TrainConfig& c) {
-  obspace::KeyValues kvs = obspace::FlattenYaml(YAML::Load(obspace::ToYaml(c)));
-  for (const obspace::ConfigKey& k : obspace::ConfigKeys()) {
-    if (k.omitted_as.empty()) continue;
-    const bool given = std::any_of(kvs.begin(), kvs.end(), [&](const auto& kv) { return kv.first == k.key; });
-    if (!given) kvs.emplace_back(k.key, k.omitted_as);
-  }
-  return kvs;
-}
+obspace::KeyValues FlatConfig(const obspace::TrainConfig& c) { return obspace::StoredKeyValues(obspace::ToYaml(c)); }
 
 // Keys whose values differ between two configs, as "key: old -> new".
 std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspace::TrainConfig& b) {

@@ -426,17 +426,19 @@ std::string RunKey(const TrainConfig& cfg) {
   return IdentityText(c);
 }
 
-TrainConfig FromYaml(const std::string& text) {
+KeyValues StoredKeyValues(const std::string& text) {
   KeyValues kvs = FlattenYaml(YAML::Load(text));
-  // A stored config leaves out a key at its omit_at value (ToYaml), which is
-  // not always today's default (sac.gemm: openblas before 2026-12-19).
   for (const Field& f : Fields()) {
     if (f.omit_at == nullptr) continue;
     const bool given = std::any_of(kvs.begin(), kvs.end(), [&](const auto& kv) { return kv.first == f.key; });
     if (!given) kvs.emplace_back(f.key, f.omit_at);
   }
+  return kvs;
+}
+
+TrainConfig FromYaml(const std::string& text) {
   // Stored configs may name tasks built outside the registry (checkpoints of custom tasks).
-  return ResolveTrainConfig(kvs, /*check_task=*/false);
+  return ResolveTrainConfig(StoredKeyValues(text), /*check_task=*/false);
 }
 
 }  // namespace obspace

@@ -119,4 +119,9 @@ std::string RunKey(const TrainConfig& cfg);
 // Parses YAML text written by ToYaml.
 TrainConfig FromYaml(const std::string& text);
 
+// The key=value pairs of YAML text written by ToYaml, with each key a stored
+// config leaves out (at its omit_at value, not always today's default:
+// sac.gemm was openblas before 2026-12-19) put back at that value.
+KeyValues StoredKeyValues(const std::string& text);
+
 }  // namespace obspace
