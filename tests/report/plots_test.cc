@@ -139,6 +139,37 @@ TEST_F(PlotsTest, ColourFollowsGlobalSpaceListNotTheTask) {
   EXPECT_EQ(svg.find(SvgColor(SpaceColor(0))), std::string::npos);
 }
 
+TEST(AggregateSeedsTest, KeepsTheSeedsRangeForTheBand) {
+  // Three seeds at 0, 0 and 90: mean 30, sd 51.96; the band's top (81.96)
+  // stays under the best seed, its bottom (-21.96) would pass the worst: it
+  // is cut at 0, the seeds' minimum.
+  const SeedAggregate a = AggregateSeeds({{{0, 0.0}}, {{0, 0.0}}, {{0, 90.0}}});
+  EXPECT_DOUBLE_EQ(a.lo[0], 0.0);
+  EXPECT_DOUBLE_EQ(a.hi[0], 90.0);
+  EXPECT_LT(a.mean[0] - a.std[0], a.lo[0]);
+}
+
+TEST_F(PlotsTest, NamesTheBandIdenticalRunsAndTheReference) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  // "b" gets exactly the curves of "a"; "c" differs.
+  std::vector<RunCurve> runs = SyntheticRuns({"hopper"}, {"a", "c"}, 2);
+  for (const RunCurve& r : SyntheticRuns({"hopper"}, {"a"}, 2)) {
+    RunCurve copy = r;
+    copy.space = "b";
+    runs.push_back(copy);
+  }
+  ReferenceCurve ref{"hopper", "Published SAC (10 seeds)", {0, 50000, 100000}, {10.0, 500.0, 900.0}, {5.0, 50.0, 80.0}};
+  const std::string svg = ReadAll(PlotTaskCurves("hopper", runs, {"a", "b", "c"}, dir_, "", "evaluation return", &ref).svg);
+  EXPECT_NE(svg.find("b (n=2) = a: same runs"), std::string::npos);
+  EXPECT_EQ(svg.find("c (n=2) ="), std::string::npos);
+  EXPECT_NE(svg.find("band: mean +- 1 SD, in seeds' range"), std::string::npos);
+  EXPECT_NE(svg.find("Published SAC (10 seeds)"), std::string::npos);
+  // A reference of another task is not drawn.
+  ref.task = "walker2d";
+  const std::string other = ReadAll(PlotTaskCurves("hopper", runs, {"a", "b", "c"}, dir_, "", "evaluation return", &ref).svg);
+  EXPECT_EQ(other.find("Published SAC"), std::string::npos);
+}
+
 TEST_F(PlotsTest, RejectsUnknownTaskAndSpace) {
   const std::vector<RunCurve> runs = SyntheticRuns({"hopper"}, {"a"}, 1);
   EXPECT_THROW(PlotTaskCurves("walker2d", runs, {"a"}, dir_), std::invalid_argument);

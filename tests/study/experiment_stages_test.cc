@@ -154,6 +154,40 @@ TEST(ExperimentStagesTest, ReportAtListsStepsAndLeavesTrialsAlone) {
   EXPECT_NE(ErrorOf(head + "report_at: [[5]]\n").find("'report_at' must be a non-empty list"), std::string::npos);
 }
 
+// reference: a published curve per task for the report's figures; no
+// training setting (the trials' ids stay); bad lists are named.
+TEST(ExperimentStagesTest, ReferenceCurvesParseAndLeaveTrialsAlone) {
+  const std::string head = "tasks: [Hopper-v4, walker2d]\nspaces: [rs]\nsteps: 200000\n";
+  const Experiment plain = ParseExperiment(head, "t");
+  EXPECT_TRUE(plain.references.empty());
+  const Experiment e = ParseExperiment(
+      head + "reference: {hopper: {label: \"Pub SAC\", source: somewhere, steps: [0, 5000], mean: [1.5, 20], sd: [0, 3]}}\n", "t");
+  ASSERT_EQ(e.references.size(), 1u);
+  EXPECT_EQ(e.references[0].task, plain.trials[0].config.task);
+  EXPECT_EQ(e.references[0].label, "Pub SAC");
+  EXPECT_EQ(e.references[0].source, "somewhere");
+  EXPECT_EQ(e.references[0].steps, (std::vector<int64_t>{0, 5000}));
+  EXPECT_EQ(e.references[0].mean, (std::vector<double>{1.5, 20}));
+  EXPECT_EQ(e.references[0].sd, (std::vector<double>{0, 3}));
+  ASSERT_EQ(e.trials.size(), plain.trials.size());
+  for (size_t i = 0; i < e.trials.size(); ++i) EXPECT_EQ(e.trials[i].id, plain.trials[i].id);
+  auto ref = [&](const std::string& body) { return ErrorOf(head + "reference: {" + body + "}\n"); };
+  const std::string ok = "label: x, steps: [0, 10], mean: [1, 2], sd: [0, 1]";
+  EXPECT_NE(ref("half_cheetah: {" + ok + "}").find("reference 'half_cheetah' is not one of the experiment's tasks"),
+            std::string::npos);
+  EXPECT_NE(ref("hopper: {label: x, steps: [0, 10], mean: [1], sd: [0, 1]}").find("the same length (2, 1, 2)"),
+            std::string::npos);
+  EXPECT_NE(ref("hopper: {label: x, steps: [10, 0], mean: [1, 2], sd: [0, 1]}").find("ascending order ('0' is not)"),
+            std::string::npos);
+  EXPECT_NE(ref("hopper: {label: x, steps: [0, 10], mean: [1, 2], sd: [0, -1]}").find("sd '-1' is negative"),
+            std::string::npos);
+  EXPECT_NE(ref("hopper: {label: x, steps: [0, 10], mean: [1, nan], sd: [0, 1]}").find("'nan' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(ref("hopper: {" + ok + ", colour: red}").find("unknown key 'reference.colour'"), std::string::npos);
+  EXPECT_NE(ref("hopper: {steps: [0, 10], mean: [1, 2], sd: [0, 1]}").find("a label is missing"), std::string::npos);
+  EXPECT_NE(ref("hopper: {" + ok + "}, Hopper-v4: {" + ok + "}").find("is given twice"), std::string::npos);
+}
+
 // critic_spaces crosses the grid; "same" keeps the ids of the symmetric
 // trials (so a file that adds the axis continues its committed store), the
 // asymmetric trials get their own ids and a label naming the critic; a

@@ -152,6 +152,8 @@ SeedAggregate AggregateSeeds(const std::vector<std::vector<CurvePoint>>& seeds) 
     out.mean.push_back(Mean(values));
     out.std.push_back(SampleStd(values));
     out.count.push_back(static_cast<int>(values.size()));
+    out.lo.push_back(*std::min_element(values.begin(), values.end()));
+    out.hi.push_back(*std::max_element(values.begin(), values.end()));
   }
   return out;
 }
@@ -188,7 +190,8 @@ std::string FindProgram(std::string_view program) {
 
 FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>& runs,
                            const std::vector<std::string>& all_spaces, const std::string& out_dir,
-                           const std::string& figure, const std::string& y_label) {
+                           const std::string& figure, const std::string& y_label,
+                           const ReferenceCurve* reference) {
   // space -> seeds' curves; std::map draws spaces in name order.
   std::map<std::string, std::vector<std::vector<CurvePoint>>> by_space;
   int64_t max_step = 0;
@@ -212,6 +215,18 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
 
   std::string data, bands, lines;
   int block = 0;
+  // The spaces drawn so far with their seeds' curves (sorted by seed order
+  // as stored), to name a space whose runs are another's.
+  std::vector<std::pair<std::string, std::vector<std::vector<CurvePoint>>>> drawn;
+  auto same_points = [](const std::vector<std::vector<CurvePoint>>& a, const std::vector<std::vector<CurvePoint>>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (a[i].size() != b[i].size()) return false;
+      for (size_t j = 0; j < a[i].size(); ++j)
+        if (a[i][j].step != b[i][j].step || a[i][j].value != b[i][j].value) return false;
+    }
+    return true;
+  };
   for (const auto& [space, seeds] : by_space) {
     const auto it = std::lower_bound(all_spaces.begin(), all_spaces.end(), space);
     if (it == all_spaces.end() || *it != space) {
@@ -221,22 +236,52 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
     const std::string color = SpaceColor(index);
     const SeedAggregate agg = AggregateSeeds(seeds);
     const std::string name = fmt::format("$d{}", block++);
-    // Columns: step, mean, mean - std, mean + std.
+    // Columns: step, mean, band low, band high: mean -+ std, inside the seeds' range.
     data += name + " << EOD\n";
     for (size_t i = 0; i < agg.steps.size(); ++i) {
       data += fmt::format("{:.10g} {:.10g} {:.10g} {:.10g}\n",
                           static_cast<double>(agg.steps[i]) * scale, agg.mean[i],
-                          agg.mean[i] - agg.std[i], agg.mean[i] + agg.std[i]);
+                          std::max(agg.mean[i] - agg.std[i], agg.lo[i]), std::min(agg.mean[i] + agg.std[i], agg.hi[i]));
     }
     data += "EOD\n";
-    if (!bands.empty()) bands += ", ";
-    bands += fmt::format("{} using 1:3:4 with filledcurves lc rgb '{}' notitle", name, color);
-    lines += fmt::format(", {} using 1:2 with lines lc rgb '{}' lw 2 dt {} title {}", name, color,
-                         SpaceDashType(index),
-                         GnuplotQuote(fmt::format("{} (n={})", space, seeds.size())));
+    std::string twin;
+    for (const auto& [other, other_seeds] : drawn)
+      if (same_points(seeds, other_seeds)) {
+        twin = other;
+        break;
+      }
+    drawn.emplace_back(space, seeds);
+    std::string title = fmt::format("{} (n={})", space, seeds.size());
+    int dash = SpaceDashType(index);
+    if (!twin.empty()) {
+      // The same runs as an earlier space: its band is that one's; dashes keep both lines visible.
+      title += " = " + twin + ": same runs";
+      dash = dash + 1;
+    } else {
+      if (!bands.empty()) bands += ", ";
+      bands += fmt::format("{} using 1:3:4 with filledcurves lc rgb '{}' notitle", name, color);
+    }
+    lines += fmt::format(", {} using 1:2 with lines lc rgb '{}' lw 2 dt {} title {}", name, color, dash,
+                         GnuplotQuote(title));
   }
+  if (reference != nullptr && reference->task == task && !reference->steps.empty()) {
+    const std::string name = fmt::format("$d{}", block++);
+    data += name + " << EOD\n";
+    for (size_t i = 0; i < reference->steps.size(); ++i) {
+      data += fmt::format("{:.10g} {:.10g} {:.10g} {:.10g}\n", static_cast<double>(reference->steps[i]) * scale,
+                          reference->mean[i], reference->mean[i] - reference->sd[i],
+                          reference->mean[i] + reference->sd[i]);
+    }
+    data += "EOD\n";
+    bands += fmt::format(", {} using 1:3:4 with filledcurves lc rgb '#7f7f7f' fs transparent solid 0.12 notitle", name);
+    lines += fmt::format(", {} using 1:2 with lines lc rgb '#000000' lw 2 dt 2 title {}", name,
+                         GnuplotQuote(reference->label + " (published; band +- 1 SD)"));
+  }
+  // The band in words, as a legend entry of its own.
+  const std::string band_key = ", keyentry with filledcurves lc rgb '#7f7f7f' title " +
+                               GnuplotQuote("band: mean +- 1 SD, in seeds' range");
   // Bands first, lines after, so no band hides a mean line.
-  const std::string plot = "plot " + bands + lines + "\n";
+  const std::string plot = "plot " + bands + lines + band_key + "\n";
 
   const std::string file = figure.empty() ? task : task + "_" + figure;
   const std::string title = figure.empty() ? task : task + ": " + figure;
@@ -246,17 +291,18 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
   script += "set title " + GnuplotQuote(title) + "\n";
   script += "set xlabel " + GnuplotQuote(xlabel) + "\n";
   script += "set ylabel '" + y_label + "'\n";
-  script += "set grid\nset key top left opaque box\n";
+  // The key outside the plot, on the right: it never hides a curve.
+  script += "set grid\nset key outside right top Left reverse box\n";
   script += "set style fill transparent solid 0.2 noborder\n";
   // noenhanced everywhere: space names like proprio_vel must not become subscripts.
   script +=
       "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-      "  set terminal pngcairo size 900,560 font 'sans,11' noenhanced background '#ffffff'\n"
+      "  set terminal pngcairo size 1000,560 font 'sans,11' noenhanced background '#ffffff'\n"
       "} else {\n"
-      "  set terminal png truecolor size 900,560 noenhanced background '#ffffff'\n"
+      "  set terminal png truecolor size 1000,560 noenhanced background '#ffffff'\n"
       "}\n";
   script += "set output " + GnuplotQuote(files.png) + "\n" + plot;
-  script += "set terminal svg size 900,560 font 'sans,11' noenhanced background '#ffffff'\n";
+  script += "set terminal svg size 1000,560 font 'sans,11' noenhanced background '#ffffff'\n";
   script += "set output " + GnuplotQuote(files.svg) + "\n" + plot;
   script += "unset output\n";
   RunGnuplot(script, "task '" + task + "'");

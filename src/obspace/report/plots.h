@@ -2,7 +2,12 @@
 //
 // One figure per task: for each observation space, the mean over seeds as a
 // line and mean +- 1 sample standard deviation over seeds as a shaded band
-// (gnuplot 'filledcurves'); x = environment steps, y = evaluation return.
+// (gnuplot 'filledcurves'), the band kept inside the seeds' own minimum and
+// maximum at each step (so it never shows returns no seed reached), and the
+// legend says so; x = environment steps, y = evaluation return. Two spaces
+// whose seeds gave identical curves are both drawn, the second dashed and
+// named "<space> = <first>: same runs". A published reference curve, when given,
+// is drawn black and dashed with its own grey band.
 // Each figure is written as PNG (pngcairo, or gnuplot's png terminal where
 // cairo is missing) and SVG.
 #pragma once
@@ -34,6 +39,7 @@ struct SeedAggregate {
   std::vector<double> mean;    // mean over the seeds covering the step
   std::vector<double> std;     // sample std over those seeds (0 for one seed)
   std::vector<int> count;      // seeds covering the step
+  std::vector<double> lo, hi;  // min and max over those seeds
 };
 
 // Seeds may have different step grids: each seed is interpolated linearly
@@ -66,7 +72,8 @@ struct FigureFiles {
 // "<task>: <figure>" and its files curves_<task>_<figure>.* (sanitized).
 FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>& runs,
                            const std::vector<std::string>& all_spaces, const std::string& out_dir,
-                           const std::string& figure = "", const std::string& y_label = "evaluation return");
+                           const std::string& figure = "", const std::string& y_label = "evaluation return",
+                           const ReferenceCurve* reference = nullptr);
 
 // Writes a heatmap (PNG + SVG via gnuplot) of importance per dimension (rows)
 // by column (e.g. dropout rate): green = essential, red = unnecessary or

@@ -85,7 +85,10 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
   page.cells = ComputeCellStats(runs, opt.bootstrap_samples, opt.seed);
   page.aggregates = ComputeSpaceAggregates(runs, opt.bootstrap_samples, opt.seed);
   for (const std::string& task : tasks) {
-    const FigureFiles files = PlotTaskCurves(task, runs, page.all_spaces, out_dir, "", opt.value_label);
+    const ReferenceCurve* reference = nullptr;
+    for (const ReferenceCurve& rc : opt.references)
+      if (rc.task == task) reference = &rc;
+    const FigureFiles files = PlotTaskCurves(task, runs, page.all_spaces, out_dir, "", opt.value_label, reference);
     page.figures.push_back({task, "", ReadFile(files.svg), ReadFile(files.png)});
     for (const ReportPanel& panel : opt.panels) {
       std::vector<RunCurve> sel;

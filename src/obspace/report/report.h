@@ -26,6 +26,15 @@ struct RunCurve {
   int64_t steps = 0;                // steps the run trained; 0: unknown (its last point's step)
 };
 
+// A published curve a task's figure is compared with (the parity runs'
+// reference): mean and one standard deviation over its seeds at its steps,
+// drawn black and dashed with a grey band, `label` in the legend.
+struct ReferenceCurve {
+  std::string task, label;
+  std::vector<int64_t> steps;
+  std::vector<double> mean, sd;
+};
+
 // An extra figure per task showing only some spaces (e.g. a panel of the
 // paper's Figure 5); tasks with none of its spaces are skipped.
 struct ReportPanel {
@@ -56,6 +65,7 @@ struct ReportOptions {
   std::vector<ReportTable> tables;       // extra tables, also appended to table.md
   std::vector<ReportImage> images;       // extra pictures, after the tables
   std::string value_label = "evaluation return";  // what the curves' y values are (axis and captions)
+  std::vector<ReferenceCurve> references;          // published curves drawn in their task's main figure
 };
 
 // Writes into out_dir (created if missing):

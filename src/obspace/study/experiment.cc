@@ -28,7 +28,7 @@ namespace {
 const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps", "sac_preset", "eval_freq",
                                      "eval_episodes", "test_episodes", "log_interval", "checkpoint_freq",
                                      "threads", "set", "searches", "figures", "probes", "critic_spaces",
-                                     "robustness", "report_at"};
+                                     "robustness", "report_at", "reference"};
 const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_channel", "levels", "seed"};
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
@@ -162,6 +162,7 @@ class ExperimentParser {
     Probes();
     Figures();
     ReportAt();
+    References();
     RobustnessStage();
     return Finish();
   }
@@ -537,6 +538,65 @@ class ExperimentParser {
       if (std::find(exp.report_at.begin(), exp.report_at.end(), at) == exp.report_at.end()) exp.report_at.push_back(at);
     }
     std::sort(exp.report_at.begin(), exp.report_at.end());
+  }
+
+  // `reference: {<task>: {label, source, steps, mean, sd}}`: a published
+  // curve per task (one of `tasks`), lists of equal length, steps ascending,
+  // sd >= 0.
+  void References() {
+    const YAML::Node n = root["reference"];
+    if (!n) return;
+    const std::string form = "'reference' must map a task to {label, source, steps, mean, sd}";
+    if (!n.IsMap() || n.size() == 0) bad(form);
+    for (const auto& kv : n) {
+      Experiment::Reference r;
+      try {
+        r.task = CanonicalTaskReference(Scalar(kv.first));
+      } catch (const std::invalid_argument& e) {
+        bad(e.what());
+      }
+      if (std::find(tasks.begin(), tasks.end(), r.task) == tasks.end())
+        bad(fmt::format("reference '{}' is not one of the experiment's tasks", Scalar(kv.first)));
+      for (const Experiment::Reference& o : exp.references)
+        if (o.task == r.task) bad(fmt::format("reference '{}' is given twice", Scalar(kv.first)));
+      const YAML::Node v = kv.second;
+      if (!v.IsMap()) bad(form);
+      for (const auto& f : v) {
+        const std::string k = Scalar(f.first);
+        if (k != "label" && k != "source" && k != "steps" && k != "mean" && k != "sd")
+          bad(fmt::format("unknown key 'reference.{}'; valid keys: label, mean, sd, source, steps", k));
+      }
+      if (!v["label"] || !v["label"].IsScalar() || Scalar(v["label"]).empty()) bad(form + " (a label is missing)");
+      r.label = Scalar(v["label"]);
+      if (v["source"]) r.source = Scalar(v["source"]);
+      auto numbers = [&](const char* key) {
+        std::vector<double> out;
+        if (!v[key] || !v[key].IsSequence() || v[key].size() == 0) bad(fmt::format("reference.{} must be a non-empty list of numbers", key));
+        for (const auto& x : v[key]) {
+          const std::string text = x.IsScalar() ? Scalar(x) : "";
+          char* end = nullptr;
+          const double d = std::strtod(text.c_str(), &end);
+          if (text.empty() || *end != '\0' || !std::isfinite(d))
+            bad(fmt::format("reference.{}: '{}' is not a finite number", key, text));
+          out.push_back(d);
+        }
+        return out;
+      };
+      const std::vector<double> steps = numbers("steps");
+      r.mean = numbers("mean");
+      r.sd = numbers("sd");
+      if (r.mean.size() != steps.size() || r.sd.size() != steps.size())
+        bad(fmt::format("reference '{}': steps, mean and sd must have the same length ({}, {}, {})", Scalar(kv.first),
+                        steps.size(), r.mean.size(), r.sd.size()));
+      for (size_t i = 0; i < steps.size(); ++i) {
+        if (!(steps[i] >= 0) || steps[i] != std::floor(steps[i]) || (i > 0 && steps[i] <= steps[i - 1]))
+          bad(fmt::format("reference '{}': steps must be whole numbers >= 0 in ascending order ('{}' is not)",
+                          Scalar(kv.first), steps[i]));
+        if (r.sd[i] < 0) bad(fmt::format("reference '{}': sd '{}' is negative", Scalar(kv.first), r.sd[i]));
+        r.steps.push_back(static_cast<int64_t>(steps[i]));
+      }
+      exp.references.push_back(std::move(r));
+    }
   }
 
   void RobustnessStage() {

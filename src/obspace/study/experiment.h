@@ -96,6 +96,15 @@ struct Experiment {
   std::vector<FigurePanel> figures;    // extra figures of the report
   std::vector<ProbeSpec> probes;       // Figure 3 studies
   std::vector<int64_t> report_at;      // `report_at:` steps of the report's returns-at-steps table (scaled, sorted)
+  // `reference:`: published curves the report draws in their task's figure
+  // (the parity runs' reference), one per task at most.
+  struct Reference {
+    std::string task;  // canonical, as the trials' (CanonicalTaskReference)
+    std::string label, source;
+    std::vector<int64_t> steps;  // ascending, as published (not scaled)
+    std::vector<double> mean, sd;
+  };
+  std::vector<Reference> references;
   // `robustness:`: each finished grid trial's policy under failing sensors
   // (study/robustness_stage.h); unset: no robustness stage.
   std::optional<RobustnessOptions> robustness;
@@ -124,6 +133,8 @@ void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selecte
 //   probes: [{task: hopper, space: ours+x, dropout: [0.3, 0.1, 0.05, 0.01],
 //             steps: 200000, episodes: 10, threshold: 0.05, seed: 0}]
 //   report_at: [100000, 200000]                   (the report's table of returns at these steps)
+//   reference: {Hopper-v4: {label: "Tianshou SAC (10 seeds)", source: "where it comes from",
+//               steps: [0, 5000, ...], mean: [...], sd: [...]}}   (published curves in the figures)
 //   critic_spaces: [same, gc]                     (crossed with `spaces`; same = the actor's)
 //   robustness: {corruptions: [dropout=0.5, delay=2, noise=0.1], episodes: 5,
 //                per_channel: true, levels: true, seed: 12345}   (or `robustness: true`)
