@@ -306,6 +306,34 @@ double TrainStepsPerSecond(const std::string& backend, const std::string& task, 
   return best;
 }
 
+// Training steps/s of one learner per path (kernel, precision) on the same
+// task and seed, measured in turns: a segment of `steps` steps of each path,
+// then the next round, five rounds, the best segment of each path. Turns
+// spread this VM's slow and fast moments over every path alike, which
+// sequential measurements (all of one path, then the next) do not.
+std::vector<double> InterleavedStepsPerSecond(const std::string& task, const std::vector<int>& hidden, int steps,
+                                              const std::vector<std::pair<std::string, std::string>>& paths) {
+  constexpr int kWarm = 200, kRounds = 5;
+  std::vector<std::unique_ptr<obspace::SacLearner>> learners;
+  for (const auto& [gemm, precision] : paths) {
+    learners.push_back(std::make_unique<obspace::SacLearner>(
+        BenchTrainConfig("fused", task, hidden, kWarm + kRounds * steps, 0, gemm, precision)));
+    learners.back()->set_progress(false);
+    learners.back()->BeginLearn();
+    for (int t = 0; t < kWarm; ++t) learners.back()->Step();
+  }
+  std::vector<double> best(paths.size(), 0.0);
+  for (int round = 0; round < kRounds; ++round) {
+    for (size_t p = 0; p < paths.size(); ++p) {
+      const auto t0 = Clock::now();
+      for (int t = 0; t < steps; ++t) learners[p]->Step();
+      best[p] = std::max(best[p], steps / Seconds(t0));
+    }
+  }
+  for (auto& l : learners) l->EndLearn();
+  return best;
+}
+
 // A profile of `steps` training steps after learning_starts (and 200 steps
 // of warm-up): where each step's time goes, by phase (rl/step_profile.h).
 obspace::StepProfile ProfileSteps(const std::string& task, const std::vector<int>& hidden, int steps,
@@ -476,9 +504,10 @@ int main(int argc, char** argv) {
   fmt::print("\n{:<18} {:>16} {:>16} {:>16}\n", "end to end", "openblas-fp32", "onednn-fp32", "onednn-bf16");
   std::vector<std::pair<double, double>> ratios;
   for (const Case& c : cases) {
-    const double ob = TrainStepsPerSecond("fused", c.task, c.hidden, train_steps, 1, "openblas", "fp32");
-    const double of = TrainStepsPerSecond("fused", c.task, c.hidden, train_steps, 1, "onednn", "fp32");
-    const double bf = has_bf16 ? TrainStepsPerSecond("fused", c.task, c.hidden, train_steps, 1, "onednn", "bf16") : 0.0;
+    std::vector<std::pair<std::string, std::string>> paths = {{"openblas", "fp32"}, {"onednn", "fp32"}};
+    if (has_bf16) paths.push_back({"onednn", "bf16"});
+    const std::vector<double> r = InterleavedStepsPerSecond(c.task, c.hidden, train_steps, paths);
+    const double ob = r[0], of = r[1], bf = has_bf16 ? r[2] : 0.0;
     fmt::print("{:<18} {:>16.1f} {:>16.1f} {:>16}\n", c.name, ob, of, has_bf16 ? fmt::format("{:.1f}", bf) : "n/a");
     ratios.push_back({of / ob, bf / ob});
   }

@@ -109,7 +109,9 @@ TEST_P(BuiltinTaskFile, SameNumbersBitForBitAsTheCppTask) {
       }
     }
     EXPECT_EQ(episodes, 6);
-    if (name != "half_cheetah") EXPECT_GT(terminated, 0) << "the comparison must cover terminations";
+    if (name != "half_cheetah") {
+      EXPECT_GT(terminated, 0) << "the comparison must cover terminations";
+    }
   }
 }
 
@@ -137,7 +139,9 @@ TEST(BuiltinTaskFile, HalfCheetahTruncatesAtTheTimeLimit) {
     const StepResult ra = a.Step(act), rb = b.Step(act);
     ASSERT_EQ(ra.reward, rb.reward);
     ASSERT_EQ(ra.truncated, rb.truncated);
-    if (t == 999) EXPECT_TRUE(rb.truncated);
+    if (t == 999) {
+      EXPECT_TRUE(rb.truncated);
+    }
   }
 }
 

@@ -17,6 +17,8 @@
 #include <tuple>
 #include <vector>
 
+#include "obspace/rl/runtime.h"
+
 namespace obspace {
 
 std::string GemmKernelName(GemmKernel k) { return k == GemmKernel::kOneDnn ? "onednn" : "openblas"; }
@@ -169,7 +171,7 @@ Gemm::Gemm(GemmKernel kernel, GemmPrecision precision, int threads) : kernel_(ke
   if (precision == GemmPrecision::kBf16) RequireBf16Units();
   if (kernel == GemmKernel::kOneDnn) {
     // oneDNN runs on OpenMP here: one thread per trial (no oversubscription in the pool).
-    omp_set_num_threads(threads < 1 ? 1 : threads);
+    omp_set_num_threads(threads > 0 ? threads : ConfiguredThreads());
     dnnl_ = std::make_unique<OneDnn>();
     // What oneDNN picks on this CPU, known before the first product: the
     // implementation of a [256 x 256] x [256 x 256] forward product.
@@ -187,6 +189,15 @@ Gemm::Gemm(GemmKernel kernel, GemmPrecision precision, int threads) : kernel_(ke
 }
 
 Gemm::~Gemm() = default;
+
+// A matmul on its three arguments through the C API: the C++ execute
+// builds a hash map of arguments at every call, a microsecond that shows at
+// the small products (IDP's 256 x 64 x 64 take about 20).
+static void Execute(const dnnl::matmul& mm, const dnnl::stream& strm, const dnnl::memory& src,
+                    const dnnl::memory& weights, const dnnl::memory& dst) {
+  const dnnl_exec_arg_t args[3] = {{DNNL_ARG_SRC, src.get()}, {DNNL_ARG_WEIGHTS, weights.get()}, {DNNL_ARG_DST, dst.get()}};
+  dnnl::error::wrap_c_api(dnnl_primitive_execute(mm.get(), strm.get(), 3, args), "could not execute a matmul");
+}
 
 void Gemm::Multiply(bool trans_a, bool trans_b, int M, int N, int K, const float* A, int lda, const float* B, int ldb,
                     float* C, int ldc) {
@@ -216,9 +227,9 @@ void Gemm::Multiply(bool trans_a, bool trans_b, int M, int N, int K, const float
     }
     if (profile_) dnnl_->strm.wait();
     clock.Lap(&StepProfile::convert);
-    e.mm.execute(dnnl_->strm, {{DNNL_ARG_SRC, e.a16}, {DNNL_ARG_WEIGHTS, e.b16}, {DNNL_ARG_DST, e.c}});
+    Execute(e.mm, dnnl_->strm, e.a16, e.b16, e.c);
   } else {
-    e.mm.execute(dnnl_->strm, {{DNNL_ARG_SRC, e.a}, {DNNL_ARG_WEIGHTS, e.b}, {DNNL_ARG_DST, e.c}});
+    Execute(e.mm, dnnl_->strm, e.a, e.b, e.c);
   }
   dnnl_->strm.wait();
   clock.Lap(&StepProfile::gemm);

@@ -12,7 +12,9 @@
 //             weights and does its elementwise work in fp32. Only on a CPU
 //             with bf16 dot-product units (AVX512-BF16 or AMX-BF16): never
 //             emulated.
-// One thread: oneDNN's OpenMP runtime is set to `threads` (one trial per core).
+// Threads: oneDNN's OpenMP runtime is set to `threads`, by default the
+// trial's (ConfiguredThreads, rl/runtime.h: 1, one trial per core, unless
+// the config's `threads` says otherwise, as for OpenBLAS).
 #pragma once
 
 #include <cstddef>
@@ -54,7 +56,8 @@ class Gemm {
  public:
   // Throws std::invalid_argument for bf16 with openblas, and for bf16 on a
   // CPU without bf16 units (one line naming what the CPU has).
-  Gemm(GemmKernel kernel, GemmPrecision precision, int threads = 1);
+  // threads 0: ConfiguredThreads().
+  Gemm(GemmKernel kernel, GemmPrecision precision, int threads = 0);
   ~Gemm();
   Gemm(const Gemm&) = delete;
   Gemm& operator=(const Gemm&) = delete;

@@ -2,7 +2,10 @@
 
 #include <dlfcn.h>
 #include <malloc.h>
+#include <omp.h>
 #include <spdlog/spdlog.h>
+
+#include <atomic>
 
 #include <cstdlib>
 #include <vector>
@@ -19,7 +22,11 @@ std::vector<std::function<void(int)>>& Hooks() {
   return hooks;
 }
 
+std::atomic<int> g_threads{1};
+
 }  // namespace
+
+int ConfiguredThreads() { return g_threads.load(); }
 
 void AddRuntimeHook(std::function<void(int threads)> hook) { Hooks().push_back(std::move(hook)); }
 
@@ -50,6 +57,8 @@ RuntimeInfo ConfigureRuntime(int threads) {
   });
   using SetThreadsFn = void (*)(int);
   if (auto set = reinterpret_cast<SetThreadsFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
+  g_threads = threads < 1 ? 1 : threads;
+  omp_set_num_threads(g_threads);  // oneDNN's products (rl/gemm.h)
   // Flush denormals to zero (FTZ/DAZ): Adam's second moments and small
   // gradients drift into the denormal range during training, where x86
   // arithmetic is many times slower. (What LibTorch's setFlushDenormal does.)
