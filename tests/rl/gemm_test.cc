@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -107,20 +108,26 @@ TEST(Gemm, Bf16StaysWithinItsRoundingPerLayer) {
   std::printf("oneDNN bf16 picked %s on %s\n", g.Isa().c_str(), CpuBf16Units().c_str());
 }
 
-// A B operand inside a shadowed parameter array is read from its bf16 copy:
-// the same bits as converting B at the call, for every shape and stride;
-// after WeightsChanged the copy follows new values, and without it the copy
-// stays as it was (which is why the engine says so after each change).
+// A dense B operand inside a shadowed parameter array is read from its bf16
+// copy: the same bits as converting B at the call, for every shape and
+// stride; after WeightsChanged the copy follows new values, and without it
+// the copy stays as it was (which is why the engine says so after each
+// change). A strided B (row stride wider than the row) is converted at the
+// call, so it always follows.
 TEST(Gemm, Bf16WeightShadowGivesTheSameBits) {
   if (CpuBf16Units().empty()) GTEST_SKIP() << "this CPU has " << CpuMatrixUnits() << ": no bf16 units to test";
   Rng rng(11);
-  for (const Shape& s : kShapes) {
+  // The engine's shapes, and a strided block at an odd offset (the critic's
+  // action columns: 256 x 3 x 512 with row stride 14).
+  std::vector<Shape> shapes(std::begin(kShapes), std::end(kShapes));
+  shapes.push_back({false, false, 256, 3, 512, 11});
+  for (const Shape& s : shapes) {
     const int a_rows = s.ta ? s.K : s.M, a_cols = s.ta ? s.M : s.K;
     const int b_rows = s.tb ? s.N : s.K, b_cols = s.tb ? s.K : s.N;
     const int lda = a_cols + s.pad, ldb = b_cols + s.pad, ldc = s.N + s.pad;
     const auto A = Random(rng, static_cast<size_t>(a_rows) * lda);
     // B sits at an offset inside a larger parameter array, as the engine's do.
-    const size_t off = 48, nb = static_cast<size_t>(b_rows) * ldb;
+    const size_t off = s.pad == 11 ? 11 : 48, nb = static_cast<size_t>(b_rows) * ldb;
     std::vector<float> params = Random(rng, off + nb + 32);
     Gemm plain(GemmKernel::kOneDnn, GemmPrecision::kBf16), shadowed(GemmKernel::kOneDnn, GemmPrecision::kBf16);
     shadowed.ShadowWeights(params.data(), params.size());
@@ -135,7 +142,12 @@ TEST(Gemm, Bf16WeightShadowGivesTheSameBits) {
     EXPECT_EQ(product(shadowed), product(plain)) << what;
     const std::vector<float> before = product(shadowed);
     for (size_t i = off; i < off + nb; ++i) params[i] = -2.0f * params[i] + 0.5f;
-    EXPECT_EQ(product(shadowed), before) << "no WeightsChanged: the copy is the old one, " << what;
+    if (s.pad == 0) {
+      EXPECT_EQ(product(shadowed), before) << "no WeightsChanged: the copy is the old one, " << what;
+    } else {
+      // A strided B is never read from the copy: converted at the call.
+      EXPECT_EQ(product(shadowed), product(plain)) << "strided B converted at the call, " << what;
+    }
     shadowed.WeightsChanged(params.data());
     const std::vector<float> after = product(shadowed);
     EXPECT_EQ(after, product(plain)) << what;

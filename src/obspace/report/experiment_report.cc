@@ -22,7 +22,6 @@
 #include "obspace/study/robustness_stage.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
-#include "obspace/tasks/registry.h"
 #include "obspace/util/files.h"
 #include "obspace/util/yaml.h"
 
@@ -309,7 +308,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
     for (const FigurePanel& p : exp.figures) opt.panels.push_back({p.title, p.spaces});
     for (const Experiment::Reference& r : exp.references) {
       // The legend names the label (a long one would crowd the key out); the source stays in the file.
-      opt.references.push_back({TaskSpecOf(r.task).name, r.label, r.steps, r.mean, r.sd});
+      opt.references.push_back({r.task, r.label, r.steps, r.mean, r.sd});
     }
     if (!exp.report_at.empty()) {
       AddReturnsAt(runs, exp.report_at,

@@ -267,7 +267,9 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
   if (reference != nullptr && reference->task == task && !reference->steps.empty()) {
     const std::string name = fmt::format("$d{}", block++);
     data += name + " << EOD\n";
-    for (size_t i = 0; i < reference->steps.size(); ++i) {
+    // Only as far as the runs go (a scaled-down experiment is not squeezed
+    // against the whole published curve).
+    for (size_t i = 0; i < reference->steps.size() && reference->steps[i] <= max_step; ++i) {
       data += fmt::format("{:.10g} {:.10g} {:.10g} {:.10g}\n", static_cast<double>(reference->steps[i]) * scale,
                           reference->mean[i], reference->mean[i] - reference->sd[i],
                           reference->mean[i] + reference->sd[i]);

@@ -802,6 +802,9 @@ void FusedSac::ImportState(const SacState& s) {
   FromTorch(s.actor, actor_segs_, actor_torch_size_, actor_.data(), "actor");
   FromTorch(s.critic, critic_segs_, critic_torch_size_, critic_.data(), "critic");
   FromTorch(s.critic_target, critic_segs_, critic_torch_size_, target_.data(), "critic_target");
+  gemm_.WeightsChanged(actor_.data());  // bf16 copies follow the imported values
+  gemm_.WeightsChanged(critic_.data());
+  gemm_.WeightsChanged(target_.data());
   FromTorch(s.actor_opt.m, actor_segs_, actor_torch_size_, actor_opt_.m.data(), "actor_opt.m");
   FromTorch(s.actor_opt.v, actor_segs_, actor_torch_size_, actor_opt_.v.data(), "actor_opt.v");
   FromTorch(s.critic_opt.m, critic_segs_, critic_torch_size_, critic_opt_.m.data(), "critic_opt.m");

@@ -209,7 +209,12 @@ void Gemm::Multiply(bool trans_a, bool trans_b, int M, int N, int K, const float
     return;
   }
   const bool bf16 = precision_ == GemmPrecision::kBf16;
-  OneDnn::Shadow* shadow = bf16 ? dnnl_->ShadowOf(B) : nullptr;
+  // Only a dense B (its rows back to back) is read from a shadow: then the
+  // product sees the layout of the per-call copy it replaces, so oneDNN picks
+  // the same kernel. A strided block of a parameter array (the critic's
+  // action columns) is converted at the call as before.
+  const bool dense_b = ldb == (trans_b ? K : N);
+  OneDnn::Shadow* shadow = bf16 && dense_b ? dnnl_->ShadowOf(B) : nullptr;
   OneDnn::Entry& e = dnnl_->Get(bf16, trans_a, trans_b, M, N, K, lda, ldb, ldc, shadow != nullptr);
   e.a.set_data_handle(const_cast<float*>(A));
   e.b.set_data_handle(const_cast<float*>(B));

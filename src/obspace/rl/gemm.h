@@ -71,7 +71,8 @@ class Gemm {
   // bf16 only (no effect in fp32): a parameter array of n floats whose bf16
   // copy the products read when their B operand lies inside it, instead of
   // converting B at every call. Weights are B in the forward (X W^T) and
-  // input-gradient (dZ W) products, so one copy per array serves both.
+  // input-gradient (dZ W) products, so one copy per array serves both
+  // (a dense B only: a strided block of an array is converted at the call).
   // WeightsChanged(base) says its fp32 values changed: the copy is remade,
   // one pass over the array, at the next product that reads it. The bits
   // are those of a conversion at each call (the same rounding), so the

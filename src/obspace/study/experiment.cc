@@ -553,7 +553,7 @@ class ExperimentParser {
       try {
         r.task = CanonicalTaskReference(Scalar(kv.first));
       } catch (const std::invalid_argument& e) {
-        bad(e.what());
+        bad(fmt::format("reference '{}': {}", Scalar(kv.first), e.what()));
       }
       if (std::find(tasks.begin(), tasks.end(), r.task) == tasks.end())
         bad(fmt::format("reference '{}' is not one of the experiment's tasks", Scalar(kv.first)));
@@ -573,7 +573,8 @@ class ExperimentParser {
         std::vector<double> out;
         if (!v[key] || !v[key].IsSequence() || v[key].size() == 0) bad(fmt::format("reference.{} must be a non-empty list of numbers", key));
         for (const auto& x : v[key]) {
-          const std::string text = x.IsScalar() ? Scalar(x) : "";
+          if (!x.IsScalar()) bad(fmt::format("reference.{} must be a list of numbers, not of lists or maps", key));
+          const std::string text = Scalar(x);
           char* end = nullptr;
           const double d = std::strtod(text.c_str(), &end);
           if (text.empty() || *end != '\0' || !std::isfinite(d))
@@ -589,8 +590,8 @@ class ExperimentParser {
         bad(fmt::format("reference '{}': steps, mean and sd must have the same length ({}, {}, {})", Scalar(kv.first),
                         steps.size(), r.mean.size(), r.sd.size()));
       for (size_t i = 0; i < steps.size(); ++i) {
-        if (!(steps[i] >= 0) || steps[i] != std::floor(steps[i]) || (i > 0 && steps[i] <= steps[i - 1]))
-          bad(fmt::format("reference '{}': steps must be whole numbers >= 0 in ascending order ('{}' is not)",
+        if (!(steps[i] >= 0 && steps[i] <= 1e15) || steps[i] != std::floor(steps[i]) || (i > 0 && steps[i] <= steps[i - 1]))
+          bad(fmt::format("reference '{}': steps must be whole numbers from 0 to 1e15 in ascending order ('{}' is not)",
                           Scalar(kv.first), steps[i]));
         if (r.sd[i] < 0) bad(fmt::format("reference '{}': sd '{}' is negative", Scalar(kv.first), r.sd[i]));
         r.steps.push_back(static_cast<int64_t>(steps[i]));
