@@ -16,7 +16,9 @@ verdict under the rule written in docs/performance.md:
                  p <= 0.10
   too few seeds  fewer than 5 seeds finished (the issue asks for 5)
 
-  scripts/parity_stats.py     the Markdown table (docs/performance.md)
+  scripts/parity_stats.py              the Markdown table (docs/performance.md)
+  scripts/parity_stats.py --update-doc also puts it in docs/performance.md,
+                                       in place of the table there
 Needs Python 3 and the standard library only.
 """
 import csv
@@ -59,10 +61,12 @@ def finished(folder):
     return out
 
 
-def main():
-    print("| task | engine | seeds | return at 100k | return at 200k | AUC mean [min, max] | AUC ratio vs openblas | "
+def table():
+    lines = []
+    out = lines.append  # the table's rows, in order
+    out("| task | engine | seeds | return at 100k | return at 200k | AUC mean [min, max] | AUC ratio vs openblas | "
           "Welch t (df), p | permutation p | seeds inside openblas range | verdict |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    out("|---|---|---|---|---|---|---|---|---|---|---|")
     for task, label in TASKS:
         ref = None
         for folder, engine in ENGINES:
@@ -71,7 +75,7 @@ def main():
             auc = {s: v for s, v in (read_auc(folder).get((task, "oai"), {}) if os.path.exists(path) else {}).items()
                    if s in done}
             if not auc:
-                print(f"| {label} | {engine} | 0 | | | | | | | | not yet run |")
+                out(f"| {label} | {engine} | 0 | | | | | | | | not yet run |")
                 continue
             at = returns_at(folder)
             r100 = [v for s, v in at.get((task, AT[0]), {}).items() if s in done]
@@ -81,7 +85,7 @@ def main():
                     f"{mean(x):.1f} [{min(x):.1f}, {max(x):.1f}] |"
             if ref is None:
                 ref = x
-                print(cells + " (reference) | | | | |")
+                out(cells + " (reference) | | | | |")
                 continue
             lo, hi = min(ref), max(ref)
             inside = sum(lo <= v <= hi for v in x)
@@ -95,7 +99,23 @@ def main():
                 v = "parity"
             else:
                 v = "not parity"
-            print(cells + f" {mean(x) / mean(ref):.2f} |" + tests + f" {inside} of {len(x)} | {v} |")
+            out(cells + f" {mean(x) / mean(ref):.2f} |" + tests + f" {inside} of {len(x)} | {v} |")
+    return lines
+
+
+def main():
+    rows = table()
+    if "--update-doc" in sys.argv:
+        path = os.path.join(ROOT, "docs", "performance.md")
+        with open(path) as f:
+            text = f.read().split("\n")
+        start = text.index("#### Learning parity, from the stores")
+        first = next(i for i in range(start, len(text)) if text[i].startswith("|"))
+        last = next(i for i in range(first, len(text)) if not text[i].startswith("|"))
+        text[first:last] = rows
+        with open(path, "w") as f:
+            f.write("\n".join(text))
+    sys.stdout.write("\n".join(rows) + "\n")
 
 
 if __name__ == "__main__":
