@@ -142,6 +142,25 @@ TEST(RenderTest, MarkdownEscapesPipes) {
   EXPECT_NE(md.find("| a\\|b |"), std::string::npos) << md;
 }
 
+// Three seeds or fewer cannot carry a 95% interval: the cell says it shows
+// the seeds' range, one seed shows no interval, four and more as before.
+TEST(RenderTest, FewSeedsSayWhatTheirIntervalIs) {
+  std::vector<CellStats> cells;
+  for (int n : {1, 3, 4}) {
+    CellStats c;
+    c.task = "t";
+    c.space = "s" + std::to_string(n);
+    c.n_seeds = n;
+    c.final_mean = c.final_iqm = c.auc_mean = {5.0, 1.0, 9.0};
+    cells.push_back(c);
+  }
+  const std::string md = RenderMarkdown("T", cells, {});
+  EXPECT_NE(md.find("| s1 | 1 | 5.00 (1 seed) | 5.00 (1 seed) | 5.00 (1 seed) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| s3 | 3 | 5.00 [1.00, 9.00] (range) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| s4 | 4 | 5.00 [1.00, 9.00] | 5.00 [1.00, 9.00] | 5.00 [1.00, 9.00] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("not a 95% interval"), std::string::npos);
+}
+
 TEST_F(ReportTest, RejectsBadInput) {
   ReportOptions opt;
   EXPECT_THROW(WriteReport({}, dir_, opt), std::invalid_argument);

@@ -108,7 +108,7 @@ void AddReturnsAt(const std::vector<RunCurve>& runs, const std::vector<int64_t>&
     ReportTable t;
     t.title = "Return at fixed steps on " + task;
     t.note = fmt::format("Each seed's {} at that step (its last value at or before it), mean over seeds [95% "
-                         "bootstrap interval]; (n of N) where only n of the N seeds trained that far and had a "
+                         "bootstrap interval; with 3 seeds or fewer it is their [min, max]]; (n of N) where only n of the N seeds trained that far and had a "
                          "value by then; - where none did.",
                          value);
     t.header = {"space", "seeds"};
@@ -165,7 +165,8 @@ void AddRobustness(const std::string& exp_dir, const std::vector<std::string>& s
     t.title = "Robustness on " + task + ": return with every channel corrupted";
     t.note = fmt::format("Each finished trial's deterministic policy, {} episodes per cell on the same seeds, with the "
                          "corruption laid over every channel of its space (over the space's own corruption); mean "
-                         "over seeds [95% bootstrap interval], then the share of the clean return.",
+                         "over seeds [95% bootstrap interval; with 3 seeds or fewer it is their [min, max]], then the "
+                         "share of the clean return.",
                          rs.front()->episodes);
     t.header = {"space", "seeds", "clean"};
     for (const std::string& k : kinds) t.header.push_back(k);

@@ -235,6 +235,19 @@ std::string FormatInterval(const Interval& x) {
   return FormatValue(x.point) + " [" + FormatValue(x.lo) + ", " + FormatValue(x.hi) + "]";
 }
 
+// A cell's interval in words where the seeds cannot carry a 95% interval:
+// with 3 seeds or fewer every resample that repeats one seed has
+// probability 1/n^n >= 1/27 > 2.5%, so the percentile bootstrap interval is
+// exactly the seeds' [min, max]; one seed has none.
+static std::string CellInterval(const Interval& x, int n_seeds) {
+  if (n_seeds == 1) return FormatValue(x.point) + " (1 seed)";
+  return FormatInterval(x) + (n_seeds <= 3 ? " (range)" : "");
+}
+
+static constexpr const char* kFewSeeds =
+    "With 3 seeds or fewer the bootstrap interval is the seeds' own [min, max], marked (range): not a 95% "
+    "interval; one seed has none.";
+
 std::string RenderHtml(const HtmlPage& page) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -246,8 +259,8 @@ std::string RenderHtml(const HtmlPage& page) {
       "<p class=\"note\">Final return: mean of the last 10% of a run's evaluations (at least the "
       "last). AUC: area under the learning curve divided by its step range (the average return "
       "over training). IQM: interquartile mean over seeds. Brackets: 95% percentile bootstrap "
-      "confidence intervals over seeds, {} resamples, stratified by task.</p>\n",
-      page.bootstrap_samples);
+      "confidence intervals over seeds, {} resamples, stratified by task. {}</p>\n",
+      page.bootstrap_samples, kFewSeeds);
 
   for (size_t t = 0; t < page.figures.size(); ++t) {
     const TaskFigure& fig = page.figures[t];
@@ -280,9 +293,9 @@ std::string RenderHtml(const HtmlPage& page) {
       if (c.task != fig.task) continue;
       h += "<tr><td>" + Swatch(page.all_spaces, c.space) + HtmlEscape(c.space) + "</td>";
       h += fmt::format("<td class=\"num\">{}</td>", c.n_seeds);
-      h += "<td class=\"num\">" + FormatInterval(c.final_mean) + "</td>";
-      h += "<td class=\"num\">" + FormatInterval(c.final_iqm) + "</td>";
-      h += "<td class=\"num\">" + FormatInterval(c.auc_mean) + "</td></tr>\n";
+      h += "<td class=\"num\">" + CellInterval(c.final_mean, c.n_seeds) + "</td>";
+      h += "<td class=\"num\">" + CellInterval(c.final_iqm, c.n_seeds) + "</td>";
+      h += "<td class=\"num\">" + CellInterval(c.auc_mean, c.n_seeds) + "</td></tr>\n";
     }
     h += "</tbody>\n</table>\n</section>\n";
   }
@@ -338,14 +351,15 @@ std::string RenderMarkdown(const std::string& title, const std::vector<CellStats
     if (task == nullptr || *task != c.task) {
       task = &c.task;
       md += "\n## " + MarkdownEscape(c.task) + "\n\n";
+      md += std::string(kFewSeeds) + "\n\n";
       md +=
           "| space | n seeds | final return mean [95% CI] | final return IQM [95% CI] | "
           "AUC mean [95% CI] |\n";
       md += "|---|---:|---:|---:|---:|\n";
     }
     md += "| " + MarkdownEscape(c.space) + fmt::format(" | {} | ", c.n_seeds) +
-          FormatInterval(c.final_mean) + " | " + FormatInterval(c.final_iqm) + " | " +
-          FormatInterval(c.auc_mean) + " |\n";
+          CellInterval(c.final_mean, c.n_seeds) + " | " + CellInterval(c.final_iqm, c.n_seeds) + " | " +
+          CellInterval(c.auc_mean, c.n_seeds) + " |\n";
   }
   if (!aggregates.empty()) {
     md += "\n## Aggregate across tasks\n\n";
