@@ -67,17 +67,20 @@ def table():
     out("| task | engine | seeds | return at 100k | return at 200k | AUC mean [min, max] | AUC ratio vs openblas | "
           "Welch t (df), p | permutation p | seeds inside openblas range | verdict |")
     out("|---|---|---|---|---|---|---|---|---|---|---|")
+    # Each folder's exports, read once.
+    data = {}
+    for folder, _ in ENGINES:
+        path = os.path.join(ROOT, "results", "repro", folder, "csv", "evaluations.csv")
+        data[folder] = (finished(folder), read_auc(folder) if os.path.exists(path) else {}, returns_at(folder))
     for task, label in TASKS:
         ref = None
         for folder, engine in ENGINES:
-            path = os.path.join(ROOT, "results", "repro", folder, "csv", "evaluations.csv")
-            done = finished(folder).get(task, set())
-            auc = {s: v for s, v in (read_auc(folder).get((task, "oai"), {}) if os.path.exists(path) else {}).items()
-                   if s in done}
+            done_by_task, aucs, at = data[folder]
+            done = done_by_task.get(task, set())
+            auc = {s: v for s, v in aucs.get((task, "oai"), {}).items() if s in done}
             if not auc:
                 out(f"| {label} | {engine} | 0 | | | | | | | | not yet run |")
                 continue
-            at = returns_at(folder)
             r100 = [v for s, v in at.get((task, AT[0]), {}).items() if s in done]
             r200 = [v for s, v in at.get((task, AT[1]), {}).items() if s in done]
             x = list(auc.values())

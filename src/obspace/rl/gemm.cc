@@ -119,8 +119,8 @@ struct Gemm::OneDnn {
     return nullptr;
   }
 
-  // bf16 with b_shadow: B is read in bf16 from a shadow, with B's own
-  // strides (no conversion at the call).
+  // bf16 with b_shadow: B (dense) is read in bf16 from a shadow (no
+  // conversion at the call).
   Entry& Get(bool bf16, bool ta, bool tb, int M, int N, int K, int lda, int ldb, int ldc, bool b_shadow = false) {
     const Key key{ta, tb, M, N, K, lda, ldb, ldc, b_shadow};
     auto it = entries.find(key);
@@ -146,15 +146,11 @@ struct Gemm::OneDnn {
       const dnnl::memory::desc a16_md({M, K}, dt::bf16, a16_str), b16_md({K, N}, dt::bf16, b16_str);
       e.a16 = dnnl::memory(a16_md, eng);
       e.to_a16 = dnnl::reorder(e.a, e.a16);
-      if (b_shadow) {
-        const dnnl::memory::desc bs_md({K, N}, dt::bf16, b_str);
-        e.b16 = dnnl::memory(bs_md, eng, DNNL_MEMORY_NONE);
-        pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, bs_md, c_md), attr, eng);
-      } else {
-        e.b16 = dnnl::memory(b16_md, eng);
-        e.to_b16 = dnnl::reorder(e.b, e.b16);
-        pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, b16_md, c_md), attr, eng);
-      }
+      // A shadowed B is dense (Multiply), so it has b16_md's layout: only
+      // its memory is the shadow's (bound per call) instead of a copy.
+      e.b16 = b_shadow ? dnnl::memory(b16_md, eng, DNNL_MEMORY_NONE) : dnnl::memory(b16_md, eng);
+      if (!b_shadow) e.to_b16 = dnnl::reorder(e.b, e.b16);
+      pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a16_md, b16_md, c_md), attr, eng);
     } else {
       pd = dnnl::matmul::primitive_desc(dnnl::matmul::desc(a_md, b_md, c_md), attr, eng);
     }
