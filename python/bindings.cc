@@ -110,6 +110,21 @@ class CoreEnv {
   std::vector<double> ActionLow() const { return ActionBound(0); }
   std::vector<double> ActionHigh() const { return ActionBound(1); }
 
+  FloatArray SetState(const py::array_t<double, py::array::c_style | py::array::forcecast>& qpos,
+                      const py::array_t<double, py::array::c_style | py::array::forcecast>& qvel) {
+    if (qpos.ndim() != 1 || qvel.ndim() != 1) {
+      throw py::value_error("set_state needs 1-d qpos and qvel arrays (got " + std::to_string(qpos.ndim()) +
+                            "-d and " + std::to_string(qvel.ndim()) + "-d)");
+    }
+    try {
+      return Copy(env_->SetState(std::span<const double>(qpos.data(), static_cast<size_t>(qpos.shape(0))),
+                                 std::span<const double>(qvel.data(), static_cast<size_t>(qvel.shape(0)))));
+    } catch (const std::logic_error& e) {
+      if (dynamic_cast<const std::invalid_argument*>(&e)) throw py::value_error(e.what());
+      throw std::runtime_error("set_state() before reset(): call reset() first");
+    }
+  }
+
   py::array_t<double> Qpos() const { return Doubles(env_->data().qpos, env_->model().nq); }
   py::array_t<double> Qvel() const { return Doubles(env_->data().qvel, env_->model().nv); }
 
@@ -202,6 +217,7 @@ PYBIND11_MODULE(_core, m) {
       .def("obs_bounds", &CoreEnv::ObsBounds)
       .def("action_low", &CoreEnv::ActionLow)
       .def("action_high", &CoreEnv::ActionHigh)
+      .def("set_state", &CoreEnv::SetState, py::arg("qpos"), py::arg("qvel"))
       .def("qpos", &CoreEnv::Qpos)
       .def("qvel", &CoreEnv::Qvel)
       .def("time_cpp_steps", &CoreEnv::TimeCppSteps, py::arg("actions"), py::arg("steps"), py::arg("seed") = 0)

@@ -21,6 +21,7 @@ PACKAGES=(
   gnuplot-nox                           # report figures (PNG + SVG)
   chromium                              # headless check that report.html renders
   pybind11-dev python3-dev python3-numpy  # the Python module (python/, import obspace)
+  python3-venv python3-torch            # .venv for the Python extras (torch: CPU, for stable-baselines3)
 )
 
 missing=()
@@ -55,6 +56,33 @@ if [ -f build/python/obspace/__init__.py ] && [ -x /usr/bin/python3 ]; then
       echo "setup: python3 imports obspace from $want ($pth)"
     else
       echo "setup: could not write $pth; use PYTHONPATH=$want python3" >&2
+    fi
+  fi
+fi
+
+# The Python extras (gymnasium, stable-baselines3, mujoco, pandas,
+# onnxruntime: python/requirements.txt) go into .venv, a virtual environment
+# over Debian's python3 that also sees its numpy and torch; .venv/bin/python
+# imports obspace from build/python as well. Without the package index (an
+# offline machine) this step says so and the tests that need them skip.
+if [ -f build/python/obspace/__init__.py ] && [ -x /usr/bin/python3 ]; then
+  if [ ! -x .venv/bin/python ]; then
+    /usr/bin/python3 -m venv --system-site-packages .venv
+  fi
+  vsite=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+  echo "$PWD/build/python" > "$vsite/obspace.pth"
+  reqs=python/requirements.txt
+  stamp=.venv/.obspace-requirements
+  if ! cmp -s "$reqs" "$stamp"; then
+    # stable-baselines3 without its dependencies (its torch pin does not
+    # accept Debian's 1.13.0a0); the rest as pinned, numpy held below 2.
+    grep -v '^stable-baselines3' "$reqs" > .venv/requirements-deps.txt
+    if .venv/bin/python -m pip install -q -c "$reqs" -r .venv/requirements-deps.txt &&
+       .venv/bin/python -m pip install -q --no-deps "$(grep '^stable-baselines3' "$reqs")"; then
+      cp "$reqs" "$stamp"
+      echo "setup: .venv has the Python extras ($reqs)"
+    else
+      echo "setup: could not install the Python extras from the package index (offline?); their tests skip" >&2
     fi
   fi
 fi

@@ -56,7 +56,9 @@ set_tests_properties(hardening2_checks PROPERTIES TIMEOUT 600)
 # The Python package (python/tests): the Gymnasium API contract, values,
 # layout, results loading; gymnasium's check_env when it is installed.
 if(OBSPACE_BUILD_PYTHON)
-  add_test(NAME python_tests COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -v)
+  # With .venv's Python when scripts/setup.sh made it (gymnasium,
+  # stable-baselines3, mujoco: their tests skip, saying so, without it).
+  add_test(NAME python_tests COMMAND sh -c "py=${PROJECT_SOURCE_DIR}/.venv/bin/python; [ -x \"$py\" ] || py=${Python_EXECUTABLE}; echo \"python_tests with $py\"; exec \"$py\" -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -v")
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OBSPACE_BIN=$<TARGET_FILE:obspace>")
 endif()

@@ -211,6 +211,18 @@ class ObspaceEnv(_EnvBase):
     def unwrapped(self):
         return self
 
+    def set_state(self, qpos, qvel) -> np.ndarray:
+        """Gymnasium's MujocoEnv.set_state: puts qpos (nq) and qvel (nv) into the
+        simulation (mj_forward) and returns the observation of that state,
+        observed as an episode's first (history buffers filled from it)."""
+        if self._closed:
+            raise RuntimeError("set_state() on a closed environment")
+        return self._core.set_state(np.asarray(qpos, np.float64), np.asarray(qvel, np.float64))
+
+    def state_vector(self) -> np.ndarray:
+        """qpos and qvel, concatenated (Gymnasium's MujocoEnv.state_vector)."""
+        return np.concatenate([self._core.qpos(), self._core.qvel()])
+
     # MuJoCo state, for checks and plots (copies).
     @property
     def qpos(self) -> np.ndarray:
@@ -249,17 +261,23 @@ def gymnasium_ids() -> List[str]:
 
 
 if _gym is not None:
+    # With the task's own horizon, so that gymnasium.make wraps them in a
+    # TimeLimit and env.spec.max_episode_steps says it (as Gymnasium's MuJoCo
+    # tasks); the environment also truncates there by itself.
     for (_name, _gym_id), _id in zip(_core.tasks(), gymnasium_ids()):
         if _id not in _gym.registry:
-            _gym.register(id=_id, entry_point="obspace:ObspaceEnv", kwargs={"task": _name})
+            _gym.register(id=_id, entry_point="obspace:ObspaceEnv", kwargs={"task": _name},
+                          max_episode_steps=_core.CoreEnv(_name, "oai", 0, "").max_episode_steps)
 
 
 # ---------------------------------------------------------------------------
 # Results as arrays, and the CLI from Python.
 
 def cli() -> str:
-    """The obspace program this module was built with (OBSPACE_BIN overrides)."""
-    path = os.environ.get("OBSPACE_BIN") or _core.cli_path
+    """The obspace program: OBSPACE_BIN if set, else the one installed with
+    the package (pip install .), else the one this module was built beside."""
+    installed = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bin", "obspace")
+    path = os.environ.get("OBSPACE_BIN") or (installed if os.path.exists(installed) else _core.cli_path)
     if not path or not os.path.exists(path):
         raise RuntimeError(f"obspace program not found at '{path}'; build it (scripts/setup.sh) or set OBSPACE_BIN")
     return path
@@ -293,8 +311,26 @@ def _run(args: List[str]) -> str:
     return r.stdout
 
 
-def load(folder: str) -> Dict[str, Any]:
-    """Reads a results folder into dicts of numpy arrays.
+def _to_pandas(out: Dict[str, Any]) -> Dict[str, Any]:
+    try:
+        import pandas as pd
+    except ImportError:
+        raise ImportError("load(..., as_pandas=True) needs pandas (pip install pandas; "
+                          "scripts/setup.sh puts it in .venv)") from None
+    conv: Dict[str, Any] = {}
+    for key, value in out.items():
+        if key == "searches":
+            conv[key] = {k: pd.DataFrame(v) for k, v in value.items()}
+        elif isinstance(value, dict) and value and all(isinstance(v, np.ndarray) for v in value.values()):
+            conv[key] = pd.DataFrame(value)
+        else:
+            conv[key] = value
+    return conv
+
+
+def load(folder: str, as_pandas: bool = False) -> Dict[str, Any]:
+    """Reads a results folder into dicts of numpy arrays (with as_pandas=True,
+    each table a pandas DataFrame instead).
 
     An experiment or search folder (with store.sqlite) gives "trials",
     "evaluations" and "episodes" (the CSV export's columns, refreshed from
@@ -313,7 +349,7 @@ def load(folder: str) -> Dict[str, Any]:
         for path in sorted(glob.glob(os.path.join(folder, "searches", "*", "*", "seed-*", "search.csv"))):
             searches[os.path.relpath(os.path.dirname(path), folder)] = _read_csv(path)
         out["searches"] = searches
-        return out
+        return _to_pandas(out) if as_pandas else out
     found = False
     for name in ("episodes", "evaluations", "progress"):
         path = os.path.join(folder, name + ".csv")
@@ -335,7 +371,7 @@ def load(folder: str) -> Dict[str, Any]:
         found = True
     if not found:
         raise ValueError(f"'{folder}' holds no obspace results (no store.sqlite, episodes.csv or scores.yaml)")
-    return out
+    return _to_pandas(out) if as_pandas else out
 
 
 def _sets(sets: Optional[Dict[str, Any]]) -> List[str]:

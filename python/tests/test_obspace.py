@@ -1,7 +1,8 @@
 """The Python layer's contract: Gymnasium API types, shapes and dtypes,
 seeding, episode ends, clear errors, observation values against the MuJoCo
-state, layout slicing, results loaded from folders made here, and (when
-gymnasium is importable) gymnasium's own env checker."""
+state, layout slicing and results loaded from folders made here. With gymnasium,
+stable-baselines3 and mujoco (scripts/setup.sh puts them in .venv):
+test_gymnasium.py and test_fidelity.py."""
 
 import os
 import shutil
@@ -225,6 +226,35 @@ def run_cli(*args):
     return r.stdout
 
 
+class SetState(unittest.TestCase):
+    def test_set_state_observes_that_state(self):
+        env = obspace.make("hopper", "oai")
+        env.reset(seed=0)
+        qpos, qvel = env.qpos + 0.01, env.qvel - 0.02
+        obs = env.set_state(qpos, qvel)
+        np.testing.assert_array_equal(env.qpos, qpos)
+        np.testing.assert_array_equal(env.qvel, qvel)
+        # OAI: qpos without x, then qvel (clipped to +-10).
+        np.testing.assert_allclose(obs, np.concatenate([qpos[1:], qvel]).astype(np.float32))
+        np.testing.assert_array_equal(env.state_vector(), np.concatenate([qpos, qvel]))
+        a = np.full(3, 0.3, np.float32)
+        first = env.step(a)
+        env.set_state(qpos, qvel)
+        again = env.step(a)
+        np.testing.assert_array_equal(first[0], again[0])
+        self.assertEqual(first[1], again[1])
+
+    def test_set_state_errors(self):
+        env = obspace.make("hopper", "oai")
+        with self.assertRaisesRegex(RuntimeError, "reset"):
+            env.set_state(np.zeros(6), np.zeros(6))
+        env.reset(seed=0)
+        with self.assertRaisesRegex(ValueError, "qpos of 5 .* nq = 6"):
+            env.set_state(np.zeros(5), np.zeros(6))
+        with self.assertRaisesRegex(ValueError, "1-d"):
+            env.set_state(np.zeros((2, 6)), np.zeros(6))
+
+
 class Results(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -251,6 +281,15 @@ class Results(unittest.TestCase):
         self.assertEqual(len(ev["mean"]), 4)
         self.assertGreater(len(res["episodes"]["return"]), 0)
         self.assertEqual(res["searches"], {})
+        try:
+            import pandas
+        except ImportError:
+            return
+        frames = obspace.load(out, as_pandas=True)
+        self.assertIsInstance(frames["trials"], pandas.DataFrame)
+        self.assertEqual(sorted(frames["trials"]["space"]), ["oai", "rs"])
+        self.assertEqual(len(frames["evaluations"]), 4)
+        self.assertAlmostEqual(frames["evaluations"]["mean"].sum(), float(ev["mean"].sum()))
 
     def test_train_from_python_returns_its_curves(self):
         run = os.path.join(self.tmp, "train")
@@ -296,19 +335,6 @@ class Results(unittest.TestCase):
         os.makedirs(empty, exist_ok=True)
         with self.assertRaisesRegex(ValueError, "no obspace results"):
             obspace.load(empty)
-
-
-@unittest.skipIf(gymnasium is None, "gymnasium is not installed (optional)")
-class WithGymnasium(unittest.TestCase):
-    def test_registered_and_passes_check_env(self):
-        from gymnasium.utils.env_checker import check_env
-
-        self.assertIn("obspace/Hopper-v4", gymnasium.registry)
-        env = gymnasium.make("obspace/Hopper-v4", space="ours")
-        self.assertEqual(env.observation_space.shape, (19,))
-        check_env(env.unwrapped)
-        self.assertIsInstance(env.unwrapped, gymnasium.Env)
-        check_env(gymnasium.make("obspace/Ant-v4").unwrapped)
 
 
 if __name__ == "__main__":

@@ -74,6 +74,11 @@ std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
   mj_forward(&m, data_.get());
   elapsed_steps_ = 0;
   needs_reset_ = false;
+  return ObserveFirst();
+}
+
+std::span<const float> Env::ObserveFirst() {
+  const mjModel& m = model();
   forward_position_ = task_->rules().ForwardPosition(m, *data_);
   space_->Refresh(m, *data_);
   space_->Reset(m, *data_, obs_rt_, obs_);
@@ -82,6 +87,24 @@ std::span<const float> Env::Reset(std::optional<uint64_t> seed) {
     critic_space_->Reset(m, *data_, critic_rt_, critic_obs_);
   }
   return obs_;
+}
+
+std::span<const float> Env::SetState(std::span<const double> qpos, std::span<const double> qvel) {
+  const mjModel& m = model();
+  if (elapsed_steps_ == 0 && needs_reset_) {
+    throw std::logic_error("Env::SetState before the first Reset(): reset the env first");
+  }
+  if (static_cast<int>(qpos.size()) != m.nq || static_cast<int>(qvel.size()) != m.nv) {
+    throw std::invalid_argument("set_state got qpos of " + std::to_string(qpos.size()) + " and qvel of " +
+                                std::to_string(qvel.size()) + " values; task '" + task_->spec().name +
+                                "' has nq = " + std::to_string(m.nq) + ", nv = " + std::to_string(m.nv));
+  }
+  mjData* d = data_.get();
+  std::copy(qpos.begin(), qpos.end(), d->qpos);
+  std::copy(qvel.begin(), qvel.end(), d->qvel);
+  mj_forward(&m, d);
+  needs_reset_ = false;
+  return ObserveFirst();
 }
 
 StepResult Env::Step(std::span<const float> action) {

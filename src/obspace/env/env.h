@@ -78,6 +78,12 @@ class Env {
   // truncated = true, info.unstable = true and reward 0; it is counted and logged.
   StepResult Step(std::span<const float> action);
 
+  // Gymnasium's MujocoEnv.set_state: puts qpos and qvel (nq and nv values)
+  // into the simulation, runs mj_forward and observes that state as an
+  // episode's first (history and delay buffers filled from it); the step
+  // count and the RNG streams continue. Needs a Reset() first.
+  std::span<const float> SetState(std::span<const double> qpos, std::span<const double> qvel);
+
   EnvState SaveState() const;
   // Restores a state saved from an env of the same task and spaces; the next Step is
   // bit-identical to the one the saved env would have taken.
@@ -102,6 +108,10 @@ class Env {
   int64_t unstable_count() const { return unstable_count_; }
 
  private:
+  // The first observation of the current mjData (after Reset or SetState):
+  // the forward position, the spaces' history and delay buffers.
+  std::span<const float> ObserveFirst();
+
   std::shared_ptr<const TaskModel> task_;
   std::shared_ptr<const ObservationSpace> space_;
   DataPtr data_;
