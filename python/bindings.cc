@@ -16,6 +16,8 @@
 #include "obspace/env/env.h"
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
+#include "obspace/rl/backend.h"
+#include "obspace/rl/config.h"
 #include "obspace/sim/model.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
@@ -26,6 +28,13 @@ namespace obspace {
 namespace {
 
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+// A new float32 array holding v.
+FloatArray Copy(std::span<const float> v) {
+  FloatArray out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
 
 // One Env with its task and space, as Python holds it.
 class CoreEnv {
@@ -167,12 +176,6 @@ class CoreEnv {
     return out;
   }
 
-  static FloatArray Copy(std::span<const float> v) {
-    FloatArray out(static_cast<py::ssize_t>(v.size()));
-    std::copy(v.begin(), v.end(), out.mutable_data());
-    return out;
-  }
-
   static py::array_t<double> Doubles(const mjtNum* v, int n) {
     py::array_t<double> out(n);
     std::copy(v, v + n, out.mutable_data());
@@ -183,6 +186,109 @@ class CoreEnv {
   std::shared_ptr<const ObservationSpace> space_;
   std::unique_ptr<Env> env_;
   std::string space_text_;
+};
+
+// One SAC learner (the fused backend) driven update by update from Python,
+// for equivalence tests against other implementations (python/tests/
+// test_sb3_equivalence.py): its state in and out as LibTorch-ordered flat
+// arrays (rl/sac_state.h), and one update on a given minibatch with given
+// reparameterization noise (no dropout).
+class CoreSac {
+ public:
+  CoreSac(int obs_dim, int act_dim, const std::vector<std::pair<std::string, std::string>>& settings, uint64_t seed) {
+    if (obs_dim <= 0 || act_dim <= 0) {
+      throw py::value_error("obs_dim=" + std::to_string(obs_dim) + ", act_dim=" + std::to_string(act_dim) +
+                            ": both must be positive");
+    }
+    TrainConfig cfg;
+    ApplySacPreset(cfg.sac_preset, cfg.task, cfg.sac);
+    for (const auto& [k, v] : settings) SetConfigValue(cfg, k, v);
+    if (cfg.sac.dropout != 0.0) throw py::value_error("CoreSac: sac.dropout must be 0 (no masks are taken)");
+    backend_ = MakeSacBackend(cfg.sac, obs_dim, act_dim, seed);
+    obs_dim_ = obs_dim;
+    act_dim_ = act_dim;
+  }
+
+  py::dict ExportState() const {
+    const SacState s = backend_->ExportState();
+    py::dict d;
+    d["actor"] = Vec(s.actor);
+    d["critic"] = Vec(s.critic);
+    d["critic_target"] = Vec(s.critic_target);
+    d["actor_m"] = Vec(s.actor_opt.m);
+    d["actor_v"] = Vec(s.actor_opt.v);
+    d["critic_m"] = Vec(s.critic_opt.m);
+    d["critic_v"] = Vec(s.critic_opt.v);
+    d["log_alpha"] = s.log_alpha;
+    d["num_updates"] = s.num_updates;
+    return d;
+  }
+
+  // Networks in; optimizer moments reset to none (a fresh Adam, as a fresh
+  // SB3 model's), the temperature as given.
+  void ImportNetworks(const FloatArray& actor, const FloatArray& critic, const FloatArray& critic_target,
+                      float log_alpha) {
+    SacState s = backend_->ExportState();
+    auto take = [](const FloatArray& a, std::vector<float>& out, const char* what) {
+      if (a.ndim() != 1 || static_cast<size_t>(a.shape(0)) != out.size()) {
+        throw py::value_error(std::string(what) + " has " + std::to_string(a.size()) + " values; this learner has " +
+                              std::to_string(out.size()));
+      }
+      std::copy(a.data(), a.data() + a.size(), out.begin());
+    };
+    take(actor, s.actor, "actor");
+    take(critic, s.critic, "critic");
+    take(critic_target, s.critic_target, "critic_target");
+    s.actor_opt = AdamMoments{std::vector<float>(s.actor.size(), 0.0f), std::vector<float>(s.actor.size(), 0.0f), 0};
+    s.critic_opt =
+        AdamMoments{std::vector<float>(s.critic.size(), 0.0f), std::vector<float>(s.critic.size(), 0.0f), 0};
+    s.alpha_opt = AdamMoments{{0.0f}, {0.0f}, 0};
+    s.log_alpha = log_alpha;
+    s.num_updates = 0;
+    backend_->ImportState(s);
+  }
+
+  py::dict Update(const FloatArray& obs, const FloatArray& actions, const FloatArray& rewards,
+                  const FloatArray& next_obs, const FloatArray& terminated, const FloatArray& eps_cur,
+                  const FloatArray& eps_next) {
+    const int b = static_cast<int>(rewards.size());
+    auto check = [b](const FloatArray& a, int width, const char* what) {
+      if (a.size() != static_cast<py::ssize_t>(b) * width) {
+        throw py::value_error(std::string(what) + " has " + std::to_string(a.size()) + " values; want " +
+                              std::to_string(b) + " x " + std::to_string(width));
+      }
+    };
+    check(obs, obs_dim_, "obs");
+    check(next_obs, obs_dim_, "next_obs");
+    check(actions, act_dim_, "actions");
+    check(terminated, 1, "terminated");
+    check(eps_cur, act_dim_, "eps_cur");
+    check(eps_next, act_dim_, "eps_next");
+    Batch batch;
+    batch.Resize(b, obs_dim_, act_dim_);
+    auto fill = [](const FloatArray& a, std::vector<float>& out) { out.assign(a.data(), a.data() + a.size()); };
+    fill(obs, batch.obs);
+    fill(next_obs, batch.next_obs);
+    fill(actions, batch.actions);
+    fill(rewards, batch.rewards);
+    fill(terminated, batch.terminated);
+    UpdateNoise noise;
+    fill(eps_cur, noise.eps_cur);
+    fill(eps_next, noise.eps_next);
+    const UpdateStats st = backend_->UpdateWithNoise(batch, noise);
+    py::dict d;
+    const std::pair<const char*, double> values[] = {{"critic_loss", st.critic_loss}, {"actor_loss", st.actor_loss},
+                                                     {"alpha", st.alpha},             {"alpha_loss", st.alpha_loss},
+                                                     {"q_mean", st.q_mean},           {"entropy", st.entropy}};
+    for (const auto& [name, value] : values) d[name] = value;
+    return d;
+  }
+
+ private:
+  static FloatArray Vec(const std::vector<float>& v) { return Copy(v); }
+
+  std::unique_ptr<SacBackend> backend_;
+  int obs_dim_ = 0, act_dim_ = 0;
 };
 
 // The registered tasks and shipped task files: (name, gym id) pairs.
@@ -230,6 +336,14 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("space_text", &CoreEnv::space_text)
       .def_property_readonly("labels", &CoreEnv::labels)
       .def_property_readonly("elapsed_steps", &CoreEnv::elapsed_steps);
+  py::class_<obspace::CoreSac>(m, "CoreSac")
+      .def(py::init<int, int, const std::vector<std::pair<std::string, std::string>>&, uint64_t>(),
+           py::arg("obs_dim"), py::arg("act_dim"), py::arg("settings"), py::arg("seed") = 0)
+      .def("export_state", &obspace::CoreSac::ExportState)
+      .def("import_networks", &obspace::CoreSac::ImportNetworks, py::arg("actor"), py::arg("critic"),
+           py::arg("critic_target"), py::arg("log_alpha"))
+      .def("update", &obspace::CoreSac::Update, py::arg("obs"), py::arg("actions"), py::arg("rewards"),
+           py::arg("next_obs"), py::arg("terminated"), py::arg("eps_cur"), py::arg("eps_next"));
   m.def("tasks", &obspace::TaskList, "The registered tasks and shipped task files as (name, gym id) pairs");
 #ifdef OBSPACE_CLI_PATH
   m.attr("cli_path") = OBSPACE_CLI_PATH;

@@ -26,14 +26,20 @@ gradient_steps 1, buffer 1e6, one torch thread; evaluation every 10k steps,
 10 deterministic episodes on a separate environment seeded seed + 10000.
 """
 
-import argparse
-import csv
 import os
-import platform
-import shutil
-import sys
-import time
-import warnings
+
+# One math thread (the project's rule: one trial per core): Debian's torch
+# calls OpenBLAS, whose pthreads build would otherwise take every core.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import csv  # noqa: E402
+import platform  # noqa: E402
+import shutil  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+import warnings  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CELLS = {

@@ -60,5 +60,5 @@ if(OBSPACE_BUILD_PYTHON)
   # stable-baselines3, mujoco: their tests skip, saying so, without it).
   add_test(NAME python_tests COMMAND sh -c "py=${PROJECT_SOURCE_DIR}/.venv/bin/python; [ -x \"$py\" ] || py=${Python_EXECUTABLE}; echo \"python_tests with $py\"; exec \"$py\" -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -v")
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600
-                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OBSPACE_BIN=$<TARGET_FILE:obspace>")
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OBSPACE_BIN=$<TARGET_FILE:obspace>;OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
 endif()
