@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -41,6 +42,86 @@ const CLI::Validator kSeedCheck(
       }
     },
     "SEED");
+
+// A step-count flag's text: a whole number of at least `least` steps.
+void CheckStepsFlag(const char* flag, const std::string& text, int64_t least) {
+  obspace::TrainConfig probe;
+  bool ok = true;
+  try {
+    obspace::SetConfigValue(probe, "total_steps", text);
+  } catch (const std::invalid_argument&) {
+    ok = false;
+  }
+  if (!ok || probe.total_steps < least) {
+    throw std::invalid_argument(fmt::format("{}='{}' must be a whole number of steps, e.g. 30000 or 3e4", flag, text));
+  }
+}
+
+// Edit distance of two option names (insertions, deletions, substitutions).
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The subcommand the user was in (the last one parsed), or the app.
+const CLI::App* ParsedCommand(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App* s) { return s->parsed(); })) return sub;
+  return &app;
+}
+
+// One line for a CLI11 parse error, in the shape of obspace's own errors:
+// the bad value, what would be valid, and "did you mean" for a near-miss
+// flag.
+std::string ParseErrorLine(const CLI::App& app, const CLI::ParseError& e) {
+  const CLI::App* cmd = ParsedCommand(app);
+  const std::string where = cmd == &app ? "obspace" : "obspace " + cmd->get_name();
+  const std::string what = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    // The first unexpected flag, against this command's flags.
+    for (const std::string& extra : cmd->remaining()) {
+      if (extra.rfind("--", 0) != 0) continue;
+      const std::string name = extra.substr(2, extra.find('=') - 2);
+      std::string best;
+      size_t best_d = 3;
+      for (const CLI::Option* opt : cmd->get_options()) {
+        for (const std::string& l : opt->get_lnames()) {
+          const size_t d = EditDistance(name, l);
+          if (d < best_d || (l.rfind(name, 0) == 0 && best.empty())) best = l, best_d = std::min(d, best_d);
+        }
+      }
+      return where + ": unknown flag '" + extra + "'" + (best.empty() ? "" : "; did you mean --" + best + "?") +
+             " (" + where + " --help lists the flags)";
+    }
+    std::string extras;
+    for (const std::string& x : cmd->remaining()) extras += (extras.empty() ? "" : " ") + x;
+    return where + ": unexpected argument(s) '" + extras + "' (" + where + " --help lists the flags)";
+  }
+  if (dynamic_cast<const CLI::ConversionError*>(&e) != nullptr) {
+    // CLI11: "Could not convert: --episodes = abc".
+    const size_t colon = what.find(": "), eq = what.find(" = ");
+    if (colon != std::string::npos && eq != std::string::npos && eq > colon) {
+      const std::string flag = what.substr(colon + 2, eq - colon - 2), value = what.substr(eq + 3);
+      std::string kind = "a value of the flag's type";
+      if (const CLI::Option* opt = cmd->get_option_no_throw(flag)) {
+        const std::string type = opt->get_type_name();
+        if (type == "INT" || type == "UINT") kind = "an integer";
+        if (type == "FLOAT") kind = "a number";
+      }
+      return where + ": " + flag + " '" + value + "' is not valid (valid: " + kind + ")";
+    }
+  }
+  return where + ": " + what + " (" + where + " --help)";
+}
 
 }  // namespace
 
@@ -242,7 +323,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version print as CLI11 does; a bad flag is one line.
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "obspace: error: %s (see --help)\n", e.what());
+    std::fprintf(stderr, "obspace: error: %s\n", ParseErrorLine(app, e).c_str());
     return e.get_exit_code();
   }
   try {
@@ -260,6 +341,7 @@ int main(int argc, char** argv) {
       if (!tr_task.empty()) flags.emplace_back("task", tr_task);
       if (!tr_space.empty()) flags.emplace_back("space", tr_space);
       if (!tr_critic.empty()) flags.emplace_back("critic_space", tr_critic);
+      if (!tr_steps.empty()) CheckStepsFlag("--steps", tr_steps, 1);
       if (!tr_steps.empty()) flags.emplace_back("total_steps", tr_steps);
       if (!tr_seed.empty()) flags.emplace_back("seed", tr_seed);
       if (!tr_preset.empty()) flags.emplace_back("sac_preset", tr_preset);
@@ -306,18 +388,8 @@ int main(int argc, char** argv) {
       if (!(se_dropout >= 0 && se_dropout < 1)) {
         throw std::invalid_argument(fmt::format("--dropout={} must be in [0, 1)", se_dropout));
       }
-      for (const auto& [flag, text] : {std::pair{"--steps", se_steps}, std::pair{"--probe-steps", se_probe_steps}}) {
-        obspace::TrainConfig probe;
-        bool ok = true;
-        try {
-          obspace::SetConfigValue(probe, "total_steps", text);
-        } catch (const std::invalid_argument&) {
-          ok = false;
-        }
-        if (!ok || probe.total_steps < (std::string(flag) == "--steps" ? 1 : 0)) {
-          throw std::invalid_argument(fmt::format("{}='{}' must be a whole number of steps, e.g. 30000 or 3e4", flag, text));
-        }
-      }
+      CheckStepsFlag("--steps", se_steps, 1);
+      CheckStepsFlag("--probe-steps", se_probe_steps, 0);
       if (!se_critic.empty()) se_sets.push_back("critic_space=" + se_critic);
       std::vector<uint64_t> seeds;
       if (se_seeds > 1) {

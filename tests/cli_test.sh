@@ -60,5 +60,12 @@ if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --markdown)" ]; then
 doc_table=$(sed -n '/<!-- obspace channels --markdown: begin -->/,/<!-- obspace channels --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; then echo "ok   docs-channel-table"; else echo "FAIL docs/observations.md's channel table differs from obspace channels --markdown"; fail=1; fi
 check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in \(0, 1\]' -- "$BIN" config
+# Parse errors in obspace's shape: the bad value, what is valid, a near miss named.
+check near-miss-flag 109 "unknown flag '--step'; did you mean --steps\?" -- "$BIN" train --step 100
+check near-miss-flag-rollout 109 "did you mean --episodes\?" -- "$BIN" rollout --episode 3
+check bad-integer 104 "--episodes 'abc' is not valid \(valid: an integer\)" -- "$BIN" rollout --episodes abc
+check bad-steps 1 "--steps='abc' must be a whole number of steps" -- "$BIN" train --steps abc
+check missing-run-folder 1 "run folder '$tmp/none' does not exist" -- "$BIN" play --run "$tmp/none"
+one_line_error near-miss-one-line "$BIN" train --step 100
 rm -rf "$tmp"
 exit $fail

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "obspace/obs/channel.h"
 #include "obspace/report/plots.h"
 #include "obspace/report/report.h"
 #include "obspace/report/stats.h"
@@ -58,6 +59,14 @@ void AddCandidateCurves(const ResultStore& store, const std::string& candidates,
   }
 }
 
+// What a search metric's score is (docs/sac.md's All, Half and Test).
+std::string ScoreMeaning(const std::string& metric) {
+  if (metric == "all") return "All: the mean return of every training episode";
+  if (metric == "half") return "Half: the mean return of the training episodes ending in the second half";
+  if (metric == "test") return "Test: the mean return of deterministic test episodes after training";
+  return "metric " + metric;
+}
+
 // Each search job's decisions in order: the group tried, the candidate, its
 // score, accepted or rejected, what Algorithm 2 pruned, and the space after.
 void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOptions& opt) {
@@ -81,6 +90,22 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
           "running All there, less the margin) stops there.",
           RaceText(v.race));
       t.header.insert(t.header.begin() + 5, {"stopped at", "running All there / limit"});
+    }
+    if (r.ok) {
+      // Channels a real robot does not measure directly (the channel table's hardware flag).
+      std::vector<std::string> estimated;
+      for (const ChannelRequest& c : r.selected_space.channels) {
+        const ChannelDef* def = FindChannel(c.name);
+        if (def != nullptr && !def->hardware) estimated.push_back(c.name);
+      }
+      opt.answers.push_back(fmt::format(
+          "search:{} on {}, seed {}: the selected space is {}, score {:.1f} ({}, over the K = {} steps of the "
+          "candidate's training run). Groups added to the start space: {}. {}",
+          v.name, job.task, job.seed, r.selected_space.ToString(), r.score, ScoreMeaning(v.metric),
+          job.base.total_steps, r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")),
+          estimated.empty() ? "Every selected channel is one a real robot measures directly."
+                            : fmt::format("Not measured directly on a real robot (needs state estimation): {}.",
+                                          fmt::join(estimated, ", "))));
     }
     for (const SearchStep& st : steps) {
       std::vector<std::string> row = {std::to_string(st.index), st.group.empty() ? "(start)" : st.group, st.space,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "obspace/report/plots.h"
@@ -130,12 +131,14 @@ std::string CsvInterval(const Interval& x) {
   return CsvNumber(x.point) + "," + CsvNumber(x.lo) + "," + CsvNumber(x.hi);
 }
 
-// A colour swatch for a space, matching its line in every figure.
+// A colour swatch for a space, matching its line in every figure, and the
+// "S<k>: " key of a space the figures abbreviate.
 std::string Swatch(const std::vector<std::string>& all_spaces, const std::string& space) {
   const auto it = std::lower_bound(all_spaces.begin(), all_spaces.end(), space);
   if (it == all_spaces.end() || *it != space) return "";
-  return "<span class=\"swatch\" style=\"background:" +
-         SpaceColor(static_cast<size_t>(it - all_spaces.begin())) + "\"></span>";
+  const auto index = static_cast<size_t>(it - all_spaces.begin());
+  return "<span class=\"swatch\" style=\"background:" + SpaceColor(index) + "\"></span>" +
+         HtmlEscape(SpaceKeyPrefix(index, space));
 }
 
 constexpr const char* kStyle = R"(
@@ -150,6 +153,8 @@ table { border-collapse: collapse; margin: 0.5em 0; }
 th, td { border: 1px solid #ccc; padding: 0.3em 0.6em; }
 th { background: #f3f3f3; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+td, p { overflow-wrap: anywhere; }
+p.answer { font-size: 1.05em; background: #f4f8fb; border-left: 4px solid #1f77b4; padding: 0.5em 0.8em; }
 .swatch { display: inline-block; width: 0.9em; height: 0.9em; margin-right: 0.4em;
           vertical-align: middle; }
 )";
@@ -255,6 +260,11 @@ std::string RenderHtml(const HtmlPage& page) {
   h += "<title>" + HtmlEscape(page.title) + "</title>\n";
   h += "<style>" + std::string(kStyle) + "</style>\n</head>\n<body>\n";
   h += "<h1>" + HtmlEscape(page.title) + "</h1>\n";
+  if (!page.answers.empty()) {
+    h += "<section id=\"answer\">\n<h2>The answer</h2>\n";
+    for (const std::string& a : page.answers) h += "<p class=\"answer\">" + HtmlEscape(a) + "</p>\n";
+    h += "</section>\n";
+  }
   h += fmt::format(
       "<p class=\"note\">Final return: mean of the last 10% of a run's evaluations (at least the "
       "last). AUC: area under the learning curve divided by its step range (the average return "
@@ -300,8 +310,11 @@ std::string RenderHtml(const HtmlPage& page) {
     h += "</tbody>\n</table>\n</section>\n";
   }
 
-  // A report of probes alone has no runs: no aggregate to show.
-  if (!page.aggregates.empty()) {
+  // A report of probes alone has no runs, and one task has nothing to
+  // aggregate across: no aggregate to show (table.md and table.csv keep it).
+  std::set<std::string> run_tasks;
+  for (const CellStats& c : page.cells) run_tasks.insert(c.task);
+  if (!page.aggregates.empty() && run_tasks.size() > 1) {
     h += "<section id=\"aggregate\">\n<h2>Aggregate across tasks</h2>\n";
     h += "<p class=\"note\">IQM over all runs of a space of final returns min-max normalized per "
          "task over all runs of the report (0 = worst run of the task, 1 = best); a space missing "

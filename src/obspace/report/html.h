@@ -55,6 +55,7 @@ struct HtmlPage {
   std::vector<SpaceAggregate> aggregates;
   std::vector<ReportTable> tables;      // extra tables after the aggregate
   std::vector<TaskFigure> images;       // extra pictures (task = title, panel = caption)
+  std::vector<std::string> answers;     // shown first, under "The answer"
 };
 
 // The page: title, a methods note, then per task its figure and a table

@@ -124,6 +124,16 @@ void RunGnuplot(const std::string& script, const std::string& what) {
 
 std::string SpaceColor(size_t index) { return kPalette[index % kPalette.size()]; }
 
+std::string SpaceKeyPrefix(size_t index, const std::string& space) {
+  return space.size() <= kSpaceLabelMax ? std::string() : fmt::format("S{}: ", index + 1);
+}
+
+std::string SpaceLabel(size_t index, const std::string& space) {
+  if (space.size() <= kSpaceLabelMax) return space;
+  const std::string prefix = SpaceKeyPrefix(index, space);
+  return prefix + space.substr(0, kSpaceLabelMax - prefix.size() - 3) + "...";
+}
+
 int SpaceDashType(size_t index) { return static_cast<int>(index / kPalette.size()) + 1; }
 
 SeedAggregate AggregateSeeds(const std::vector<std::vector<CurvePoint>>& seeds) {
@@ -247,11 +257,12 @@ FigureFiles PlotTaskCurves(const std::string& task, const std::vector<RunCurve>&
     std::string twin;
     for (const auto& [other, other_seeds] : drawn)
       if (same_points(seeds, other_seeds)) {
-        twin = other;
+        const auto o = std::lower_bound(all_spaces.begin(), all_spaces.end(), other);
+        twin = SpaceLabel(static_cast<size_t>(o - all_spaces.begin()), other);
         break;
       }
     drawn.emplace_back(space, seeds);
-    std::string title = fmt::format("{} (n={})", space, seeds.size());
+    std::string title = fmt::format("{} (n={})", SpaceLabel(index, space), seeds.size());
     int dash = SpaceDashType(index);
     if (!twin.empty()) {
       // The same runs as an earlier space: its band is that one's; dashes keep both lines visible.

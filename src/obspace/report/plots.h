@@ -33,6 +33,16 @@ std::string SpaceColor(size_t index);
 // then 2, 3, ... for each further cycle of the palette.
 int SpaceDashType(size_t index);
 
+// The name a figure's legend gives the space at `index`: the space itself
+// when it is at most kSpaceLabelMax characters, else "S<index+1>: " and its
+// first characters with "..." (a task-file search's candidates are lists of
+// sensor: names 150 characters long, which would push the key off the
+// page); the report's tables show the same "S<k>:" before the full name.
+inline constexpr size_t kSpaceLabelMax = 32;
+std::string SpaceLabel(size_t index, const std::string& space);
+// "S<index+1>: " when SpaceLabel abbreviates the space, else "".
+std::string SpaceKeyPrefix(size_t index, const std::string& space);
+
 // Seeds of one (task, space) combined on one step grid.
 struct SeedAggregate {
   std::vector<int64_t> steps;  // sorted union of every seed's steps

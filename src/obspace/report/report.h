@@ -66,6 +66,9 @@ struct ReportOptions {
   std::vector<ReportImage> images;       // extra pictures, after the tables
   std::string value_label = "evaluation return";  // what the curves' y values are (axis and captions)
   std::vector<ReferenceCurve> references;          // published curves drawn in their task's main figure
+  // The answers, shown first on the page: one paragraph per search job
+  // (the selected space, its score and what the score is).
+  std::vector<std::string> answers;
 };
 
 // Writes into out_dir (created if missing):

@@ -12,6 +12,9 @@
 namespace obspace {
 
 std::unique_ptr<LoadedPolicy> LoadPolicy(const std::string& run_dir) {
+  if (!std::filesystem::is_directory(run_dir)) {
+    throw std::invalid_argument("run folder '" + run_dir + "' does not exist (a folder written by obspace train)");
+  }
   std::string path = run_dir + "/policy.ckpt";
   if (!std::filesystem::exists(path)) path = run_dir + "/checkpoint.ckpt";
   if (!std::filesystem::exists(path)) {
