@@ -16,9 +16,15 @@ verdict under the rule written in docs/performance.md:
                  p <= 0.10
   too few seeds  fewer than 5 seeds finished (the issue asks for 5)
 
-  scripts/parity_stats.py              the Markdown table (docs/performance.md)
-  scripts/parity_stats.py --update-doc also puts it in docs/performance.md,
-                                       in place of the table there
+The same for Stable-Baselines3's SAC beside obspace's (issue 38,
+scripts/sb3_parity.py): learner against learner, environment against
+environment, each cell against obspace's learner on obspace's task, with
+the number of seeds at 2,500 or more at 200k (docs/reproduction.md).
+
+  scripts/parity_stats.py              the Markdown tables (--engines, --sb3: one)
+  scripts/parity_stats.py --update-doc also puts them in docs/performance.md
+                                       and docs/reproduction.md, in place of
+                                       the tables there
 Needs Python 3 and the standard library only.
 """
 import csv
@@ -29,6 +35,16 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from claim_stats import ALPHA, ROOT, mean, permutation, read_auc, welch  # noqa: E402
 
 ENGINES = [("parity", "openblas fp32"), ("parity_onednn", "onednn fp32"), ("parity_bf16", "onednn bf16")]
+# (folder, "learner | environment") per task; the first is the reference.
+SB3_CELLS = {
+    "hopper": [("parity", "obspace SAC | obspace Hopper-v4"),
+               ("sb3_obspace_hopper", "SB3 SAC | obspace Hopper-v4 (gymnasium.make('obspace/Hopper-v4'))"),
+               ("sb3_gym_hopper", "SB3 SAC | Gymnasium's Hopper-v4 (mujoco from the index)")],
+    "walker2d": [("parity", "obspace SAC | obspace Walker2d-v4"),
+                 ("sb3_obspace_walker2d", "SB3 SAC | obspace Walker2d-v4"),
+                 ("sb3_gym_walker2d", "SB3 SAC | Gymnasium's Walker2d-v4")],
+}
+GOOD_AT_200K = 2500.0
 TASKS = [("hopper", "Hopper-v4"), ("walker2d", "Walker2d-v4")]
 AT = (100000, 200000)
 SEEDS_WANTED = 5
@@ -49,76 +65,113 @@ def returns_at(folder):
 
 
 def finished(folder):
-    """{task: set of seeds whose trial is done} from trials.csv."""
+    """{task: set of seeds whose trial is done} from trials.csv (an SB3
+    folder's rows have no status: they are written when a seed is done)."""
     path = os.path.join(ROOT, "results", "repro", folder, "csv", "trials.csv")
     out = {}
     if not os.path.exists(path):
         return out
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
-            if row.get("status") == "done":
+            if row.get("status", "done") == "done":
                 out.setdefault(row["task"], set()).add(int(row["seed"]))
     return out
+
+
+def read_folder(folder):
+    path = os.path.join(ROOT, "results", "repro", folder, "csv", "evaluations.csv")
+    return finished(folder), read_auc(folder) if os.path.exists(path) else {}, returns_at(folder)
+
+
+def compare(task, label, folder, data, ref, good=False):
+    """One row: the folder's seeds on task against ref (the reference's AUCs,
+    None for the reference itself). Returns (row, AUCs or None)."""
+    done_by_task, aucs, at = data[folder]
+    done = done_by_task.get(task, set())
+    auc = {s: v for s, v in aucs.get((task, "oai"), {}).items() if s in done}
+    blanks = 8 if good else 7
+    if not auc:
+        return f"| {label} | 0 |" + " |" * blanks + " not yet run |", None
+    r100 = [v for s, v in at.get((task, AT[0]), {}).items() if s in done]
+    r200 = [v for s, v in at.get((task, AT[1]), {}).items() if s in done]
+    x = list(auc.values())
+    cells = f"| {label} | {len(x)} | {mean(r100):.1f} | {mean(r200):.1f} | " \
+            f"{mean(x):.1f} [{min(x):.1f}, {max(x):.1f}] |"
+    if good:
+        cells += f" {sum(v >= GOOD_AT_200K for v in r200)} of {len(r200)} |"
+    if ref is None:
+        return cells + " (reference) | | | | |", x
+    lo, hi = min(ref), max(ref)
+    inside = sum(lo <= v <= hi for v in x)
+    t, df, pw = welch(x, ref) if len(x) >= 2 else (0.0, 0.0, 1.0)
+    pp = permutation(x, ref)
+    tests = f" {t:+.2f} ({df:.1f}), {pw:.3f} | {pp:.3f} |" if len(x) >= 2 else " | |"
+    significant = len(x) >= 2 and pw <= ALPHA and pp <= ALPHA
+    if len(x) < SEEDS_WANTED:
+        v = "too few seeds"
+    elif lo <= mean(x) <= hi and not significant:
+        v = "parity"
+    else:
+        v = "not parity"
+    return cells + f" {mean(x) / mean(ref):.2f} |" + tests + f" {inside} of {len(x)} | {v} |", x
 
 
 def table():
     lines = []
     out = lines.append  # the table's rows, in order
     out("| task | engine | seeds | return at 100k | return at 200k | AUC mean [min, max] | AUC ratio vs openblas | "
-          "Welch t (df), p | permutation p | seeds inside openblas range | verdict |")
+        "Welch t (df), p | permutation p | seeds inside openblas range | verdict |")
     out("|---|---|---|---|---|---|---|---|---|---|---|")
-    # Each folder's exports, read once.
-    data = {}
-    for folder, _ in ENGINES:
-        path = os.path.join(ROOT, "results", "repro", folder, "csv", "evaluations.csv")
-        data[folder] = (finished(folder), read_auc(folder) if os.path.exists(path) else {}, returns_at(folder))
+    data = {folder: read_folder(folder) for folder, _ in ENGINES}
     for task, label in TASKS:
         ref = None
         for folder, engine in ENGINES:
-            done_by_task, aucs, at = data[folder]
-            done = done_by_task.get(task, set())
-            auc = {s: v for s, v in aucs.get((task, "oai"), {}).items() if s in done}
-            if not auc:
-                out(f"| {label} | {engine} | 0 | | | | | | | | not yet run |")
-                continue
-            r100 = [v for s, v in at.get((task, AT[0]), {}).items() if s in done]
-            r200 = [v for s, v in at.get((task, AT[1]), {}).items() if s in done]
-            x = list(auc.values())
-            cells = f"| {label} | {engine} | {len(x)} | {mean(r100):.1f} | {mean(r200):.1f} | " \
-                    f"{mean(x):.1f} [{min(x):.1f}, {max(x):.1f}] |"
-            if ref is None:
-                ref = x
-                out(cells + " (reference) | | | | |")
-                continue
-            lo, hi = min(ref), max(ref)
-            inside = sum(lo <= v <= hi for v in x)
-            t, df, pw = welch(x, ref) if len(x) >= 2 else (0.0, 0.0, 1.0)
-            pp = permutation(x, ref)
-            tests = f" {t:+.2f} ({df:.1f}), {pw:.3f} | {pp:.3f} |" if len(x) >= 2 else " | |"
-            significant = len(x) >= 2 and pw <= ALPHA and pp <= ALPHA
-            if len(x) < SEEDS_WANTED:
-                v = "too few seeds"
-            elif lo <= mean(x) <= hi and not significant:
-                v = "parity"
-            else:
-                v = "not parity"
-            out(cells + f" {mean(x) / mean(ref):.2f} |" + tests + f" {inside} of {len(x)} | {v} |")
+            row, x = compare(task, f"{label} | {engine}", folder, data, ref)
+            out(row)
+            ref = ref if ref is not None else x
     return lines
 
 
+def sb3_table():
+    lines = []
+    out = lines.append
+    out("| learner | environment | seeds | return at 100k | return at 200k | AUC mean [min, max] | "
+        "seeds >= 2500 at 200k | AUC ratio vs obspace | Welch t (df), p | permutation p | "
+        "seeds inside obspace's range | verdict |")
+    out("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for task, cells in SB3_CELLS.items():
+        data = {folder: read_folder(folder) for folder, _ in cells}
+        ref = None
+        for folder, label in cells:
+            row, x = compare(task, label, folder, data, ref, good=True)
+            out(row)
+            ref = ref if ref is not None else x
+    return lines
+
+
+def replace_table(doc, heading, rows):
+    path = os.path.join(ROOT, "docs", doc)
+    with open(path) as f:
+        text = f.read().split("\n")
+    start = text.index(heading)
+    first = next(i for i in range(start, len(text)) if text[i].startswith("|"))
+    last = next(i for i in range(first, len(text)) if not text[i].startswith("|"))
+    text[first:last] = rows
+    with open(path, "w") as f:
+        f.write("\n".join(text))
+
+
 def main():
-    rows = table()
+    rows, sb3 = table(), sb3_table()
     if "--update-doc" in sys.argv:
-        path = os.path.join(ROOT, "docs", "performance.md")
-        with open(path) as f:
-            text = f.read().split("\n")
-        start = text.index("#### Learning parity, from the stores")
-        first = next(i for i in range(start, len(text)) if text[i].startswith("|"))
-        last = next(i for i in range(first, len(text)) if not text[i].startswith("|"))
-        text[first:last] = rows
-        with open(path, "w") as f:
-            f.write("\n".join(text))
-    sys.stdout.write("\n".join(rows) + "\n")
+        replace_table("performance.md", "#### Learning parity, from the stores", rows)
+        replace_table("reproduction.md", "### Against Stable-Baselines3 on this machine (issue 38)", sb3)
+    if "--engines" in sys.argv:
+        sys.stdout.write("\n".join(rows) + "\n")
+    elif "--sb3" in sys.argv:
+        sys.stdout.write("\n".join(sb3) + "\n")
+    else:
+        sys.stdout.write("\n".join(rows) + "\n\n" + "\n".join(sb3) + "\n")
 
 
 if __name__ == "__main__":
