@@ -161,6 +161,38 @@ TEST(RenderTest, FewSeedsSayWhatTheirIntervalIs) {
   EXPECT_NE(md.find("not a 95% interval"), std::string::npos);
 }
 
+// A search's answer opens the page; one task has no aggregate across tasks,
+// two have; a long space name carries the key its figure's legend uses.
+TEST(RenderTest, AnswerFirstAndNoOneTaskAggregate) {
+  HtmlPage page;
+  page.title = "T";
+  const std::string long_space(60, 'x');
+  page.all_spaces = {"a", long_space};
+  for (const std::string& space : page.all_spaces) {
+    CellStats c;
+    c.task = "t";
+    c.space = space;
+    c.n_seeds = 1;
+    page.cells.push_back(c);
+    SpaceAggregate a;
+    a.space = space;
+    page.aggregates.push_back(a);
+  }
+  page.answers = {"search:s on t, seed 0: the selected space is a"};
+  std::string html = RenderHtml(page);
+  const size_t answer = html.find("<h2>The answer</h2>");
+  ASSERT_NE(answer, std::string::npos);
+  EXPECT_LT(answer, html.find("<table"));
+  EXPECT_NE(html.find("the selected space is a"), std::string::npos);
+  EXPECT_EQ(html.find("Aggregate across tasks"), std::string::npos);
+  page.cells[1].task = "u";
+  html = RenderHtml(page);
+  EXPECT_NE(html.find("Aggregate across tasks"), std::string::npos);
+  EXPECT_NE(html.find("</span>S2: " + long_space), std::string::npos);
+  page.answers.clear();
+  EXPECT_EQ(RenderHtml(page).find("The answer"), std::string::npos);
+}
+
 TEST_F(ReportTest, RejectsBadInput) {
   ReportOptions opt;
   EXPECT_THROW(WriteReport({}, dir_, opt), std::invalid_argument);

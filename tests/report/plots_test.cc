@@ -128,6 +128,44 @@ TEST_F(PlotsTest, WritesPngAndSvgWithConsistentColours) {
   }
 }
 
+TEST_F(PlotsTest, LongSpaceNamesGetKeyLabelsThatFitTheCanvas) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  // A task-file search's candidates: lists of sensor: names 150 characters long.
+  std::string base;
+  for (const char* s : {"enc_hip_f", "enc_knee_f", "enc_hip_b", "enc_knee_b", "vel_hip_f", "vel_knee_f",
+                        "vel_hip_b", "vel_knee_b", "imu_gyro", "imu_acc"}) {
+    base += std::string(base.empty() ? "" : ",") + "sensor:" + s;
+  }
+  const std::vector<std::string> spaces = {"rs", base + ",c1_dot", base + ",z"};  // sorted, as a report's
+  ASSERT_GT(spaces[1].size(), 150u);
+  EXPECT_EQ(SpaceLabel(1, spaces[1]).rfind("S2: sensor:enc_hip_f", 0), 0u);
+  EXPECT_LE(SpaceLabel(1, spaces[1]).size(), kSpaceLabelMax);
+  EXPECT_EQ(SpaceLabel(0, "rs"), "rs");
+  EXPECT_EQ(SpaceKeyPrefix(2, spaces[2]), "S3: ");
+  EXPECT_EQ(SpaceKeyPrefix(0, "rs"), "");
+  const std::string svg = ReadAll(PlotTaskCurves("strider", SyntheticRuns({"strider"}, spaces, 1), spaces, dir_).svg);
+  // Every legend entry is there, and it ends inside the 1000-px canvas (an
+  // 11-pt sans character is at most about 7 px wide).
+  int entries = 0;
+  size_t at = 0;
+  while ((at = svg.find("<text>", at)) != std::string::npos) {
+    const size_t end = svg.find("</text>", at);
+    const std::string text = svg.substr(at + 6, end - at - 6);
+    const size_t g = svg.rfind("translate(", at);
+    const double x = std::stod(svg.substr(g + 10));
+    if (text.find("(n=1)") != std::string::npos) {
+      ++entries;
+      EXPECT_LE(x + 7.0 * static_cast<double>(text.size()), 1000.0) << text;
+      EXPECT_EQ(text.find(base), std::string::npos) << "a full 150-character name in the key";
+    }
+    at = end;
+  }
+  EXPECT_EQ(entries, 3);
+  EXPECT_NE(svg.find("S2: sensor:enc_hip_f"), std::string::npos);
+  EXPECT_NE(svg.find("S3: sensor:enc_hip_f"), std::string::npos);
+  EXPECT_NE(svg.find("rs (n=1)"), std::string::npos);
+}
+
 TEST_F(PlotsTest, ColourFollowsGlobalSpaceListNotTheTask) {
   if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
   // walker2d lacks "a": "b" must still get colour 1, not the task-local colour 0.
