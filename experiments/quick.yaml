@@ -1,5 +1,5 @@
-# The README's main job: a small benchmark grid that runs in a few minutes on
-# 2 cores. InvertedDoublePendulum, four observation spaces, 3 seeds, 10000 steps.
+# A small benchmark grid (the README's main job is a search: scripts/setup.sh)
+# that runs in a few minutes on 2 cores. InvertedDoublePendulum, four observation spaces, 3 seeds, 10000 steps.
 name: quick
 tasks: [inverted_double_pendulum]
 spaces: [rs, gc, oai, ours]

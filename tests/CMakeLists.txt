@@ -45,6 +45,7 @@ set_tests_properties(hardening_checks PROPERTIES TIMEOUT 600)
 
 # The statistics behind docs/reproduction.md's verdicts regenerate from the committed CSVs.
 add_test(NAME claim_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claim_stats_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME readme_layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_layout_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME parity_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parity_stats_test.sh ${PROJECT_SOURCE_DIR})
 
 # Hardening, round two: names from files stay out of paths, bounded numbers,
