@@ -83,4 +83,17 @@ void RequireBackend(const obspace::TrainConfig& c);
 // refused before any folder is made. Tasks are loaded once each.
 void CheckBuilds(const std::vector<const obspace::TrainConfig*>& configs);
 
+// Dry runs: what training `configs` costs on this machine. Each distinct
+// (task, space, network, batch, kernel) is calibrated once: 500 env steps
+// with random actions and 40 SAC updates on a random minibatch, timed in the
+// thread's CPU time (what a free core takes, whatever else runs); a trial's seconds are its env steps at the
+// env's rate plus its updates at the learner's (evaluations not counted).
+struct CostEstimate {
+  int64_t env_steps = 0;
+  double core_seconds = 0.0;
+};
+CostEstimate EstimateTrainingCost(const std::vector<const obspace::TrainConfig*>& configs);
+// "10.9M env steps, about 20.3 core-hours: 10.2 h on 2 jobs (calibrated here: ...)".
+std::string CostLine(const CostEstimate& c, int jobs);
+
 }  // namespace obspace::cli

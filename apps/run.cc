@@ -76,6 +76,25 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
       fmt::print("{:<16} {:<26} {:<40} {:>5} {:>9}\n", "(after search)", p.proto.config.task, p.proto.label,
                  p.proto.config.seed, p.proto.config.total_steps);
     }
+    // What it costs: the trials, and each probe's trainings (one per dropout
+    // rate); a search's candidates depend on its decisions and are not counted.
+    std::vector<const obspace::TrainConfig*> costed;
+    for (const obspace::Trial& t : exp.trials) costed.push_back(&t.config);
+    for (const obspace::PendingTrial& p : exp.pending) costed.push_back(&p.proto.config);
+    for (const obspace::ProbeSpec& p : exp.probes) {
+      fmt::print("probe {:<20} {:<26} {:<30} seed {:>3}  {} trainings of {} steps (dropout {})\n", p.name,
+                 p.base.task, p.base.space.ToString(), p.base.seed, p.dropouts.size(), p.base.total_steps,
+                 fmt::join(p.dropouts, ", "));
+      for (size_t i = 0; i < p.dropouts.size(); ++i) costed.push_back(&p.base);
+    }
+    if (!costed.empty()) {
+      const int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      fmt::print("cost: {} trainings, {}\n", costed.size(), CostLine(EstimateTrainingCost(costed), n));
+    }
+    if (!exp.search_jobs.empty()) {
+      fmt::print("and {} searches, each training one candidate of K steps per group it tries (not estimated)\n",
+                 exp.search_jobs.size());
+    }
     return 0;
   }
   for (const obspace::Trial& t : exp.trials) RequireBackend(t.config);

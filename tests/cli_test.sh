@@ -60,6 +60,9 @@ if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --markdown)" ]; then
 doc_table=$(sed -n '/<!-- obspace channels --markdown: begin -->/,/<!-- obspace channels --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; then echo "ok   docs-channel-table"; else echo "FAIL docs/observations.md's channel table differs from obspace channels --markdown"; fail=1; fi
 check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in \(0, 1\]' -- "$BIN" config
+# Dry runs say what they cost (the rates are calibrated here, so only the shape is checked).
+check dry-run-cost 0 '^cost: 12 trainings, 120000 env steps, about [0-9.]+ core-(minutes|hours): [0-9.]+ (min|h) on 2 jobs' -- "$BIN" run "$SRC/experiments/quick.yaml" --dry-run --jobs 2
+check dry-run-lists-probes 0 '^probe hopper ours\+x .* 4 trainings of 200000 steps' -- "$BIN" run "$SRC/experiments/paper/fig3.yaml" --dry-run
 # Parse errors in obspace's shape: the bad value, what is valid, a near miss named.
 check near-miss-flag 109 "unknown flag '--step'; did you mean --steps\?" -- "$BIN" train --step 100
 check near-miss-flag-rollout 109 "did you mean --episodes\?" -- "$BIN" rollout --episode 3

@@ -219,6 +219,11 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
   size_t next = 0;
   double remaining_steps = 0.0;
   for (const Trial* t : queue) remaining_steps += static_cast<double>(t->config.total_steps);
+  // Steps trained by this invocation in trials that have ended: with the
+  // running trials' progress, the rate of the whole pool since it started
+  // (short trials end between two looks at their progress files).
+  double finished_steps = 0.0;
+  const double pool_start = Now();
   while (next < groups.size() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && next < groups.size()) {
       const std::vector<const Trial*>& g = groups[next++];
@@ -268,6 +273,7 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
           view.Print(fmt::format("FAILED {} ({}): {}", t->id, tag, why));
         }
         remaining_steps -= static_cast<double>(t->config.total_steps - r.start_step[k]);
+        finished_steps += static_cast<double>(t->config.total_steps - r.start_step[k]);
         // Trials of the same run take its record, or train after all (it failed).
         const auto print = [&](const std::string& line) { view.Print(line); };
         for (const Trial* f : SettleFollowers(*store, opt.exp_dir, t->id, followers, sum, print)) {
@@ -277,25 +283,28 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
       }
       continue;
     }
-    // Aggregate speed of the running trials from their progress files.
-    double sps = 0.0, running_remaining = 0.0;
+    // The pool's speed: steps of ended trials and the running trials'
+    // progress (from their progress files) over the time since it started.
+    double running_steps = 0.0;
     size_t running_trials = 0, queued = 0;
     for (size_t g = next; g < groups.size(); ++g) queued += groups[g].size();
     for (const auto& [p, r] : running) {
       running_trials += r.trials.size();
       for (size_t k = 0; k < r.trials.size(); ++k) {
         const int64_t step = ReadTrialProgress(TrialDir(opt.exp_dir, r.trials[k]->id));
-        const double el = Now() - r.start;
-        if (el > 1.0 && step > r.start_step[k]) sps += (step - r.start_step[k]) / el;
-        running_remaining += static_cast<double>(std::max<int64_t>(0, step - r.start_step[k]));
+        running_steps += static_cast<double>(std::max<int64_t>(0, step - r.start_step[k]));
       }
     }
+    const double elapsed = Now() - pool_start;
+    const double sps = elapsed > 2.0 ? (finished_steps + running_steps) / elapsed : 0.0;
     view.Show(sum.already_done + sum.completed, sum.total, static_cast<int>(running_trials),
-              static_cast<int>(queued), sum.failed, sps, remaining_steps - running_remaining, false);
+              static_cast<int>(queued), sum.failed, sps, remaining_steps - running_steps, false);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   FailFollowers(*store, followers, sum);
-  view.Show(sum.already_done + sum.completed, sum.total, 0, 0, sum.failed, 0.0, 0.0, true);
+  const double elapsed = Now() - pool_start;
+  view.Show(sum.already_done + sum.completed, sum.total, 0, 0, sum.failed,
+            elapsed > 0.0 ? finished_steps / elapsed : 0.0, 0.0, true);
   view.End();
   return sum;
 }
