@@ -193,6 +193,32 @@ TEST(RenderTest, AnswerFirstAndNoOneTaskAggregate) {
   EXPECT_EQ(RenderHtml(page).find("The answer"), std::string::npos);
 }
 
+// The glossary names what the spaces are made of: a preset's channels, each
+// channel's meaning and whether hardware measures it, sensor channels once;
+// labels that are no space text (a search's) are left out.
+TEST_F(ReportTest, GlossaryOfThePresetsAndChannels) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  std::vector<RunCurve> runs;
+  for (const std::string space : {"rs", "sensor:imu_gyro,z", "search:metric_half", "oai"}) {
+    RunCurve r{"hopper", space, 0, {}};
+    for (int i = 0; i <= 4; ++i) r.points.push_back({i * 1000, 10.0 * i});
+    runs.push_back(r);
+  }
+  ReportOptions opt;
+  opt.bootstrap_samples = 50;
+  const std::string html = ReadAll(WriteReport(runs, dir_ + "/g", opt));
+  const size_t at = html.find("<h2>Glossary</h2>");
+  ASSERT_NE(at, std::string::npos);
+  const std::string g = html.substr(at, html.find("</section>", at) - at);
+  EXPECT_NE(g.find("<code>rs</code></dt><dd>preset: q_jt, q_jt_dot, theta, theta_dot, c1_ddot</dd>"), std::string::npos) << g;
+  EXPECT_NE(g.find("<code>c1_ddot</code></dt><dd>C_1 ddot:"), std::string::npos) << g;
+  EXPECT_NE(g.find("<code>z</code></dt><dd>z: root height (needs state estimation)"), std::string::npos) << g;
+  EXPECT_NE(g.find("<code>sensor:&lt;name&gt;</code>"), std::string::npos) << g;
+  EXPECT_NE(g.find("<code>oai</code></dt><dd>OAI:"), std::string::npos) << g;  // a channel, not "preset: oai"
+  EXPECT_EQ(g.find("preset: oai"), std::string::npos) << g;
+  EXPECT_EQ(g.find("metric_half"), std::string::npos) << g;
+}
+
 TEST_F(ReportTest, RejectsBadInput) {
   ReportOptions opt;
   EXPECT_THROW(WriteReport({}, dir_, opt), std::invalid_argument);

@@ -154,6 +154,8 @@ th, td { border: 1px solid #ccc; padding: 0.3em 0.6em; }
 th { background: #f3f3f3; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 td, p { overflow-wrap: anywhere; }
+dt { font-weight: 600; margin-top: 0.3em; }
+dd { margin: 0 0 0.2em 1.5em; color: #333; }
 p.answer { font-size: 1.05em; background: #f4f8fb; border-left: 4px solid #1f77b4; padding: 0.5em 0.8em; }
 .swatch { display: inline-block; width: 0.9em; height: 0.9em; margin-right: 0.4em;
           vertical-align: middle; }
@@ -308,6 +310,15 @@ std::string RenderHtml(const HtmlPage& page) {
       h += "<td class=\"num\">" + CellInterval(c.auc_mean, c.n_seeds) + "</td></tr>\n";
     }
     h += "</tbody>\n</table>\n</section>\n";
+  }
+
+  if (!page.glossary.empty()) {
+    h += "<section id=\"glossary\">\n<h2>Glossary</h2>\n<p class=\"note\">The presets and channels the "
+         "spaces above name (the channel table: <code>obspace channels</code>, docs/observations.md).</p>\n<dl>\n";
+    for (const auto& [name, meaning] : page.glossary) {
+      h += "<dt><code>" + HtmlEscape(name) + "</code></dt><dd>" + HtmlEscape(meaning) + "</dd>\n";
+    }
+    h += "</dl>\n</section>\n";
   }
 
   // A report of probes alone has no runs, and one task has nothing to

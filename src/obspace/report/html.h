@@ -56,6 +56,9 @@ struct HtmlPage {
   std::vector<ReportTable> tables;      // extra tables after the aggregate
   std::vector<TaskFigure> images;       // extra pictures (task = title, panel = caption)
   std::vector<std::string> answers;     // shown first, under "The answer"
+  // (name, meaning) of the presets and channels the spaces name, after the
+  // task sections.
+  std::vector<std::pair<std::string, std::string>> glossary;
 };
 
 // The page: title, a methods note, then per task its figure and a table

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "obspace/obs/channel.h"
+#include "obspace/obs/space.h"
 #include "obspace/report/html.h"
 #include "obspace/report/plots.h"
 #include "obspace/report/stats.h"
@@ -61,6 +63,47 @@ void Validate(const std::vector<RunCurve>& runs, const ReportOptions& opt) {
                                   "' map to the same file name curves_" + it->first);
     }
   }
+}
+
+// The presets and channels that the report's space labels name, each with
+// what it is: a preset its channels, a channel its paper term, description
+// and whether a robot measures it directly. Labels that are not space texts
+// (a search's "search:<name>", a task file's own preset) are left out.
+std::vector<std::pair<std::string, std::string>> Glossary(const std::vector<std::string>& spaces) {
+  std::map<std::string, std::string> presets, channels;
+  bool sensors = false;
+  for (const std::string& label : spaces) {
+    SpaceSpec spec;
+    try {
+      spec = ParseSpaceSpec(label);
+    } catch (const std::exception&) {
+      continue;
+    }
+    std::vector<std::string> names;
+    for (const ChannelRequest& c : spec.channels) {
+      names.push_back(c.name);
+      if (c.name.rfind(kSensorPrefix, 0) == 0) {
+        sensors = true;
+        continue;
+      }
+      if (const ChannelDef* def = FindChannel(c.name)) {
+        channels[c.name] = std::string(def->paper) + ": " + def->description +
+                           (def->hardware ? " (measured directly on hardware)" : " (needs state estimation)");
+      }
+    }
+    if (spec.name != "custom" && !names.empty() && !(names.size() == 1 && names[0] == spec.name)) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      presets[spec.name] = "preset: " + list;
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> out(presets.begin(), presets.end());
+  out.insert(out.end(), channels.begin(), channels.end());
+  if (sensors) {
+    out.emplace_back("sensor:<name>", "the MJCF <sensor> of that name in the task's model, with its noise "
+                                      "(measured directly on hardware)");
+  }
+  return out;
 }
 
 }  // namespace
@@ -117,6 +160,8 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
     if (svg.empty() && png.empty()) throw std::runtime_error("report: cannot read the picture of '" + im.title + "'");
     page.images.push_back({im.title, im.caption, svg, png});
   }
+
+  page.glossary = Glossary(page.all_spaces);
 
   const fs::path dir(out_dir);
   WriteFile((dir / "table.md").string(), RenderMarkdown(opt.title, page.cells, page.aggregates, opt.tables));
