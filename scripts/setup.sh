@@ -77,12 +77,12 @@ if [ -f build/python/obspace/__init__.py ] && [ -x /usr/bin/python3 ]; then
     # stable-baselines3 without its dependencies (its torch pin does not
     # accept Debian's 1.13.0a0); the rest as pinned, numpy held below 2.
     grep -v '^stable-baselines3' "$reqs" > .venv/requirements-deps.txt
-    if .venv/bin/python -m pip install -q -c "$reqs" -r .venv/requirements-deps.txt &&
-       .venv/bin/python -m pip install -q --no-deps "$(grep '^stable-baselines3' "$reqs")"; then
+    if .venv/bin/python -m pip install -q -c "$reqs" -r .venv/requirements-deps.txt > .venv/pip.log 2>&1 &&
+       .venv/bin/python -m pip install -q --no-deps "$(grep '^stable-baselines3' "$reqs")" >> .venv/pip.log 2>&1; then
       cp "$reqs" "$stamp"
       echo "setup: .venv has the Python extras ($reqs)"
     else
-      echo "setup: could not install the Python extras from the package index (offline?); their tests skip" >&2
+      echo "setup: could not install the Python extras from the package index (offline? pip's words: .venv/pip.log); their tests skip" >&2
     fi
   fi
 fi
