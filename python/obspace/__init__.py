@@ -321,11 +321,33 @@ def _to_pandas(out: Dict[str, Any]) -> Dict[str, Any]:
     for key, value in out.items():
         if key == "searches":
             conv[key] = {k: pd.DataFrame(v) for k, v in value.items()}
+        elif key == "selected":
+            conv[key] = pd.DataFrame([dict(job=k, **v) for k, v in value.items()])
         elif isinstance(value, dict) and value and all(isinstance(v, np.ndarray) for v in value.values()):
             conv[key] = pd.DataFrame(value)
         else:
             conv[key] = value
     return conv
+
+
+def _read_result(path: str) -> Dict[str, Any]:
+    """A finished search job's result.yaml (flat `key: value` lines): the
+    selected space, its score, the groups added, the task, seed, metric, K."""
+    out: Dict[str, Any] = {}
+    with open(path) as f:
+        for line in f:
+            if ":" not in line or line.startswith("#"):
+                continue
+            k, v = (x.strip() for x in line.split(":", 1))
+            if v.startswith("[") and v.endswith("]"):
+                out[k] = [x.strip().strip('"') for x in v[1:-1].split(",") if x.strip()]
+                continue
+            v = v.strip('"')
+            try:
+                out[k] = int(v) if k in ("seed", "K") else float(v) if k == "score" else v
+            except ValueError:
+                out[k] = v
+    return out
 
 
 def load(folder: str, as_pandas: bool = False) -> Dict[str, Any]:
@@ -334,8 +356,10 @@ def load(folder: str, as_pandas: bool = False) -> Dict[str, Any]:
 
     An experiment or search folder (with store.sqlite) gives "trials",
     "evaluations" and "episodes" (the CSV export's columns, refreshed from
-    the store) and "searches": {job folder: search decisions (index, group,
-    space, score, accepted, ...)}. A training run folder (obspace train)
+    the store), "searches": {job folder: search decisions (index, group,
+    space, score, accepted, ...)} and "selected": {job folder: the finished
+    job's answer: selected_space, score (by its metric), selected_groups,
+    task, seed, metric, K}. A training run folder (obspace train)
     gives "episodes", "evaluations", "progress" and "scores"."""
     if not os.path.isdir(folder):
         raise FileNotFoundError(f"no results folder '{folder}'")
@@ -345,10 +369,15 @@ def load(folder: str, as_pandas: bool = False) -> Dict[str, Any]:
         for name in ("trials", "evaluations", "episodes"):
             path = os.path.join(folder, "csv", name + ".csv")
             out[name] = _read_csv(path) if os.path.exists(path) else {}
-        searches = {}
+        searches, selected = {}, {}
         for path in sorted(glob.glob(os.path.join(folder, "searches", "*", "*", "seed-*", "search.csv"))):
-            searches[os.path.relpath(os.path.dirname(path), folder)] = _read_csv(path)
+            job = os.path.relpath(os.path.dirname(path), folder)
+            searches[job] = _read_csv(path)
+            result = os.path.join(os.path.dirname(path), "result.yaml")
+            if os.path.exists(result):
+                selected[job] = _read_result(result)
         out["searches"] = searches
+        out["selected"] = selected
         return _to_pandas(out) if as_pandas else out
     found = False
     for name in ("episodes", "evaluations", "progress"):

@@ -317,6 +317,20 @@ class Results(unittest.TestCase):
         self.assertEqual(decisions["index"][0], 0.0)
         self.assertEqual(decisions["space"][0], "rs")
         self.assertGreater(len(decisions["group"]), 1)
+        # The answer per seed, from the job's result.yaml.
+        answer = res["selected"][job]
+        self.assertEqual(answer["seed"], 0)
+        self.assertEqual(answer["K"], 400)
+        self.assertIsInstance(answer["selected_space"], str)
+        self.assertIsInstance(answer["score"], float)
+        self.assertIn(answer["selected_space"], list(decisions["best_after"]))
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            return
+        table = obspace.load(out, as_pandas=True)["selected"]
+        self.assertEqual(list(table["job"]), [job])
+        self.assertEqual(table["selected_space"][0], answer["selected_space"])
 
     def test_fast_search_from_python_records_its_race(self):
         out = os.path.join(self.tmp, "search-fast")
