@@ -66,7 +66,8 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait, const std::string& start = "rs", const std::string& race = "none");
+              bool wait, const std::string& start = "rs", const std::string& race = "none",
+              bool hardware_only = false);
 
 std::string SelfExe();
 

@@ -297,6 +297,9 @@ int main(int argc, char** argv) {
   search_cmd->add_option("--threshold", se_opt.threshold, "Importance threshold of Algorithm 2")->capture_default_str();
   search_cmd->add_option("--probe-steps", se_probe_steps, "Training steps of Algorithm 2's policy (0 = K)")->capture_default_str();
   search_cmd->add_flag("--no-prune", se_no_prune, "Skip Algorithm 2 (ablation)");
+  bool se_hardware = false;
+  search_cmd->add_flag("--hardware-only", se_hardware,
+                       "Propose only channels real hardware measures directly (the channel table's hardware column)");
   search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->transform(kSeedCheck)->capture_default_str();
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
@@ -399,7 +402,7 @@ int main(int argc, char** argv) {
       }
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
                        se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start,
-                       se_fast && se_race == "none" ? std::string("default") : se_race);
+                       se_fast && se_race == "none" ? std::string("default") : se_race, se_hardware);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {

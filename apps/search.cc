@@ -53,7 +53,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait, const std::string& start, const std::string& race) {
+              bool wait, const std::string& start, const std::string& race, bool hardware_only) {
   if (!groups.empty()) grouping = "custom";
   obspace::CheckTask(task);  // a bad task file stops here, with its one line
   const std::string name = obspace::TaskSpecOf(task).name;
@@ -95,6 +95,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     << "dropout" << YAML::Value << fmt::format("{}", dropout) << YAML::Key << "threshold" << YAML::Value
     << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
     << "probe_episodes" << YAML::Value << popt.episodes;
+  if (hardware_only) e << YAML::Key << "hardware_only" << YAML::Value << true;
   if (race != "none") {
     try {
       e << YAML::Key << "race" << YAML::Value << obspace::RaceText(obspace::ParseRace(race));

@@ -63,6 +63,11 @@ check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in 
 # Dry runs say what they cost (the rates are calibrated here, so only the shape is checked).
 check dry-run-cost 0 '^cost: 12 trainings, 120000 env steps, about [0-9.]+ core-(minutes|hours): [0-9.]+ (min|h) on 2 jobs' -- "$BIN" run "$SRC/experiments/quick.yaml" --dry-run --jobs 2
 check dry-run-lists-probes 0 '^probe hopper ours\+x .* 4 trainings of 200000 steps' -- "$BIN" run "$SRC/experiments/paper/fig3.yaml" --dry-run
+# --hardware-only: the candidate groups keep only channels hardware measures.
+check hardware-only-start 1 'hardware_only: the start space ours has channels real hardware does not measure directly: z, c1_dot' -- "$BIN" search --task hopper --steps 300 --hardware-only --start ours --out "$tmp/hw-bad"
+check hardware-only-search 0 'selected space' -- "$BIN" search --task "$SRC/models/tasks/strider.yaml" --steps 300 --hardware-only --no-prune --out "$tmp/hw" --set sac.learning_starts=100 --jobs 2
+groups=$(grep -h '^groups:' "$tmp"/hw/searches/*/*/seed-0/search_job.txt 2>/dev/null)
+if grep -q 'previous_action=prev_action' <<<"$groups" && ! grep -qE 'c1_dot|=z( |$)' <<<"$groups"; then echo "ok   hardware-only-groups"; else echo "FAIL hardware-only groups: $groups"; fail=1; fi
 # Parse errors in obspace's shape: the bad value, what is valid, a near miss named.
 check near-miss-flag 109 "unknown flag '--step'; did you mean --steps\?" -- "$BIN" train --step 100
 check near-miss-flag-rollout 109 "did you mean --episodes\?" -- "$BIN" rollout --episode 3

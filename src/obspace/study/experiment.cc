@@ -33,7 +33,7 @@ const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_c
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
                                            "threshold", "probe_steps", "probe_episodes", "seeds", "groups",
-                                           "critic_space", "race"};
+                                           "critic_space", "race", "hardware_only"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -338,6 +338,7 @@ class ExperimentParser {
             if (!v.race.empty() && v.metric != "all") bad(where + ": race needs metric all (the fast mode races on the All score)");
           }
           if (n["prune"]) v.prune = n["prune"].as<bool>();
+          if (n["hardware_only"]) v.hardware_only = n["hardware_only"].as<bool>();
           if (n["dropout"]) v.dropout = n["dropout"].as<double>();
           if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
           if (n["threshold"]) v.threshold = n["threshold"].as<double>();

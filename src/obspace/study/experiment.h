@@ -50,6 +50,9 @@ struct SearchVariant {
   // The critics' space of every candidate (a fixed privileged critic while
   // the actor's space is searched); unset: each candidate's own space.
   std::optional<SpaceSpec> critic_space;
+  // Candidate groups keep only the channels real hardware measures directly
+  // (the channel table's hardware flag); the start space must be such too.
+  bool hardware_only = false;
 };
 
 // One run of a search variant on one task and seed.

@@ -1,5 +1,7 @@
 #include "obspace/study/search_stage.h"
 
+#include "obspace/obs/channel.h"
+
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 #include <sys/wait.h>
@@ -439,15 +441,48 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
 
 std::string SearchCandidatesName(const Experiment& exp) { return exp.name + ".search"; }
 
+namespace {
+
+bool Hardware(const std::string& channel) {
+  const ChannelDef* def = FindChannel(channel);
+  return def == nullptr || def->hardware;  // an unknown name is refused elsewhere
+}
+
+// The groups as the variant has them; with hardware_only, without the
+// channels hardware does not measure (a group left empty goes), after
+// checking that the start space is measurable.
+std::vector<ChannelGroupSpec> HardwareGroups(const SearchVariant& v, const std::string& task,
+                                             std::vector<ChannelGroupSpec> groups) {
+  if (!v.hardware_only) return groups;
+  std::vector<std::string> bad;
+  for (const ChannelRequest& c : StartOnTask(v.start, task).channels)
+    if (!Hardware(c.name)) bad.push_back(c.name);
+  if (!bad.empty()) {
+    throw std::invalid_argument(fmt::format("hardware_only: the start space {} has channels real hardware does not "
+                                            "measure directly: {} (start from rs or a space of hardware channels)",
+                                            v.start.ToString(), fmt::join(bad, ", ")));
+  }
+  std::vector<ChannelGroupSpec> out;
+  for (ChannelGroupSpec& g : groups) {
+    std::erase_if(g.channels, [](const std::string& c) { return !Hardware(c); });
+    if (!g.channels.empty()) out.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<ChannelGroupSpec> VariantGroups(const SearchVariant& v, const std::string& task, uint64_t seed) {
   if (v.grouping == "custom") {
     std::vector<ChannelGroupSpec> out;
     for (const auto& [name, chans] : v.groups) out.push_back({name, chans});
-    return out;
+    return HardwareGroups(v, task, std::move(out));
   }
   const auto tm = TaskModel::Load(task);
-  if (v.grouping == "random") return RandomGroups(tm->model(), &tm->rules(), StartOnTask(v.start, task), seed);
-  return SemanticGroups(tm->model(), &tm->rules());
+  if (v.grouping == "random") {
+    return HardwareGroups(v, task, RandomGroups(tm->model(), &tm->rules(), StartOnTask(v.start, task), seed));
+  }
+  return HardwareGroups(v, task, SemanticGroups(tm->model(), &tm->rules()));
 }
 
 std::vector<SearchStep> ReadSearchSteps(const std::string& job_dir) { return ReadJournal(job_dir + "/search.journal"); }
