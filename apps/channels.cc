@@ -11,11 +11,13 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "apps/commands.h"
+#include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/report/plots.h"
@@ -136,7 +138,9 @@ int CheckChannels(const TaskModel& tm_ref, const std::shared_ptr<const TaskModel
       }
       lo[i] = std::min(lo[i], v);
       hi[i] = std::max(hi[i], v);
-      if (v < bounds[i].first || v > bounds[i].second) ++outside[i];
+      // Outside by more than float rounding (float pi is above double pi).
+      const double slack = 1e-6 * std::max(1.0, std::max(std::fabs(bounds[i].first), std::fabs(bounds[i].second)));
+      if (v < bounds[i].first - slack || v > bounds[i].second + slack) ++outside[i];
     }
   };
   record(env.Reset(seed));
@@ -154,23 +158,54 @@ int CheckChannels(const TaskModel& tm_ref, const std::shared_ptr<const TaskModel
     }
   }
   const std::vector<std::string> labels = space->Labels();
+  // What a search or a preset would feed a policy comes first: the channels
+  // of the paper's presets and the task's own, and of its search groups.
+  std::set<std::string> used;
+  std::vector<std::string> preset_names;
+  for (const obspace::Preset& p : obspace::Presets()) preset_names.emplace_back(p.name);
+  for (const obspace::NamedChannels& p : tm->rules().TaskPresets()) preset_names.push_back(p.name);
+  for (const std::string& p : preset_names) {
+    try {
+      for (const obspace::ChannelRequest& c : obspace::ParseSpaceOnTask(p, tm_ref).channels) used.insert(c.name);
+    } catch (const std::exception&) {
+      // a preset this task lacks a channel of
+    }
+  }
+  for (const obspace::NamedChannels& g : tm->rules().SearchGroups()) used.insert(g.items.begin(), g.items.end());
+  for (const obspace::ChannelGroupSpec& g : obspace::SemanticGroups(m, &tm->rules()))
+    used.insert(g.channels.begin(), g.channels.end());
+  std::vector<std::string> channel_of(n);
+  for (const obspace::ChannelSlice& s : space->layout())
+    for (int k = 0; k < s.size; ++k) channel_of[s.offset + k] = s.channel;
   fmt::print("dead-channel check on {}: {} random-action steps ({} episodes ended), {} observations of {} dims\n",
              tm->spec().name, steps, episodes, samples, n);
-  int flagged = 0;
-  for (int i = 0; i < n; ++i) {
-    std::string why;
-    if (nonfinite[i] > 0) why += fmt::format("non-finite {}x; ", nonfinite[i]);
-    if (nonfinite[i] < samples && lo[i] == hi[i]) why += fmt::format("constant {:.6g}; ", lo[i]);
-    if (outside[i] > 0) {
-      why += fmt::format("outside its bounds [{:.4g}, {:.4g}] in {:.1f}% (seen [{:.4g}, {:.4g}]); ", bounds[i].first,
-                         bounds[i].second, 100.0 * outside[i] / samples, lo[i], hi[i]);
+  int flagged = 0, flagged_used = 0;
+  for (const bool first : {true, false}) {
+    bool header = false;
+    for (int i = 0; i < n; ++i) {
+      if ((used.count(channel_of[i]) > 0) != first) continue;
+      std::string why;
+      if (nonfinite[i] > 0) why += fmt::format("non-finite {}x; ", nonfinite[i]);
+      if (nonfinite[i] < samples && lo[i] == hi[i]) why += fmt::format("constant {:.6g}; ", lo[i]);
+      if (outside[i] > 0) {
+        why += fmt::format("{:.1f}% of values outside its nominal range [{:.6g}, {:.6g}] (seen [{:.6g}, {:.6g}]); ",
+                           100.0 * outside[i] / samples, bounds[i].first, bounds[i].second, lo[i], hi[i]);
+      }
+      if (why.empty()) continue;
+      if (!header) {
+        fmt::print("{}\n", first ? "channels of the presets and search groups:" : "other channels (in no preset or group):");
+        header = true;
+      }
+      ++flagged;
+      flagged_used += first ? 1 : 0;
+      fmt::print("  {:<5} {:<36} {}\n", i, labels[i], why.substr(0, why.size() - 2));
     }
-    if (why.empty()) continue;
-    ++flagged;
-    fmt::print("  {:<5} {:<36} {}\n", i, labels[i], why.substr(0, why.size() - 2));
   }
-  fmt::print("{} of {} dimensions flagged{}\n", flagged, n,
-             flagged ? " (constant = the policy learns nothing from it; outside bounds = check the channel's scale)" : "");
+  fmt::print("{} of {} dimensions flagged, {} of them in a preset or search group{}\n", flagged, n, flagged_used,
+             flagged ? " (constant = the policy learns nothing from it, as a planar model's out-of-plane axes; "
+                       "outside the nominal range = values beyond the channel's declared scale, which the "
+                       "policy still sees)"
+                     : "");
   return 0;
 }
 

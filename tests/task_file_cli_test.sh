@@ -24,6 +24,13 @@ check file-channels-ours 0 'ours +sensor:enc_hip_f,.*,z,c1_dot \(22 dims\)' -- "
 check file-check 0 'dead-channel check on myrobot: 300 random-action steps' -- "$BIN" channels --task "$task" --check --steps 300
 # Gym's InvertedDoublePendulum has dead entries in its own observation.
 check idp-dead-qfrc 0 'qfrc_constraint\[hinge\] +constant 0' -- "$BIN" channels --task inverted_double_pendulum --check --steps 300
+# What matters first: the presets' and search groups' channels, then the rest;
+# float32 pi on a [-pi, pi] channel is not "outside".
+order=$("$BIN" channels --task inverted_double_pendulum --check --steps 300 2>&1 | grep -nE '^(channels of the presets|other channels)' | cut -d: -f2 | cut -c1-5 | tr '\n' ' ')
+if [ "$order" = "chann other " ]; then echo "ok   check-order"; else echo "FAIL check-order: headings '$order'"; fail=1; fi
+check check-summary 0 'dimensions flagged, [0-9]+ of them in a preset or search group' -- "$BIN" channels --task hopper --check --steps 300
+out=$("$BIN" channels --task "$SRC/models/tasks/strider.yaml" --check --steps 2000 2>&1)
+if grep -q 'seen \[0, 3.14159\]' <<<"$out"; then echo "FAIL check flags a value at its bound: $(grep 'seen \[0, 3.14159' <<<"$out" | head -1)"; fail=1; else echo "ok   check-bound-rounding"; fi
 check file-rollout 0 '^myrobot +18 +2 ' -- "$BIN" rollout --task "$task" --space rs --episodes 2
 # The built-in task's file rolls out the C++ task's episodes (returns, lengths).
 a=$("$BIN" rollout --task hopper --episodes 3 | grep '^hopper' | awk '{print $2,$3,$4,$6,$7,$8}')
