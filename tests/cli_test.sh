@@ -68,6 +68,9 @@ check hardware-only-start 1 'hardware_only: the start space ours has channels re
 check hardware-only-search 0 'selected space' -- "$BIN" search --task "$SRC/models/tasks/strider.yaml" --steps 300 --hardware-only --no-prune --out "$tmp/hw" --set sac.learning_starts=100 --jobs 2
 groups=$(grep -h '^groups:' "$tmp"/hw/searches/*/*/seed-0/search_job.txt 2>/dev/null)
 if grep -q 'previous_action=prev_action' <<<"$groups" && ! grep -qE 'c1_dot|=z( |$)' <<<"$groups"; then echo "ok   hardware-only-groups"; else echo "FAIL hardware-only groups: $groups"; fail=1; fi
+# A task given as a file path shows in the report under the file's own name.
+if [ -f "$tmp/hw/report/curves_strider.png" ] && grep -q 'search:search on strider, seed 0' "$tmp/hw/report/report.html" &&
+   ! grep -q "on $SRC/models" "$tmp/hw/report/report.html"; then echo "ok   report-task-file-name"; else echo "FAIL the report names the task file by its path: $(ls "$tmp/hw/report")"; fail=1; fi
 # Parse errors in obspace's shape: the bad value, what is valid, a near miss named.
 check near-miss-flag 109 "unknown flag '--step'; did you mean --steps\?" -- "$BIN" train --step 100
 check near-miss-flag-rollout 109 "did you mean --episodes\?" -- "$BIN" rollout --episode 3

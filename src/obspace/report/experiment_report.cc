@@ -15,6 +15,7 @@
 
 #include "obspace/obs/channel.h"
 #include "obspace/report/plots.h"
+#include "obspace/tasks/registry.h"
 #include "obspace/report/report.h"
 #include "obspace/report/stats.h"
 #include "obspace/search/sac_trainer.h"
@@ -59,6 +60,17 @@ void AddCandidateCurves(const ResultStore& store, const std::string& candidates,
   }
 }
 
+// A task as a reader knows it: a task file's own name (`name: crawler`)
+// rather than its path; a registered task as it is.
+std::string TaskDisplayName(const std::string& ref) {
+  if (ref.find('/') == std::string::npos && !ref.ends_with(".yaml")) return ref;
+  try {
+    return TaskSpecOf(ref).name;
+  } catch (const std::exception&) {
+    return ref;  // a file no longer there: its path
+  }
+}
+
 // What a search metric's score is (docs/sac.md's All, Half and Test).
 std::string ScoreMeaning(const std::string& metric) {
   if (metric == "all") return "All: the mean return of every training episode";
@@ -76,7 +88,7 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
     const SearchVariant& v = exp.searches[job.variant];
     const SearchJobResult r = ReadSearchJobResult(dir + "/" + job.dir);
     ReportTable t;
-    t.title = fmt::format("Search decisions, search:{} on {}, seed {}", v.name, job.task, job.seed);
+    t.title = fmt::format("Search decisions, search:{} on {}, seed {}", v.name, TaskDisplayName(job.task), job.seed);
     t.note = r.ok ? fmt::format("Selected space: {} (score {:.1f}; groups added: {}).", r.selected_space.ToString(), r.score,
                                 r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")))
                   : "Still running: the decisions so far.";
@@ -101,7 +113,7 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
       opt.answers.push_back(fmt::format(
           "search:{} on {}, seed {}: the selected space is {}, score {:.1f} ({}, over the K = {} steps of the "
           "candidate's training run). Groups added to the start space: {}. {}",
-          v.name, job.task, job.seed, r.selected_space.ToString(), r.score, ScoreMeaning(v.metric),
+          v.name, TaskDisplayName(job.task), job.seed, r.selected_space.ToString(), r.score, ScoreMeaning(v.metric),
           job.base.total_steps, r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")),
           estimated.empty() ? "Every selected channel is one a real robot measures directly."
                             : fmt::format("Not measured directly on a real robot (needs state estimation): {}.",
@@ -347,7 +359,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
       for (const SearchVariant& sv : exp.searches)
         if (sv.name == c.variant) v = &sv;
       ReportTable t;
-      t.title = fmt::format("Table 3, search:{} on {}: groups selected", c.variant, c.task);
+      t.title = fmt::format("Table 3, search:{} on {}: groups selected", c.variant, TaskDisplayName(c.task));
       t.note = fmt::format("How many of the {} finished searches (seeds) ended with each group in the selected space "
                            "(accepted and not pruned; metric {}, {} grouping, K {}, "
                            "dropout {}, pruning {}{}), then each seed's selected space and its score.",
@@ -440,6 +452,17 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
     if (!store) throw std::invalid_argument("no results store at '" + StorePath(exp_dir) + "' (made by obspace run)");
     throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");
   }
+  // A task file shows under the name its file gives (`name: crawler`), not
+  // its path, unless two files of the experiment share a name.
+  std::map<std::string, std::string> label;
+  std::map<std::string, int> uses;
+  for (const RunCurve& r : runs) label.emplace(r.task, r.task);
+  for (auto& [ref, name] : label) name = TaskDisplayName(ref);
+  for (const auto& [ref, name] : label) ++uses[name];
+  for (RunCurve& r : runs)
+    if (uses[label[r.task]] == 1) r.task = label[r.task];
+  for (ReferenceCurve& rc : opt.references)
+    if (label.count(rc.task) && uses[label[rc.task]] == 1) rc.task = label[rc.task];
   return WriteReport(runs, exp_dir + "/report", opt);
 }
 
