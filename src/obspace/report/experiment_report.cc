@@ -369,9 +369,10 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
       for (const auto& [g, n] : c.groups) t.header.push_back(g);
       t.header.push_back("selected space");
       t.header.push_back("score");
-      std::vector<std::string> total = {"all"};
-      for (const auto& [g, n] : c.groups) total.push_back(std::to_string(n));
-      total.push_back(fmt::format("{} runs", c.runs));
+      // The first row counts, per group, the seeds whose selected space has it.
+      std::vector<std::string> total = {c.runs == 1 ? "all (1 seed)" : fmt::format("all ({} seeds)", c.runs)};
+      for (const auto& [g, n] : c.groups) total.push_back(fmt::format("{} of {}", n, c.runs));
+      total.push_back("(seeds whose selected space has the group)");
       total.push_back("");
       t.rows.push_back(total);
       for (const SearchJob& job : exp.search_jobs) {
