@@ -212,13 +212,13 @@ class CoreSac {
   py::dict ExportState() const {
     const SacState s = backend_->ExportState();
     py::dict d;
-    d["actor"] = Vec(s.actor);
-    d["critic"] = Vec(s.critic);
-    d["critic_target"] = Vec(s.critic_target);
-    d["actor_m"] = Vec(s.actor_opt.m);
-    d["actor_v"] = Vec(s.actor_opt.v);
-    d["critic_m"] = Vec(s.critic_opt.m);
-    d["critic_v"] = Vec(s.critic_opt.v);
+    d["actor"] = Copy(s.actor);
+    d["critic"] = Copy(s.critic);
+    d["critic_target"] = Copy(s.critic_target);
+    d["actor_m"] = Copy(s.actor_opt.m);
+    d["actor_v"] = Copy(s.actor_opt.v);
+    d["critic_m"] = Copy(s.critic_opt.m);
+    d["critic_v"] = Copy(s.critic_opt.v);
     d["log_alpha"] = s.log_alpha;
     d["num_updates"] = s.num_updates;
     return d;
@@ -285,8 +285,6 @@ class CoreSac {
   }
 
  private:
-  static FloatArray Vec(const std::vector<float>& v) { return Copy(v); }
-
   std::unique_ptr<SacBackend> backend_;
   int obs_dim_ = 0, act_dim_ = 0;
 };

@@ -152,8 +152,9 @@ def run_seed(args, folder, seed):
     if os.path.exists(model_path) and os.path.exists(os.path.join(ckpt, "progress.csv")):
         model = SAC.load(model_path, env=env, device="cpu")
         model.load_replay_buffer(os.path.join(ckpt, "replay.pkl"))
-        evals = [r for r in read_rows(os.path.join(ckpt, "progress.csv")) if r["kind"] == "eval"]
-        episodes = [r for r in read_rows(os.path.join(ckpt, "progress.csv")) if r["kind"] == "episode"]
+        saved = read_rows(os.path.join(ckpt, "progress.csv"))
+        evals = [r for r in saved if r["kind"] == "eval"]
+        episodes = [r for r in saved if r["kind"] == "episode"]
         resumed_at = str(model.num_timesteps)
         print(f"[{trial_id}] resuming at step {model.num_timesteps}", flush=True)
     else:

@@ -41,7 +41,6 @@ std::string FormatDuration(double s) {
 
 struct Running {
   std::vector<const Trial*> trials;  // one, or a lockstep group
-  double start;
   std::vector<int64_t> start_step;
 };
 
@@ -227,7 +226,7 @@ RunSummary RunLocal(const Experiment& exp, const RunOptions& opt) {
   while (next < groups.size() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && next < groups.size()) {
       const std::vector<const Trial*>& g = groups[next++];
-      Running r{g, Now(), {}};
+      Running r{g, {}};
       for (const Trial* t : g) {
         store->MarkRunning(t->id);
         r.start_step.push_back(ReadTrialProgress(TrialDir(opt.exp_dir, t->id)));
