@@ -47,6 +47,11 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
 int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness = false,
             const std::vector<std::string>& corruptions = {});
 
+// Writes a policy's deployment (policy.onnx, policy.h / policy.c, layout.json)
+// into `out` (default <policy folder>/deploy); with `verify`, the parity
+// check over `episodes` episodes (exit 1 when it misses 1e-5).
+int CmdDeploy(const std::string& dir, std::string out, std::string name, bool verify, int episodes, uint64_t seed);
+
 int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool dry_run, std::string out, bool no_report,
            bool wait);
 

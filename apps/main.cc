@@ -214,6 +214,20 @@ int main(int argc, char** argv) {
                    "A corruption of --robustness as channel options, e.g. dropout=0.5 or noise=0.1;delay=1 (repeatable; "
                    "default: dropout=0.5, delay=2, noise=0.1, noise=0.5)");
 
+  auto* deploy = app.add_subcommand(
+      "deploy", "Write a trained policy as policy.onnx, policy.c/.h and layout.json (its observation contract)");
+  std::string dp_dir, dp_out, dp_name;
+  bool dp_verify = false;
+  int dp_episodes = 3;
+  uint64_t dp_seed = 0;
+  deploy->add_option("folder", dp_dir, "Run folder (obspace train), trial folder, or search folder")->required();
+  deploy->add_option("--out", dp_out, "Folder to write (default <policy folder>/deploy)");
+  deploy->add_option("--name", dp_name, "Prefix of the C functions, e.g. hopper -> hopper_act (default: the task)");
+  deploy->add_flag("--verify", dp_verify,
+                   "Check that the C code, the ONNX model and obspace's policy give the same actions");
+  deploy->add_option("--episodes", dp_episodes, "Episodes recorded for --verify")->capture_default_str();
+  deploy->add_option("--seed", dp_seed, "Seed of the first --verify episode")->transform(kSeedCheck)->capture_default_str();
+
   auto* run_cmd = app.add_subcommand("run", "Run an experiment file (local pool, or MPI under mpirun)");
   std::string run_file, run_out;
   double run_scale = 1.0;
@@ -350,6 +364,10 @@ int main(int argc, char** argv) {
       if (!tr_preset.empty()) flags.emplace_back("sac_preset", tr_preset);
       if (!tr_backend.empty()) flags.emplace_back("sac.backend", tr_backend);
       return CmdTrain(tr_config, tr_sets, flags, tr_run, tr_resume, tr_wait);
+    }
+    if (*deploy) {
+      RejectEmptyValues(*deploy);
+      return CmdDeploy(dp_dir, dp_out, dp_name, dp_verify, dp_episodes, dp_seed);
     }
     if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed, pl_robust, pl_corruptions);
     if (*run_cmd) {

@@ -138,6 +138,11 @@ struct ChannelDef {
   ChannelStage stage;
   bool hardware;            // measurable on a real robot without state estimation
   double lo, hi;            // nominal bounds of every dimension
+  // Units of every dimension ("rad", "m/s^2", "1" for unitless); a few name
+  // where they come from instead, resolved per dimension by DimensionUnits:
+  // "joint" / "joint/s" (rad or m by joint type), "qpos" / "qvel", "sensor"
+  // (by the MJCF sensor's type), "actuator" (the actuator's ctrl units), "oai".
+  const char* units;
   int (*dim)(const mjModel& m, const ObsModelInfo& info, const ChannelOptions& opt);
   void (*labels)(const mjModel& m, const ObsModelInfo& info, const ChannelOptions& opt,
                  std::vector<std::string>& out);
@@ -169,6 +174,15 @@ std::vector<std::string> ChannelNamesOn(const mjModel& m, const ObsModelInfo& in
 
 // The same, comma-separated.
 std::string ChannelNameList(const mjModel& m, const ObsModelInfo& info);
+
+// The units of each dimension of `slice` (a channel's slice of a space
+// built on `m`): the table's units, with joint, sensor and actuator units
+// resolved on the model ("rad" for a hinge, "m" for a slide).
+struct ChannelSlice;
+std::vector<std::string> DimensionUnits(const mjModel& m, const ObsModelInfo& info, const ChannelSlice& slice);
+
+// Units of a MuJoCo sensor's values, by its type ("m/s^2" for an accelerometer).
+std::string SensorUnits(const mjModel& m, int sensor);
 
 // Euler angles (roll about x, pitch about y, yaw about z; R = Rz * Ry * Rx) of a
 // row-major 3x3 rotation matrix.

@@ -8,10 +8,12 @@
 //   (what MuJoCo's gyro / velocimeter / accelerometer sensors compute), so the
 //   accelerometer reads +g up at rest and 0 in free fall.
 #include <cmath>
+#include <fmt/core.h>
 #include <limits>
 #include <string>
 
 #include "obspace/obs/channel.h"
+#include "obspace/obs/space.h"
 #include "obspace/sim/default_observation.h"
 
 namespace obspace {
@@ -236,30 +238,30 @@ using S = ChannelStage;
 
 // The channel table. hardware = measurable on a real robot without state estimation.
 const ChannelDef kChannels[] = {
-    {"q_jt", "q_jt", "joint positions (encoders): every actuated joint and every joint below the root; the unactuated root joints of a floating base excluded", G::kJoint, S::kState, true, -M_PI, M_PI, DimJoints, LabQJt, CompQJt},
-    {"q_jt_dot", "q_jt dot", "joint velocities", G::kJoint, S::kState, true, -10, 10, DimJoints, LabQJtDot, CompQJtDot},
-    {"q", "q", "generalized coordinates [q_root, q_jt], a floating root's x removed", G::kJoint, S::kState, false, -kInf, kInf, DimQ, LabQ, CompQ},
-    {"q_dot", "q dot", "generalized velocities (all of qvel)", G::kJoint, S::kState, false, -10, 10, DimNv, LabQDot, CompQDot},
-    {"theta", "theta", "root orientation as roll, pitch, yaw (R = Rz Ry Rx)", G::kImu, S::kPosition, true, -M_PI, M_PI, Dim3, LabTheta, CompTheta},
-    {"theta_dot", "theta dot", "root angular velocity in the root frame (a gyro)", G::kImu, S::kVelocity, true, -10, 10, Dim3, LabThetaDot, CompThetaDot},
-    {"c1_ddot", "C_1 ddot", "root linear acceleration in the root frame (an accelerometer: +g up at rest, 0 in free fall)", G::kImu, S::kAcceleration, true, -100, 100, Dim3, LabC1Ddot, CompC1Ddot},
-    {"c1", "C_1", "root position y, z (x is subtracted, so identically 0, and dropped)", G::kRootPosition, S::kPosition, false, -kInf, kInf, Dim2, LabC1, CompC1, "C_1"},
-    {"z", "z", "root height", G::kRootPosition, S::kPosition, false, 0, kInf, Dim1, LabZ, CompZ},
-    {"c1_dot", "C_1 dot", "root linear velocity, world frame", G::kRootVelocity, S::kVelocity, false, -10, 10, Dim3, LabC1Dot, CompC1Dot, "C_1_dot"},
-    {"c_i", "C_1..N", "every body's COM (xipos), root x subtracted", G::kCartesian, S::kPosition, false, -kInf, kInf, DimBodies3, LabCi, CompCi, "cartesian"},
-    {"c_i_dot", "C_1..N dot", "every body's COM linear velocity, world frame", G::kCartesian, S::kVelocity, false, -10, 10, DimBodies3, LabCiDot, CompCiDot},
-    {"w_i", "omega_1..N", "every body's angular velocity, world frame", G::kCartesian, S::kVelocity, false, -10, 10, DimBodies3, LabWi, CompWi},
-    {"r_i", "r_1..N", "every body's orientation as roll, pitch, yaw", G::kCartesian, S::kPosition, false, -M_PI, M_PI, DimBodies3, LabRi, CompRi},
-    {"rmat_i", "R_1..N", "every body's rotation matrix (row-major)", G::kCartesian, S::kPosition, false, -1, 1, DimBodies9, LabRmat, CompRmat},
-    {"contact", "c_i", "binary flags: touch sensor at a contact site > threshold (default 0 N)", G::kContact, S::kState, true, 0, 1, DimTouch, LabContact, CompContact, "contact"},
-    {"contact_count", "sum c_i", "cumulative contact flags this episode", G::kProbe, S::kState, true, 0, kInf, DimTouch, LabContactCount, CompContactCount},
-    {"prev_action", "a_{t-1}", "the previous action (0 at episode start)", G::kPreviousAction, S::kState, true, -1, 1, DimNu, LabPrevAction, CompPrevAction, "prev_action"},
-    {"x", "x", "root x (grows without bound: \"malicious\")", G::kProbe, S::kPosition, false, -kInf, kInf, Dim1, LabX, CompX},
-    {"t", "t", "simulation time since reset", G::kProbe, S::kState, true, 0, kInf, Dim1, LabT, CompT},
-    {"frame", "frame", "env steps since reset", G::kProbe, S::kState, true, 0, kInf, Dim1, LabFrame, CompFrame},
-    {"noise", "noise", "U(-1, 1) noise, option `dim` (default 1)", G::kProbe, S::kState, true, -1, 1, DimNoise, LabNoise, CompNoise},
-    {"sensor", "s", "a <sensor> of the model, named sensor:<name>: its sensordata at the current state (dimension and noise attribute from the MJCF)", G::kSensor, S::kForward, true, -kInf, kInf, DimSensor, LabSensor, CompSensor, nullptr},
-    {"oai", "OAI", "Gym's default observation, element for element", G::kDefault, S::kState, false, -kInf, kInf, DimOai, LabOai, CompOai},
+    {"q_jt", "q_jt", "joint positions (encoders): every actuated joint and every joint below the root; the unactuated root joints of a floating base excluded", G::kJoint, S::kState, true, -M_PI, M_PI, "joint", DimJoints, LabQJt, CompQJt},
+    {"q_jt_dot", "q_jt dot", "joint velocities", G::kJoint, S::kState, true, -10, 10, "joint/s", DimJoints, LabQJtDot, CompQJtDot},
+    {"q", "q", "generalized coordinates [q_root, q_jt], a floating root's x removed", G::kJoint, S::kState, false, -kInf, kInf, "qpos", DimQ, LabQ, CompQ},
+    {"q_dot", "q dot", "generalized velocities (all of qvel)", G::kJoint, S::kState, false, -10, 10, "qvel", DimNv, LabQDot, CompQDot},
+    {"theta", "theta", "root orientation as roll, pitch, yaw (R = Rz Ry Rx)", G::kImu, S::kPosition, true, -M_PI, M_PI, "rad", Dim3, LabTheta, CompTheta},
+    {"theta_dot", "theta dot", "root angular velocity in the root frame (a gyro)", G::kImu, S::kVelocity, true, -10, 10, "rad/s", Dim3, LabThetaDot, CompThetaDot},
+    {"c1_ddot", "C_1 ddot", "root linear acceleration in the root frame (an accelerometer: +g up at rest, 0 in free fall)", G::kImu, S::kAcceleration, true, -100, 100, "m/s^2", Dim3, LabC1Ddot, CompC1Ddot},
+    {"c1", "C_1", "root position y, z (x is subtracted, so identically 0, and dropped)", G::kRootPosition, S::kPosition, false, -kInf, kInf, "m", Dim2, LabC1, CompC1, "C_1"},
+    {"z", "z", "root height", G::kRootPosition, S::kPosition, false, 0, kInf, "m", Dim1, LabZ, CompZ},
+    {"c1_dot", "C_1 dot", "root linear velocity, world frame", G::kRootVelocity, S::kVelocity, false, -10, 10, "m/s", Dim3, LabC1Dot, CompC1Dot, "C_1_dot"},
+    {"c_i", "C_1..N", "every body's COM (xipos), root x subtracted", G::kCartesian, S::kPosition, false, -kInf, kInf, "m", DimBodies3, LabCi, CompCi, "cartesian"},
+    {"c_i_dot", "C_1..N dot", "every body's COM linear velocity, world frame", G::kCartesian, S::kVelocity, false, -10, 10, "m/s", DimBodies3, LabCiDot, CompCiDot},
+    {"w_i", "omega_1..N", "every body's angular velocity, world frame", G::kCartesian, S::kVelocity, false, -10, 10, "rad/s", DimBodies3, LabWi, CompWi},
+    {"r_i", "r_1..N", "every body's orientation as roll, pitch, yaw", G::kCartesian, S::kPosition, false, -M_PI, M_PI, "rad", DimBodies3, LabRi, CompRi},
+    {"rmat_i", "R_1..N", "every body's rotation matrix (row-major)", G::kCartesian, S::kPosition, false, -1, 1, "1", DimBodies9, LabRmat, CompRmat},
+    {"contact", "c_i", "binary flags: touch sensor at a contact site > threshold (default 0 N)", G::kContact, S::kState, true, 0, 1, "flag (0 or 1)", DimTouch, LabContact, CompContact, "contact"},
+    {"contact_count", "sum c_i", "cumulative contact flags this episode", G::kProbe, S::kState, true, 0, kInf, "count", DimTouch, LabContactCount, CompContactCount},
+    {"prev_action", "a_{t-1}", "the previous action (0 at episode start)", G::kPreviousAction, S::kState, true, -1, 1, "actuator", DimNu, LabPrevAction, CompPrevAction, "prev_action"},
+    {"x", "x", "root x (grows without bound: \"malicious\")", G::kProbe, S::kPosition, false, -kInf, kInf, "m", Dim1, LabX, CompX},
+    {"t", "t", "simulation time since reset", G::kProbe, S::kState, true, 0, kInf, "s", Dim1, LabT, CompT},
+    {"frame", "frame", "env steps since reset", G::kProbe, S::kState, true, 0, kInf, "steps", Dim1, LabFrame, CompFrame},
+    {"noise", "noise", "U(-1, 1) noise, option `dim` (default 1)", G::kProbe, S::kState, true, -1, 1, "1", DimNoise, LabNoise, CompNoise},
+    {"sensor", "s", "a <sensor> of the model, named sensor:<name>: its sensordata at the current state (dimension and noise attribute from the MJCF)", G::kSensor, S::kForward, true, -kInf, kInf, "sensor", DimSensor, LabSensor, CompSensor, nullptr},
+    {"oai", "OAI", "Gym's default observation, element for element", G::kDefault, S::kState, false, -kInf, kInf, "oai", DimOai, LabOai, CompOai},
 };
 
 }  // namespace
@@ -400,6 +402,106 @@ ObsModelInfo ObsModelInfo::Resolve(const mjModel& m, const DefaultObservationSou
   for (int s = 0; s < m.nsensor; ++s)
     if (m.sensor_type[s] == mjSENS_TOUCH) info.touch.push_back(s);
   return info;
+}
+
+namespace {
+
+// Units of qpos[a]: rad for a hinge, m for a slide, m or 1 for a free or
+// ball joint's position and quaternion.
+std::string QposUnits(const mjModel& m, int a) {
+  for (int j = 0; j < m.njnt; ++j) {
+    const int k = a - m.jnt_qposadr[j];
+    switch (m.jnt_type[j]) {
+      case mjJNT_FREE:
+        if (k >= 0 && k < 7) return k < 3 ? "m" : "1";
+        break;
+      case mjJNT_BALL:
+        if (k >= 0 && k < 4) return "1";
+        break;
+      case mjJNT_SLIDE:
+        if (k == 0) return "m";
+        break;
+      default:
+        if (k == 0) return "rad";
+    }
+  }
+  return "1";
+}
+
+// Units of qvel[v]: rad/s for a rotational degree of freedom, m/s for a translational one.
+std::string QvelUnits(const mjModel& m, int v) {
+  const int j = m.dof_jntid[v];
+  if (m.jnt_type[j] == mjJNT_SLIDE) return "m/s";
+  if (m.jnt_type[j] == mjJNT_FREE && v - m.jnt_dofadr[j] < 3) return "m/s";
+  return "rad/s";
+}
+
+std::string JointUnits(const mjModel& m, int j, bool rate) {
+  const bool slide = m.jnt_type[j] == mjJNT_SLIDE;
+  return std::string(slide ? "m" : "rad") + (rate ? "/s" : "");
+}
+
+// Units of actuator a's ctrl: a position servo's target is in its joint's
+// units, a velocity servo's in the joint's rate; a motor's ctrl is scaled
+// by its gear into force (N) or torque (N m).
+std::string ActuatorUnits(const mjModel& m, int a) {
+  const int j = m.actuator_trntype[a] == mjTRN_JOINT ? m.actuator_trnid[2 * a] : -1;
+  const mjtNum* bias = m.actuator_biasprm + a * mjNBIAS;
+  if (j >= 0 && bias[1] != 0) return JointUnits(m, j, false) + " (position target)";
+  if (j >= 0 && bias[2] != 0) return JointUnits(m, j, true) + " (velocity target)";
+  const std::string force = j >= 0 && m.jnt_type[j] == mjJNT_SLIDE ? "N" : (j >= 0 ? "N m" : "N or N m");
+  return fmt::format("ctrl ({} = {:g} x ctrl)", force, m.actuator_gear[6 * a]);
+}
+
+}  // namespace
+
+std::string SensorUnits(const mjModel& m, int s) {
+  switch (m.sensor_type[s]) {
+    case mjSENS_TOUCH: case mjSENS_FORCE: return "N";
+    case mjSENS_TORQUE: return "N m";
+    case mjSENS_ACCELEROMETER: case mjSENS_FRAMELINACC: return "m/s^2";
+    case mjSENS_FRAMEANGACC: return "rad/s^2";
+    case mjSENS_VELOCIMETER: case mjSENS_FRAMELINVEL: case mjSENS_SUBTREELINVEL: return "m/s";
+    case mjSENS_GYRO: case mjSENS_FRAMEANGVEL: case mjSENS_BALLANGVEL: return "rad/s";
+    case mjSENS_MAGNETOMETER: return "T (the model's magnetic field units)";
+    case mjSENS_RANGEFINDER: case mjSENS_FRAMEPOS: case mjSENS_SUBTREECOM: case mjSENS_TENDONPOS: return "m";
+    case mjSENS_TENDONVEL: return "m/s";
+    case mjSENS_FRAMEQUAT: case mjSENS_BALLQUAT: case mjSENS_FRAMEXAXIS: case mjSENS_FRAMEYAXIS:
+    case mjSENS_FRAMEZAXIS: return "1";
+    case mjSENS_SUBTREEANGMOM: return "kg m^2/s";
+    case mjSENS_JOINTPOS: case mjSENS_JOINTLIMITPOS: return JointUnits(m, m.sensor_objid[s], false);
+    case mjSENS_JOINTVEL: case mjSENS_JOINTLIMITVEL: return JointUnits(m, m.sensor_objid[s], true);
+    case mjSENS_JOINTLIMITFRC: case mjSENS_TENDONLIMITFRC: return "N or N m";
+    case mjSENS_TENDONLIMITPOS: return "m";
+    case mjSENS_TENDONLIMITVEL: return "m/s";
+    case mjSENS_ACTUATORPOS: return "actuator length (m or rad)";
+    case mjSENS_ACTUATORVEL: return "actuator velocity (m/s or rad/s)";
+    case mjSENS_ACTUATORFRC: return "N or N m";
+    case mjSENS_CLOCK: return "s";
+    default: return "user";
+  }
+}
+
+std::vector<std::string> DimensionUnits(const mjModel& m, const ObsModelInfo& info, const ChannelSlice& sl) {
+  std::vector<std::string> out;
+  const std::string u = sl.def ? sl.def->units : "actuator";
+  if (u == "joint" || u == "joint/s") {
+    for (int j : info.joints) out.push_back(JointUnits(m, j, u == "joint/s"));
+  } else if (u == "qpos") {
+    for (int a : info.q_index) out.push_back(QposUnits(m, a));
+  } else if (u == "qvel") {
+    for (int v = 0; v < m.nv; ++v) out.push_back(QvelUnits(m, v));
+  } else if (u == "actuator") {
+    for (int a = 0; a < m.nu; ++a) out.push_back(ActuatorUnits(m, a));
+  } else if (u == "sensor") {
+    out.assign(static_cast<size_t>(sl.size), SensorUnits(m, sl.options.object));
+  } else if (u == "oai") {
+    out.assign(static_cast<size_t>(sl.size), "as Gymnasium's default observation (see the label)");
+  } else {
+    out.assign(static_cast<size_t>(sl.size), u);
+  }
+  out.resize(static_cast<size_t>(sl.size), u);
+  return out;
 }
 
 }  // namespace obspace

@@ -14,6 +14,11 @@ namespace obspace {
 // leaves a trial running beside its rerun. Throws if fork fails.
 pid_t SpawnBoundChild(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path);
 
+// Runs `args` (args[0] is looked up on PATH) to its end with stdout and
+// stderr written to `log_path`; returns its exit status (127: could not be
+// started, 128 + n: killed by signal n).
+int RunToEnd(const std::vector<std::string>& args, const std::string& log_path);
+
 // Path of the running executable (/proc/self/exe).
 std::string SelfExecutable();
 
