@@ -7,12 +7,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "obspace/deploy/deploy.h"
 #include "obspace/env/env.h"
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
@@ -193,6 +196,63 @@ class CoreEnv {
 // test_sb3_equivalence.py): its state in and out as LibTorch-ordered flat
 // arrays (rl/sac_state.h), and one update on a given minibatch with given
 // reparameterization noise (no dropout).
+// A trained policy without training code (deploy/deploy.h): obspace.load_policy.
+class CorePolicy {
+ public:
+  explicit CorePolicy(const std::string& path)
+      : p_(std::filesystem::is_directory(path) ? DeployedPolicy::Load(path) : DeployedPolicy::LoadFile(path)) {}
+
+  // Actions for a batch of observations (rows); `sensors`: rows are raw
+  // sensor values (the deployed input), else the env's observations.
+  FloatArray Predict(const FloatArray& obs, bool deterministic, uint64_t seed, bool sensors) const {
+    if (obs.ndim() != 2 || obs.shape(1) != p_.obs_dim()) {
+      throw std::invalid_argument("observations of shape (" + Shape(obs) + ") for a policy of " +
+                                  std::to_string(p_.obs_dim()) + " inputs: give (n, " + std::to_string(p_.obs_dim()) +
+                                  ") or (" + std::to_string(p_.obs_dim()) + ",)");
+    }
+    const py::ssize_t n = obs.shape(0);
+    FloatArray out({n, static_cast<py::ssize_t>(p_.act_dim())});
+    Rng rng(seed);
+    std::vector<float> x(static_cast<size_t>(p_.obs_dim()));
+    for (py::ssize_t r = 0; r < n; ++r) {
+      const std::span<const float> row(obs.data(r, 0), static_cast<size_t>(p_.obs_dim()));
+      const std::span<float> act(out.mutable_data(r, 0), static_cast<size_t>(p_.act_dim()));
+      if (sensors) {
+        p_.Preprocess(row, x);
+        p_.Predict(x, act, deterministic, &rng);
+      } else {
+        p_.Predict(row, act, deterministic, &rng);
+      }
+    }
+    return out;
+  }
+  std::string LayoutText() const { return LayoutJson(p_); }
+  int obs_dim() const { return p_.obs_dim(); }
+  int act_dim() const { return p_.act_dim(); }
+  double dt() const { return p_.task()->dt(); }
+  std::string task() const { return p_.config().task; }
+  std::string space() const { return p_.space()->spec().ToString(); }
+  std::string origin() const { return p_.origin(); }
+  std::vector<std::string> labels() const { return p_.space()->Labels(); }
+  std::vector<std::string> action_names() const { return p_.action_names(); }
+  std::vector<float> action_low() const { return Range(0); }
+  std::vector<float> action_high() const { return Range(1); }
+
+ private:
+  static std::string Shape(const FloatArray& a) {
+    std::string s;
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+    return s;
+  }
+  std::vector<float> Range(int k) const {
+    std::vector<float> v;
+    const mjModel& m = p_.task()->model();
+    for (int a = 0; a < m.nu; ++a) v.push_back(static_cast<float>(m.actuator_ctrlrange[2 * a + k]));
+    return v;
+  }
+  DeployedPolicy p_;
+};
+
 class CoreSac {
  public:
   CoreSac(int obs_dim, int act_dim, const std::vector<std::pair<std::string, std::string>>& settings, uint64_t seed) {
@@ -342,6 +402,21 @@ PYBIND11_MODULE(_core, m) {
            py::arg("critic_target"), py::arg("log_alpha"))
       .def("update", &obspace::CoreSac::Update, py::arg("obs"), py::arg("actions"), py::arg("rewards"),
            py::arg("next_obs"), py::arg("terminated"), py::arg("eps_cur"), py::arg("eps_next"));
+  py::class_<obspace::CorePolicy>(m, "CorePolicy")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def("predict", &obspace::CorePolicy::Predict, py::arg("obs"), py::arg("deterministic") = true,
+           py::arg("seed") = 0, py::arg("sensors") = false)
+      .def("layout_json", &obspace::CorePolicy::LayoutText)
+      .def_property_readonly("obs_dim", &obspace::CorePolicy::obs_dim)
+      .def_property_readonly("act_dim", &obspace::CorePolicy::act_dim)
+      .def_property_readonly("dt", &obspace::CorePolicy::dt)
+      .def_property_readonly("task", &obspace::CorePolicy::task)
+      .def_property_readonly("space", &obspace::CorePolicy::space)
+      .def_property_readonly("origin", &obspace::CorePolicy::origin)
+      .def_property_readonly("labels", &obspace::CorePolicy::labels)
+      .def_property_readonly("action_names", &obspace::CorePolicy::action_names)
+      .def_property_readonly("action_low", &obspace::CorePolicy::action_low)
+      .def_property_readonly("action_high", &obspace::CorePolicy::action_high);
   m.def("tasks", &obspace::TaskList, "The registered tasks and shipped task files as (name, gym id) pairs");
 #ifdef OBSPACE_CLI_PATH
   m.attr("cli_path") = OBSPACE_CLI_PATH;

@@ -19,8 +19,10 @@ through gymnasium's wrappers, obspace's own attributes are on
 from __future__ import annotations
 
 import csv
+import json
 import glob
 import os
+import re
 import subprocess
 from typing import Any, Dict, List, Optional, Sequence
 
@@ -28,7 +30,8 @@ import numpy as np
 
 from . import _core
 
-__all__ = ["make", "tasks", "Box", "Layout", "ObspaceEnv", "load", "train", "search", "cli", "gymnasium_ids"]
+__all__ = ["make", "tasks", "Box", "Layout", "ObspaceEnv", "load", "train", "search", "cli", "gymnasium_ids",
+           "load_policy", "Policy", "deploy", "read_layout"]
 
 try:  # optional: real gymnasium.Env subclasses and spaces when it is there
     import gymnasium as _gym
@@ -446,3 +449,105 @@ def search(task: str = "inverted_double_pendulum", steps: int = 30000, seeds: in
     _run(["search", "--task", task, "--steps", str(steps), "--seeds", str(seeds), "--sac", sac, "--metric", metric,
           "--out", out] + critic + mode + _sets(sets) + list(extra))
     return load(out)
+
+
+class Policy:
+    """A trained policy loaded without training code (obspace.load_policy).
+
+    predict follows Stable-Baselines3: predict(obs, state=None,
+    episode_start=None, deterministic=False) returns (actions, None); one
+    observation (obs_dim,) gives one action (act_dim,), a batch (n, obs_dim)
+    gives (n, act_dim). Actions are in the actuators' units (ctrlrange), as
+    obspace.make's envs take them. Observations are the env's; with
+    sensors=True they are raw sensor values as policy.onnx and policy.c take
+    them (the same unless the space clips or scales a channel)."""
+
+    def __init__(self, path: str):
+        self._core = _core.CorePolicy(_check_str(path, "path"))
+        self._rng = np.random.default_rng()
+        self.layout: Dict[str, Any] = json.loads(self._core.layout_json())
+
+    obs_dim = property(lambda self: self._core.obs_dim)
+    act_dim = property(lambda self: self._core.act_dim)
+    dt = property(lambda self: self._core.dt, doc="control period in seconds")
+    task = property(lambda self: self._core.task)
+    space = property(lambda self: self._core.space)
+    labels = property(lambda self: list(self._core.labels))
+    action_names = property(lambda self: list(self._core.action_names))
+
+    @property
+    def action_space(self) -> "Box":
+        return _box(np.array(self._core.action_low, np.float32), np.array(self._core.action_high, np.float32),
+                    (self.act_dim,))
+
+    def seed(self, seed: Optional[int] = None) -> None:
+        """Seeds the stream of stochastic actions (deterministic=False)."""
+        self._rng = np.random.default_rng(seed)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic: bool = False,
+                sensors: bool = False):
+        obs = np.asarray(observation, dtype=np.float32)
+        single = obs.ndim == 1
+        batch = obs.reshape(1, -1) if single else obs
+        seed = int(self._rng.integers(0, 2**63 - 1)) if not deterministic else 0
+        actions = self._core.predict(np.ascontiguousarray(batch), bool(deterministic), seed, bool(sensors))
+        return (actions[0] if single else actions), state
+
+    def __repr__(self) -> str:
+        return f"Policy(task={self.task!r}, space={self.space!r}, obs_dim={self.obs_dim}, act_dim={self.act_dim})"
+
+
+def load_policy(path: str) -> Policy:
+    """The trained policy of a run folder (obspace train), a trial folder, a
+    search folder (its selected space's trained candidate), or a policy file
+    (policy.ckpt, checkpoint.ckpt)."""
+    return Policy(path)
+
+
+def read_layout(path: str) -> Dict[str, Any]:
+    """A deployment's observation contract as a dict: layout.json, or the
+    folder that holds it."""
+    path = _check_str(path, "path")
+    if os.path.isdir(path):
+        path = os.path.join(path, "layout.json")
+    with open(path) as f:
+        return json.load(f)
+
+
+def deploy(folder: str, out: Optional[str] = None, name: Optional[str] = None, verify: bool = False,
+           episodes: int = 3) -> Dict[str, Any]:
+    """Writes folder's policy as policy.onnx, policy.c/.h and layout.json
+    (obspace deploy) into out (default <policy folder>/deploy). Returns the
+    paths, the layout (a dict) and, with verify, the parity check: the
+    largest action difference of the C code and of the ONNX model from
+    obspace's own policy, and over how many observations."""
+    args = ["deploy", _check_str(folder, "folder")]
+    if out:
+        args += ["--out", out]
+    if name:
+        args += ["--name", name]
+    if verify:
+        args += ["--verify", "--episodes", str(int(episodes))]
+    r = subprocess.run([cli()] + args, capture_output=True, text=True)
+    lines = r.stdout.strip().splitlines()
+    result: Dict[str, Any] = {}
+    for line in lines:
+        if line.startswith("written: "):
+            files = line[len("written: "):].split(", ")
+            result.update(onnx=files[0], header=files[1], source=files[2], layout_file=files[3])
+        elif line.startswith("parity: "):
+            m = re.match(r"parity: c max\|diff\| (\S+?),? onnx max\|diff\| (.+?) over (\d+) observations", line)
+            if m is None:  # "not run" on either side
+                m = re.match(r"parity: c max\|diff\| (.+?), onnx max\|diff\| (.+?) over (\d+) observations", line)
+            num = lambda w: float("nan") if w.startswith("not") else float(w)
+            result["parity"] = {"c_max_diff": num(m.group(1)), "onnx_max_diff": num(m.group(2)),
+                                "observations": int(m.group(3))}
+        elif line.startswith("c: ") or line.startswith("onnx: "):
+            key, _, text = line.partition(": ")
+            result[key + "_check"] = text
+    if r.returncode != 0 and "onnx" not in result:
+        msg = (r.stderr.strip().splitlines() or ["exit code %d" % r.returncode])[-1]
+        raise RuntimeError(f"obspace deploy failed: {msg}")
+    result["layout"] = read_layout(result["layout_file"])
+    result["ok"] = r.returncode == 0
+    return result
