@@ -49,13 +49,13 @@ using obspace::TaskModel;
 
 // The channel table as Markdown (docs/observations.md has it verbatim).
 int ChannelsMarkdown() {
-  std::string md = "| name | paper | group | search group | hardware | stage | bounds | what |\n"
-                   "|---|---|---|---|---|---|---|---|\n";
+  std::string md = "| name | paper | group | search group | hardware | stage | bounds | units | what |\n"
+                   "|---|---|---|---|---|---|---|---|---|\n";
   auto bound = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : fmt::format("{:.4g}", v); };
   for (const obspace::ChannelDef& c : obspace::Channels()) {
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | [{}, {}] | {} |\n", c.name, c.paper, obspace::GroupName(c.group),
-                      c.search_group ? c.search_group : "-", c.hardware ? "yes" : "no", obspace::StageName(c.stage),
-                      bound(c.lo), bound(c.hi), c.description);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | [{}, {}] | {} | {} |\n", c.name, c.paper,
+                      obspace::GroupName(c.group), c.search_group ? c.search_group : "-", c.hardware ? "yes" : "no",
+                      obspace::StageName(c.stage), bound(c.lo), bound(c.hi), obspace::UnitsText(c), c.description);
   }
   md += "\n| preset | channels | what |\n|---|---|---|\n";
   for (const obspace::Preset& p : obspace::Presets()) {
@@ -219,12 +219,14 @@ int CmdChannels(const std::string& task, bool markdown, bool check, int steps, u
   const mjModel& m = tm->model();
   const obspace::ObsModelInfo info = obspace::ObsModelInfo::Resolve(m, &tm->rules());
   fmt::print("channels on {}{}:\n", tm->spec().name, tm->spec().gym_id.empty() ? "" : " (" + tm->spec().gym_id + ")");
-  fmt::print("{:<20} {:<12} {:<16} {:<14} {:>4} {:<8} {:<12} {}\n", "name", "paper", "group", "search group", "dims",
-             "hardware", "stage", "labels");
+  fmt::print("{:<20} {:<12} {:<16} {:<14} {:>4} {:<8} {:<12} {:<10} {}\n", "name", "paper", "group", "search group",
+             "dims", "hardware", "stage", "units", "labels");
   const std::vector<std::string> on = obspace::ChannelNamesOn(m, info);
-  auto print_row = [&](const std::string& name, const obspace::ChannelDef& c, int n, const std::string& labels) {
-    fmt::print("{:<20} {:<12} {:<16} {:<14} {:>4} {:<8} {:<12} {}\n", name, c.paper, obspace::GroupName(c.group),
-               c.search_group ? c.search_group : "-", n, c.hardware ? "yes" : "no", obspace::StageName(c.stage), labels);
+  auto print_row = [&](const std::string& name, const obspace::ChannelDef& c, int n, const std::string& units,
+                       const std::string& labels) {
+    fmt::print("{:<20} {:<12} {:<16} {:<14} {:>4} {:<8} {:<12} {:<10} {}\n", name, c.paper, obspace::GroupName(c.group),
+               c.search_group ? c.search_group : "-", n, c.hardware ? "yes" : "no", obspace::StageName(c.stage), units,
+               labels);
   };
   for (const obspace::ChannelDef& c : obspace::Channels()) {
     if (c.group == obspace::ChannelGroup::kSensor) {
@@ -237,22 +239,14 @@ int CmdChannels(const std::string& task, bool markdown, bool check, int steps, u
         c.labels(m, info, opt, labels);
         std::string joined;
         for (const std::string& l : labels) joined += (joined.empty() ? "" : " ") + l;
-        static const char* const kTypes[] = {"touch", "accelerometer", "velocimeter", "gyro", "force", "torque",
-                                             "magnetometer", "rangefinder", "jointpos", "jointvel", "tendonpos",
-                                             "tendonvel", "actuatorpos", "actuatorvel", "actuatorfrc", "ballquat",
-                                             "ballangvel", "jointlimitpos", "jointlimitvel", "jointlimitfrc",
-                                             "tendonlimitpos", "tendonlimitvel", "tendonlimitfrc", "framepos",
-                                             "framequat", "framexaxis", "frameyaxis", "framezaxis", "framelinvel",
-                                             "frameangvel", "framelinacc", "frameangacc", "subtreecom",
-                                             "subtreelinvel", "subtreeangmom", "clock", "user"};
         const int type = m.sensor_type[id];
-        const char* tname = type >= 0 && type < static_cast<int>(std::size(kTypes)) ? kTypes[type] : "sensor";
-        print_row(name, c, m.sensor_dim[id],
+        const char* tname = obspace::SensorTypeName(type);
+        print_row(name, c, m.sensor_dim[id], obspace::SensorUnits(m, id),
                   fmt::format("{}  [{}, noise {:g}{}]", joined, tname, m.sensor_noise[id],
                               m.sensor_cutoff[id] > 0 ? fmt::format(", cutoff {:g}", m.sensor_cutoff[id]) : ""));
       }
       if (std::none_of(on.begin(), on.end(), [](const std::string& n) { return n.starts_with(obspace::kSensorPrefix); }))
-        print_row("sensor:<name>", c, 0, "(the model has no named <sensor>)");
+        print_row("sensor:<name>", c, 0, "-", "(the model has no named <sensor>)");
       continue;
     }
     const obspace::ChannelOptions opt;
@@ -261,7 +255,12 @@ int CmdChannels(const std::string& task, bool markdown, bool check, int steps, u
     if (n) c.labels(m, info, opt, labels);
     std::string joined;
     for (const std::string& l : labels) joined += (joined.empty() ? "" : " ") + l;
-    print_row(c.name, c, n, n ? joined : "(not on this model)");
+    obspace::ChannelSlice slice;
+    slice.channel = c.name;
+    slice.size = n;
+    slice.def = &c;
+    print_row(c.name, c, n, n ? obspace::ShortUnits(obspace::DimensionUnits(m, info, slice)) : "-",
+              n ? joined : "(not on this model)");
   }
   PrintPresets(*tm);
   return 0;

@@ -163,19 +163,6 @@ ActorNetwork SplitActor(const std::vector<float>& flat, int obs_dim, int act_dim
   return net;
 }
 
-const char* SensorTypeName(int type) {
-  static const char* const kNames[] = {
-      "touch",         "accelerometer",  "velocimeter",    "gyro",        "force",        "torque",
-      "magnetometer",  "rangefinder",    "jointpos",       "jointvel",    "tendonpos",    "tendonvel",
-      "actuatorpos",   "actuatorvel",    "actuatorfrc",    "ballquat",    "ballangvel",   "jointlimitpos",
-      "jointlimitvel", "jointlimitfrc",  "tendonlimitpos", "tendonlimitvel", "tendonlimitfrc", "framepos",
-      "framequat",     "framexaxis",     "frameyaxis",     "framezaxis",  "framelinvel",  "frameangvel",
-      "framelinacc",   "frameangacc",    "subtreecom",     "subtreelinvel", "subtreeangmom", "clock",
-      "user"};
-  static_assert(sizeof(kNames) / sizeof(kNames[0]) == mjSENS_USER + 1, "one name per mjtSensor");
-  return type >= 0 && type <= mjSENS_USER ? kNames[type] : "sensor";
-}
-
 std::string Name(const mjModel& m, mjtObj type, int id) {
   const char* n = id >= 0 ? mj_id2name(&m, type, id) : nullptr;
   return (n && n[0]) ? std::string(n) : std::string(mju_type2Str(type)) + " " + std::to_string(id);

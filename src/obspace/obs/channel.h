@@ -184,6 +184,16 @@ std::vector<std::string> DimensionUnits(const mjModel& m, const ObsModelInfo& in
 // Units of a MuJoCo sensor's values, by its type ("m/s^2" for an accelerometer).
 std::string SensorUnits(const mjModel& m, int sensor);
 
+// The MJCF element of a sensor type ("accelerometer" for mjSENS_ACCELEROMETER).
+const char* SensorTypeName(int type);
+
+// A channel's units in words, model-independent ("rad", "rad or m, by joint type").
+std::string UnitsText(const ChannelDef& def);
+
+// The units of a channel's dimensions on a model, in short: one unit, or the
+// distinct ones joined by "," ("m,rad" for a slide and hinges).
+std::string ShortUnits(const std::vector<std::string>& units);
+
 // Euler angles (roll about x, pitch about y, yaw about z; R = Rz * Ry * Rx) of a
 // row-major 3x3 rotation matrix.
 void MatToEuler(const mjtNum* mat, double* rpy);

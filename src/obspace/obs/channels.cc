@@ -7,6 +7,7 @@
 // - velocities/accelerations come from mj_objectVelocity / mj_objectAcceleration
 //   (what MuJoCo's gyro / velocimeter / accelerometer sensors compute), so the
 //   accelerometer reads +g up at rest and 0 in free fall.
+#include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
 #include <limits>
@@ -253,7 +254,7 @@ const ChannelDef kChannels[] = {
     {"w_i", "omega_1..N", "every body's angular velocity, world frame", G::kCartesian, S::kVelocity, false, -10, 10, "rad/s", DimBodies3, LabWi, CompWi},
     {"r_i", "r_1..N", "every body's orientation as roll, pitch, yaw", G::kCartesian, S::kPosition, false, -M_PI, M_PI, "rad", DimBodies3, LabRi, CompRi},
     {"rmat_i", "R_1..N", "every body's rotation matrix (row-major)", G::kCartesian, S::kPosition, false, -1, 1, "1", DimBodies9, LabRmat, CompRmat},
-    {"contact", "c_i", "binary flags: touch sensor at a contact site > threshold (default 0 N)", G::kContact, S::kState, true, 0, 1, "flag (0 or 1)", DimTouch, LabContact, CompContact, "contact"},
+    {"contact", "c_i", "binary flags: touch sensor at a contact site > threshold (default 0 N)", G::kContact, S::kState, true, 0, 1, "1 (flag)", DimTouch, LabContact, CompContact, "contact"},
     {"contact_count", "sum c_i", "cumulative contact flags this episode", G::kProbe, S::kState, true, 0, kInf, "count", DimTouch, LabContactCount, CompContactCount},
     {"prev_action", "a_{t-1}", "the previous action (0 at episode start)", G::kPreviousAction, S::kState, true, -1, 1, "actuator", DimNu, LabPrevAction, CompPrevAction, "prev_action"},
     {"x", "x", "root x (grows without bound: \"malicious\")", G::kProbe, S::kPosition, false, -kInf, kInf, "m", Dim1, LabX, CompX},
@@ -480,6 +481,40 @@ std::string SensorUnits(const mjModel& m, int s) {
     case mjSENS_CLOCK: return "s";
     default: return "user";
   }
+}
+
+const char* SensorTypeName(int type) {
+  static const char* const kNames[] = {
+      "touch",          "accelerometer",  "velocimeter",    "gyro",           "force",         "torque",
+      "magnetometer",   "rangefinder",    "jointpos",       "jointvel",       "tendonpos",     "tendonvel",
+      "actuatorpos",    "actuatorvel",    "actuatorfrc",    "ballquat",       "ballangvel",    "jointlimitpos",
+      "jointlimitvel",  "jointlimitfrc",  "tendonlimitpos", "tendonlimitvel", "tendonlimitfrc", "framepos",
+      "framequat",      "framexaxis",     "frameyaxis",     "framezaxis",     "framelinvel",   "frameangvel",
+      "framelinacc",    "frameangacc",    "subtreecom",     "subtreelinvel",  "subtreeangmom", "clock",
+      "user"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) == mjSENS_USER + 1, "one name per mjtSensor");
+  return type >= 0 && type <= mjSENS_USER ? kNames[type] : "sensor";
+}
+
+std::string UnitsText(const ChannelDef& def) {
+  const std::string u = def.units;
+  if (u == "joint") return "rad or m, by joint type";
+  if (u == "joint/s") return "rad/s or m/s, by joint type";
+  if (u == "qpos") return "rad or m (1 for a quaternion), by coordinate";
+  if (u == "qvel") return "rad/s or m/s, by degree of freedom";
+  if (u == "sensor") return "the sensor type's (m/s^2, rad/s, N, ...)";
+  if (u == "actuator") return "each actuator's ctrl";
+  if (u == "oai") return "as Gymnasium's default observation";
+  return u;
+}
+
+std::string ShortUnits(const std::vector<std::string>& units) {
+  std::vector<std::string> seen;
+  for (const std::string& u : units)
+    if (std::find(seen.begin(), seen.end(), u) == seen.end()) seen.push_back(u);
+  std::string out;
+  for (const std::string& u : seen) out += (out.empty() ? "" : ",") + u;
+  return out.empty() ? "-" : out;
 }
 
 std::vector<std::string> DimensionUnits(const mjModel& m, const ObsModelInfo& info, const ChannelSlice& sl) {
