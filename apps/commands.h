@@ -48,7 +48,7 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robust
             const std::vector<std::string>& corruptions = {});
 
 // Writes a policy's deployment (policy.onnx, policy.h / policy.c, layout.json)
-// into `out` (default <policy folder>/deploy); with `verify`, the parity
+// into `out` (default <dir>/deploy: the folder named, also for a search); with `verify`, the parity
 // check over `episodes` episodes (exit 1 when it misses 1e-5).
 int CmdDeploy(const std::string& dir, std::string out, std::string name, bool verify, int episodes, uint64_t seed);
 

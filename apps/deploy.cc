@@ -19,7 +19,7 @@ int CmdDeploy(const std::string& dir, std::string out, std::string name, bool ve
   }
   ConfigureRuntime(1);
   const DeployedPolicy p = DeployedPolicy::Load(dir);
-  if (out.empty()) out = (std::filesystem::path(p.origin()) / "deploy").string();
+  if (out.empty()) out = (std::filesystem::path(dir) / "deploy").string();  // beside what the user named
   if (name.empty()) name = p.task()->spec().name.empty() ? "policy" : p.task()->spec().name;
   const DeployFiles f = WriteDeployment(p, out, name);
   fmt::print("deployed {} (task {}, space {}: {} inputs, {} actions, control dt {:g} s)\n", p.origin(),

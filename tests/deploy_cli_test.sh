@@ -67,11 +67,15 @@ else
   echo "FAIL search: $(tail -2 "$tmp/search.log")"; fail=1
 fi
 
+check search-default-out 0 "written: $tmp/search/deploy/policy.onnx" -- "$BIN" deploy "$tmp/search"
+
 # Bad input: one line naming it, nothing half-written.
 mkdir -p "$tmp/empty" "$tmp/busy" && echo mine > "$tmp/busy/notes.txt"
 check missing 1 "'$tmp/nothing' does not exist" -- "$BIN" deploy "$tmp/nothing"
 one_line_error missing-one-line "$BIN" deploy "$tmp/nothing"
 check not-a-run 1 "is not a folder obspace wrote" -- "$BIN" deploy "$tmp/empty"
+cp -r "$tmp/walker" "$tmp/no-policy" && rm -f "$tmp/no-policy"/*.ckpt
+check run-without-policy 1 "run folder '$tmp/no-policy' has no policy.ckpt or checkpoint.ckpt" -- "$BIN" deploy "$tmp/no-policy"
 check a-file 1 "is a file, not a folder" -- "$BIN" deploy "$tmp/idp/config.yaml"
 check busy-out 1 "holds other files" -- "$BIN" deploy "$tmp/idp" --out "$tmp/busy"
 [ "$(ls "$tmp/busy")" = notes.txt ] && echo "ok   busy-out-untouched" || { echo "FAIL busy-out touched: $(ls "$tmp/busy")"; fail=1; }
