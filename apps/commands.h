@@ -44,8 +44,18 @@ std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspac
 int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
              std::string run_dir, bool resume, bool wait);
 
+// What `play --video` / `--frames` record (nothing when both are empty).
+struct PlayVideo {
+  std::string path;        // .mp4, .webm or .gif
+  std::string frames_dir;  // a folder of PNGs
+  double fps = 0;          // 0: the control rate 1 / dt
+  int width = 480, height = 360;
+  std::string camera;      // "" = tracking camera
+  bool caption = true;     // episode, step and return in the corner
+};
+
 int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness = false,
-            const std::vector<std::string>& corruptions = {});
+            const std::vector<std::string>& corruptions = {}, const PlayVideo& video = {});
 
 // Writes a policy's deployment (policy.onnx, policy.h / policy.c, layout.json)
 // into `out` (default <dir>/deploy: the folder named, also for a search); with `verify`, the parity

@@ -228,6 +228,16 @@ int main(int argc, char** argv) {
   deploy->add_option("--episodes", dp_episodes, "Episodes recorded for --verify")->capture_default_str();
   deploy->add_option("--seed", dp_seed, "Seed of the first --verify episode")->transform(kSeedCheck)->capture_default_str();
 
+  PlayVideo pl_video;
+  bool pl_no_caption = false;
+  play->add_option("--video", pl_video.path, "Write the episodes as a video: .mp4 (H.264), .webm or .gif");
+  play->add_option("--frames", pl_video.frames_dir, "Write every frame as a PNG into this folder");
+  play->add_option("--fps", pl_video.fps, "Frames per second of the video (default: the control rate, 1 / dt)");
+  play->add_option("--width", pl_video.width, "Frame width in pixels")->capture_default_str();
+  play->add_option("--height", pl_video.height, "Frame height in pixels")->capture_default_str();
+  play->add_option("--camera", pl_video.camera, "A camera of the model by name (default: one tracking the robot)");
+  play->add_flag("--no-caption", pl_no_caption, "No episode, step and return in the frame's corner");
+
   auto* run_cmd = app.add_subcommand("run", "Run an experiment file (local pool, or MPI under mpirun)");
   std::string run_file, run_out;
   double run_scale = 1.0;
@@ -369,7 +379,12 @@ int main(int argc, char** argv) {
       RejectEmptyValues(*deploy);
       return CmdDeploy(dp_dir, dp_out, dp_name, dp_verify, dp_episodes, dp_seed);
     }
-    if (*play) return CmdPlay(pl_run, pl_episodes, pl_seed, pl_robust, pl_corruptions);
+    if (*play) {
+      pl_video.caption = !pl_no_caption;
+      if (pl_robust && (!pl_video.path.empty() || !pl_video.frames_dir.empty()))
+        throw std::invalid_argument("--video and --frames record plain episodes; leave out --robustness");
+      return CmdPlay(pl_run, pl_episodes, pl_seed, pl_robust, pl_corruptions, pl_video);
+    }
     if (*run_cmd) {
       RejectEmptyValues(*run_cmd);
       if (run_cmd->count("--jobs") && (run_jobs < 1 || run_jobs > 1024))

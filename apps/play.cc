@@ -19,6 +19,7 @@
 #include "obspace/obs/space.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/report/plots.h"
+#include "obspace/render/render.h"
 #include "obspace/rl/backend.h"
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
@@ -47,7 +48,7 @@ namespace obspace::cli {
 using obspace::TaskModel;
 
 int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness,
-            const std::vector<std::string>& corruptions) {
+            const std::vector<std::string>& corruptions, const PlayVideo& video) {
   if (episodes < 1 || episodes > 100000) throw std::invalid_argument(fmt::format("--episodes={} must be in 1..100000", episodes));
   const std::unique_ptr<obspace::LoadedPolicy> lp = obspace::LoadPolicy(run_dir);
   const obspace::TrainConfig& cfg = lp->config;
@@ -108,12 +109,48 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robust
     return 0;
   }
   obspace::Env env(lp->task, lp->space);
-  const obspace::EvalResult r = obspace::EvaluatePolicy(lp->policy, env, episodes, seed);
+  // Frames of the same episodes, drawn from copies of the env's state: the
+  // returns are the ones without --video.
+  std::unique_ptr<obspace::Renderer> renderer;
+  std::unique_ptr<obspace::VideoWriter> movie, pngs;
+  obspace::StepObserver observe;
+  const double rate = 1.0 / lp->task->dt();
+  int stride = 1;
+  if (!video.path.empty() || !video.frames_dir.empty()) {
+    if (video.fps < 0 || !std::isfinite(video.fps)) {
+      throw std::invalid_argument(fmt::format("--fps={} must be > 0 (leave it out for the control rate)", video.fps));
+    }
+    stride = video.fps > 0 ? std::max(1, static_cast<int>(std::lround(rate / video.fps))) : 1;
+    renderer = std::make_unique<obspace::Renderer>(env.model(), obspace::RenderOptions{video.width, video.height,
+                                                                                        video.camera});
+    if (!video.path.empty()) movie = std::make_unique<obspace::VideoWriter>(video.path, video.width, video.height,
+                                                                            rate / stride);
+    if (!video.frames_dir.empty()) {
+      std::filesystem::create_directories(video.frames_dir);
+      pngs = std::make_unique<obspace::VideoWriter>(video.frames_dir + "/frame_%05d.png", video.width, video.height,
+                                                    rate / stride);
+    }
+    observe = [&](const obspace::Env& e, int ep, int64_t t, double ret) {
+      if (t % stride != 0) return;
+      const obspace::Frame f =
+          renderer->Render(e.data(), video.caption ? fmt::format("episode {}  step {}  return {:.1f}", ep, t, ret) : "");
+      if (movie) movie->Add(f);
+      if (pngs) pngs->Add(f);
+    };
+  }
+  const obspace::EvalResult r = obspace::EvaluatePolicy(lp->policy, env, episodes, seed, nullptr, observe);
+  if (movie) movie->Close();
+  if (pngs) pngs->Close();
   for (size_t i = 0; i < r.returns.size(); ++i) {
     fmt::print("episode {}: return {:.2f} length {}\n", i, r.returns[i], r.lengths[i]);
   }
   fmt::print("{} ({}, space {}): mean return {:.2f} +- {:.2f} over {} episodes\n", run_dir, cfg.task,
              lp->space->spec().ToString(), r.mean, r.std, episodes);
+  const int frames = movie ? movie->frames() : (pngs ? pngs->frames() : 0);
+  if (movie) {
+    fmt::print("video: {} ({} frames, {:g} fps, {}x{})\n", video.path, frames, rate / stride, video.width, video.height);
+  }
+  if (pngs) fmt::print("frames: {}/frame_00001.png .. ({} PNGs)\n", video.frames_dir, frames);
   return 0;
 }
 

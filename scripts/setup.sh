@@ -22,6 +22,7 @@ PACKAGES=(
   chromium                              # headless check that report.html renders
   pybind11-dev python3-dev python3-numpy  # the Python module (python/, import obspace)
   python3-venv python3-torch            # .venv for the Python extras (torch: CPU, for stable-baselines3)
+  libosmesa6 ffmpeg                     # headless rendering (OSMesa: no GPU, no display) and video files
 )
 
 missing=()

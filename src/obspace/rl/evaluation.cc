@@ -22,7 +22,7 @@ void Summarize(EvalResult& r) {
 }
 
 EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t seed,
-                          const ObsOverride& override_obs) {
+                          const ObsOverride& override_obs, const StepObserver& observe) {
   EvalResult r;
   std::vector<float> obs(env.obs_dim()), action(env.action_dim());
   for (int ep = 0; ep < episodes; ++ep) {
@@ -30,6 +30,7 @@ EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t
     Rng override_rng(seed + ep + 0x0BADC0DEULL);
     double ret = 0.0;
     int64_t len = 0;
+    if (observe) observe(env, ep, 0, 0.0);
     for (;;) {
       std::copy(o.begin(), o.end(), obs.begin());
       if (override_obs) override_obs(obs, override_rng);
@@ -37,6 +38,7 @@ EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t
       const StepResult s = env.Step(action);
       ret += s.reward;
       ++len;
+      if (observe) observe(env, ep, len, ret);
       if (s.terminated || s.truncated) break;
       o = s.observation;
     }

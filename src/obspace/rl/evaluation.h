@@ -50,8 +50,12 @@ using ObsOverride = std::function<void(std::span<float> obs, Rng& rng)>;
 
 // Rolls out `episodes` episodes of `policy` on `env`, episode i reset with
 // seed + i (common random numbers across calls with the same seed).
+// Called with the env after each episode's reset (step 0) and after each of
+// its steps, with the episode's index, its steps so far and its return so
+// far (videos: render/); it must not change the env.
+using StepObserver = std::function<void(const Env& env, int episode, int64_t step, double ret)>;
 EvalResult EvaluatePolicy(const Policy& policy, Env& env, int episodes, uint64_t seed,
-                          const ObsOverride& override_obs = nullptr);
+                          const ObsOverride& override_obs = nullptr, const StepObserver& observe = nullptr);
 
 // Mean and population standard deviation (0, 0 for no values).
 void MeanStd(const std::vector<double>& x, double& mean, double& std);
