@@ -17,6 +17,7 @@
 
 #include "obspace/deploy/deploy.h"
 #include "obspace/env/env.h"
+#include "obspace/render/render.h"
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/rl/backend.h"
@@ -153,6 +154,25 @@ class CoreEnv {
   // The same episode loop in C++ only (bench/python_env_bench.py's baseline):
   // `steps` env steps with the given actions (rows, cycled), reset on episode
   // end; returns the seconds taken.
+  // The current state as an (height, width, 3) uint8 frame (Gymnasium's
+  // rgb_array); the renderer is made on first use and again on a new size or camera.
+  py::array_t<uint8_t> Render(int width, int height, const std::string& camera) {
+    if (!renderer_ || renderer_->options().width != width || renderer_->options().height != height ||
+        renderer_->options().camera != camera) {
+      renderer_.reset();
+      renderer_ = std::make_unique<Renderer>(env_->model(), RenderOptions{width, height, camera});
+    }
+    Frame f;
+    {
+      py::gil_scoped_release release;
+      f = renderer_->Render(env_->data());
+    }
+    py::array_t<uint8_t> out({static_cast<py::ssize_t>(f.height), static_cast<py::ssize_t>(f.width),
+                              static_cast<py::ssize_t>(3)});
+    std::copy(f.rgb.begin(), f.rgb.end(), out.mutable_data());
+    return out;
+  }
+
   double TimeCppSteps(const FloatArray& actions, int64_t steps, uint64_t seed) {
     if (actions.ndim() != 2 || actions.shape(1) != env_->action_dim()) {
       throw py::value_error("actions must have shape (n, " + std::to_string(env_->action_dim()) + ")");
@@ -188,6 +208,7 @@ class CoreEnv {
   std::shared_ptr<const TaskModel> task_;
   std::shared_ptr<const ObservationSpace> space_;
   std::unique_ptr<Env> env_;
+  std::unique_ptr<Renderer> renderer_;  // made by the first Render
   std::string space_text_;
 };
 
@@ -384,6 +405,7 @@ PYBIND11_MODULE(_core, m) {
       .def("set_state", &CoreEnv::SetState, py::arg("qpos"), py::arg("qvel"))
       .def("qpos", &CoreEnv::Qpos)
       .def("qvel", &CoreEnv::Qvel)
+      .def("render", &CoreEnv::Render, py::arg("width") = 480, py::arg("height") = 360, py::arg("camera") = "")
       .def("time_cpp_steps", &CoreEnv::TimeCppSteps, py::arg("actions"), py::arg("steps"), py::arg("seed") = 0)
       .def_property_readonly("obs_dim", &CoreEnv::obs_dim)
       .def_property_readonly("action_dim", &CoreEnv::action_dim)

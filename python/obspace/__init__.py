@@ -157,13 +157,20 @@ class ObspaceEnv(_EnvBase):
     x_velocity and `unstable` (MuJoCo became unstable: the episode ended,
     truncated)."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 125}
     render_mode = None
 
     def __init__(self, task: str = "hopper", space: str = "oai", history: int = 0, model: Optional[str] = None,
-                 seed: Optional[int] = None, render_mode: Optional[str] = None):
-        if render_mode is not None:
-            raise ValueError(f"render_mode={render_mode!r}: obspace environments do not render (valid: None)")
+                 seed: Optional[int] = None, render_mode: Optional[str] = None, width: int = 480, height: int = 360,
+                 camera: Optional[str] = None):
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode={render_mode!r}: valid are None and 'rgb_array'")
+        for name, v in (("width", width), ("height", height)):
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 16 <= v <= 4096:
+                raise ValueError(f"{name}={v!r} must be an int in 16..4096")
+        _check_str(camera, "camera", optional=True)
+        self.render_mode = render_mode
+        self._render_args = (int(width), int(height), camera or "")
         _check_str(task, "task")
         _check_str(space, "space")
         _check_str(model, "model", optional=True)
@@ -180,6 +187,7 @@ class ObspaceEnv(_EnvBase):
         self.task = self._core.task_name
         self.space = self._core.space_text
         self.dt = self._core.dt
+        self.metadata = dict(type(self).metadata, render_fps=int(round(1.0 / self.dt)))
         self.max_episode_steps = self._core.max_episode_steps
         self._first_seed = seed
         self._closed = False
@@ -208,7 +216,15 @@ class ObspaceEnv(_EnvBase):
         self._closed = True
 
     def render(self):
-        return None
+        """With render_mode="rgb_array": the current state as an (height,
+        width, 3) uint8 array (MuJoCo's renderer, headless through OSMesa;
+        a camera tracking the robot unless `camera` names one of the
+        model's). Without a render mode: None, as Gymnasium's environments."""
+        if self.render_mode is None:
+            return None
+        if self._closed:
+            raise RuntimeError("render() on a closed environment")
+        return self._core.render(*self._render_args)
 
     @property
     def unwrapped(self):
@@ -240,14 +256,16 @@ class ObspaceEnv(_EnvBase):
 
 
 def make(task: str, space: str = "oai", history: int = 0, model: Optional[str] = None,
-         seed: Optional[int] = None) -> ObspaceEnv:
+         seed: Optional[int] = None, render_mode: Optional[str] = None, width: int = 480, height: int = 360,
+         camera: Optional[str] = None) -> ObspaceEnv:
     """An environment of `task` (a registered name, a Gymnasium id such as
     "Hopper-v4", a shipped task file such as "ant", or a task file path)
     observing `space` (a preset such as "ours", a channel list
     "q_jt,z,sensor:imu_gyro", with "@h2" history); `history` > 0 overrides
     the space's; `model` replaces the task's MJCF; `seed` seeds the first
-    reset and the spaces' sample()."""
-    return ObspaceEnv(task, space, history, model, seed)
+    reset and the spaces' sample(); render_mode="rgb_array" makes render()
+    return frames of width x height from `camera` (default: tracking)."""
+    return ObspaceEnv(task, space, history, model, seed, render_mode, width, height, camera)
 
 
 def tasks() -> List[tuple]:

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -38,12 +39,22 @@ const OsMesa& LoadOsMesa() {
   std::call_once(once, [] {
     // RTLD_GLOBAL: MuJoCo's GL loader finds OSMesaGetProcAddress among the loaded symbols.
     void* lib = nullptr;
-    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
-      if ((lib = dlopen(name, RTLD_NOW | RTLD_GLOBAL))) break;
+    const char* gl = std::getenv("MUJOCO_GL");
+    if (gl && gl[0] && std::string(gl) != "osmesa") {
+      // Set for other programs (mujoco's Python bindings): not an error here.
+      fmt::print(stderr, "obspace: MUJOCO_GL={} ignored: obspace renders headless through OSMesa\n", gl);
+    }
+    const char* own = std::getenv("OBSPACE_OSMESA_LIBRARY");  // an OSMesa outside the loader's path
+    std::vector<std::string> names;
+    if (own && own[0]) names = {own};
+    else names = {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"};
+    for (const std::string& name : names) {
+      if ((lib = dlopen(name.c_str(), RTLD_NOW | RTLD_GLOBAL))) break;
     }
     if (!lib) {
-      error = "no headless OpenGL: OSMesa's library (libOSMesa.so.8) is not installed; install Debian's "
-              "libosmesa6 (scripts/setup.sh does)";
+      error = own && own[0] ? fmt::format("no headless OpenGL: OBSPACE_OSMESA_LIBRARY={} cannot be loaded", own)
+                            : "no headless OpenGL: OSMesa's library (libOSMesa.so.8) is not installed; install "
+                              "Debian's libosmesa6 (scripts/setup.sh does)";
       return;
     }
     api.create = reinterpret_cast<CreateContextExt>(dlsym(lib, "OSMesaCreateContextExt"));
@@ -124,7 +135,18 @@ Renderer::Renderer(const mjModel& m, RenderOptions opt) : impl_(std::make_unique
     // robots), following the first body below the world.
     r.cam.type = mjCAMERA_TRACKING;
     r.cam.trackbodyid = m.nbody > 1 ? 1 : 0;
-    r.cam.distance = 1.1 * m.stat.extent;
+    // Far enough to frame the robot (its geoms at the model's reference
+    // pose, the world's floor left out), whatever the scene's extent.
+    mj_forward(r.m, r.d);
+    double radius = 0.25;
+    const mjtNum* centre = r.d->xpos + 3 * r.cam.trackbodyid;
+    for (int g = 0; g < m.ngeom; ++g) {
+      if (m.geom_bodyid[g] == 0) continue;
+      const mjtNum* p = r.d->geom_xpos + 3 * g;
+      const double dx = p[0] - centre[0], dy = p[1] - centre[1], dz = p[2] - centre[2];
+      radius = std::max(radius, std::sqrt(dx * dx + dy * dy + dz * dz) + m.geom_rbound[g]);
+    }
+    r.cam.distance = 3.0 * radius;
     r.cam.azimuth = 90.0;
     r.cam.elevation = -10.0;
   }
