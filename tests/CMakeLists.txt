@@ -33,6 +33,11 @@ add_test(NAME deploy_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy_
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(deploy_cli_checks PROPERTIES TIMEOUT 300)
 
+# Videos end to end: play --video on every shipped task, headless; same returns; errors.
+add_test(NAME render_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:obspace>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(render_cli_checks PROPERTIES TIMEOUT 300)
+
 # Experiments end to end: kill -9 and resume, MPI with 3 ranks, report, export.
 add_test(NAME study_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:obspace>)
 set_tests_properties(study_cli_checks PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
