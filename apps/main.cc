@@ -270,6 +270,9 @@ int main(int argc, char** argv) {
   auto* report_cmd = app.add_subcommand("report", "Write figures, tables and report.html of an experiment folder");
   std::string rep_dir;
   report_cmd->add_option("exp_dir", rep_dir, "Experiment folder (made by obspace run)")->required();
+  bool rep_no_clips = false;
+  report_cmd->add_flag("--no-clips", rep_no_clips,
+                       "No videos of each space's best policy (made only where trial folders keep their policies)");
 
   auto* export_cmd = app.add_subcommand("export", "Export an experiment's store as flat CSV files");
   std::string exp_dir_arg, exp_out;
@@ -439,7 +442,7 @@ int main(int argc, char** argv) {
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {
-      fmt::print("report: {}\n", obspace::WriteExperimentReport(rep_dir));
+      fmt::print("report: {}\n", obspace::WriteExperimentReport(rep_dir, !rep_no_clips));
       return 0;
     }
     if (*export_cmd) {

@@ -44,7 +44,11 @@ snapshot_of() {
     sqlite3 "$out/store.sqlite" "PRAGMA wal_checkpoint(TRUNCATE);" >/dev/null
     "$bin" export "$out" --csv >/dev/null
   fi
-  "$bin" report "$out" >/dev/null || echo "repro.sh: report of $1 failed (see $bin report $out)" >&2
+  # Committed reports have no clips: their trial folders (and policies) are
+  # not committed, so a clip could not be made again from the store.
+  local clips=""
+  "$bin" report --help 2>&1 | grep -q -- --no-clips && clips=--no-clips
+  "$bin" report $clips "$out" >/dev/null || echo "repro.sh: report of $1 failed (see $bin report $out)" >&2
 }
 if [ "$snapshot" = 1 ]; then
   for e in "$@"; do

@@ -38,6 +38,18 @@ check two-episodes 0 'video: .*two.webm \([0-9]+ frames' -- "$BIN" play --run "$
 check gif 0 'video: .*clip.gif' -- "$BIN" play --run "$tmp/inverted_double_pendulum" --episodes 1 --video "$tmp/clip.gif" --width 96 --height 64
 check png-frames 0 'frames: .*png/frame_00001.png' -- "$BIN" play --run "$tmp/inverted_double_pendulum" --episodes 1 --frames "$tmp/png" --width 96 --height 64
 [ "$(ls "$tmp/png" | grep -c '^frame_.*\.png$')" -gt 1 ] && echo "ok   png-count" || { echo "FAIL no PNG frames: $(ls "$tmp/png")"; fail=1; }
+# The report: a clip of each space's best seed beside its curves; --no-clips leaves them out.
+if "$BIN" search --task inverted_double_pendulum --steps 300 --start q_jt --sac paper --no-prune \
+     --set sac.learning_starts=100 --set "sac.hidden=[16,16]" --set test_episodes=1 --out "$tmp/search" > "$tmp/search.log" 2>&1; then
+  n=$(grep -o 'data:video/webm;base64,' "$tmp/search/report/report.html" | wc -l)
+  [ "$n" -ge 1 ] && [ "$n" = "$(ls "$tmp/search/report/clips" | wc -l)" ] && echo "ok   report-clips ($n clips, one per trained space)" ||
+    { echo "FAIL report-clips: $n clips in report.html, clips/: $(ls "$tmp/search/report/clips")"; fail=1; }
+  "$BIN" report --no-clips "$tmp/search" > /dev/null
+  grep -q '<video' "$tmp/search/report/report.html" && { echo "FAIL --no-clips left a video"; fail=1; } || echo "ok   report-no-clips"
+else
+  echo "FAIL search for the report clips: $(tail -2 "$tmp/search.log")"; fail=1
+fi
+
 # Errors: one line, no video left behind.
 check no-gl 1 "no headless OpenGL: OBSPACE_OSMESA_LIBRARY=/nonexistent/libOSMesa.so cannot be loaded" -- env OBSPACE_OSMESA_LIBRARY=/nonexistent/libOSMesa.so "$BIN" play --run "$tmp/hopper" --video "$tmp/nogl.mp4"
 one_line_error no-gl-one-line env OBSPACE_OSMESA_LIBRARY=/nonexistent/libOSMesa.so "$BIN" play --run "$tmp/hopper" --video "$tmp/nogl.mp4"

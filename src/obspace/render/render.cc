@@ -123,7 +123,8 @@ Renderer::Renderer(const mjModel& m, RenderOptions opt) : impl_(std::make_unique
   // Shadows and reflections cost a software renderer most of a frame.
   r.scn.flags[mjRND_SHADOW] = 0;
   r.scn.flags[mjRND_REFLECTION] = 0;
-  mjr_makeContext(r.m, &r.con, mjFONTSCALE_150);
+  // Captions legible at any size: the font scales with the frame.
+  mjr_makeContext(r.m, &r.con, opt_.width <= 240 ? mjFONTSCALE_50 : (opt_.width <= 480 ? mjFONTSCALE_100 : mjFONTSCALE_150));
   r.context = true;
   if (!r.con.offFBO) throw std::runtime_error("no headless OpenGL: MuJoCo could not make its offscreen framebuffer");
   mjr_setBuffer(mjFB_OFFSCREEN, &r.con);
@@ -195,7 +196,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   if (frames) codec = "-c:v png";
   else if (ext == ".mp4") codec = "-c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 23 -movflags +faststart";
   else if (ext == ".webm") codec = "-c:v libvpx-vp9 -b:v 0 -crf 40 -deadline realtime -cpu-used 8";
-  else if (ext == ".gif") codec = "-filter_complex [0:v]split[a][b];[a]palettegen=max_colors=64[p];[b][p]paletteuse";
+  else if (ext == ".gif") codec = "-filter_complex '[0:v]split[a][b];[a]palettegen=max_colors=64[p];[b][p]paletteuse'";
   else throw std::invalid_argument(fmt::format("video '{}': the format is not known by its extension; valid: {}", path,
                                                VideoFormats()));
   if (!(fps > 0 && fps <= 1000)) throw std::invalid_argument(fmt::format("fps {} must be in (0, 1000]", fps));

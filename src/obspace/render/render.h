@@ -81,3 +81,25 @@ class VideoWriter {
 std::string VideoFormats();
 
 }  // namespace obspace
+
+namespace obspace {
+
+// A short video of a trained policy (report clips).
+struct ClipOptions {
+  int width = 160, height = 120;
+  double max_fps = 25.0;  // frames are every k-th control step so that fps <= max_fps
+  int max_frames = 250;   // the episode runs on for its return; frames stop here
+  uint64_t seed = 0;      // the episode's reset seed
+  bool caption = true;
+};
+struct Clip {
+  double episode_return = 0.0;
+  int64_t length = 0;
+  int frames = 0;
+  double fps = 0.0;
+};
+// One deterministic episode of the policy in `policy_dir` (a run or trial
+// folder: rl/robustness.h LoadPolicy) written to `path` (.webm, .mp4, .gif).
+Clip RecordClip(const std::string& policy_dir, const std::string& path, const ClipOptions& opt = {});
+
+}  // namespace obspace

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -14,10 +15,12 @@
 #include <vector>
 
 #include "obspace/obs/channel.h"
+#include "obspace/render/render.h"
 #include "obspace/report/plots.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/report/report.h"
 #include "obspace/report/stats.h"
+#include "obspace/rl/learner.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
@@ -316,7 +319,59 @@ ResultFolder ReadResultFolder(const std::string& dir) {
 
 std::string ExperimentNameOf(const std::string& dir) { return ReadResultFolder(dir).name; }
 
-std::string WriteExperimentReport(const std::string& exp_dir) {
+namespace {
+
+// One clip per (task, space): the seed whose curve ends highest, if its trial
+// folder still has its policy. A clip that cannot be made (no OpenGL, no
+// ffmpeg) is left out with one line on stderr; the report is made either way.
+void AddClips(const ResultStore& store, const std::vector<std::string>& experiments, const std::string& exp_dir,
+              const std::vector<RunCurve>& runs, ReportOptions& opt) {
+  struct Best {
+    double value = -std::numeric_limits<double>::infinity();
+    std::string id;
+    uint64_t seed = 0;
+  };
+  std::map<std::pair<std::string, std::string>, Best> best;
+  for (const std::string& e : experiments) {
+    for (const TrialRow& row : store.Trials(e)) {
+      if (row.status != TrialStatus::kDone) continue;
+      const std::string dir = TrialDir(exp_dir, row.spec.id);
+      if (!std::filesystem::exists(dir + "/checkpoint.ckpt") && !std::filesystem::exists(dir + "/policy.ckpt")) continue;
+      for (const RunCurve& c : runs) {
+        if (c.task != row.spec.task || c.space != row.spec.space || c.seed != row.spec.seed || c.points.empty()) continue;
+        const CurvePoint last = *std::max_element(c.points.begin(), c.points.end(),
+                                                  [](const CurvePoint& a, const CurvePoint& b) { return a.step < b.step; });
+        Best& b = best[{c.task, c.space}];
+        if (last.value > b.value) b = {last.value, row.spec.id, c.seed};
+      }
+    }
+  }
+  if (best.empty()) return;
+  const std::string dir = exp_dir + "/report/clips";
+  MakeDirInside(exp_dir, dir);
+  int k = 0;
+  for (const auto& [key, b] : best) {
+    const std::string path = fmt::format("{}/{}_{}.webm", dir, SafeFolderName(TaskDisplayName(key.first)), k++);
+    try {
+      ClipOptions co;
+      co.seed = kTestSeedOffset;
+      const Clip clip = RecordClip(TrialDir(exp_dir, b.id), path, co);
+      opt.clips.push_back({key.first, key.second,
+                           fmt::format("seed {}, return {:.0f} in {} steps", b.seed, clip.episode_return, clip.length),
+                           ReadTextFile(path), "video/webm"});
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "obspace: no clip of {} on {}: {}\n", key.second, key.first, e.what());
+      if (std::string(e.what()).find("OpenGL") != std::string::npos ||
+          std::string(e.what()).find("ffmpeg") != std::string::npos) {
+        return;  // the same for every clip
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::string WriteExperimentReport(const std::string& exp_dir, bool clips) {
   const ResultFolder folder = ReadResultFolder(exp_dir);
   const std::string& name = folder.name;
   // An experiment of probes alone has no store until its probe stage ends
@@ -335,12 +390,14 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
   }
   ReportOptions opt;
   opt.title = "obspace: " + name;
+  std::vector<std::string> clip_experiments = {name};
   // Figures and searches of the experiment file: panels and Table 3.
   const std::string source = exp_dir + "/" + folder.source_file;
   if (std::filesystem::exists(source)) {
     const Experiment exp = ParseExperiment(ReadTextFile(source), name, folder.scale, folder.gemm);
     if (folder.search_folder) {
       AddCandidateCurves(*store, SearchCandidatesName(exp), runs);
+      clip_experiments.push_back(SearchCandidatesName(exp));
       opt.value_label = "training episode return";
     }
     for (const FigurePanel& p : exp.figures) opt.panels.push_back({p.title, p.spaces});
@@ -455,6 +512,7 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
   }
   // A task file shows under the name its file gives (`name: crawler`), not
   // its path, unless two files of the experiment share a name.
+  if (clips && store) AddClips(*store, clip_experiments, exp_dir, runs, opt);
   std::map<std::string, std::string> label;
   std::map<std::string, int> uses;
   for (const RunCurve& r : runs) label.emplace(r.task, r.task);
@@ -464,6 +522,8 @@ std::string WriteExperimentReport(const std::string& exp_dir) {
     if (uses[label[r.task]] == 1) r.task = label[r.task];
   for (ReferenceCurve& rc : opt.references)
     if (label.count(rc.task) && uses[label[rc.task]] == 1) rc.task = label[rc.task];
+  for (ReportClip& c : opt.clips)
+    if (label.count(c.task) && uses[label[c.task]] == 1) c.task = label[c.task];
   return WriteReport(runs, exp_dir + "/report", opt);
 }
 

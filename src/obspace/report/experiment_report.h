@@ -35,7 +35,10 @@ std::string ExperimentNameOf(const std::string& dir);
 // folders: each candidate's learning curve (training episode returns), each
 // decision, the selected space and Table 3. Never creates a store; throws
 // std::invalid_argument when there is nothing finished to report yet.
-std::string WriteExperimentReport(const std::string& dir);
+// With `clips`, each (task, space)'s best seed whose trial folder still holds
+// its policy gets a short video beside its task's curves (report/clips/;
+// folders without trial folders, such as committed results, get none).
+std::string WriteExperimentReport(const std::string& dir, bool clips = true);
 
 // Table 3 as Markdown: for each search variant and task, how many seeds'
 // final spaces contain each group, and each seed's selected space.

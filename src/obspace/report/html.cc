@@ -141,6 +141,15 @@ std::string Swatch(const std::vector<std::string>& all_spaces, const std::string
          HtmlEscape(SpaceKeyPrefix(index, space));
 }
 
+// A clip's label: the space's swatch and the legend's short name.
+std::string ClipLabel(const std::vector<std::string>& all_spaces, const std::string& space) {
+  const auto it = std::lower_bound(all_spaces.begin(), all_spaces.end(), space);
+  if (it == all_spaces.end() || *it != space) return HtmlEscape(space);
+  const auto index = static_cast<size_t>(it - all_spaces.begin());
+  return "<span class=\"swatch\" style=\"background:" + SpaceColor(index) + "\"></span>" +
+         HtmlEscape(SpaceLabel(index, space));
+}
+
 constexpr const char* kStyle = R"(
 body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 960px; padding: 0 1em;
        color: #222; }
@@ -298,6 +307,18 @@ std::string RenderHtml(const HtmlPage& page) {
     h += "<figcaption>" + task + ": mean " + HtmlEscape(page.value_label) +
          " over seeds (line) and &plusmn;1 sample standard deviation "
          "(band) against environment steps.</figcaption>\n</figure>\n";
+    // What the policies do: a clip of each space's best seed.
+    std::string clips;
+    for (const ReportClip& c : page.clips) {
+      if (c.task != fig.task) continue;
+      clips += "<figure class=\"clip\" style=\"margin:0;max-width:170px;overflow-wrap:anywhere\"><video autoplay loop muted playsinline width=\"160\" src=\"data:" + c.mime +
+               ";base64," + Base64Encode(c.video) + "\"></video>\n<figcaption>" + ClipLabel(page.all_spaces, c.space) + ": " +
+               HtmlEscape(c.caption) + "</figcaption></figure>\n";
+    }
+    if (!clips.empty()) {
+      h += "<div class=\"clips\" style=\"display:flex;flex-wrap:wrap;gap:0.8em\">\n" + clips + "</div>\n<p class=\"note\">Each space's best seed (highest final " +
+           HtmlEscape(page.value_label) + "), its final policy in one deterministic episode.</p>\n";
+    }
     h += "<table class=\"cells\">\n<thead><tr><th>space</th><th>n seeds</th>"
          "<th>final return mean [95% CI]</th><th>final return IQM [95% CI]</th>"
          "<th>AUC mean [95% CI]</th></tr></thead>\n<tbody>\n";

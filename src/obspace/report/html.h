@@ -56,6 +56,7 @@ struct HtmlPage {
   std::vector<ReportTable> tables;      // extra tables after the aggregate
   std::vector<TaskFigure> images;       // extra pictures (task = title, panel = caption)
   std::vector<std::string> answers;     // shown first, under "The answer"
+  std::vector<ReportClip> clips;        // per task, after its figure
   // (name, meaning) of the presets and channels the spaces name, after the
   // task sections.
   std::vector<std::pair<std::string, std::string>> glossary;

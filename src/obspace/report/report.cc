@@ -154,6 +154,7 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
   }
   page.tables = opt.tables;
   page.answers = opt.answers;
+  page.clips = opt.clips;
   for (const ReportImage& im : opt.images) {
     const std::string svg = im.svg_path.empty() ? "" : ReadFile(im.svg_path);
     const std::string png = im.png_path.empty() ? "" : ReadFile(im.png_path);

@@ -57,6 +57,15 @@ struct ReportImage {
   std::string png_path;  // else embedded
 };
 
+// A short video of one space's best seed's final policy, shown beside its
+// task's curves (the file's bytes, embedded as a data: URI).
+struct ReportClip {
+  std::string task, space;
+  std::string caption;          // e.g. "seed 2, return 3012 (a deterministic episode)"
+  std::string video;            // the file's bytes
+  std::string mime = "video/webm";
+};
+
 struct ReportOptions {
   std::string title = "obspace report";  // page title (escaped in HTML)
   int bootstrap_samples = 2000;          // resamples per confidence interval (>= 1)
@@ -69,6 +78,7 @@ struct ReportOptions {
   // The answers, shown first on the page: one paragraph per search job
   // (the selected space, its score and what the score is).
   std::vector<std::string> answers;
+  std::vector<ReportClip> clips;  // shown in their task's section
 };
 
 // Writes into out_dir (created if missing):
