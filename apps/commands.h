@@ -72,7 +72,7 @@ obspace::TrainConfig SearchBaseConfig(const std::string& task, const std::string
 std::vector<double> ParseRates(const std::string& text);
 
 int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
-             const obspace::ProbeOptions& popt, std::string out);
+             const obspace::ProbeOptions& popt, std::string out, bool dry_run = false);
 
 // `obspace search`: one search variant as a small experiment in the folder
 // `out` (candidates in its store, run by the local pool; resumable), then
@@ -82,7 +82,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
               bool wait, const std::string& start = "rs", const std::string& race = "none",
-              bool hardware_only = false);
+              bool hardware_only = false, bool dry_run = false);
 
 std::string SelfExe();
 

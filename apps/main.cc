@@ -297,6 +297,8 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("--sac", pb_preset, "SAC preset")->capture_default_str();
   probe_cmd->add_option("--set", pb_sets, "Training override key=value (repeatable)");
   probe_cmd->add_option("--out", pb_out, "Output folder");
+  bool pb_dry = false;
+  probe_cmd->add_flag("--dry-run", pb_dry, "Say what it would train and how long it would take, then exit");
   std::string pb_corruption;
   probe_cmd->add_option("--corruption", pb_corruption,
                         "Evaluate the importance with this corruption laid over every channel, e.g. noise=0.1 or "
@@ -342,6 +344,9 @@ int main(int argc, char** argv) {
                          "A fixed critic space for every candidate (e.g. gc: a privileged critic while the actor's "
                          "space is searched; default same: each candidate's own)");
   search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
+  bool se_dry = false;
+  search_cmd->add_flag("--dry-run", se_dry,
+                       "Say how many trainings the search can take and how long, then exit (nothing written)");
   bool se_wait = false;
   search_cmd->add_flag("--wait", se_wait, "If another process uses the search folder, wait for it instead of failing");
   int se_seeds = 1, se_jobs = 0;
@@ -411,7 +416,8 @@ int main(int argc, char** argv) {
           throw std::invalid_argument(std::string("--") + e.what());
         }
       }
-      return CmdProbe(base, obspace::ParseSpaceOnTask(pb_space, base.task), ParseRates(pb_rates), pb_opt, pb_out);
+      return CmdProbe(base, obspace::ParseSpaceOnTask(pb_space, base.task), ParseRates(pb_rates), pb_opt, pb_out,
+                      pb_dry);
     }
     if (*search_cmd) {
       if (se_seeds < 1 || se_seeds > 1000) throw std::invalid_argument(fmt::format("--seeds={} must be in 1..1000", se_seeds));
@@ -438,7 +444,7 @@ int main(int argc, char** argv) {
       }
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
                        se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start,
-                       se_fast && se_race == "none" ? std::string("default") : se_race, se_hardware);
+                       se_fast && se_race == "none" ? std::string("default") : se_race, se_hardware, se_dry);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {

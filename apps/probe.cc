@@ -93,7 +93,7 @@ std::string CorruptionText(const obspace::Corruption& c) {
 }
 
 int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
-             const obspace::ProbeOptions& popt, std::string out) {
+             const obspace::ProbeOptions& popt, std::string out, bool dry_run) {
   if (out.empty()) {
     out = "runs/" + obspace::SafeFolderName(fmt::format("probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed));
     // A probe under a corruption has a folder of its own.
@@ -102,6 +102,20 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   for (char& c : out)
     if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
   RequireBackend(base);
+  if (dry_run) {
+    // One dropout-trained policy per rate, each then probed channel by channel.
+    obspace::TrainConfig one = base;
+    one.space = spec;
+    CostEstimate c = EstimateTrainingCost({&one});
+    const double per_step = c.core_seconds / static_cast<double>(std::max<int64_t>(1, c.env_steps));
+    c.env_steps = static_cast<int64_t>(rates.size()) * base.total_steps;
+    c.core_seconds = per_step * static_cast<double>(c.env_steps);
+    fmt::print("probe {} on {}: {} dropout rate(s), one training of {} steps each, then {} evaluation episodes per "
+               "channel\n", spec.ToString(), base.task, rates.size(), base.total_steps, popt.episodes);
+    fmt::print("cost: {}\n", CostLine(c, 1));
+    fmt::print("dry run: nothing written ({} would be the folder)\n", out);
+    return 0;
+  }
   const obspace::FolderLock lock(out);
   obspace::ConfigureRuntime(1);
   std::vector<obspace::ProbeResult> results;

@@ -53,7 +53,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait, const std::string& start, const std::string& race, bool hardware_only) {
+              bool wait, const std::string& start, const std::string& race, bool hardware_only, bool dry_run) {
   if (!groups.empty()) grouping = "custom";
   obspace::CheckTask(task);  // a bad task file stops here, with its one line
   const std::string name = obspace::TaskSpecOf(task).name;
@@ -131,6 +131,36 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     std::vector<const obspace::TrainConfig*> configs;
     for (const obspace::SearchJob& j : exp.search_jobs) configs.push_back(&j.base);
     CheckBuilds(configs);  // the task file and the start space, before the folder exists
+  }
+  if (dry_run) {
+    // Algorithm 1 trains the start space and, each round, every group not
+    // yet added: between 1 + G trainings (no group helps) and 1 + G(G+1)/2
+    // (each round accepts one), plus an Algorithm 2 policy per acceptance.
+    CostEstimate least, most;
+    for (const obspace::SearchJob& j : exp.search_jobs) {
+      const obspace::SearchVariant& v = exp.searches[j.variant];
+      const auto groups = obspace::VariantGroups(v, j.task, j.seed);
+      const int64_t g = static_cast<int64_t>(groups.size());
+      const CostEstimate one = EstimateTrainingCost({&j.base});
+      const int64_t probe_k = v.probe_steps > 0 ? v.probe_steps : j.base.total_steps;
+      const double per_step = one.core_seconds / static_cast<double>(std::max<int64_t>(1, one.env_steps));
+      const int64_t lo = (1 + g) * j.base.total_steps;
+      const int64_t hi = (1 + g * (g + 1) / 2) * j.base.total_steps + (v.prune ? g * probe_k : 0);
+      least.env_steps += lo;
+      least.core_seconds += per_step * static_cast<double>(lo);
+      most.env_steps += hi;
+      most.core_seconds += per_step * static_cast<double>(hi);
+      std::vector<std::string> names;
+      for (const auto& gr : groups) names.push_back(gr.name);
+      fmt::print("seed {}: start {} + {} candidate groups ({}); between {} and {} trainings of K = {}{}\n", j.seed,
+                 j.base.space.ToString(), g, fmt::join(names, ", "), 1 + g, 1 + g * (g + 1) / 2, j.base.total_steps,
+                 v.prune ? fmt::format(", plus up to {} Algorithm 2 policies of {} steps", g, probe_k) : "");
+    }
+    const int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    fmt::print("cost, if no group is accepted: {}\n", CostLine(least, n));
+    fmt::print("cost, if every round accepts one: {}\n", CostLine(most, n));
+    fmt::print("dry run: nothing written ({} would be the folder)\n", out);
+    return 0;
   }
   const obspace::FolderLock lock(out, wait);
   // A folder of other settings is refused before its record is touched.

@@ -62,6 +62,13 @@ if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; th
 check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in \(0, 1\]' -- "$BIN" config
 # Dry runs say what they cost (the rates are calibrated here, so only the shape is checked).
 check dry-run-cost 0 '^cost: 12 trainings, 120000 env steps, about [0-9.]+ core-(minutes|hours): [0-9.]+ (min|h) on 2 jobs' -- "$BIN" run "$SRC/experiments/quick.yaml" --dry-run --jobs 2
+# The search's and the probe's dry runs: how many trainings and how long, nothing written.
+drytmp=$(mktemp -d)
+check search-dry-run 0 'seed 0: start rs \+ 2 candidate groups \(feet, previous_action\); between 3 and 4 trainings of K = 30000, plus up to 2 Algorithm 2 policies' -- "$BIN" search --task strider --steps 30000 --hardware-only --dry-run --out "$drytmp/s"
+check search-dry-run-cost 0 '^cost, if every round accepts one: 180000 env steps, about [0-9.]+ core-(minutes|hours): [0-9.]+ (min|h) on 2 jobs' -- "$BIN" search --task strider --steps 30000 --hardware-only --dry-run --jobs 2 --out "$drytmp/s"
+check probe-dry-run 0 '^cost: 400000 env steps, about [0-9.]+ core-(minutes|hours)' -- "$BIN" probe --task hopper --space ours --dropout 0.1,0.3 --dry-run --out "$drytmp/p"
+[ -z "$(ls -A "$drytmp")" ] && echo "ok   dry-runs-write-nothing" || { echo "FAIL a dry run wrote: $(ls -A "$drytmp")"; fail=1; }
+rm -rf "$drytmp"
 check dry-run-lists-probes 0 '^probe hopper ours\+x .* 4 trainings of 200000 steps' -- "$BIN" run "$SRC/experiments/paper/fig3.yaml" --dry-run
 # --hardware-only: the candidate groups keep only channels hardware measures.
 check hardware-only-start 1 'hardware_only: the start space ours has channels real hardware does not measure directly: z, c1_dot' -- "$BIN" search --task hopper --steps 300 --hardware-only --start ours --out "$tmp/hw-bad"
