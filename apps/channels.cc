@@ -242,7 +242,10 @@ int CmdChannels(const std::string& task, bool markdown, bool check, int steps, u
         const int type = m.sensor_type[id];
         const char* tname = obspace::SensorTypeName(type);
         print_row(name, c, m.sensor_dim[id], obspace::SensorUnits(m, id),
-                  fmt::format("{}  [{}, noise {:g}{}]", joined, tname, m.sensor_noise[id],
+                  fmt::format("{}  [{}{}{}]", joined, tname,
+                              m.sensor_noise[id] > 0
+                                  ? fmt::format(", noise {:g} under @realistic only", m.sensor_noise[id])
+                                  : "",
                               m.sensor_cutoff[id] > 0 ? fmt::format(", cutoff {:g}", m.sensor_cutoff[id]) : ""));
       }
       if (std::none_of(on.begin(), on.end(), [](const std::string& n) { return n.starts_with(obspace::kSensorPrefix); }))

@@ -27,6 +27,7 @@ check space-ours 0 "space 'ours' = q_jt,q_jt_dot,theta,theta_dot,c1_ddot,z,c1_do
 check space-history 0 'action_history +1 +40 +3' -- "$BIN" space --task hopper --space ours+x --history 2
 check space-rollout 0 '^o\[3\]' -- "$BIN" space --task half_cheetah --space q_jt,z --rollout 3
 check space-bad-channel 1 "unknown channel or preset 'q_bogus'.*channels: q_jt" -- "$BIN" space --task hopper --space q_jt,q_bogus
+check space-bad-channel-sensor-family 1 "noise, sensor:<name of the model's <sensor>>, oai" -- "$BIN" space --task hopper --space q_bogus
 one_line_error space-bad-channel "$BIN" space --task hopper --space q_jt,q_bogus
 check space-no-contact 1 "channel 'contact' has no dimensions" -- "$BIN" space --task inverted_double_pendulum --space q_jt,contact
 check space-bad-history 1 "history 'x' must be" -- "$BIN" space --task hopper --space ours@hx

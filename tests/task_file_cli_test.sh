@@ -18,7 +18,7 @@ task="$tmp/robot/robot.yaml"
 
 check tasks-lists-shipped 0 '^ant +Ant-v4 +27 +8 +15 +14 +5 ' -- "$BIN" tasks
 check tasks-lists-strider 0 '^strider +\(task file\) ' -- "$BIN" tasks
-check file-channels-sensors 0 'sensor:imu_gyro +s +sensor .* 3 yes +forward .*gyro, noise 0.01' -- "$BIN" channels --task "$task"
+check file-channels-sensors 0 'sensor:imu_gyro +s +sensor .* 3 yes +forward .*gyro, noise 0.01 under @realistic only' -- "$BIN" channels --task "$task"
 check file-channels-own-rs 0 'rs +sensor:enc_hip_f,.*sensor:imu_quat \(18 dims\) +\[the task.s own\]' -- "$BIN" channels --task "$task"
 check file-channels-ours 0 'ours +sensor:enc_hip_f,.*,z,c1_dot \(22 dims\)' -- "$BIN" channels --task "$task"
 check file-check 0 'dead-channel check on myrobot: 300 random-action steps' -- "$BIN" channels --task "$task" --check --steps 300

@@ -58,7 +58,12 @@ std::string PresetNameList() {
 
 std::string AllChannelNames() {
   std::string out;
-  for (const ChannelDef& c : Channels()) out += (out.empty() ? "" : ", ") + std::string(c.name);
+  // The sensor row is a family, named sensor:<name of a <sensor>>.
+  for (const ChannelDef& c : Channels()) {
+    out += (out.empty() ? "" : ", ") +
+           (c.group == ChannelGroup::kSensor ? std::string(kSensorPrefix) + "<name of the model's <sensor>>"
+                                             : std::string(c.name));
+  }
   return out;
 }
 

@@ -306,7 +306,8 @@ std::string RenderHtml(const HtmlPage& page) {
     }
     h += "<figcaption>" + task + ": mean " + HtmlEscape(page.value_label) +
          " over seeds (line) and &plusmn;1 sample standard deviation "
-         "(band) against environment steps.</figcaption>\n</figure>\n";
+         "(band) against environment steps" + (fig.note.empty() ? "" : "; " + HtmlEscape(fig.note)) +
+         ".</figcaption>\n</figure>\n";
     // What the policies do: a clip of each space's best seed.
     std::string clips;
     for (const ReportClip& c : page.clips) {

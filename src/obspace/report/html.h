@@ -42,6 +42,7 @@ struct TaskFigure {
   std::string panel;  // "" = the task's main figure (with its table); else a panel title
   std::string svg;  // SVG document; inlined when non-empty
   std::string png;  // PNG bytes; embedded as a data: URI when svg is empty
+  std::string note = "";  // added to the caption (e.g. which spaces a split figure shows)
 };
 
 // Everything the page shows.

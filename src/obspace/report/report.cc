@@ -1,5 +1,7 @@
 #include "obspace/report/report.h"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 
 #include <filesystem>
@@ -131,8 +133,43 @@ std::string WriteReport(const std::vector<RunCurve>& runs, const std::string& ou
     const ReferenceCurve* reference = nullptr;
     for (const ReferenceCurve& rc : opt.references)
       if (rc.task == task) reference = &rc;
-    const FigureFiles files = PlotTaskCurves(task, runs, page.all_spaces, out_dir, "", opt.value_label, reference);
-    page.figures.push_back({task, "", ReadFile(files.svg), ReadFile(files.png)});
+    // At most kCurvesPerFigure curves a figure: the task's main figure has
+    // its best spaces by final return; the others follow in panels of as many.
+    std::vector<std::pair<double, std::string>> ranked;
+    for (const CellStats& c : page.cells)
+      if (c.task == task) ranked.push_back({-c.final_mean.point, c.space});
+    std::sort(ranked.begin(), ranked.end());
+    auto subset = [&](size_t from, size_t to) {
+      std::vector<RunCurve> sel;
+      for (const RunCurve& r : runs) {
+        if (r.task != task) continue;
+        for (size_t i = from; i < to && i < ranked.size(); ++i)
+          if (ranked[i].second == r.space) sel.push_back(r);
+      }
+      return sel;
+    };
+    const bool split = ranked.size() > kCurvesPerFigure;
+    const FigureFiles files = PlotTaskCurves(task, split ? subset(0, kCurvesPerFigure) : runs, page.all_spaces, out_dir,
+                                             "", opt.value_label, reference);
+    // The experiment's own panels, where it has some for this task, show the
+    // families; else the ranks after the first figure's, as many a panel.
+    bool own_panels = false;
+    for (const ReportPanel& panel : opt.panels)
+      for (const RunCurve& r : runs)
+        own_panels = own_panels || (r.task == task && std::find(panel.spaces.begin(), panel.spaces.end(), r.space) !=
+                                                          panel.spaces.end());
+    std::string note;
+    if (split) {
+      note = fmt::format("the {} best of {} spaces by final return; the others in the {} below", kCurvesPerFigure,
+                         ranked.size(), own_panels ? "figures" : "panels");
+    }
+    page.figures.push_back({task, "", ReadFile(files.svg), ReadFile(files.png), note});
+    for (size_t from = kCurvesPerFigure; split && !own_panels && from < ranked.size(); from += kCurvesPerFigure) {
+      const size_t to = std::min(ranked.size(), from + kCurvesPerFigure);
+      const std::string title = fmt::format("spaces ranked {}-{} by final return", from + 1, to);
+      const FigureFiles pf = PlotTaskCurves(task, subset(from, to), page.all_spaces, out_dir, title, opt.value_label);
+      page.figures.push_back({task, title, ReadFile(pf.svg), ReadFile(pf.png)});
+    }
     for (const ReportPanel& panel : opt.panels) {
       std::vector<RunCurve> sel;
       for (const RunCurve& r : runs) {

@@ -66,6 +66,9 @@ struct ReportClip {
   std::string mime = "video/webm";
 };
 
+// The most curves one figure draws; a task with more spaces gets panels.
+inline constexpr size_t kCurvesPerFigure = 5;
+
 struct ReportOptions {
   std::string title = "obspace report";  // page title (escaped in HTML)
   int bootstrap_samples = 2000;          // resamples per confidence interval (>= 1)
