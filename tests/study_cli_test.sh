@@ -136,7 +136,7 @@ sel_a=$(grep -o 'selected_space: .*' "$tmp/sa/searches/s/inverted_double_pendulu
 [ $rc = 0 ] && [ -n "$sel_a" ] && ok "search-stage-runs ($sel_a)" || bad "search stage: rc $rc: $(tail -5 "$tmp/sa.log")"
 grep -q "Table 3, search:s" "$tmp/sa/report/table.md" 2>/dev/null && ok report-has-table3 || bad "no Table 3 in the report"
 grep -q "Figure 3, " "$tmp/sa/report/report.html" 2>/dev/null && [ -f "$tmp/sa/report/importance_inverted_double_pendulum_oai_noise.png" ] \
-  && [ -z "$(ls "$tmp/sa/report" | grep -v '\.\(png\|svg\|html\|md\|csv\)$')" ] \
+  && [ -z "$(ls "$tmp/sa/report" | grep -v '\.\(png\|svg\|html\|md\|csv\)$' | grep -vx clips)" ] \
   && ok report-has-figure3 || bad "no Figure 3 in the report: $(ls "$tmp/sa/report" 2>/dev/null)"
 [ -f "$tmp/sa/report/curves_inverted_double_pendulum_selected_vs_rs.png" ] && ok report-has-panel || bad "no panel figure"
 # Before the trial stage makes the store (a folder of probes alone, still
