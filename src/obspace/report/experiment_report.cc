@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -63,6 +64,13 @@ void AddCandidateCurves(const ResultStore& store, const std::string& candidates,
   }
 }
 
+// A metric as the report's note names it: "all" -> "All".
+std::string ScoreName(const std::string& metric) {
+  std::string s = metric;
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
 // A task as a reader knows it: a task file's own name (`name: crawler`)
 // rather than its path; a registered task as it is.
 std::string TaskDisplayName(const std::string& ref) {
@@ -95,7 +103,7 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
     t.note = r.ok ? fmt::format("Selected space: {} (score {:.1f}; groups added: {}).", r.selected_space.ToString(), r.score,
                                 r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")))
                   : "Still running: the decisions so far.";
-    t.header = {"step", "group tried", "candidate space", fmt::format("score ({})", v.metric), "decision",
+    t.header = {"step", "group tried", "candidate space", fmt::format("score ({})", ScoreName(v.metric)), "decision",
                 "pruned by Algorithm 2", "space after"};
     // The fast mode: where a candidate stopped, its running All there and the limit it fell below.
     const bool racing = !v.race.empty();

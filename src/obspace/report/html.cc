@@ -260,6 +260,13 @@ static std::string CellInterval(const Interval& x, int n_seeds) {
   return FormatInterval(x) + (n_seeds <= 3 ? " (range)" : "");
 }
 
+// The paper's three scores of a run, as every table, CSV column (all_score,
+// half_score, test_score), CLI line and the search's metric name them.
+static constexpr const char* kScoreTerms =
+    "A run's scores (the paper's): All, the mean return of all its training episodes; Half, of those ending in "
+    "the second half of training; Test, the mean return of its final deterministic test episodes. A search "
+    "ranks candidates by one of them, its metric.";
+
 static constexpr const char* kFewSeeds =
     "With 3 seeds or fewer the bootstrap interval is the seeds' own [min, max], marked (range): not a 95% "
     "interval; one seed has none.";
@@ -280,8 +287,8 @@ std::string RenderHtml(const HtmlPage& page) {
       "<p class=\"note\">Final return: mean of the last 10% of a run's evaluations (at least the "
       "last). AUC: area under the learning curve divided by its step range (the average return "
       "over training). IQM: interquartile mean over seeds. Brackets: 95% percentile bootstrap "
-      "confidence intervals over seeds, {} resamples, stratified by task. {}</p>\n",
-      page.bootstrap_samples, kFewSeeds);
+      "confidence intervals over seeds, {} resamples, stratified by task. {} {}</p>\n",
+      page.bootstrap_samples, kFewSeeds, kScoreTerms);
 
   for (size_t t = 0; t < page.figures.size(); ++t) {
     const TaskFigure& fig = page.figures[t];
