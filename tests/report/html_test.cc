@@ -352,3 +352,50 @@ TEST_F(ReportTest, HeadlessChromiumRendersFiguresAndTables) {
 
 }  // namespace
 }  // namespace obspace
+
+namespace obspace {
+namespace {
+
+// A newcomer's page at 1400 px: seven spaces of 150-character sensor lists
+// (split figures, long legends, a wide table, a clip) and nothing wider than
+// the window, as headless Chromium lays it out.
+TEST_F(ReportTest, NothingOverflowsAt1400Pixels) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  std::string chromium = FindProgram("chromium");
+  if (chromium.empty()) chromium = FindProgram("chromium-browser");
+  if (chromium.empty()) GTEST_SKIP() << "chromium not installed (Debian package chromium)";
+  std::vector<RunCurve> runs;
+  std::string sensors;
+  for (int k = 0; k < 12; ++k) sensors += (k ? "," : "") + std::string("sensor:encoder_") + std::to_string(k);
+  for (int s = 0; s < 7; ++s) {
+    for (uint64_t seed = 0; seed < 2; ++seed) {
+      RunCurve r{"crawler", sensors + ",extra_" + std::to_string(s), seed, {}};
+      for (int i = 0; i <= 10; ++i) r.points.push_back({i * 10000, 10.0 * s * i + static_cast<double>(seed)});
+      runs.push_back(std::move(r));
+    }
+  }
+  ReportOptions opt;
+  opt.bootstrap_samples = 100;
+  opt.answers = {"search:search on crawler, seed 0: the selected space is " + sensors + ", score 12.5"};
+  opt.tables = {{"decisions", "", {"step", "candidate space", "score (All)"}, {{"1", sensors + sensors, "1.0"}}}};
+  opt.clips = {{"crawler", runs[0].space, "seed 0, return 10 in 5 steps", std::string(64, 'x'), "video/webm"}};
+  const std::string html_path = WriteReport(runs, dir_ + "/wide", opt);
+  std::string html = ReadAll(html_path);
+  // Measured in the page itself: every element's right edge against the window.
+  html += "<script>const w = window.innerWidth; const wide = [];"
+          "for (const e of document.querySelectorAll('body *')) { const r = e.getBoundingClientRect();"
+          " if (r.right > w + 1) wide.push(e.tagName + ':' + Math.round(r.right)); }"
+          "document.body.setAttribute('data-wide', wide.length ? wide.slice(0, 5).join(' ') : 'none');</script>";
+  const std::string probe = dir_ + "/wide/probe.html";
+  std::ofstream(probe) << html;
+  const std::string dom = Capture("timeout 60 '" + chromium +
+                                  "' --headless --no-sandbox --disable-gpu --no-first-run --window-size=1400,900 "
+                                  "--disable-background-networking --user-data-dir='" +
+                                  dir_ + "/chromium-profile' --dump-dom 'file://" + probe + "' 2>/dev/null");
+  ASSERT_NE(dom.find("data-wide="), std::string::npos) << "the page's script did not run";
+  EXPECT_NE(dom.find("data-wide=\"none\""), std::string::npos) << dom.substr(dom.find("data-wide="), 200);
+  EXPECT_EQ(Count(dom, "<figure>"), 2u);  // the 5 best, then the other 2 in a panel
+}
+
+}  // namespace
+}  // namespace obspace
