@@ -55,16 +55,78 @@ add_custom_command(
   COMMENT "Embedding MJCF models"
   VERBATIM)
 
-file(GLOB_RECURSE OBSPACE_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/*.cc)
-list(FILTER OBSPACE_LIB_SOURCES EXCLUDE REGEX "/src/obspace/torch/")
-add_library(obspace_lib STATIC ${OBSPACE_LIB_SOURCES} ${OBSPACE_EMBEDDED_CC})
-target_include_directories(obspace_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# One static library per room (docs/architecture.md), linked in layer
+# order. A room sees the headers of itself and of the rooms below it that it
+# names here, nothing else: each room's headers are reached through a folder
+# of their own (build/rooms/<room>/obspace/<room> -> src/obspace/<room>), so
+# an #include that runs up a layer, or sideways to a room not named, does not
+# build. Keep this table and the architecture page's in step.
+set(OBSPACE_ROOMS util sim models tasks obs env rl search study render report deploy)
+set(OBSPACE_ROOM_DEPS_util "")
+set(OBSPACE_ROOM_DEPS_sim "")
+set(OBSPACE_ROOM_DEPS_models "")
+set(OBSPACE_ROOM_DEPS_tasks models sim util)
+set(OBSPACE_ROOM_DEPS_obs sim util)
+set(OBSPACE_ROOM_DEPS_env obs sim tasks util)
+set(OBSPACE_ROOM_DEPS_rl env obs tasks util)
+set(OBSPACE_ROOM_DEPS_search obs rl util)
+set(OBSPACE_ROOM_DEPS_study obs rl search tasks util)
+set(OBSPACE_ROOM_DEPS_render env rl util)
+set(OBSPACE_ROOM_DEPS_report obs render rl search study tasks util)
+set(OBSPACE_ROOM_DEPS_deploy env obs rl study tasks util)
+set(OBSPACE_ROOM_DEPS_torch rl)
+# Libraries from outside, for every room.
+add_library(obspace_external INTERFACE)
+target_link_libraries(obspace_external INTERFACE mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
+                                                 SQLite::SQLite3 Threads::Threads
+                                                 ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS}
+                                                 MPI::MPI_CXX DNNL::dnnl ${OpenMP_gomp_LIBRARY})
+target_compile_definitions(obspace_external INTERFACE OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+function(obspace_room_headers room)
+  set(dir ${PROJECT_BINARY_DIR}/rooms/${room}/obspace)
+  file(MAKE_DIRECTORY ${dir})
+  if(NOT EXISTS ${dir}/${room})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/obspace/${room} ${dir}/${room} SYMBOLIC)
+  endif()
+endfunction()
+foreach(room ${OBSPACE_ROOMS} torch)
+  obspace_room_headers(${room})
+endforeach()
+foreach(room ${OBSPACE_ROOMS})
+  file(GLOB room_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/${room}/*.cc)
+  if(room STREQUAL "models")
+    list(APPEND room_sources ${OBSPACE_EMBEDDED_CC})
+  endif()
+  if(room_sources)
+    add_library(obspace_${room} STATIC ${room_sources})
+  else()
+    add_library(obspace_${room} INTERFACE)
+  endif()
+  get_target_property(kind obspace_${room} TYPE)
+  set(scope PUBLIC)
+  if(kind STREQUAL "INTERFACE_LIBRARY")
+    set(scope INTERFACE)
+  else()
+    target_compile_options(obspace_${room} PRIVATE ${OBSPACE_WARNINGS})
+    set_target_properties(obspace_${room} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+  target_include_directories(obspace_${room} ${scope} ${PROJECT_BINARY_DIR}/rooms/${room})
+  set(deps obspace_external)
+  foreach(dep ${OBSPACE_ROOM_DEPS_${room}})
+    list(APPEND deps obspace_${dep})
+  endforeach()
+  target_link_libraries(obspace_${room} ${scope} ${deps})
+endforeach()
+# Everything, for the programs on top (the CLI, tests, benchmarks, Python).
+add_library(obspace_lib INTERFACE)
+target_include_directories(obspace_lib INTERFACE ${PROJECT_SOURCE_DIR}/src)
+foreach(room ${OBSPACE_ROOMS})
+  target_link_libraries(obspace_lib INTERFACE obspace_${room})
+endforeach()
 # The fused SAC backend's elementwise loops (Adam's sqrt, tanh/exp) vectorize
 # only when math functions need not set errno (nothing in it reads errno).
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/rl/fused_sac.cc PROPERTIES COMPILE_OPTIONS
                             -fno-math-errno)
-target_compile_options(obspace_lib PRIVATE ${OBSPACE_WARNINGS})
-target_compile_definitions(obspace_lib PUBLIC OBSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Provenance of checkpoints and records: the commit when the build was
 # configured (scripts/setup.sh reconfigures on every run), "+dirty" when the
 # tree had uncommitted changes to tracked files.
@@ -81,10 +143,6 @@ else()
 endif()
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/obspace/util/provenance.cc PROPERTIES COMPILE_DEFINITIONS
                             "OBSPACE_GIT_COMMIT=\"${OBSPACE_GIT_COMMIT}\";OBSPACE_VERSION=\"${PROJECT_VERSION}\"")
-target_link_libraries(obspace_lib PUBLIC mujoco::mujoco yaml-cpp spdlog::spdlog fmt::fmt
-                                         SQLite::SQLite3 Threads::Threads
-                                         ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS}
-                                         MPI::MPI_CXX DNNL::dnnl ${OpenMP_gomp_LIBRARY})
 # The allocator of obspace's own programs (the CLI, tests, benchmarks). The
 # Python module does not link it: a malloc replaced after Python started
 # would free memory glibc allocated.
@@ -102,7 +160,9 @@ if(OBSPACE_WITH_TORCH)
   file(GLOB OBSPACE_TORCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/obspace/torch/*.cc)
   add_library(obspace_torch STATIC ${OBSPACE_TORCH_SOURCES})
   target_compile_options(obspace_torch PRIVATE ${OBSPACE_WARNINGS})
-  target_link_libraries(obspace_torch PUBLIC obspace_lib obspace_tcmalloc ${TORCH_LIBRARIES})
+  target_include_directories(obspace_torch PUBLIC ${PROJECT_BINARY_DIR}/rooms/torch)
+  target_link_libraries(obspace_torch PUBLIC obspace_rl obspace_tcmalloc ${TORCH_LIBRARIES})
+  target_link_libraries(obspace_torch INTERFACE obspace_lib)
   # The same CLI with the LibTorch backend registered (--backend torch).
   add_executable(obspace-torch ${OBSPACE_APP_SOURCES})
   target_compile_options(obspace-torch PRIVATE ${OBSPACE_WARNINGS})
@@ -143,7 +203,6 @@ if(OBSPACE_BUILD_PYTHON)
   endif()
 endif()
 if(OBSPACE_BUILD_PYTHON)
-  set_target_properties(obspace_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
   set(OBSPACE_PY_DIR ${PROJECT_BINARY_DIR}/python/obspace)
   pybind11_add_module(obspace_py_core MODULE ${PROJECT_SOURCE_DIR}/python/bindings.cc)
   set_target_properties(obspace_py_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${OBSPACE_PY_DIR})

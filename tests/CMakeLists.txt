@@ -19,6 +19,16 @@ foreach(room ${OBSPACE_TEST_ROOMS})
   endif()
 endforeach()
 
+# The rooms' layering is enforced by the build: a file of the obs room sees
+# obs, sim and util (built with everything), and an include of rl/ from it
+# does not compile (built only by the test, which expects that error).
+add_library(rooms_allowed OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/rooms/allowed.cc)
+target_link_libraries(rooms_allowed PRIVATE obspace_obs)
+add_library(rooms_upward OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/rooms/upward.cc)
+target_link_libraries(rooms_upward PRIVATE obspace_obs)
+add_test(NAME rooms_enforced COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target rooms_upward)
+set_tests_properties(rooms_enforced PROPERTIES PASS_REGULAR_EXPRESSION "obspace/rl/learner.h: No such file or directory")
+
 # CLI checks: exit codes and one-line errors of the obspace binary.
 add_test(NAME cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:obspace>
          ${PROJECT_SOURCE_DIR})
