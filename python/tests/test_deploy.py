@@ -111,6 +111,20 @@ class Deploy(unittest.TestCase):
         self.assertEqual(obspace.read_layout(self.out), r["layout"])
         self.assertEqual(r["layout"]["observation"][0]["preprocessing"], {"clip": 20, "scale": 0.1})
 
+    def test_numpy_evaluator_matches_load_policy(self):
+        # Without onnxruntime: the model read and run with numpy alone.
+        from obspace import onnx_numpy
+        policy = obspace.load_policy(self.run_dir)
+        env = obspace.make("strider", space=policy.space)
+        obs, _ = env.reset(seed=5)
+        raw = obs[None].astype(np.float32).copy()
+        for e in self.result["layout"]["observation"]:
+            if e["channel"] == "sensor:imu_acc":
+                raw[:, e["offset"]:e["offset"] + e["size"]] /= e["preprocessing"]["scale"]
+        np.testing.assert_allclose(onnx_numpy.run(self.result["onnx"], raw),
+                                   policy.predict(obs[None], deterministic=True)[0], atol=1e-5)
+        self.assertEqual(onnx_numpy.metadata(self.result["onnx"])["task"], "strider")
+
     @unittest.skipIf(onnxruntime is None, NO_ORT)
     def test_onnx_matches_load_policy_on_raw_sensors(self):
         s = onnxruntime.InferenceSession(self.result["onnx"], providers=["CPUExecutionProvider"])
