@@ -195,7 +195,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   const bool frames = path.find("%05d.png") != std::string::npos;
   if (frames) codec = "-c:v png";
   else if (ext == ".mp4") codec = "-c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 23 -movflags +faststart";
-  else if (ext == ".webm") codec = "-c:v libvpx-vp9 -b:v 0 -crf 40 -deadline realtime -cpu-used 8";
+  else if (ext == ".webm") codec = "-c:v libvpx-vp9 -b:v 0 -crf 45 -deadline realtime -cpu-used 8";
   else if (ext == ".gif") codec = "-filter_complex '[0:v]split[a][b];[a]palettegen=max_colors=64[p];[b][p]paletteuse'";
   else throw std::invalid_argument(fmt::format("video '{}': the format is not known by its extension; valid: {}", path,
                                                VideoFormats()));

@@ -88,7 +88,7 @@ namespace obspace {
 struct ClipOptions {
   int width = 160, height = 120;
   double max_fps = 25.0;  // frames are every k-th control step so that fps <= max_fps
-  int max_frames = 250;   // the episode runs on for its return; frames stop here
+  int max_frames = 120;   // the episode runs on for its return; frames stop here (about 5 s)
   uint64_t seed = 0;      // the episode's reset seed
   bool caption = true;
 };
