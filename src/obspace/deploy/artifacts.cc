@@ -395,9 +395,17 @@ ParityReport VerifyDeployment(const DeployedPolicy& p, const DeployFiles& files,
     }
     return d;
   };
-  char tmpl[] = "/tmp/obspace-verify-XXXXXX";
-  if (!mkdtemp(tmpl)) throw std::runtime_error("cannot make a temporary folder for the parity check");
+  std::string tmpl = (fs::temp_directory_path() / "obspace-verify-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw std::runtime_error("cannot make a temporary folder for the parity check");
   const fs::path tmp(tmpl);
+  // Removed on every way out.
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{tmp};
   const std::string in_path = (tmp / "inputs.f32").string();
   {
     std::ofstream f(in_path, std::ios::binary);
@@ -503,8 +511,6 @@ ParityReport VerifyDeployment(const DeployedPolicy& p, const DeployFiles& files,
     rep.onnx_max_diff = max_diff(EvaluateOnnx(bytes, inputs, n));
     rep.onnx_note = fmt::format("obspace's ONNX reader (no Python with onnxruntime among: {})", fmt::join(pythons, ", "));
   }
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
   return rep;
 }
 
