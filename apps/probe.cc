@@ -84,20 +84,12 @@ std::vector<double> ParseRates(const std::string& text) {
 }
 
 // A corruption as channel options ("noise=0.1;delay=1"), via a channel's text.
-std::string CorruptionText(const obspace::Corruption& c) {
-  obspace::SpaceSpec s = obspace::ParseSpaceSpec("q");
-  s.channels.at(0).options.corruption = c;
-  const std::string t = s.ToString();  // q(noise=0.1;...)
-  const size_t open = t.find('(');
-  return open == std::string::npos ? "" : t.substr(open + 1, t.size() - open - 2);
-}
-
 int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
              const obspace::ProbeOptions& popt, std::string out, bool dry_run) {
   if (out.empty()) {
     out = "runs/" + obspace::SafeFolderName(fmt::format("probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed));
     // A probe under a corruption has a folder of its own.
-    if (popt.corruption) out += "-corrupted-" + CorruptionText(*popt.corruption);
+    if (popt.corruption) out += "-corrupted-" + obspace::CorruptionText(*popt.corruption);
   }
   for (char& c : out)
     if (c == ',' || c == '(' || c == ')' || c == '@' || c == '=' || c == ';') c = '_';
@@ -122,7 +114,7 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
   for (double d : rates) {
     fmt::print(stderr, "probe: training {} on {} with dropout {} for {} steps{}\n", spec.ToString(), base.task, d,
                base.total_steps,
-               popt.corruption ? "; importance under " + CorruptionText(*popt.corruption) + " on every channel" : "");
+               popt.corruption ? "; importance under " + obspace::CorruptionText(*popt.corruption) + " on every channel" : "");
     results.push_back(obspace::TrainAndProbe(base, spec, base.seed, d, base.total_steps, popt));
   }
   // Tables: per channel and per dimension, one column per dropout rate.
@@ -174,12 +166,12 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
       << YAML::Value << base.total_steps << YAML::Key << "seed" << YAML::Value << base.seed << YAML::Key << "episodes"
       << YAML::Value << popt.episodes << YAML::Key << "threshold" << YAML::Value << fmt::format("{}", popt.threshold)
       << YAML::Key
-      << "corruption" << YAML::Value << (popt.corruption ? CorruptionText(*popt.corruption) : "none") << YAML::Key
+      << "corruption" << YAML::Value << (popt.corruption ? obspace::CorruptionText(*popt.corruption) : "none") << YAML::Key
       << "training" << YAML::Value << YAML::Literal << obspace::IdentityText(trained) << YAML::EndMap;
     obspace::WriteFileAtomic(out + "/settings.yaml", std::string(e.c_str()) + "\n");
   }
   // What the importances were measured under (none: the space as trained).
-  if (popt.corruption) obspace::WriteFileAtomic(out + "/corruption.txt", CorruptionText(*popt.corruption) + "\n");
+  if (popt.corruption) obspace::WriteFileAtomic(out + "/corruption.txt", obspace::CorruptionText(*popt.corruption) + "\n");
   fmt::print("* = below the threshold {} (removed by Algorithm 2)\n", popt.threshold);
   for (size_t i = 0; i < results.size(); ++i) {
     std::string rem;

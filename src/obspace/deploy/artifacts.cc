@@ -51,10 +51,11 @@ std::string JsonStrings(const std::vector<std::string>& v) {
 }
 
 std::string CorruptionJson(const Corruption& k) {
-  return fmt::format("{{\"noise\": {}, \"noise_uniform\": {}, \"bias\": {}, \"quant\": {}, \"delay\": {}, "
-                     "\"dropout\": {}, \"clip\": {}, \"scale\": {}}}",
-                     JsonNumber(k.noise), JsonNumber(k.noise_uniform), JsonNumber(k.bias), JsonNumber(k.quant), k.delay,
-                     JsonNumber(k.dropout), JsonNumber(k.clip), JsonNumber(k.scale));
+  std::string out;
+  for (const CorruptionField& f : CorruptionFields()) {
+    out += fmt::format("{}{}: {}", out.empty() ? "{" : ", ", Json(f.key), JsonNumber(f.Get(k)));
+  }
+  return out + "}";
 }
 
 // An identifier for C: letters, digits and _ (upper case for macros).

@@ -79,21 +79,40 @@ struct Corruption {
   double scale = 1.0;          // multiply last
   bool Active() const { return !(*this == Corruption{}); }
   // This corruption with every field `more` sets (non-default) taken from `more`.
-  Corruption Overlay(const Corruption& more) const {
-    const Corruption none;
-    Corruption out = *this;
-    if (more.noise != none.noise) out.noise = more.noise;
-    if (more.noise_uniform != none.noise_uniform) out.noise_uniform = more.noise_uniform;
-    if (more.bias != none.bias) out.bias = more.bias;
-    if (more.quant != none.quant) out.quant = more.quant;
-    if (more.delay != none.delay) out.delay = more.delay;
-    if (more.dropout != none.dropout) out.dropout = more.dropout;
-    if (more.clip != none.clip) out.clip = more.clip;
-    if (more.scale != none.scale) out.scale = more.scale;
-    return out;
-  }
+  Corruption Overlay(const Corruption& more) const;
   bool operator==(const Corruption&) const = default;
 };
+
+// One field of Corruption, declared once: its key (in a space's channel
+// options, `--corruption`, experiment files), its meaning and valid values.
+// Parsing, the canonical text (and so trial ids), Overlay, layout.json and
+// the docs all read CorruptionFields(); a new field is one row there.
+struct CorruptionField {
+  const char* key;
+  const char* meaning;
+  const char* valid;                   // what the check accepts, in words ("in [0, 1)")
+  double Corruption::*real = nullptr;  // the member, or
+  int Corruption::*integer = nullptr;  // an integer member
+  bool (*ok)(double v) = nullptr;      // the check
+  double Get(const Corruption& c) const { return real ? c.*real : static_cast<double>(c.*integer); }
+  void Set(Corruption& c, double v) const {
+    if (real) c.*real = v;
+    else c.*integer = static_cast<int>(v);
+  }
+};
+// In the order of the canonical text: noise, noise_uniform, bias, quant, delay, dropout, clip, scale.
+std::span<const CorruptionField> CorruptionFields();
+// "noise, noise_uniform, ..." for messages.
+std::string CorruptionKeys();
+// Sets the field `key` from text. False when no field has that key; throws
+// std::invalid_argument "<key>=<value> is invalid: must be ..." or "bad value
+// '<value>' for option '<key>' (a number)".
+bool SetCorruptionField(Corruption& c, const std::string& key, const std::string& value);
+// The fields that differ from none as "noise=0.1;delay=2" (a channel's
+// options' text), and back; the parse throws std::invalid_argument
+// "corruption '<text>': ..." naming the bad item.
+std::string CorruptionText(const Corruption& c);
+Corruption ParseCorruptionText(const std::string& text);
 
 // Per-channel options given by the user (YAML or CLI).
 struct ChannelOptions {

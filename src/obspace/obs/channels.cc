@@ -539,4 +539,90 @@ std::vector<std::string> DimensionUnits(const mjModel& m, const ObsModelInfo& in
   return out;
 }
 
+std::span<const CorruptionField> CorruptionFields() {
+  static const CorruptionField kFields[] = {
+      {"noise", "std of additive Gaussian noise, drawn every step", ">= 0", &Corruption::noise, nullptr,
+       [](double v) { return v >= 0; }},
+      {"noise_uniform", "half-width of additive uniform noise, every step", ">= 0", &Corruption::noise_uniform,
+       nullptr, [](double v) { return v >= 0; }},
+      {"bias", "std of a Gaussian bias drawn at reset, constant in the episode", ">= 0", &Corruption::bias, nullptr,
+       [](double v) { return v >= 0; }},
+      {"quant", "resolution: round to a multiple of quant (an encoder's step)", ">= 0", &Corruption::quant, nullptr,
+       [](double v) { return v >= 0; }},
+      {"delay", "control steps between measurement and delivery", "an integer in [0, 64]", nullptr,
+       &Corruption::delay, [](double v) { return v >= 0 && v <= 64 && v == std::floor(v); }},
+      {"dropout", "per-step probability that the last delivered value is held", "in [0, 1)", &Corruption::dropout,
+       nullptr, [](double v) { return v >= 0 && v < 1; }},
+      {"clip", "> 0: clip to [-clip, clip]", ">= 0", &Corruption::clip, nullptr, [](double v) { return v >= 0; }},
+      {"scale", "multiply last", "a non-zero number", &Corruption::scale, nullptr, [](double v) { return v != 0; }},
+  };
+  return kFields;
+}
+
+std::string CorruptionKeys() {
+  std::string out;
+  for (const CorruptionField& f : CorruptionFields()) out += (out.empty() ? "" : ", ") + std::string(f.key);
+  return out;
+}
+
+Corruption Corruption::Overlay(const Corruption& more) const {
+  const Corruption none;
+  Corruption out = *this;
+  for (const CorruptionField& f : CorruptionFields())
+    if (f.Get(more) != f.Get(none)) f.Set(out, f.Get(more));
+  return out;
+}
+
+bool SetCorruptionField(Corruption& c, const std::string& key, const std::string& value) {
+  for (const CorruptionField& f : CorruptionFields()) {
+    if (key != f.key) continue;
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = f.integer ? static_cast<double>(std::stoi(value, &used)) : std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0) throw std::invalid_argument("bad value '" + value + "' for option '" + key + "' (a number)");
+    const std::string bad = key + "=" + value + " is invalid: must be ";
+    if (used != value.size()) throw std::invalid_argument(bad + (f.integer ? f.valid : "a number"));
+    if (!std::isfinite(v)) throw std::invalid_argument(bad + "a finite number");
+    if (!f.ok(v)) throw std::invalid_argument(bad + f.valid);
+    f.Set(c, v);
+    return true;
+  }
+  return false;
+}
+
+std::string CorruptionText(const Corruption& c) {
+  const Corruption none;
+  std::string out;
+  // {} prints the shortest text that reads back to the same double.
+  for (const CorruptionField& f : CorruptionFields())
+    if (f.Get(c) != f.Get(none)) out += (out.empty() ? "" : ";") + fmt::format("{}={}", f.key, f.Get(c));
+  return out;
+}
+
+Corruption ParseCorruptionText(const std::string& text) {
+  Corruption c;
+  size_t from = 0;
+  while (from <= text.size()) {
+    const size_t end = std::min(text.find(';', from), text.size());
+    const std::string item = text.substr(from, end - from);
+    const size_t eq = item.find('=');
+    try {
+      if (eq == std::string::npos || eq == 0) {
+        throw std::invalid_argument("'" + item + "' is not key=value; keys: " + CorruptionKeys());
+      }
+      if (!SetCorruptionField(c, item.substr(0, eq), item.substr(eq + 1))) {
+        throw std::invalid_argument("unknown option '" + item.substr(0, eq) + "'; valid options: " + CorruptionKeys());
+      }
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("corruption '" + text + "': " + e.what());
+    }
+    from = end + 1;
+  }
+  return c;
+}
+
 }  // namespace obspace

@@ -105,34 +105,7 @@ void ExpandPreset(const Preset& p, SpaceSpec& spec, const TaskPresetList* tp = n
   for (size_t i = from; i < p.channels.size(); ++i) AddUnique(spec, ChannelRequest{p.channels[i], {}, /*from_preset=*/true});
 }
 
-constexpr const char* kCorruptionKeys = "noise, noise_uniform, bias, quant, delay, dropout, clip, scale";
-
-// A corruption option (Corruption's fields); false if `key` is none. Throws
-// std::invalid_argument naming the value and what would be valid.
-bool SetCorruption(ChannelRequest& req, const std::string& key, const std::string& value, size_t& used) {
-  Corruption& c = req.options.corruption;
-  auto bad = [&](const std::string& valid) {
-    return std::invalid_argument("channel '" + req.name + "': " + key + "=" + value + " is invalid: must be " + valid);
-  };
-  if (key == "delay") {
-    const int k = std::stoi(value, &used);
-    if (used != value.size() || k < 0 || k > kMaxHistory) throw bad("an integer in [0, " + std::to_string(kMaxHistory) + "]");
-    c.delay = k;
-    return true;
-  }
-  double* field = key == "noise" ? &c.noise : key == "noise_uniform" ? &c.noise_uniform : key == "bias" ? &c.bias
-                : key == "quant" ? &c.quant : key == "dropout" ? &c.dropout : key == "clip" ? &c.clip
-                : key == "scale" ? &c.scale : nullptr;
-  if (!field) return false;
-  const double v = std::stod(value, &used);
-  if (used != value.size()) throw bad("a number");
-  if (!std::isfinite(v)) throw bad("a finite number");
-  if (key == "dropout" ? !(v >= 0 && v < 1) : key == "scale" ? v == 0 : v < 0) {
-    throw bad(key == "dropout" ? "in [0, 1)" : key == "scale" ? "a non-zero number" : ">= 0");
-  }
-  *field = v;
-  return true;
-}
+static_assert(kMaxHistory == 64, "CorruptionFields()'s delay range names 64");
 
 void SetOption(ChannelRequest& req, const std::string& key, const std::string& value) {
   try {
@@ -142,10 +115,18 @@ void SetOption(ChannelRequest& req, const std::string& key, const std::string& v
       if (req.options.dim < 1) throw std::invalid_argument("dim");
     } else if (key == "contact_threshold") {
       req.options.contact_threshold = std::stod(value, &used);
-    } else if (SetCorruption(req, key, value, used)) {
     } else {
-      throw std::invalid_argument("channel '" + req.name + "': unknown option '" + key +
-                                  "'; valid options: dim, contact_threshold, " + kCorruptionKeys);
+      bool set = false;
+      try {
+        set = SetCorruptionField(req.options.corruption, key, value);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("channel '" + req.name + "': " + e.what());
+      }
+      if (!set) {
+        throw std::invalid_argument("channel '" + req.name + "': unknown option '" + key +
+                                    "'; valid options: dim, contact_threshold, " + CorruptionKeys());
+      }
+      used = value.size();
     }
     if (used != value.size()) throw std::invalid_argument("trailing");
   } catch (const std::invalid_argument& e) {
@@ -320,19 +301,8 @@ std::string SpaceSpec::ToString() const {
       // {} prints the shortest text that parses back to the same double.
       opts += (opts.empty() ? "" : ";") + fmt::format("contact_threshold={}", r.options.contact_threshold);
     }
-    const Corruption& k = r.options.corruption;
-    const Corruption none;
-    auto put = [&](const char* k, double v, double dflt) {
-      if (v != dflt) opts += (opts.empty() ? "" : ";") + fmt::format("{}={}", k, v);
-    };
-    put("noise", k.noise, none.noise);
-    put("noise_uniform", k.noise_uniform, none.noise_uniform);
-    put("bias", k.bias, none.bias);
-    put("quant", k.quant, none.quant);
-    put("delay", k.delay, none.delay);
-    put("dropout", k.dropout, none.dropout);
-    put("clip", k.clip, none.clip);
-    put("scale", k.scale, none.scale);
+    const std::string corruption = CorruptionText(r.options.corruption);
+    if (!corruption.empty()) opts += (opts.empty() ? "" : ";") + corruption;
     if (!opts.empty()) out += "(" + opts + ")";
   }
   if (history > 1) out += "@h" + std::to_string(history);

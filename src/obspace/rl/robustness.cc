@@ -51,17 +51,7 @@ std::unique_ptr<LoadedPolicy> LoadPolicy(const std::string& run_dir) {
   return lp;
 }
 
-Corruption ParseCorruption(const std::string& options) {
-  try {
-    const SpaceSpec one = ParseSpaceSpec("t(" + options + ")");
-    return one.channels.at(0).options.corruption;
-  } catch (const std::invalid_argument& e) {
-    std::string msg = e.what();
-    const std::string prefix = "channel 't': ";
-    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
-    throw std::invalid_argument("corruption '" + options + "': " + msg);
-  }
-}
+Corruption ParseCorruption(const std::string& options) { return ParseCorruptionText(options); }
 
 const std::vector<LevelSweep>& RobustnessSweeps() {
   static const std::vector<LevelSweep> kSweeps = {
