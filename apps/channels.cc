@@ -57,6 +57,10 @@ int ChannelsMarkdown() {
                       obspace::GroupName(c.group), c.search_group ? c.search_group : "-", c.hardware ? "yes" : "no",
                       obspace::StageName(c.stage), bound(c.lo), bound(c.hi), obspace::UnitsText(c), c.description);
   }
+  md += "\n| corruption option | meaning | valid |\n|---|---|---|\n";
+  for (const obspace::CorruptionField& f : obspace::CorruptionFields()) {
+    md += fmt::format("| {} | {} | {} |\n", f.key, f.meaning, f.valid);
+  }
   md += "\n| preset | channels | what |\n|---|---|---|\n";
   for (const obspace::Preset& p : obspace::Presets()) {
     std::string chans;
