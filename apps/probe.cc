@@ -50,11 +50,7 @@ obspace::TrainConfig SearchBaseConfig(const std::string& task, const std::string
                                       const std::vector<std::string>& sets) {
   obspace::KeyValues kvs = {{"task", task}, {"sac_preset", preset}, {"total_steps", steps},
                             {"eval_freq", "0"}, {"checkpoint_freq", "0"}, {"test_episodes", "10"}};
-  for (const std::string& s : sets) {
-    const size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
-    kvs.emplace_back(s.substr(0, eq), s.substr(eq + 1));
-  }
+  for (auto& kv : obspace::ParseSetFlags(sets)) kvs.push_back(std::move(kv));
   obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
   obspace::Validate(cfg);
   return cfg;

@@ -81,11 +81,9 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   }
   bool gemm_given = false;
   e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
-  for (const std::string& s : sets) {
-    const size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set '" + s + "' must be key=value");
-    e << YAML::Key << s.substr(0, eq) << YAML::Value << s.substr(eq + 1);
-    gemm_given = gemm_given || s.substr(0, eq) == "sac.gemm";
+  for (const auto& [key, value] : obspace::ParseSetFlags(sets)) {
+    e << YAML::Key << key << YAML::Value << value;
+    gemm_given = gemm_given || key == "sac.gemm";
   }
   if (!gemm_given) e << YAML::Key << "sac.gemm" << YAML::Value << gemm;
   e << YAML::EndMap;

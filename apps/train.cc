@@ -75,13 +75,7 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
   obspace::KeyValues kvs;
   if (!config_file.empty()) kvs = ReadConfigFile(config_file);
   kvs.insert(kvs.end(), flags.begin(), flags.end());
-  for (const std::string& s : sets) {
-    const size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw std::invalid_argument("--set '" + s + "' must be key=value (e.g. sac.learning_rate=1e-3)");
-    }
-    kvs.emplace_back(s.substr(0, eq), s.substr(eq + 1));
-  }
+  for (auto& kv : obspace::ParseSetFlags(sets)) kvs.push_back(std::move(kv));
   obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
   obspace::Validate(cfg);
   if (run_dir.empty()) {

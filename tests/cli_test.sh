@@ -63,6 +63,11 @@ if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; th
 check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in \(0, 1\]' -- "$BIN" config
 # Dry runs say what they cost (the rates are calibrated here, so only the shape is checked).
 check dry-run-cost 0 '^cost: 12 trainings, 120000 env steps, about [0-9.]+ core-(minutes|hours): [0-9.]+ (min|h) on 2 jobs' -- "$BIN" run "$SRC/experiments/quick.yaml" --dry-run --jobs 2
+# --set is read by one function for train, search and probe.
+check train-bad-set 1 "--set 'nokey' must be key=value \(e.g. sac.learning_rate=1e-3\)" -- "$BIN" train --set nokey --run "$(mktemp -u)"
+for cmd in search probe; do
+  check "$cmd-bad-set" 1 "--set 'nokey' must be key=value \(e.g. sac.learning_rate=1e-3\)" -- "$BIN" $cmd --set nokey --dry-run
+done
 # The search's and the probe's dry runs: how many trainings and how long, nothing written.
 drytmp=$(mktemp -d)
 check search-dry-run 0 'seed 0: start rs \+ 2 candidate groups \(feet, previous_action\); between 3 and 4 trainings of K = 30000, plus up to 2 Algorithm 2 policies' -- "$BIN" search --task strider --steps 30000 --hardware-only --dry-run --out "$drytmp/s"

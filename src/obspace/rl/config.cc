@@ -441,4 +441,16 @@ TrainConfig FromYaml(const std::string& text) {
   return ResolveTrainConfig(StoredKeyValues(text), /*check_task=*/false);
 }
 
+KeyValues ParseSetFlags(const std::vector<std::string>& sets) {
+  KeyValues out;
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("--set '" + s + "' must be key=value (e.g. sac.learning_rate=1e-3)");
+    }
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return out;
+}
+
 }  // namespace obspace

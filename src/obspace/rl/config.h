@@ -81,6 +81,10 @@ using KeyValues = std::vector<std::pair<std::string, std::string>>;
 // Flattens a YAML map (nested `sac:` map allowed) into key=value pairs.
 KeyValues FlattenYaml(const YAML::Node& node, const std::string& prefix = "");
 
+// `--set key=value` flags (train, search, probe) as key/value pairs; throws
+// std::invalid_argument naming a flag without "=" or without a key.
+KeyValues ParseSetFlags(const std::vector<std::string>& sets);
+
 // Builds a config from key=value pairs (a YAML file's, then --set's): task and
 // sac_preset are applied first, then the preset, then every pair in order.
 // Throws for an unknown task unless `check_task` is false.
