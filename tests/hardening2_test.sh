@@ -139,12 +139,13 @@ a=$(ret 010); b=$(ret 10); c=$(ret 2e1); d=$(ret 20)
 nothing_made seeds "$tmp/sn" "$tmp/se"
 
 # 6. The engine's GEMM kernel (issue 30): onednn fp32 by default, named in
-# the run's provenance and config; bf16 where the CPU has bf16 units and
+# the run's provenance and config (whatever kernel oneDNN picks on this CPU:
+# brg:avx512_core with AVX-512, gemm:jit on an AVX2-only AMD EPYC); bf16 where the CPU has bf16 units and
 # refused in one line elsewhere (OBSPACE_HIDE_BF16=1 stands in for such a
 # CPU); a run resumed under another kernel is refused.
 small=(--task $idp --set sac.learning_starts=100 --set eval_freq=0 --set test_episodes=1)
 "$BIN" train "${small[@]}" --steps 300 --run eng > eng.log 2>&1; rc=$?
-[ $rc = 0 ] && grep -q "gemm: onednn" eng/config.yaml && grep -aq "; GEMM onednn fp32 brg:" eng/policy.ckpt \
+[ $rc = 0 ] && grep -q "gemm: onednn" eng/config.yaml && grep -aEq "; GEMM onednn fp32 [a-z_0-9]+:[a-z_0-9:]+ \(oneDNN " eng/policy.ckpt \
   && ok engine-default-onednn || bad "default engine: rc $rc: $(grep -i gemm eng/config.yaml eng/scores.yaml 2>&1 | head -3)"
 check engine-resume-other-kernel 1 "sac.gemm: onednn -> openblas" -- "$BIN" train "${small[@]}" --steps 400 --set sac.gemm=openblas --run eng --resume
 "$BIN" train "${small[@]}" --steps 300 --set sac.gemm=openblas --run engob > /dev/null 2>&1 \
