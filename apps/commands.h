@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,12 +78,18 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
 // `obspace search`: one search variant as a small experiment in the folder
 // `out` (candidates in its store, run by the local pool; resumable), then
 // Table 3 over the seeds.
+// `obspace search --method ...`: a one-run method and its settings
+// (search/one_run.h); unset values keep the method's defaults.
+struct OneRunFlags {
+  std::string method = "paper";
+  std::optional<double> mask_rate, saliency_threshold;
+};
 int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
               bool wait, const std::string& start = "rs", const std::string& race = "none",
-              bool hardware_only = false, bool dry_run = false);
+              bool hardware_only = false, bool dry_run = false, const OneRunFlags& one_run = {});
 
 std::string SelfExe();
 

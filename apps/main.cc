@@ -344,6 +344,18 @@ int main(int argc, char** argv) {
                          "A fixed critic space for every candidate (e.g. gc: a privileged critic while the actor's "
                          "space is searched; default same: each candidate's own)");
   search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
+  OneRunFlags se_one_run;
+  search_cmd
+      ->add_option("--method", se_one_run.method,
+                   "paper (Algorithm 1), or a one-run method: masked (one run hiding random groups, then Algorithm 1's "
+                   "rounds scored on it) or saliency (input gradients of one run on every group); docs/search.md")
+      ->capture_default_str();
+  double se_mask_rate = 0.5, se_saliency_threshold = 0.25;
+  auto* mask_rate_opt = search_cmd->add_option("--mask-rate", se_mask_rate,
+                                               "masked: probability that a group is hidden in an episode (default 0.5)");
+  auto* saliency_opt = search_cmd->add_option(
+      "--saliency-threshold", se_saliency_threshold,
+      "saliency: keep a group whose actor saliency is at least this times the start space's (default 0.25)");
   bool se_dry = false;
   search_cmd->add_flag("--dry-run", se_dry,
                        "Say how many trainings the search can take and how long, then exit (nothing written)");
@@ -442,9 +454,12 @@ int main(int argc, char** argv) {
       } else {
         seeds.push_back(se_seed);
       }
+      if (mask_rate_opt->count() > 0) se_one_run.mask_rate = se_mask_rate;
+      if (saliency_opt->count() > 0) se_one_run.saliency_threshold = se_saliency_threshold;
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
                        se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start,
-                       se_fast && se_race == "none" ? std::string("default") : se_race, se_hardware, se_dry);
+                       se_fast && se_race == "none" ? std::string("default") : se_race, se_hardware, se_dry,
+                       se_one_run);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {

@@ -53,7 +53,8 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
               std::string grouping, bool prune, double dropout, const std::string& probe_steps,
               const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait, const std::string& start, const std::string& race, bool hardware_only, bool dry_run) {
+              bool wait, const std::string& start, const std::string& race, bool hardware_only, bool dry_run,
+              const OneRunFlags& one_run) {
   if (!groups.empty()) grouping = "custom";
   obspace::CheckTask(task);  // a bad task file stops here, with its one line
   const std::string name = obspace::TaskSpecOf(task).name;
@@ -68,8 +69,9 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   e << YAML::Key << "test_episodes" << YAML::Value << 10;
   if (out.empty()) {
     const std::string fast = race == "none" ? "" : "-fast";
-    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}{}-s{}", name, metric, grouping, fast, seeds[0])
-                            : fmt::format("runs/search-{}-{}-{}{}", name, metric, grouping, fast);
+    const std::string how = fast + (one_run.method == "paper" ? "" : "-" + one_run.method);
+    out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}{}-s{}", name, metric, grouping, how, seeds[0])
+                            : fmt::format("runs/search-{}-{}-{}{}", name, metric, grouping, how);
   }
   // The GEMM kernel is written into the folder's search.yaml; a folder whose
   // search.yaml names none was made before oneDNN became the default and
@@ -94,6 +96,11 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
     << "probe_episodes" << YAML::Value << popt.episodes;
   if (hardware_only) e << YAML::Key << "hardware_only" << YAML::Value << true;
+  if (one_run.method != "paper") e << YAML::Key << "method" << YAML::Value << one_run.method;
+  if (one_run.mask_rate) e << YAML::Key << "mask_rate" << YAML::Value << fmt::format("{}", *one_run.mask_rate);
+  if (one_run.saliency_threshold) {
+    e << YAML::Key << "saliency_threshold" << YAML::Value << fmt::format("{}", *one_run.saliency_threshold);
+  }
   if (race != "none") {
     try {
       e << YAML::Key << "race" << YAML::Value << obspace::RaceText(obspace::ParseRace(race));
@@ -135,6 +142,24 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     // yet added: between 1 + G trainings (no group helps) and 1 + G(G+1)/2
     // (each round accepts one), plus an Algorithm 2 policy per acceptance.
     CostEstimate least, most;
+    if (one_run.method != "paper") {
+      // One selector run of K steps per seed (the masked method's evaluations
+      // come on top: a few episodes per candidate, no training).
+      std::vector<const obspace::TrainConfig*> configs;
+      for (const obspace::SearchJob& j : exp.search_jobs) {
+        const obspace::SearchVariant& v = exp.searches[j.variant];
+        const auto groups = obspace::VariantGroups(v, j.task, j.seed);
+        std::vector<std::string> names;
+        for (const auto& gr : groups) names.push_back(gr.name);
+        fmt::print("seed {}: start {} + {} candidate groups ({}); one {} selector run of K = {} on all of them\n", j.seed,
+                   j.base.space.ToString(), groups.size(), fmt::join(names, ", "), one_run.method, j.base.total_steps);
+        configs.push_back(&j.base);
+      }
+      const int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      fmt::print("cost: {}\n", CostLine(EstimateTrainingCost(configs), n));
+      fmt::print("dry run: nothing written ({} would be the folder)\n", out);
+      return 0;
+    }
     for (const obspace::SearchJob& j : exp.search_jobs) {
       const obspace::SearchVariant& v = exp.searches[j.variant];
       const auto groups = obspace::VariantGroups(v, j.task, j.seed);

@@ -232,6 +232,12 @@ DeployedPolicy DeployedPolicy::LoadFile(const std::string& path) {
     }
   }
   const TrainConfig& cfg = p.config_;
+  if (cfg.mask.Active()) {
+    throw std::invalid_argument(fmt::format(
+        "'{}' was trained with mask groups ({}: a masked search's selector run), so its policy reads {} visibility "
+        "inputs after the space's; deploy a run of the selected space (obspace train --space ...)",
+        path, GroupMaskText(cfg.mask), cfg.mask.groups.size()));
+  }
   p.task_ = TaskModel::Load(cfg.task);
   p.space_ = ObservationSpace::Build(*p.task_, cfg.space.Canonical());
   p.obs_dim_ = p.space_->dim();

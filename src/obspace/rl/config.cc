@@ -63,6 +63,49 @@ int64_t ParseInt(const std::string& key, const std::string& v) {
 
 }  // namespace
 
+std::string GroupMaskText(const GroupMask& m) {
+  std::string out;
+  for (const auto& [name, channels] : m.groups) {
+    out += (out.empty() ? "" : ";") + name + "=";
+    for (size_t i = 0; i < channels.size(); ++i) out += (i ? "," : "") + channels[i];
+  }
+  return out;
+}
+
+GroupMask ParseGroupMaskText(const std::string& text) {
+  GroupMask m;
+  std::string s;
+  for (char ch : text)
+    if (ch != ' ' && ch != '"' && ch != '\'') s += ch;
+  size_t start = 0;
+  while (!s.empty() && start <= s.size()) {
+    size_t end = s.find(';', start);
+    if (end == std::string::npos) end = s.size();
+    const std::string item = s.substr(start, end - start);
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw std::invalid_argument(
+          fmt::format("mask_groups item '{}' must be NAME=channel[,channel...], e.g. vel=c1_dot,z", item));
+    }
+    std::vector<std::string> channels;
+    size_t a = eq + 1;
+    while (a <= item.size()) {
+      size_t b = item.find(',', a);
+      if (b == std::string::npos) b = item.size();
+      const std::string c = item.substr(a, b - a);
+      if (c.empty()) throw std::invalid_argument(fmt::format("mask_groups item '{}' has an empty channel name", item));
+      channels.push_back(c);
+      a = b + 1;
+    }
+    const std::string name = item.substr(0, eq);
+    for (const auto& g : m.groups)
+      if (g.first == name) throw std::invalid_argument(fmt::format("mask_groups names group '{}' twice", name));
+    m.groups.emplace_back(name, std::move(channels));
+    start = end + 1;
+  }
+  return m;
+}
+
 uint64_t ParseSeed(const std::string& what, const std::string& text) {
   std::string s;
   for (char c : text)
@@ -222,6 +265,29 @@ const std::vector<Field>& Fields() {
               return true;
             },
             ""},
+      // After trial ids were first derived (2026-12-22): left out while off.
+      Field{"mask_groups", "text", "empty, or NAME=channel,...;NAME=... over channels of the space, each in one group",
+            "groups of the space's channels hidden at random per episode (zero-filled, one 0/1 visibility input "
+            "per group; the one-run search's masked method); empty: none",
+            [](TrainConfig& c, const std::string& v) {
+              const double rate = c.mask.rate;
+              c.mask = ParseGroupMaskText(v);
+              c.mask.rate = rate;
+            },
+            [](const TrainConfig& c) { return GroupMaskText(c.mask); },
+            [](const TrainConfig& c) {
+              std::vector<std::string> seen;
+              for (const auto& g : c.mask.groups)
+                for (const std::string& ch : g.second) {
+                  if (!c.space.Has(ch) || std::find(seen.begin(), seen.end(), ch) != seen.end()) return false;
+                  seen.push_back(ch);
+                }
+              return true;
+            },
+            ""},
+      Field{"mask_rate", "number", "in (0, 1)", "probability that a mask group is hidden in an episode",
+            [](TrainConfig& c, const std::string& v) { c.mask.rate = ParseDouble("mask_rate", v); },
+            [](const TrainConfig& c) { return Num(c.mask.rate); }, CHECK(c.mask.rate > 0 && c.mask.rate < 1), "0.5"},
       STR_FIELD("sac_preset", sac_preset, "sb3, sb3-zoo, paper",
                 "base hyperparameters, applied before every sac.* key (docs/sac.md)",
                 CHECK(c.sac_preset == "sb3" || c.sac_preset == "sb3-zoo" || c.sac_preset == "paper")),

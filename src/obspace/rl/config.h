@@ -40,6 +40,23 @@ struct SacConfig {
   double log_std_max = 2.0;             // clamp of the actor's log std (SB3)
 };
 
+// Masked observation groups (the one-run search's `masked` method,
+// search/one_run.h): at every episode's start each group is hidden with
+// probability `rate`, its inputs zero-filled; the networks read one more
+// input per group after the space's, 1 while it is visible. Evaluations and
+// the Test score see every group. Empty: no masking (the inputs are the
+// space's).
+struct GroupMask {
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // name -> channels of the space
+  double rate = 0.5;
+  bool Active() const { return !groups.empty(); }
+  bool operator==(const GroupMask&) const = default;
+};
+// "c1=c1;c_i=c_i,x" (the key's text), and back; the parse throws
+// std::invalid_argument naming the bad item.
+std::string GroupMaskText(const GroupMask& m);
+GroupMask ParseGroupMaskText(const std::string& text);
+
 // One training run.
 struct TrainConfig {
   std::string task = "hopper";          // task name or Gymnasium id
@@ -57,6 +74,7 @@ struct TrainConfig {
   // Early stop (the fast search's race): after env step `first`, training
   // ends when the mean return of the episodes ended so far is below `second`.
   std::vector<std::pair<int64_t, double>> stop_below;
+  GroupMask mask;                       // masked groups (mask_groups, mask_rate); empty: none
   SacConfig sac;                        // hyperparameters (after the preset and overrides)
 };
 

@@ -32,7 +32,24 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
   }
   env_ = std::make_unique<Env>(task_, space_, critic_space_);
   eval_env_ = std::make_unique<Env>(task_, space_);
-  const int od = space_->dim(), ad = task_->action_dim(), cd = critic_space_ ? critic_space_->dim() : 0;
+  // Mask groups: their inputs, and one visibility input each after the space's.
+  for (const auto& [name, channels] : cfg_.mask.groups) {
+    std::vector<int> dims;
+    for (const std::string& c : channels) {
+      const auto slices = space_->Find(c);
+      if (slices.empty()) {
+        throw std::invalid_argument("mask_groups: channel '" + c + "' of group '" + name + "' is not in the space " +
+                                    cfg_.space.ToString());
+      }
+      for (const ChannelSlice* sl : slices)
+        for (int k = 0; k < sl->size; ++k) dims.push_back(sl->offset + k);
+    }
+    mask_dims_.push_back(std::move(dims));
+  }
+  visible_.assign(mask_dims_.size(), 1);
+  mask_rng_.Seed(cfg_.seed ^ 0x3A5C0DULL);
+  const int od = space_->dim() + static_cast<int>(mask_dims_.size()), ad = task_->action_dim(),
+            cd = critic_space_ ? critic_space_->dim() : 0;
   backend_ = MakeSacBackend(cfg_.sac, od, ad, cfg_.seed, cd);
   buffer_ = std::make_unique<ReplayBuffer>(std::min(cfg_.sac.buffer_size, cfg_.total_steps), od, ad, cd);
   batch_.Resize(cfg_.sac.batch_size, od, ad, cd);
@@ -46,6 +63,8 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
   env_action_.resize(ad);
   auto o = env_->Reset(cfg_.seed);
   std::copy(o.begin(), o.end(), obs_.begin());
+  DrawMask();
+  ApplyMask(obs_, visible_);
   CopyCriticObservation(critic_obs_);
   auto episodes = std::make_unique<EpisodeLog>();
   auto progress = std::make_unique<ProgressLog>(*episodes);
@@ -71,6 +90,43 @@ void SacLearner::CopyCriticObservation(std::vector<float>& dst) const {
   std::copy(c.begin(), c.end(), dst.begin());
 }
 
+void SacLearner::DrawMask() {
+  for (uint8_t& v : visible_) v = mask_rng_.Uniform01() >= cfg_.mask.rate;
+}
+
+void SacLearner::ApplyMask(std::span<float> obs, const std::vector<uint8_t>& visible) const {
+  if (mask_dims_.empty()) return;
+  const size_t base = obs.size() - mask_dims_.size();
+  for (size_t g = 0; g < mask_dims_.size(); ++g) {
+    if (!visible[g])
+      for (int d : mask_dims_[g]) obs[d] = 0.0f;
+    obs[base + g] = visible[g] ? 1.0f : 0.0f;
+  }
+}
+
+Policy SacLearner::MaskedPolicy(std::vector<uint8_t> visible) {
+  // Its own scratch and padded input, so that it never touches the training loop state.
+  auto in = std::make_shared<std::vector<float>>(obs_.size());
+  auto sq = std::make_shared<std::vector<float>>(task_->action_dim());
+  auto unused = std::make_shared<Rng>(0);
+  return [this, in, sq, unused, visible = std::move(visible)](std::span<const float> obs, std::span<float> action) {
+    std::copy(obs.begin(), obs.end(), in->begin());
+    ApplyMask(*in, visible);
+    backend_->Act(*in, true, *unused, *sq);
+    ToEnvAction(*sq, action);
+  };
+}
+
+EvalResult SacLearner::EvaluateMasked(const std::vector<uint8_t>& visible, int episodes, uint64_t seed) {
+  if (mask_dims_.empty() || visible.size() != mask_dims_.size()) {
+    throw std::invalid_argument("EvaluateMasked: " + std::to_string(visible.size()) + " visibility flags for " +
+                                std::to_string(mask_dims_.size()) + " mask groups");
+  }
+  EvalResult r = EvaluatePolicy(MaskedPolicy(visible), *eval_env_, episodes, seed);
+  r.step = t_;
+  return r;
+}
+
 void SacLearner::ToEnvAction(std::span<const float> a, std::span<float> out) const {
   const mjModel& m = task_->model();
   for (int i = 0; i < m.nu; ++i) {
@@ -80,6 +136,7 @@ void SacLearner::ToEnvAction(std::span<const float> a, std::span<float> out) con
 }
 
 Policy SacLearner::DeterministicPolicy() {
+  if (!mask_dims_.empty()) return MaskedPolicy(std::vector<uint8_t>(mask_dims_.size(), 1));
   return [this](std::span<const float> obs, std::span<float> action) {
     std::vector<float>& sq = squashed_;
     backend_->Act(obs, /*deterministic=*/true, action_rng_, sq);
@@ -88,6 +145,7 @@ Policy SacLearner::DeterministicPolicy() {
 }
 
 EvalResult SacLearner::Evaluate(int episodes, uint64_t seed) {
+  if (!mask_dims_.empty()) return EvaluateMasked(std::vector<uint8_t>(mask_dims_.size(), 1), episodes, seed);
   // Its own scratch so that evaluation never touches the training loop state.
   std::vector<float> sq(task_->action_dim());
   Rng unused(0);
@@ -134,6 +192,7 @@ bool SacLearner::Step(TrainCallback* cb) {
   ep_return_ += r.reward;
   ++ep_length_;
   std::copy(r.observation.begin(), r.observation.end(), next_obs_.begin());
+  ApplyMask(next_obs_, visible_);
   CopyCriticObservation(critic_next_obs_);
   // A time-limit truncation is stored as not terminated, so it bootstraps;
   // an unstable step is dropped (its next state is MuJoCo's reset, not data).
@@ -147,6 +206,8 @@ bool SacLearner::Step(TrainCallback* cb) {
     clock.Lap(&StepProfile::store);
     auto o = env_->Reset();
     std::copy(o.begin(), o.end(), obs_.begin());
+    DrawMask();
+    ApplyMask(obs_, visible_);
     CopyCriticObservation(critic_obs_);
     clock.Lap(&StepProfile::env);
   } else {
@@ -225,6 +286,10 @@ void SacLearner::SaveCheckpoint(const std::string& path) const {
   ar.PutF64("loop_return", std::vector<double>{ep_return_});
   ar.PutF32("loop_obs", obs_);
   if (critic_space_) ar.PutF32("loop_critic_obs", critic_obs_);
+  if (!mask_dims_.empty()) {
+    ar.PutI64("mask_rng", RngWords(mask_rng_.state()));
+    ar.PutI64("loop_visible", std::vector<int64_t>(visible_.begin(), visible_.end()));
+  }
   ar.PutI64("action_rng", RngWords(action_rng_.state()));
   ar.PutI64("sample_rng", RngWords(sample_rng_.state()));
   const UpdateStats& u = last_update_;
@@ -273,7 +338,8 @@ void SacLearner::LoadCheckpoint(const std::string& path) {
   TensorArchive ar;
   const TrainConfig saved = OpenCheckpoint(path, ar);
   const auto spaces = [](const TrainConfig& c) {
-    return c.space.ToString() + (c.critic_space ? " (critic " + c.critic_space->ToString() + ")" : "");
+    return c.space.ToString() + (c.critic_space ? " (critic " + c.critic_space->ToString() + ")" : "") +
+           (c.mask.Active() ? " (mask groups " + GroupMaskText(c.mask) + ")" : "");
   };
   const std::string saved_space = spaces(saved), space = spaces(cfg_);
   if (saved.task != cfg_.task || saved_space != space || saved.sac.hidden != cfg_.sac.hidden) {
@@ -299,6 +365,12 @@ void SacLearner::RestoreFrom(const TensorArchive& ar) {
   ep_return_ = ar.F64("loop_return").at(0);
   obs_ = ar.F32("loop_obs");
   if (critic_space_) critic_obs_ = ar.F32("loop_critic_obs");
+  if (!mask_dims_.empty()) {
+    mask_rng_.set_state(RngFromWords(ar.I64("mask_rng")));
+    const auto v = ar.I64("loop_visible");
+    if (v.size() != visible_.size()) throw std::invalid_argument("loop_visible has another number of mask groups");
+    for (size_t g = 0; g < v.size(); ++g) visible_[g] = v[g] != 0;
+  }
   action_rng_.set_state(RngFromWords(ar.I64("action_rng")));
   sample_rng_.set_state(RngFromWords(ar.I64("sample_rng")));
   const auto u = ar.F64("last_update");

@@ -76,6 +76,10 @@ class SacLearner {
   // Deterministic episodes on the evaluation env (its own, never the
   // training env), episode i seeded seed + i; `step` is steps_done().
   EvalResult Evaluate(int episodes, uint64_t seed);
+  // The same with config mask groups: group g hidden unless visible[g]
+  // (Evaluate shows every group). Throws std::invalid_argument without mask
+  // groups or for another number of flags.
+  EvalResult EvaluateMasked(const std::vector<uint8_t>& visible, int episodes, uint64_t seed);
   // Runs the final test rollouts and computes All / Half / Test.
   Scores ComputeScores();
 
@@ -120,6 +124,12 @@ class SacLearner {
   // The programs that trained this run so far, this one's stretch last.
   std::vector<ProvenanceSegment> Segments() const;
   void ToEnvAction(std::span<const float> squashed, std::span<float> env_action) const;
+  // Mask groups (config mask): draws the episode's visible groups; writes
+  // `visible` into obs (zeroing hidden groups' inputs, then one 0/1 input per
+  // group after the space's); a policy over env observations seeing `visible`.
+  void DrawMask();
+  void ApplyMask(std::span<float> obs, const std::vector<uint8_t>& visible) const;
+  Policy MaskedPolicy(std::vector<uint8_t> visible);
   // The training env's critic observation into `dst` (nothing without a critic space).
   void CopyCriticObservation(std::vector<float>& dst) const;
 
@@ -140,6 +150,12 @@ class SacLearner {
   int64_t ep_length_ = 0;
   std::vector<float> obs_, next_obs_, squashed_, env_action_;
   std::vector<float> critic_obs_, critic_next_obs_;  // the critic's view of obs_, next_obs_ (empty if symmetric)
+  // Mask groups: each group's input offsets (every lag), the episode's
+  // visible groups and their stream; obs_ and next_obs_ then hold the
+  // space's dim() inputs and one visibility input per group.
+  std::vector<std::vector<int>> mask_dims_;
+  std::vector<uint8_t> visible_;
+  Rng mask_rng_;
   UpdateStats last_update_;
   // The programs that trained the steps before this one resumed (from the
   // checkpoint), and the step it resumed at.

@@ -62,6 +62,7 @@ class ReplayBuffer {
 
   // Raw storage (only the first size() rows are meaningful).
   const std::vector<float>& obs() const { return obs_; }
+  const std::vector<float>& actions() const { return actions_; }
   const std::vector<float>& terminated() const { return terminated_; }
   int64_t pos() const { return pos_; }
   bool full() const { return full_; }

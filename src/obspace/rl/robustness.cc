@@ -35,14 +35,23 @@ std::unique_ptr<LoadedPolicy> LoadPolicy(const std::string& run_dir) {
   lp->space = ObservationSpace::Build(*lp->task, cfg.space.Canonical());
   // An asymmetric critic's networks are in the archive too (acting reads the actor only).
   const int critic_dim = cfg.critic_space ? ObservationSpace::Build(*lp->task, cfg.critic_space->Canonical())->dim() : 0;
-  lp->backend = MakeSacBackend(cfg.sac, lp->space->dim(), lp->task->action_dim(), cfg.seed, critic_dim);
+  // A run trained with mask groups (config mask) reads one visibility input
+  // per group after the space's: acted here with every group visible.
+  const int groups = static_cast<int>(cfg.mask.groups.size());
+  lp->backend = MakeSacBackend(cfg.sac, lp->space->dim() + groups, lp->task->action_dim(), cfg.seed, critic_dim);
   GetBackend(ar, *lp->backend);
   SacBackend* backend = lp->backend.get();
   const mjModel* m = &lp->task->model();
   auto squashed = std::make_shared<std::vector<float>>(lp->task->action_dim());
-  lp->policy = [backend, m, squashed](std::span<const float> obs, std::span<float> action) {
+  auto padded = std::make_shared<std::vector<float>>(groups > 0 ? lp->space->dim() + groups : 0, 1.0f);
+  lp->policy = [backend, m, squashed, padded](std::span<const float> obs, std::span<float> action) {
     Rng unused(0);  // deterministic: never drawn from
-    backend->Act(obs, /*deterministic=*/true, unused, *squashed);
+    if (!padded->empty()) {
+      std::copy(obs.begin(), obs.end(), padded->begin());
+      backend->Act(*padded, /*deterministic=*/true, unused, *squashed);
+    } else {
+      backend->Act(obs, /*deterministic=*/true, unused, *squashed);
+    }
     for (int i = 0; i < m->nu; ++i) {
       const double lo = m->actuator_ctrlrange[2 * i], hi = m->actuator_ctrlrange[2 * i + 1];
       action[i] = static_cast<float>(lo + 0.5 * ((*squashed)[i] + 1.0) * (hi - lo));

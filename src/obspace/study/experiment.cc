@@ -17,6 +17,7 @@
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/channel.h"
 #include "obspace/obs/space.h"
+#include "obspace/search/one_run.h"
 #include "obspace/search/search.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/files.h"
@@ -33,7 +34,8 @@ const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_c
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
                                            "threshold", "probe_steps", "probe_episodes", "seeds", "groups",
-                                           "critic_space", "race", "hardware_only"};
+                                           "critic_space", "race", "hardware_only", "method", "mask_rate",
+                                           "saliency_threshold"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -347,6 +349,25 @@ class ExperimentParser {
           if (n["probe_episodes"]) v.probe_episodes = n["probe_episodes"].as<int>();
           if (v.probe_episodes < 1 || v.probe_episodes > 100000)
             bad(fmt::format("{}.probe_episodes={} must be in 1..100000", where, v.probe_episodes));
+          if (n["method"]) v.method = Scalar(n["method"]);
+          const SelectMethod method = ParseSelectMethod(v.method);
+          if (n["mask_rate"]) {
+            v.mask_rate = n["mask_rate"].as<double>();
+            if (method != SelectMethod::kMasked) bad(where + ": mask_rate is a setting of method masked");
+          }
+          if (!(v.mask_rate > 0.0 && v.mask_rate < 1.0)) bad(fmt::format("{}.mask_rate={} must be in (0, 1)", where, v.mask_rate));
+          if (n["saliency_threshold"]) {
+            v.saliency_threshold = n["saliency_threshold"].as<double>();
+            if (method != SelectMethod::kSaliency) bad(where + ": saliency_threshold is a setting of method saliency");
+          }
+          if (!(v.saliency_threshold >= 0.0 && std::isfinite(v.saliency_threshold)))
+            bad(fmt::format("{}.saliency_threshold={} must be a finite number >= 0", where, v.saliency_threshold));
+          if (method != SelectMethod::kPaper) {
+            // One selector run: nothing to race, no Algorithm 2 to prune with.
+            if (!v.race.empty()) bad(where + ": race is the paper search's fast mode; method " + v.method + " trains one run");
+            if (v.critic_space) bad(where + ": critic_space is for method paper (a one-run method's critics see its space)");
+            v.prune = false;
+          }
         } catch (const std::invalid_argument& e) {
           const std::string msg = e.what();
           if (msg.rfind("experiment '", 0) == 0) throw;

@@ -25,6 +25,8 @@
 #include <thread>
 
 #include "obspace/rl/runtime.h"
+#include "obspace/rl/learner.h"
+#include "obspace/search/one_run.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/study/same_runs.h"
 #include "obspace/study/search_journal.h"
@@ -180,12 +182,20 @@ class StudyTrainer final : public Trainer {
   // A candidate's trial; racing under `limits` (its stop_below is part of
   // the id: a stopped run is never taken for a whole one).
   Trial MakeTrial(const SpaceSpec& space, uint64_t seed, const RaceLimits* limits) const {
+    TrainConfig cfg = job_.base;
+    cfg.space = space;
+    cfg.seed = seed;
+    cfg.sac.dropout = 0.0;
+    if (limits) cfg.stop_below = StopBelow(*limits);
+    return TrialOf(cfg);
+  }
+
+ public:
+  // A trial of `cfg` as the search's candidates are (salted id), e.g. a
+  // one-run method's selector run.
+  static Trial TrialOf(const TrainConfig& cfg) {
     Trial t;
-    t.config = job_.base;
-    t.config.space = space;
-    t.config.seed = seed;
-    t.config.sac.dropout = 0.0;
-    if (limits) t.config.stop_below = StopBelow(*limits);
+    t.config = cfg;
     t.config_yaml = ToYaml(t.config);
     // Salted: a candidate never shares an id with a grid trial of the same
     // config (ids belong to one experiment of the store). Its checkpoints
@@ -196,6 +206,10 @@ class StudyTrainer final : public Trainer {
     t.id = TrialId(IdentityText(id_config) + "role: search candidate\n");
     return t;
   }
+  // Trains `t` (or takes its stored scores) as a candidate is.
+  Scores TrainTrial(const Trial& t) { return Run(t, ScoreMetric::kAll); }
+
+ private:
 
   std::shared_future<std::optional<Scores>> Launch(const Trial& t, int64_t priority) {
     return std::async(std::launch::async, [this, t, priority] { return RunCandidate(t, priority); }).share();
@@ -313,6 +327,10 @@ std::string JobSettingsText(const SearchVariant& v, const SearchJob& job) {
       "threshold: {:.17g}\nprobe_steps: {}\nprobe_episodes: {}\nrace: {}\ncritic_space: {}\n",
       job.task, job.seed, job.base.total_steps, v.metric, v.grouping, groups, v.prune, v.dropout, v.threshold,
       v.probe_steps, v.probe_episodes, RaceText(v.race), v.critic_space ? v.critic_space->ToString() : "same");
+  // Written since one-run methods came (2026-12-22), for them only, so the
+  // folders of the paper's search keep their text.
+  if (v.method == "masked") text += fmt::format("method: masked\nmask_rate: {:.17g}\n", v.mask_rate);
+  if (v.method == "saliency") text += fmt::format("method: saliency\nsaliency_threshold: {:.17g}\n", v.saliency_threshold);
   TrainConfig training_config = job.base;
   training_config.checkpoint_freq = 0;  // changes no number (and was 0 when folders began recording it)
   std::istringstream training(IdentityText(training_config));
@@ -368,6 +386,60 @@ void CheckSearchJobFolder(const Experiment& exp, const SearchJob& job, const std
 
 namespace {
 
+// A one-run method's job (search/one_run.h): the selector run is trained as
+// a candidate is (a trial of the store, in a child process; reused when the
+// store has it), read back from its checkpoint, and the groups scored on it.
+// `extra` gets result.yaml's lines: the method, the selector trial and the
+// env steps spent (training, and the masked method's evaluations).
+SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob& job, const SearchVariant& v,
+                       SelectMethod method, SearchOptions so, SearchJournal& journal, const std::string& dir,
+                       const std::string& tag, std::string& extra) {
+  const TrainConfig cfg = SelectorConfig(job.base, method, so.start, so.groups, v.mask_rate);
+  const Trial t = StudyTrainer::TrialOf(cfg);
+  ctx.Print(fmt::format("[{}] {} selector run: {} for {} steps{}", tag, v.method, cfg.space.ToString(), cfg.total_steps,
+                        cfg.mask.Active() ? fmt::format(" (mask groups {}, rate {})", GroupMaskText(cfg.mask), cfg.mask.rate)
+                                          : ""));
+  trainer.TrainTrial(t);
+  const std::string ckpt = TrialDir(ctx.opt.exp_dir, t.id) + "/checkpoint.ckpt";
+  if (!fs::exists(ckpt)) {
+    throw std::runtime_error(fmt::format("the {} selector run (trial {}) is in the store but its checkpoint {} is gone: "
+                                         "remove the trial from the store to train it again",
+                                         v.method, t.id, ckpt));
+  }
+  SacLearner selector(cfg);
+  selector.LoadCheckpoint(ckpt);
+  extra = fmt::format("method: {}\nselector_trial: {}\nselector_steps: {}\n", v.method, t.id, selector.steps_done());
+  so.prune = false;
+  so.race.clear();
+  if (method == SelectMethod::kMasked) {
+    MaskedScorer scorer(selector, v.probe_episodes, ProbeOptions{}.eval_seed);
+    SearchResult res = RunSearch(scorer, so, &journal);
+    extra += fmt::format("mask_rate: {:.17g}\nevaluation_steps: {}\n", v.mask_rate, scorer.evaluation_steps());
+    return res;
+  }
+  constexpr int64_t kSamples = 4096;
+  const SaliencyResult sal = MeasureSaliency(selector, so.start, so.groups, kSamples, job.seed, v.saliency_threshold);
+  SearchResult res = SaliencySelection(sal, so.start, so.groups);
+  std::string csv = "group,dims,actor,critic,relative_actor,relative_critic,selected\n";
+  csv += fmt::format("(start),,{:.17g},{:.17g},1,1,1\n", sal.start_actor, sal.start_critic);
+  for (const GroupSaliency& g : sal.groups) {
+    csv += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", g.group, g.dims, g.actor, g.critic, g.relative_actor,
+                       g.relative_critic, g.selected ? 1 : 0);
+  }
+  WriteFileAtomic(dir + "/saliency.csv", csv);
+  // The journal is the record the report reads (the steps are computed at
+  // once, so none is replayed).
+  std::string text;
+  for (const SearchStep& st : res.steps) {
+    text += JournalLine(st);
+    if (journal.on_step) journal.on_step(st);
+  }
+  WriteFileAtomic(dir + "/search.journal", text);
+  extra += fmt::format("saliency_threshold: {:.17g}\nsaliency_samples: {}\nevaluation_steps: 0\n", v.saliency_threshold,
+                       sal.samples);
+  return res;
+}
+
 // One search job, start to end (or from its journal).
 SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) {
   const SearchVariant& v = ctx.exp->searches.at(job.variant);
@@ -408,9 +480,15 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
                           st.pruned.empty() ? "" : fmt::format(", pruned {}", fmt::join(st.pruned, ","))));
   };
   SearchResult res;
+  std::string extra;  // result.yaml's lines of a one-run method
   {
     StudyTrainer trainer(ctx, job, v, tag);
-    res = RunSearch(trainer, so, &journal);
+    const SelectMethod method = ParseSelectMethod(v.method);
+    if (method == SelectMethod::kPaper) {
+      res = RunSearch(trainer, so, &journal);
+    } else {
+      res = RunOneRun(ctx, trainer, job, v, method, so, journal, dir, tag, extra);
+    }
   }
   // The fast mode adds the race's columns: where a candidate stopped (0 =
   // trained K), its running All there and the limit it fell below.
@@ -426,12 +504,13 @@ SearchJobResult RunJob(StageContext& ctx, const SearchJob& job, bool& was_done) 
   WriteFileAtomic(dir + "/search.csv", csv);
   WriteFileAtomic(dir + "/result.yaml",
                   fmt::format("search: {}\ntask: {}\nseed: {}\nmetric: {}\ngrouping: {}\nK: {}\nselected_groups: [{}]\n"
-                              "selected_space: \"{}\"\nscore: {:.17g}\n{}",
+                              "selected_space: \"{}\"\nscore: {:.17g}\n{}{}",
                               v.name, job.task, job.seed, v.metric, v.grouping, job.base.total_steps,
                               fmt::join(res.selected_groups, ", "), res.best.ToString(), res.best_score,
                               racing ? fmt::format("race: \"{}\"\ncandidate_steps: {}\n", RaceText(v.race),
                                                    CandidateSteps(res, job.base.total_steps))
-                                     : ""));
+                                     : "",
+                              extra));
   ctx.Print(fmt::format("[{}] selected {} (score {:.2f}; groups added: {})", tag, res.best.ToString(), res.best_score,
                         res.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(res.selected_groups, ", "))));
   return ReadSearchJobResult(dir);

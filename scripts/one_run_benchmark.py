@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""The one-run search methods against the paper's search, from an experiment
+folder's committed records (experiments/one_run/*.yaml; docs/search.md,
+"One-run methods: measured"):
+
+  1. each seed's selection per method (the candidate groups in its final
+     space) and the agreement with the paper's search (variant `paper`);
+  2. Table 3 side by side: for each group, how many seeds ended with it;
+  3. the cost: environment steps of each method against the paper's search
+     (start, candidates and Algorithm 2 policies, K each; a one-run method's
+     selector run, and the masked method's evaluation episodes on top);
+  4. learning of the selected spaces (and RS, OAI) over the experiment's
+     steps: the final evaluation and the AUC per label, and for each method's
+     selection against the paper's selection, RS and OAI the AUC ratio, the
+     seeds on each side, Welch's t-test and the exact permutation test
+     (scripts/claim_stats.py's functions).
+
+  scripts/one_run_benchmark.py results/one-run-idp [--bin build/obspace]
+Needs Python 3, the standard library and the obspace binary (to read
+preset names of selected spaces as channels).
+"""
+import argparse
+import csv
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import claim_stats  # noqa: E402  (Welch, permutation)
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+
+
+def flat_yaml(path):
+    """The top-level `key: value` lines of a result.yaml (what it writes)."""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            m = re.match(r"^([A-Za-z_]+): ?(.*)$", line.rstrip("\n"))
+            if m:
+                out[m.group(1)] = m.group(2).strip().strip('"')
+    return out
+
+
+def groups_of(job_dir):
+    """{group: [channels]} from search_job.txt's groups line."""
+    with open(os.path.join(job_dir, "search_job.txt")) as f:
+        for line in f:
+            if line.startswith("groups:"):
+                out = {}
+                for item in line[len("groups:"):].split():
+                    name, chans = item.split("=", 1)
+                    out[name] = chans.split(",")
+                return out
+    return {}
+
+
+_channels_cache = {}
+
+
+def channels(binary, task, space):
+    """The channels of a space on a task (presets expanded), via obspace space."""
+    key = (task, space)
+    if key not in _channels_cache:
+        text = subprocess.run([binary, "space", "--task", task, "--space", space], capture_output=True, text=True,
+                              check=True).stdout
+        names = set()
+        for line in text.splitlines()[2:]:
+            parts = line.split()
+            if parts:
+                names.add(parts[0])
+        _channels_cache[key] = names
+    return _channels_cache[key]
+
+
+def read_jobs(folder, binary):
+    """{variant: {seed: job}} with job = result.yaml, groups, final groups, steps."""
+    out = {}
+    root = os.path.join(folder, "searches")
+    for variant in sorted(os.listdir(root)):
+        for task in sorted(os.listdir(os.path.join(root, variant))):
+            for sd in sorted(os.listdir(os.path.join(root, variant, task))):
+                d = os.path.join(root, variant, task, sd)
+                res = os.path.join(d, "result.yaml")
+                if not os.path.exists(res):
+                    continue
+                r = flat_yaml(res)
+                groups = groups_of(d)
+                have = channels(binary, task, r["selected_space"])
+                final = [g for g, ch in groups.items() if all(c in have for c in ch)]
+                K = int(r["K"])
+                with open(os.path.join(d, "search.csv"), newline="") as f:
+                    rows = list(csv.DictReader(f))
+                method = r.get("method", "paper")
+                if method == "paper":
+                    # Start and candidates K each (a raced one where it stopped),
+                    # an Algorithm 2 policy of K per accepted candidate.
+                    trained = sum(int(x["stopped_at"]) if int(x.get("stopped_at") or 0) > 0 else K for x in rows)
+                    probes = sum(1 for x in rows if x["index"] != "0" and x["accepted"] == "1")
+                    steps, extra = trained + probes * K, 0
+                else:
+                    steps, extra = int(r["selector_steps"]), int(r.get("evaluation_steps", 0))
+                out.setdefault(variant, {})[int(r["seed"])] = dict(
+                    task=task, method=method, space=r["selected_space"], final=final, groups=list(groups),
+                    steps=steps, extra=extra, decisions=len(rows) - 1)
+    return out
+
+
+def auc_and_final(folder):
+    """{label: {seed: (AUC, final mean)}} from csv/evaluations.csv."""
+    curves = {}
+    with open(os.path.join(folder, "csv", "evaluations.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            curves.setdefault((row["space"], int(row["seed"])), []).append((int(row["step"]), float(row["mean"])))
+    out = {}
+    for (label, seed), pts in curves.items():
+        pts.sort()
+        if len(pts) < 2:
+            continue
+        area = sum((s1 - s0) * (m0 + m1) / 2 for (s0, m0), (s1, m1) in zip(pts, pts[1:]))
+        out.setdefault(label, {})[seed] = (area / (pts[-1][0] - pts[0][0]), pts[-1][1], pts[-1][0])
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("folder")
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "obspace"))
+    a = ap.parse_args()
+    jobs = read_jobs(a.folder, a.bin)
+    if "paper" not in jobs:
+        sys.exit(f"one_run_benchmark: {a.folder} has no finished search of variant 'paper' to compare with")
+    methods = [v for v in jobs if v != "paper"]
+    seeds = sorted(jobs["paper"])
+    short = lambda gs: ", ".join(gs) if gs else "none"
+    print("## Selections (candidate groups in each seed's final space)\n")
+    print("| seed | paper | " + " | ".join(methods) + " |")
+    print("|---|---|" + "---|" * len(methods))
+    for s in seeds:
+        cells = [short(jobs["paper"][s]["final"])]
+        for m in methods:
+            j = jobs[m].get(s)
+            cells.append("-" if j is None else short(j["final"]) + (" (same)" if j["final"] == jobs["paper"][s]["final"]
+                                                                    else ""))
+        print(f"| {s} | " + " | ".join(cells) + " |")
+    for m in methods:
+        both = [s for s in seeds if s in jobs[m]]
+        same = sum(1 for s in both if set(jobs[m][s]["final"]) == set(jobs["paper"][s]["final"]))
+        agree = sum(1 for s in both for g in jobs["paper"][s]["groups"]
+                    if (g in jobs[m][s]["final"]) == (g in jobs["paper"][s]["final"]))
+        total = sum(len(jobs["paper"][s]["groups"]) for s in both)
+        print(f"\n{m}: the same final groups as the paper's search in {same} of {len(both)} seeds; "
+              f"{agree} of {total} (seed, group) in/out calls agree")
+    print("\n## Table 3 side by side (seeds whose final space has the group)\n")
+    groups = jobs["paper"][seeds[0]]["groups"]
+    print("| group | paper | " + " | ".join(methods) + " |")
+    print("|---|---:|" + "---:|" * len(methods))
+    for g in groups:
+        cells = [f"{sum(g in jobs['paper'][s]['final'] for s in seeds)} / {len(seeds)}"]
+        for m in methods:
+            cells.append(f"{sum(g in j['final'] for j in jobs[m].values())} / {len(jobs[m])}")
+        print(f"| {g} | " + " | ".join(cells) + " |")
+    print("\n## Cost in environment steps\n")
+    print("| method | seeds | env steps | per seed | of the paper's | evaluation steps on top | with them, of the paper's |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for m in ["paper"] + methods:
+        both = [s for s in seeds if s in jobs[m]]
+        steps = sum(jobs[m][s]["steps"] for s in both)
+        extra = sum(jobs[m][s]["extra"] for s in both)
+        paper = sum(jobs["paper"][s]["steps"] for s in both)
+        print(f"| {m} | {len(both)} | {steps} | {steps / len(both):.0f} | {steps / paper:.3f} | {extra} | "
+              f"{(steps + extra) / paper:.3f} |")
+    data = auc_and_final(a.folder)
+    print("\n## Learning of the selected spaces\n")
+    print("| label | seeds | final return (mean) | AUC (mean) |")
+    print("|---|---:|---:|---:|")
+    labels = ["rs", "oai", "search:paper"] + [f"search:{m}" for m in methods]
+    for lab in labels:
+        d = data.get(lab, {})
+        if not d:
+            print(f"| {lab} | 0 | - | - |")
+            continue
+        step = max(v[2] for v in d.values())
+        print(f"| {lab} | {len(d)} | {claim_stats.mean([v[1] for v in d.values()]):.1f} (at {step}) | "
+              f"{claim_stats.mean([v[0] for v in d.values()]):.1f} |")
+    print("\n| comparison (AUC) | seeds | ratio A / B | Welch p | permutation p |")
+    print("|---|---:|---:|---:|---:|")
+    for m in methods:
+        for other in ["search:paper", "rs", "oai"]:
+            A, B = data.get(f"search:{m}", {}), data.get(other, {})
+            if len(A) < 2 or len(B) < 2:
+                continue
+            xa, xb = [v[0] for v in A.values()], [v[0] for v in B.values()]
+            _, _, pw = claim_stats.welch(xa, xb)
+            pp = claim_stats.permutation(xa, xb)
+            print(f"| search:{m} vs {other} | {len(xa)} vs {len(xb)} | {claim_stats.mean(xa) / claim_stats.mean(xb):.3f} | "
+                  f"{pw:.3f} | {pp:.3f} |")
+
+
+if __name__ == "__main__":
+    main()
