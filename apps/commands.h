@@ -82,7 +82,7 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
 // (search/one_run.h); unset values keep the method's defaults.
 struct OneRunFlags {
   std::string method = "paper";
-  std::optional<double> mask_rate, saliency_threshold;
+  std::optional<double> mask_rate, saliency_threshold, gate_penalty, gate_threshold;
 };
 int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
               const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,

@@ -348,7 +348,8 @@ int main(int argc, char** argv) {
   search_cmd
       ->add_option("--method", se_one_run.method,
                    "paper (Algorithm 1), or a one-run method: masked (one run hiding random groups, then Algorithm 1's "
-                   "rounds scored on it) or saliency (input gradients of one run on every group); docs/search.md")
+                   "rounds scored on it), saliency (input gradients of one run on every group) or gates (one run "
+                   "under an input-layer group lasso); docs/search.md")
       ->capture_default_str();
   double se_mask_rate = 0.5, se_saliency_threshold = 0.25;
   auto* mask_rate_opt = search_cmd->add_option("--mask-rate", se_mask_rate,
@@ -356,6 +357,12 @@ int main(int argc, char** argv) {
   auto* saliency_opt = search_cmd->add_option(
       "--saliency-threshold", se_saliency_threshold,
       "saliency: keep a group whose actor saliency is at least this times the start space's (default 0.25)");
+  double se_gate_penalty = 0.1, se_gate_threshold = 0.1;
+  auto* gate_penalty_opt = search_cmd->add_option(
+      "--gate-penalty", se_gate_penalty, "gates: the input-layer group lasso's weight (default 0.1)");
+  auto* gate_threshold_opt = search_cmd->add_option(
+      "--gate-threshold", se_gate_threshold,
+      "gates: keep a group whose column norm per input is at least this times the start space's (default 0.1)");
   bool se_dry = false;
   search_cmd->add_flag("--dry-run", se_dry,
                        "Say how many trainings the search can take and how long, then exit (nothing written)");
@@ -456,6 +463,8 @@ int main(int argc, char** argv) {
       }
       if (mask_rate_opt->count() > 0) se_one_run.mask_rate = se_mask_rate;
       if (saliency_opt->count() > 0) se_one_run.saliency_threshold = se_saliency_threshold;
+      if (gate_penalty_opt->count() > 0) se_one_run.gate_penalty = se_gate_penalty;
+      if (gate_threshold_opt->count() > 0) se_one_run.gate_threshold = se_gate_threshold;
       return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
                        se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start,
                        se_fast && se_race == "none" ? std::string("default") : se_race, se_hardware, se_dry,

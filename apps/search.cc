@@ -101,6 +101,8 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   if (one_run.saliency_threshold) {
     e << YAML::Key << "saliency_threshold" << YAML::Value << fmt::format("{}", *one_run.saliency_threshold);
   }
+  if (one_run.gate_penalty) e << YAML::Key << "gate_penalty" << YAML::Value << fmt::format("{}", *one_run.gate_penalty);
+  if (one_run.gate_threshold) e << YAML::Key << "gate_threshold" << YAML::Value << fmt::format("{}", *one_run.gate_threshold);
   if (race != "none") {
     try {
       e << YAML::Key << "race" << YAML::Value << obspace::RaceText(obspace::ParseRace(race));

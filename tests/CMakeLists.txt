@@ -48,6 +48,10 @@ add_test(NAME render_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(render_cli_checks PROPERTIES TIMEOUT 300)
 
+# One-run search methods end to end: records, rerun, report, errors.
+add_test(NAME one_run_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_run_cli_test.sh $<TARGET_FILE:obspace>)
+set_tests_properties(one_run_cli_checks PROPERTIES TIMEOUT 300)
+
 # Experiments end to end: kill -9 and resume, MPI with 3 ranks, report, export.
 add_test(NAME study_cli_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:obspace>)
 set_tests_properties(study_cli_checks PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -197,13 +197,13 @@ TEST(OneRun, InputGradientsMatchFiniteDifferences) {
   }
 }
 
-TEST(OneRun, SaliencySelectionKeepsGroupsAtTheThreshold) {
-  SaliencyResult r;
+TEST(OneRun, ThresholdSelectionKeepsGroupsAtTheThreshold) {
+  GroupScores r;
   r.start_actor = 2.0;
   r.groups = {{"c1_dot", 2, 1.0, 0.0, 0.5, 0.0, true}, {"c_i", 4, 0.1, 0.0, 0.05, 0.0, false},
               {"prev_action", 1, 0.6, 0.0, 0.3, 0.0, true}};
   const std::vector<ChannelGroupSpec> groups = {{"c1_dot", {"c1_dot"}}, {"c_i", {"c_i"}}, {"prev_action", {"prev_action"}}};
-  const SearchResult res = SaliencySelection(r, ParseSpaceSpec("rs"), groups);
+  const SearchResult res = ThresholdSelection(r, ParseSpaceSpec("rs"), groups);
   ASSERT_EQ(res.steps.size(), 4u);
   EXPECT_EQ(res.selected_groups, (std::vector<std::string>{"c1_dot", "prev_action"}));
   EXPECT_TRUE(res.best.Has("c1_dot"));
@@ -226,7 +226,55 @@ TEST(OneRun, SelectorConfigsCoverEveryGroup) {
   const TrainConfig s = SelectorConfig(base, SelectMethod::kSaliency, base.space, groups, 0.4);
   EXPECT_FALSE(s.mask.Active());
   EXPECT_EQ(s.space.ToString(), m.space.ToString());
-  EXPECT_THROW(ParseSelectMethod("gates"), std::invalid_argument);
+  const TrainConfig g = SelectorConfig(base, SelectMethod::kGates, base.space, groups, 0.7);
+  EXPECT_FALSE(g.mask.Active());
+  EXPECT_EQ(InputGroupsText(g.lasso.groups), "c1_dot=c1_dot;prev_action=prev_action");
+  EXPECT_EQ(g.lasso.penalty, 0.7);
+  EXPECT_EQ(ParseSelectMethod("gates"), SelectMethod::kGates);
+  EXPECT_THROW(ParseSelectMethod("lasso"), std::invalid_argument);
+}
+
+TEST(OneRun, LassoKeysStayOutOfOldIdsAndRefuseMasksBesideThem) {
+  EXPECT_EQ(IdentityText(TrainConfig{}).find("lasso"), std::string::npos);
+  TrainConfig cfg = SmallMaskedIdp();
+  cfg.lasso.groups = cfg.mask.groups;
+  EXPECT_THROW(Validate(cfg), std::invalid_argument);  // mask and lasso at once
+  cfg.mask = GroupMask{};
+  cfg.lasso.penalty = 0.3;
+  const TrainConfig back = FromYaml(ToYaml(cfg));
+  EXPECT_EQ(back.lasso, cfg.lasso);
+  cfg.lasso.penalty = 0.0;
+  EXPECT_THROW(Validate(cfg), std::invalid_argument);
+}
+
+// The proximal step: a group whose columns the losses do not push back ends
+// at exactly zero; the start's columns are never shrunk.
+TEST(OneRun, LassoShrinksGroupColumnsToZero) {
+  TrainConfig cfg = SmallMaskedIdp();
+  cfg.mask = GroupMask{};
+  cfg.lasso.groups = ParseInputGroupsText("lasso_groups", "vel=c1_dot;act=prev_action");
+  cfg.lasso.penalty = 1e4;  // shrinks any column to zero at the first update
+  SacLearner l(cfg);
+  l.Learn();
+  const GroupScores g = MeasureGates(l, ParseSpaceSpec("rs"), {{"vel", {"c1_dot"}}, {"act", {"prev_action"}}}, 0.1);
+  ASSERT_EQ(g.groups.size(), 2u);
+  EXPECT_GT(g.start_actor, 0.0);
+  EXPECT_GT(g.start_critic, 0.0);
+  for (const GroupScore& s : g.groups) {
+    EXPECT_EQ(s.actor, 0.0) << s.group;
+    EXPECT_EQ(s.critic, 0.0) << s.group;
+    EXPECT_FALSE(s.selected) << s.group;
+  }
+  // Without the lasso the same groups keep their weight.
+  cfg.lasso = GroupLasso{};
+  SacLearner plain(cfg);
+  plain.Learn();
+  EXPECT_THROW(MeasureGates(plain, ParseSpaceSpec("rs"), {{"vel", {"c1_dot"}}}, 0.1), std::invalid_argument);
+  const GroupScores sal = MeasureSaliency(plain, ParseSpaceSpec("rs"), {{"vel", {"c1_dot"}}, {"act", {"prev_action"}}},
+                                          64, 1, 0.25);
+  EXPECT_EQ(sal.samples, 64);
+  EXPECT_GT(sal.start_actor, 0.0);
+  EXPECT_GT(sal.groups[0].actor, 0.0);
 }
 
 }  // namespace

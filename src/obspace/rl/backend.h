@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,15 @@ class SacBackend {
   // Where the update's time goes, added to p when not null (sac_bench
   // --profile); backends that do not break it down ignore it.
   virtual void set_profile(StepProfile* p) { (void)p; }
+  // The gates method's group lasso (config lasso_groups): the proximal step
+  // on each group's columns of the actor's first layer (and of both critics'
+  // first layer when `critics`): columns *= max(0, 1 - tau[g] / their norm).
+  // Backends without it throw std::logic_error.
+  virtual void ShrinkInputGroups(const std::vector<std::vector<int>>& groups, const std::vector<double>& tau,
+                                 bool critics) {
+    (void)groups, (void)tau, (void)critics;
+    throw std::logic_error("the " + name() + " backend has no input-group lasso (lasso_groups): use sac.backend=fused");
+  }
 };
 
 // Builds the backend named by cfg.backend ("fused" or "torch"); networks

@@ -63,17 +63,17 @@ int64_t ParseInt(const std::string& key, const std::string& v) {
 
 }  // namespace
 
-std::string GroupMaskText(const GroupMask& m) {
+std::string InputGroupsText(const InputGroups& groups) {
   std::string out;
-  for (const auto& [name, channels] : m.groups) {
+  for (const auto& [name, channels] : groups) {
     out += (out.empty() ? "" : ";") + name + "=";
     for (size_t i = 0; i < channels.size(); ++i) out += (i ? "," : "") + channels[i];
   }
   return out;
 }
 
-GroupMask ParseGroupMaskText(const std::string& text) {
-  GroupMask m;
+InputGroups ParseInputGroupsText(const std::string& key, const std::string& text) {
+  InputGroups groups;
   std::string s;
   for (char ch : text)
     if (ch != ' ' && ch != '"' && ch != '\'') s += ch;
@@ -85,7 +85,7 @@ GroupMask ParseGroupMaskText(const std::string& text) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
       throw std::invalid_argument(
-          fmt::format("mask_groups item '{}' must be NAME=channel[,channel...], e.g. vel=c1_dot,z", item));
+          fmt::format("{} item '{}' must be NAME=channel[,channel...], e.g. vel=c1_dot,z", key, item));
     }
     std::vector<std::string> channels;
     size_t a = eq + 1;
@@ -93,17 +93,17 @@ GroupMask ParseGroupMaskText(const std::string& text) {
       size_t b = item.find(',', a);
       if (b == std::string::npos) b = item.size();
       const std::string c = item.substr(a, b - a);
-      if (c.empty()) throw std::invalid_argument(fmt::format("mask_groups item '{}' has an empty channel name", item));
+      if (c.empty()) throw std::invalid_argument(fmt::format("{} item '{}' has an empty channel name", key, item));
       channels.push_back(c);
       a = b + 1;
     }
     const std::string name = item.substr(0, eq);
-    for (const auto& g : m.groups)
-      if (g.first == name) throw std::invalid_argument(fmt::format("mask_groups names group '{}' twice", name));
-    m.groups.emplace_back(name, std::move(channels));
+    for (const auto& g : groups)
+      if (g.first == name) throw std::invalid_argument(fmt::format("{} names group '{}' twice", key, name));
+    groups.emplace_back(name, std::move(channels));
     start = end + 1;
   }
-  return m;
+  return groups;
 }
 
 uint64_t ParseSeed(const std::string& what, const std::string& text) {
@@ -164,6 +164,17 @@ std::string IntList(const std::vector<int>& v) {
   Field{key, "number", valid, doc, [](TrainConfig& c, const std::string& v) { c.member = ParseDouble(key, v); }, \
         [](const TrainConfig& c) { return Num(c.member); }, ok}
 #define CHECK(expr) [](const TrainConfig& c) { return static_cast<bool>(expr); }
+
+// Every channel of the groups is in the space, and in one group only.
+bool GroupsInSpace(const InputGroups& groups, const SpaceSpec& space) {
+  std::vector<std::string> seen;
+  for (const auto& g : groups)
+    for (const std::string& ch : g.second) {
+      if (!space.Has(ch) || std::find(seen.begin(), seen.end(), ch) != seen.end()) return false;
+      seen.push_back(ch);
+    }
+  return true;
+}
 
 const std::vector<Field>& Fields() {
   static const std::vector<Field> kFields = {
@@ -269,25 +280,28 @@ const std::vector<Field>& Fields() {
       Field{"mask_groups", "text", "empty, or NAME=channel,...;NAME=... over channels of the space, each in one group",
             "groups of the space's channels hidden at random per episode (zero-filled, one 0/1 visibility input "
             "per group; the one-run search's masked method); empty: none",
-            [](TrainConfig& c, const std::string& v) {
-              const double rate = c.mask.rate;
-              c.mask = ParseGroupMaskText(v);
-              c.mask.rate = rate;
-            },
-            [](const TrainConfig& c) { return GroupMaskText(c.mask); },
-            [](const TrainConfig& c) {
-              std::vector<std::string> seen;
-              for (const auto& g : c.mask.groups)
-                for (const std::string& ch : g.second) {
-                  if (!c.space.Has(ch) || std::find(seen.begin(), seen.end(), ch) != seen.end()) return false;
-                  seen.push_back(ch);
-                }
-              return true;
-            },
-            ""},
+            [](TrainConfig& c, const std::string& v) { c.mask.groups = ParseInputGroupsText("mask_groups", v); },
+            [](const TrainConfig& c) { return InputGroupsText(c.mask.groups); },
+            [](const TrainConfig& c) { return GroupsInSpace(c.mask.groups, c.space); }, ""},
       Field{"mask_rate", "number", "in (0, 1)", "probability that a mask group is hidden in an episode",
             [](TrainConfig& c, const std::string& v) { c.mask.rate = ParseDouble("mask_rate", v); },
             [](const TrainConfig& c) { return Num(c.mask.rate); }, CHECK(c.mask.rate > 0 && c.mask.rate < 1), "0.5"},
+      Field{"lasso_groups", "text",
+            "empty, or NAME=channel,...;NAME=... over channels of the space, each in one group (not with mask_groups)",
+            "groups of the space's channels whose input-layer columns a group lasso shrinks after every update "
+            "(the one-run search's gates method; sac.backend fused); empty: none",
+            [](TrainConfig& c, const std::string& v) { c.lasso.groups = ParseInputGroupsText("lasso_groups", v); },
+            [](const TrainConfig& c) { return InputGroupsText(c.lasso.groups); },
+            [](const TrainConfig& c) {
+              return GroupsInSpace(c.lasso.groups, c.space) && (c.lasso.groups.empty() || c.mask.groups.empty()) &&
+                     (c.lasso.groups.empty() || c.sac.backend == "fused");
+            },
+            ""},
+      Field{"lasso_penalty", "number", "> 0",
+            "the group lasso's weight: after each update every group's column norm shrinks by learning rate x it x "
+            "sqrt(group dims)",
+            [](TrainConfig& c, const std::string& v) { c.lasso.penalty = ParseDouble("lasso_penalty", v); },
+            [](const TrainConfig& c) { return Num(c.lasso.penalty); }, CHECK(c.lasso.penalty > 0), "0.1"},
       STR_FIELD("sac_preset", sac_preset, "sb3, sb3-zoo, paper",
                 "base hyperparameters, applied before every sac.* key (docs/sac.md)",
                 CHECK(c.sac_preset == "sb3" || c.sac_preset == "sb3-zoo" || c.sac_preset == "paper")),

@@ -47,15 +47,30 @@ struct SacConfig {
 // the Test score see every group. Empty: no masking (the inputs are the
 // space's).
 struct GroupMask {
-  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // name -> channels of the space
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // name -> channels of the space (InputGroups)
   double rate = 0.5;
   bool Active() const { return !groups.empty(); }
   bool operator==(const GroupMask&) const = default;
 };
-// "c1=c1;c_i=c_i,x" (the key's text), and back; the parse throws
-// std::invalid_argument naming the bad item.
-std::string GroupMaskText(const GroupMask& m);
-GroupMask ParseGroupMaskText(const std::string& text);
+// Input groups as text, "c1=c1;c_i=c_i,x" (the keys' text), and back; the
+// parse throws std::invalid_argument naming `key` and the bad item.
+using InputGroups = std::vector<std::pair<std::string, std::vector<std::string>>>;
+std::string InputGroupsText(const InputGroups& groups);
+InputGroups ParseInputGroupsText(const std::string& key, const std::string& text);
+inline std::string GroupMaskText(const GroupMask& m) { return InputGroupsText(m.groups); }
+inline GroupMask ParseGroupMaskText(const std::string& text) { return GroupMask{ParseInputGroupsText("mask_groups", text)}; }
+
+// A group lasso on the input layer (the one-run search's `gates` method):
+// after every update, each group's columns of the actor's first layer (and
+// of both critics' when they read the actor's space) are shrunk towards zero
+// by the proximal step of penalty * sqrt(group dims) * ||columns||, so a
+// group the losses do not need ends at (near) zero weight. Empty: off.
+struct GroupLasso {
+  InputGroups groups;
+  double penalty = 0.1;
+  bool Active() const { return !groups.empty(); }
+  bool operator==(const GroupLasso&) const = default;
+};
 
 // One training run.
 struct TrainConfig {
@@ -75,6 +90,7 @@ struct TrainConfig {
   // ends when the mean return of the episodes ended so far is below `second`.
   std::vector<std::pair<int64_t, double>> stop_below;
   GroupMask mask;                       // masked groups (mask_groups, mask_rate); empty: none
+  GroupLasso lasso;                     // input-layer group lasso (lasso_groups, lasso_penalty); empty: none
   SacConfig sac;                        // hyperparameters (after the preset and overrides)
 };
 

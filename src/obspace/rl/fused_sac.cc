@@ -309,6 +309,29 @@ FusedSac::FusedSac(const SacConfig& cfg, int obs_dim, int act_dim, uint64_t seed
   ImportState(InitialSacState(cfg, obs_dim, act_dim, seed, critic_obs_dim_));
 }
 
+void FusedSac::ShrinkInputGroups(const std::vector<std::vector<int>>& groups, const std::vector<double>& tau,
+                                 bool critics) {
+  // W is row-major with `rows` rows of stride ld; the group's columns shrink as one block.
+  const auto shrink = [](float* W, int rows, int ld, const std::vector<int>& cols, double t) {
+    double sq = 0.0;
+    for (int r = 0; r < rows; ++r)
+      for (int c : cols) sq += static_cast<double>(W[static_cast<size_t>(r) * ld + c]) * W[static_cast<size_t>(r) * ld + c];
+    const double norm = std::sqrt(sq);
+    const float f = norm > t ? static_cast<float>(1.0 - t / norm) : 0.0f;
+    for (int r = 0; r < rows; ++r)
+      for (int c : cols) W[static_cast<size_t>(r) * ld + c] *= f;
+  };
+  const int H0 = hidden_[0];
+  for (size_t g = 0; g < groups.size(); ++g) shrink(actor_.data() + aw_[0], H0, obs_dim_, groups[g], tau.at(g));
+  gemm_.WeightsChanged(actor_.data());
+  if (!critics) return;
+  // Both twins' first layers are one [2 H0 x (C + A)] block; the group's
+  // columns of both shrink as one.
+  for (size_t g = 0; g < groups.size(); ++g)
+    shrink(critic_.data() + cw_[0][0], 2 * H0, critic_obs_dim_ + act_dim_, groups[g], tau.at(g));
+  gemm_.WeightsChanged(critic_.data());
+}
+
 void FusedSac::BuildLayout() {
   const size_t O = obs_dim_, A = act_dim_, OA = critic_obs_dim_ + A;  // OA: the critic's input width
   // Actor: trunk layers, then the two heads stacked.

@@ -75,6 +75,9 @@ class FusedSac final : public SacBackend {
     gemm_.set_profile(p);
   }
 
+  void ShrinkInputGroups(const std::vector<std::vector<int>>& groups, const std::vector<double>& tau,
+                         bool critics) override;
+
   // The generator of the update's dropout masks and eps.
   const Rng& noise_rng() const { return rng_; }
 

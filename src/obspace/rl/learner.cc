@@ -1,6 +1,7 @@
 #include "obspace/rl/learner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <stdexcept>
@@ -32,20 +33,29 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
   }
   env_ = std::make_unique<Env>(task_, space_, critic_space_);
   eval_env_ = std::make_unique<Env>(task_, space_);
-  // Mask groups: their inputs, and one visibility input each after the space's.
-  for (const auto& [name, channels] : cfg_.mask.groups) {
-    std::vector<int> dims;
-    for (const std::string& c : channels) {
-      const auto slices = space_->Find(c);
-      if (slices.empty()) {
-        throw std::invalid_argument("mask_groups: channel '" + c + "' of group '" + name + "' is not in the space " +
-                                    cfg_.space.ToString());
+  // Mask and lasso groups: their inputs (every lag); a mask group has one
+  // visibility input after the space's.
+  const auto dims_of = [&](const InputGroups& groups, const char* key) {
+    std::vector<std::vector<int>> out;
+    for (const auto& [name, channels] : groups) {
+      std::vector<int> dims;
+      for (const std::string& c : channels) {
+        const auto slices = space_->Find(c);
+        if (slices.empty()) {
+          throw std::invalid_argument(std::string(key) + ": channel '" + c + "' of group '" + name +
+                                      "' is not in the space " + cfg_.space.ToString());
+        }
+        for (const ChannelSlice* sl : slices)
+          for (int k = 0; k < sl->size; ++k) dims.push_back(sl->offset + k);
       }
-      for (const ChannelSlice* sl : slices)
-        for (int k = 0; k < sl->size; ++k) dims.push_back(sl->offset + k);
+      out.push_back(std::move(dims));
     }
-    mask_dims_.push_back(std::move(dims));
-  }
+    return out;
+  };
+  mask_dims_ = dims_of(cfg_.mask.groups, "mask_groups");
+  lasso_dims_ = dims_of(cfg_.lasso.groups, "lasso_groups");
+  for (const std::vector<int>& d : lasso_dims_)
+    lasso_tau_.push_back(cfg_.sac.learning_rate * cfg_.lasso.penalty * std::sqrt(static_cast<double>(d.size())));
   visible_.assign(mask_dims_.size(), 1);
   mask_rng_.Seed(cfg_.seed ^ 0x3A5C0DULL);
   const int od = space_->dim() + static_cast<int>(mask_dims_.size()), ad = task_->action_dim(),
@@ -220,6 +230,7 @@ bool SacLearner::Step(TrainCallback* cb) {
       buffer_->Sample(sample_rng_, batch_);
       clock.Lap(&StepProfile::sample);
       last_update_ = backend_->Update(batch_);
+      if (!lasso_dims_.empty()) backend_->ShrinkInputGroups(lasso_dims_, lasso_tau_, /*critics=*/!critic_space_);
       clock.Lap(&StepProfile::update);
       if (profile_) ++profile_->updates;
     }

@@ -156,6 +156,9 @@ class SacLearner {
   std::vector<std::vector<int>> mask_dims_;
   std::vector<uint8_t> visible_;
   Rng mask_rng_;
+  // Lasso groups: each group's input offsets and its shrink per update.
+  std::vector<std::vector<int>> lasso_dims_;
+  std::vector<double> lasso_tau_;
   UpdateStats last_update_;
   // The programs that trained the steps before this one resumed (from the
   // checkpoint), and the step it resumed at.

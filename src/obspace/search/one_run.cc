@@ -14,6 +14,7 @@ SelectMethod ParseSelectMethod(const std::string& text) {
   if (text == "paper") return SelectMethod::kPaper;
   if (text == "masked") return SelectMethod::kMasked;
   if (text == "saliency") return SelectMethod::kSaliency;
+  if (text == "gates") return SelectMethod::kGates;
   throw std::invalid_argument(fmt::format("method '{}' is not a search method; valid: {}", text, kSelectMethods));
 }
 
@@ -22,6 +23,7 @@ const char* SelectMethodName(SelectMethod m) {
     case SelectMethod::kPaper: return "paper";
     case SelectMethod::kMasked: return "masked";
     case SelectMethod::kSaliency: return "saliency";
+    case SelectMethod::kGates: return "gates";
   }
   return "paper";
 }
@@ -36,22 +38,23 @@ SpaceSpec FullSpace(const SpaceSpec& start, const std::vector<ChannelGroupSpec>&
 }
 
 TrainConfig SelectorConfig(const TrainConfig& base, SelectMethod method, const SpaceSpec& start,
-                           const std::vector<ChannelGroupSpec>& groups, double mask_rate) {
+                           const std::vector<ChannelGroupSpec>& groups, double rate) {
   if (method == SelectMethod::kPaper) throw std::logic_error("SelectorConfig: the paper's search has no selector run");
   TrainConfig cfg = base;
   cfg.space = FullSpace(start, groups);
   cfg.sac.dropout = 0.0;
   cfg.stop_below.clear();
   cfg.mask = GroupMask{};
-  if (method == SelectMethod::kMasked) {
-    cfg.mask.rate = mask_rate;
-    for (const ChannelGroupSpec& g : groups) {
-      std::vector<std::string> outside;
-      for (const std::string& c : g.channels)
-        if (!start.Has(c)) outside.push_back(c);
-      if (!outside.empty()) cfg.mask.groups.emplace_back(g.name, outside);
-    }
+  cfg.lasso = GroupLasso{};
+  InputGroups outside_start;
+  for (const ChannelGroupSpec& g : groups) {
+    std::vector<std::string> outside;
+    for (const std::string& c : g.channels)
+      if (!start.Has(c)) outside.push_back(c);
+    if (!outside.empty()) outside_start.emplace_back(g.name, outside);
   }
+  if (method == SelectMethod::kMasked) cfg.mask = GroupMask{outside_start, rate};
+  if (method == SelectMethod::kGates) cfg.lasso = GroupLasso{outside_start, rate};
   return cfg;
 }
 
@@ -141,6 +144,44 @@ struct Mlp {
   }
 };
 
+// Which input dimensions each group (its channels outside the start) and
+// the start space own in `space`; throws naming `what` for a group without any.
+std::vector<std::vector<int>> InputDims(const ObservationSpace& space, const SpaceSpec& start,
+                                        const std::vector<ChannelGroupSpec>& groups, const char* what,
+                                        std::vector<int>& start_dims) {
+  const auto dims_of = [&](const std::vector<std::string>& channels) {
+    std::vector<int> dims;
+    for (const std::string& c : channels)
+      for (const ChannelSlice* s : space.Find(c))
+        for (int k = 0; k < s->size; ++k) dims.push_back(s->offset + k);
+    return dims;
+  };
+  std::vector<std::string> start_channels;
+  for (const ChannelRequest& r : start.channels) start_channels.push_back(r.name);
+  start_dims = dims_of(start_channels);
+  std::vector<std::vector<int>> out;
+  for (const ChannelGroupSpec& g : groups) {
+    std::vector<std::string> outside;
+    for (const std::string& c : g.channels)
+      if (!start.Has(c)) outside.push_back(c);
+    out.push_back(dims_of(outside));
+    if (out.back().empty()) {
+      throw std::invalid_argument(fmt::format("{}: group '{}' has no input outside the start space in {}", what, g.name,
+                                              space.spec().ToString()));
+    }
+  }
+  return out;
+}
+
+// Scores relative to the start's, selected at `threshold` of the actor's.
+void Relate(GroupScores& out, double threshold) {
+  for (GroupScore& gs : out.groups) {
+    gs.relative_actor = out.start_actor > 0.0 ? gs.actor / out.start_actor : 0.0;
+    gs.relative_critic = out.start_critic > 0.0 ? gs.critic / out.start_critic : 0.0;
+    gs.selected = gs.relative_actor >= threshold;
+  }
+}
+
 }  // namespace
 
 InputGradients GradientsAt(const SacState& state, const std::vector<int>& hidden, int obs_dim, int act_dim,
@@ -185,7 +226,7 @@ InputGradients GradientsAt(const SacState& state, const std::vector<int>& hidden
   return out;
 }
 
-SaliencyResult MeasureSaliency(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
+GroupScores MeasureSaliency(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
                                int64_t samples, uint64_t seed, double threshold) {
   const ObservationSpace& space = *run.space();
   const ReplayBuffer& buf = run.buffer();
@@ -194,28 +235,8 @@ SaliencyResult MeasureSaliency(SacLearner& run, const SpaceSpec& start, const st
   }
   if (buf.size() == 0) throw std::invalid_argument("saliency: the run's replay buffer is empty");
   const int D = space.dim(), A = buf.act_dim();
-  // Which input dimensions each group and the start space own.
-  const auto dims_of = [&](const std::vector<std::string>& channels) {
-    std::vector<int> dims;
-    for (const std::string& c : channels)
-      for (const ChannelSlice* s : space.Find(c))
-        for (int k = 0; k < s->size; ++k) dims.push_back(s->offset + k);
-    return dims;
-  };
-  std::vector<std::string> start_channels;
-  for (const ChannelRequest& r : start.channels) start_channels.push_back(r.name);
-  const std::vector<int> start_dims = dims_of(start_channels);
-  std::vector<std::vector<int>> group_dims;
-  for (const ChannelGroupSpec& g : groups) {
-    std::vector<std::string> outside;
-    for (const std::string& c : g.channels)
-      if (!start.Has(c)) outside.push_back(c);
-    group_dims.push_back(dims_of(outside));
-    if (group_dims.back().empty()) {
-      throw std::invalid_argument(fmt::format("saliency: group '{}' has no input outside the start space in {}", g.name,
-                                              space.spec().ToString()));
-    }
-  }
+  std::vector<int> start_dims;
+  const std::vector<std::vector<int>> group_dims = InputDims(space, start, groups, "saliency", start_dims);
   // The states: uniform draws (or every row of a small buffer).
   const int64_t n = buf.size();
   std::vector<int64_t> rows;
@@ -252,25 +273,69 @@ SaliencyResult MeasureSaliency(SacLearner& run, const SpaceSpec& start, const st
     for (int d : dims) s += per_dim[d];
     return dims.empty() ? 0.0 : s / (static_cast<double>(dims.size()) * static_cast<double>(rows.size()));
   };
-  SaliencyResult out;
+  GroupScores out;
   out.samples = static_cast<int64_t>(rows.size());
   out.start_actor = average(actor_sal, start_dims);
   out.start_critic = average(critic_sal, start_dims);
   for (size_t i = 0; i < groups.size(); ++i) {
-    GroupSaliency gs;
+    GroupScore gs;
     gs.group = groups[i].name;
     gs.dims = static_cast<int>(group_dims[i].size());
     gs.actor = average(actor_sal, group_dims[i]);
     gs.critic = average(critic_sal, group_dims[i]);
-    gs.relative_actor = out.start_actor > 0.0 ? gs.actor / out.start_actor : 0.0;
-    gs.relative_critic = out.start_critic > 0.0 ? gs.critic / out.start_critic : 0.0;
-    gs.selected = gs.relative_actor >= threshold;
     out.groups.push_back(gs);
   }
+  Relate(out, threshold);
   return out;
 }
 
-SearchResult SaliencySelection(const SaliencyResult& s, const SpaceSpec& start,
+GroupScores MeasureGates(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
+                         double threshold) {
+  const ObservationSpace& space = *run.space();
+  if (!run.config().lasso.Active() || run.critic_space()) {
+    throw std::invalid_argument("gates needs a run trained with lasso groups whose critics see the actor's space");
+  }
+  std::vector<int> start_dims;
+  const std::vector<std::vector<int>> group_dims = InputDims(space, start, groups, "gates", start_dims);
+  const SacState state = run.backend().ExportState();
+  const std::vector<int>& hidden = run.config().sac.hidden;
+  const int D = space.dim(), A = run.task()->action_dim(), H0 = hidden.front();
+  // actor: trunk.fc0.weight [H0 x D] first; critics: q1.fc0.weight [H0 x (D + A)]
+  // first, q2's after q1's layers and output.
+  size_t q_size = 0;
+  int prev = D + A;
+  for (int h : hidden) {
+    q_size += static_cast<size_t>(h) * prev + h;
+    prev = h;
+  }
+  q_size += static_cast<size_t>(prev) + 1;
+  const auto norm_per_input = [&](const float* W, int rows, int ld, const std::vector<int>& dims) {
+    double sq = 0.0;
+    for (int r = 0; r < rows; ++r)
+      for (int d : dims) sq += static_cast<double>(W[static_cast<size_t>(r) * ld + d]) * W[static_cast<size_t>(r) * ld + d];
+    return dims.empty() ? 0.0 : std::sqrt(sq / static_cast<double>(dims.size()));
+  };
+  const auto critic_norm = [&](const std::vector<int>& dims) {
+    const double a = norm_per_input(state.critic.data(), H0, D + A, dims);
+    const double b = norm_per_input(state.critic.data() + q_size, H0, D + A, dims);
+    return std::sqrt((a * a + b * b) / 2.0);
+  };
+  GroupScores out;
+  out.start_actor = norm_per_input(state.actor.data(), H0, D, start_dims);
+  out.start_critic = critic_norm(start_dims);
+  for (size_t i = 0; i < groups.size(); ++i) {
+    GroupScore gs;
+    gs.group = groups[i].name;
+    gs.dims = static_cast<int>(group_dims[i].size());
+    gs.actor = norm_per_input(state.actor.data(), H0, D, group_dims[i]);
+    gs.critic = critic_norm(group_dims[i]);
+    out.groups.push_back(gs);
+  }
+  Relate(out, threshold);
+  return out;
+}
+
+SearchResult ThresholdSelection(const GroupScores& s, const SpaceSpec& start,
                                const std::vector<ChannelGroupSpec>& groups) {
   SearchResult res;
   res.best = start;

@@ -14,6 +14,12 @@
 //             each input, over states of its replay buffer, times the input's
 //             spread there, is averaged per group; a group is kept when the
 //             actor's is at least `threshold` times the start space's.
+//   gates:    the run sees every group under a group lasso on the input
+//             layer (TrainConfig::lasso: after every update each group's
+//             columns of the first layers shrink by the proximal step), so a
+//             group the losses do not need ends near zero weight; a group is
+//             kept when its actor column norm per input is at least
+//             `threshold` times the start space's.
 #pragma once
 
 #include <cstdint>
@@ -28,19 +34,20 @@ namespace obspace {
 
 // The search method of a search variant: paper (Algorithm 1, the default),
 // masked or saliency. Parse throws std::invalid_argument naming the value.
-enum class SelectMethod { kPaper, kMasked, kSaliency };
+enum class SelectMethod { kPaper, kMasked, kSaliency, kGates };
 SelectMethod ParseSelectMethod(const std::string& text);
 const char* SelectMethodName(SelectMethod m);
-inline constexpr const char* kSelectMethods = "paper, masked, saliency";
+inline constexpr const char* kSelectMethods = "paper, masked, saliency, gates";
 
 // The start space plus each group's channels not in it (in group order).
 SpaceSpec FullSpace(const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups);
 
 // The selector run's training settings: `base` (K steps, the search's SAC
-// settings) on FullSpace, and for masked the groups (their channels outside
-// the start) as TrainConfig::mask at `mask_rate`.
+// settings) on FullSpace, and the groups (their channels outside the start)
+// as TrainConfig::mask at `rate` (masked) or TrainConfig::lasso with penalty
+// `rate` (gates).
 TrainConfig SelectorConfig(const TrainConfig& base, SelectMethod method, const SpaceSpec& start,
-                           const std::vector<ChannelGroupSpec>& groups, double mask_rate);
+                           const std::vector<ChannelGroupSpec>& groups, double rate);
 
 // Algorithm 1's Trainer over a trained masked selector: a candidate's score
 // is the mean return of `episodes` deterministic episodes (seeds eval_seed +
@@ -68,16 +75,16 @@ class MaskedScorer final : public Trainer {
 // not matter): for the actor, averaged over the action's dimensions of the
 // deterministic squashed action; for the critic, min(Q1, Q2) at the
 // buffer's action. relative_*: over the start space's value.
-struct GroupSaliency {
+struct GroupScore {
   std::string group;
   int dims = 0;
   double actor = 0.0, critic = 0.0;
   double relative_actor = 0.0, relative_critic = 0.0;
   bool selected = false;
 };
-struct SaliencyResult {
+struct GroupScores {
   double start_actor = 0.0, start_critic = 0.0;
-  std::vector<GroupSaliency> groups;  // in the order given
+  std::vector<GroupScore> groups;  // in the order given
   int64_t samples = 0;                // buffer states averaged over
 };
 
@@ -87,14 +94,22 @@ struct SaliencyResult {
 // (backpropagation in double through the ReLU networks of ExportState).
 // Throws std::invalid_argument when a group has no channel in the run's
 // space or the buffer is empty.
-SaliencyResult MeasureSaliency(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
+GroupScores MeasureSaliency(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
                                int64_t samples, uint64_t seed, double threshold);
 
-// The search record of a saliency selection: step 0 the start space (score
+// The gates method's read-off of a run trained with lasso groups: per group
+// the norm of its columns of the actor's first layer (critic: both critics'
+// first layers) divided by the square root of its inputs, relative to the
+// same over the start space's columns; selected when the actor's relative
+// norm is at least `threshold`. samples = 0.
+GroupScores MeasureGates(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
+                         double threshold);
+
+// The search record of a saliency (or gates) selection: step 0 the start space (score
 // 1: the reference), then one step per group in the order given with its
 // relative actor saliency as the score, accepted when at least `threshold`;
 // the best space grows by each accepted group.
-SearchResult SaliencySelection(const SaliencyResult& s, const SpaceSpec& start,
+SearchResult ThresholdSelection(const GroupScores& s, const SpaceSpec& start,
                                const std::vector<ChannelGroupSpec>& groups);
 
 // The d action / d input and d min(Q1, Q2) / d input of one state, by

@@ -35,7 +35,7 @@ const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "
 const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
                                            "threshold", "probe_steps", "probe_episodes", "seeds", "groups",
                                            "critic_space", "race", "hardware_only", "method", "mask_rate",
-                                           "saliency_threshold"};
+                                           "saliency_threshold", "gate_penalty", "gate_threshold"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -362,6 +362,18 @@ class ExperimentParser {
           }
           if (!(v.saliency_threshold >= 0.0 && std::isfinite(v.saliency_threshold)))
             bad(fmt::format("{}.saliency_threshold={} must be a finite number >= 0", where, v.saliency_threshold));
+          if (n["gate_penalty"]) {
+            v.gate_penalty = n["gate_penalty"].as<double>();
+            if (method != SelectMethod::kGates) bad(where + ": gate_penalty is a setting of method gates");
+          }
+          if (!(v.gate_penalty > 0.0 && std::isfinite(v.gate_penalty)))
+            bad(fmt::format("{}.gate_penalty={} must be a finite number > 0", where, v.gate_penalty));
+          if (n["gate_threshold"]) {
+            v.gate_threshold = n["gate_threshold"].as<double>();
+            if (method != SelectMethod::kGates) bad(where + ": gate_threshold is a setting of method gates");
+          }
+          if (!(v.gate_threshold >= 0.0 && std::isfinite(v.gate_threshold)))
+            bad(fmt::format("{}.gate_threshold={} must be a finite number >= 0", where, v.gate_threshold));
           if (method != SelectMethod::kPaper) {
             // One selector run: nothing to race, no Algorithm 2 to prune with.
             if (!v.race.empty()) bad(where + ": race is the paper search's fast mode; method " + v.method + " trains one run");

@@ -54,12 +54,14 @@ struct SearchVariant {
   // (the channel table's hardware flag); the start space must be such too.
   bool hardware_only = false;
   // The method (search/one_run.h): paper (Algorithm 1), or a one-run method,
-  // masked or saliency, which trains one selector run of K steps on the start
+  // masked, saliency or gates, which trains one selector run of K steps on the start
   // plus every group (no race, no Algorithm 2, the critics see the actor's
   // space) and scores the groups on it.
   std::string method = "paper";
   double mask_rate = 0.5;            // masked: probability that a group is hidden in an episode
   double saliency_threshold = 0.25;  // saliency: keep a group whose actor saliency is at least this times the start's
+  double gate_penalty = 0.1;         // gates: the input-layer group lasso's weight (lasso_penalty)
+  double gate_threshold = 0.1;       // gates: keep a group whose column norm per input is at least this times the start's
 };
 
 // One run of a search variant on one task and seed.

@@ -331,6 +331,9 @@ std::string JobSettingsText(const SearchVariant& v, const SearchJob& job) {
   // folders of the paper's search keep their text.
   if (v.method == "masked") text += fmt::format("method: masked\nmask_rate: {:.17g}\n", v.mask_rate);
   if (v.method == "saliency") text += fmt::format("method: saliency\nsaliency_threshold: {:.17g}\n", v.saliency_threshold);
+  if (v.method == "gates") {
+    text += fmt::format("method: gates\ngate_penalty: {:.17g}\ngate_threshold: {:.17g}\n", v.gate_penalty, v.gate_threshold);
+  }
   TrainConfig training_config = job.base;
   training_config.checkpoint_freq = 0;  // changes no number (and was 0 when folders began recording it)
   std::istringstream training(IdentityText(training_config));
@@ -394,11 +397,14 @@ namespace {
 SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob& job, const SearchVariant& v,
                        SelectMethod method, SearchOptions so, SearchJournal& journal, const std::string& dir,
                        const std::string& tag, std::string& extra) {
-  const TrainConfig cfg = SelectorConfig(job.base, method, so.start, so.groups, v.mask_rate);
+  const TrainConfig cfg =
+      SelectorConfig(job.base, method, so.start, so.groups, method == SelectMethod::kGates ? v.gate_penalty : v.mask_rate);
   const Trial t = StudyTrainer::TrialOf(cfg);
   ctx.Print(fmt::format("[{}] {} selector run: {} for {} steps{}", tag, v.method, cfg.space.ToString(), cfg.total_steps,
-                        cfg.mask.Active() ? fmt::format(" (mask groups {}, rate {})", GroupMaskText(cfg.mask), cfg.mask.rate)
-                                          : ""));
+                        cfg.mask.Active()    ? fmt::format(" (mask groups {}, rate {})", GroupMaskText(cfg.mask), cfg.mask.rate)
+                        : cfg.lasso.Active() ? fmt::format(" (lasso groups {}, penalty {})", InputGroupsText(cfg.lasso.groups),
+                                                           cfg.lasso.penalty)
+                                             : ""));
   trainer.TrainTrial(t);
   const std::string ckpt = TrialDir(ctx.opt.exp_dir, t.id) + "/checkpoint.ckpt";
   if (!fs::exists(ckpt)) {
@@ -418,15 +424,17 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
     return res;
   }
   constexpr int64_t kSamples = 4096;
-  const SaliencyResult sal = MeasureSaliency(selector, so.start, so.groups, kSamples, job.seed, v.saliency_threshold);
-  SearchResult res = SaliencySelection(sal, so.start, so.groups);
+  const bool gates = method == SelectMethod::kGates;
+  const GroupScores sal = gates ? MeasureGates(selector, so.start, so.groups, v.gate_threshold)
+                                : MeasureSaliency(selector, so.start, so.groups, kSamples, job.seed, v.saliency_threshold);
+  SearchResult res = ThresholdSelection(sal, so.start, so.groups);
   std::string csv = "group,dims,actor,critic,relative_actor,relative_critic,selected\n";
   csv += fmt::format("(start),,{:.17g},{:.17g},1,1,1\n", sal.start_actor, sal.start_critic);
-  for (const GroupSaliency& g : sal.groups) {
+  for (const GroupScore& g : sal.groups) {
     csv += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", g.group, g.dims, g.actor, g.critic, g.relative_actor,
                        g.relative_critic, g.selected ? 1 : 0);
   }
-  WriteFileAtomic(dir + "/saliency.csv", csv);
+  WriteFileAtomic(dir + (gates ? "/gates.csv" : "/saliency.csv"), csv);
   // The journal is the record the report reads (the steps are computed at
   // once, so none is replayed).
   std::string text;
@@ -435,8 +443,10 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
     if (journal.on_step) journal.on_step(st);
   }
   WriteFileAtomic(dir + "/search.journal", text);
-  extra += fmt::format("saliency_threshold: {:.17g}\nsaliency_samples: {}\nevaluation_steps: 0\n", v.saliency_threshold,
-                       sal.samples);
+  extra += gates ? fmt::format("gate_penalty: {:.17g}\ngate_threshold: {:.17g}\nevaluation_steps: 0\n", v.gate_penalty,
+                               v.gate_threshold)
+                 : fmt::format("saliency_threshold: {:.17g}\nsaliency_samples: {}\nevaluation_steps: 0\n",
+                               v.saliency_threshold, sal.samples);
   return res;
 }
 

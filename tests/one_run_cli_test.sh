@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# `obspace search --method masked | saliency | gates` end to end on
+# InvertedDoublePendulum, CI-sized: the records (result.yaml with the
+# method, the selector run and its steps; search.csv; the per-group table),
+# a rerun that trains nothing, the report, the dry run, and one-line errors.
+# Nothing here depends on what the runs learn (their numbers change with the
+# CPU's kernels).
+set -u
+BIN="$1"
+. "$(dirname "$0")/cli_lib.sh"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+small=(--steps 1500 --set sac.learning_starts=200 --set "sac.hidden=[16,16]" --jobs 1)
+job=searches/search/inverted_double_pendulum/seed-0
+
+for m in masked saliency gates; do
+  out=$("$BIN" search --method "$m" "${small[@]}" --out "$tmp/$m" 2>&1); rc=$?
+  r="$tmp/$m/$job/result.yaml"
+  if [ $rc != 0 ] || [ ! -f "$r" ]; then echo "FAIL $m: rc $rc: $(tail -3 <<<"$out")"; fail=1; continue; fi
+  grep -q "^method: $m$" "$r" && grep -q "^selector_steps: 1500$" "$r" && grep -q "^selector_trial: [0-9a-f]\{16\}$" "$r" \
+    && grep -q '^selected_space: ' "$r" && ok=1 || ok=0
+  rows=$(($(wc -l < "$tmp/$m/$job/search.csv") - 1))
+  # The start and at least one candidate per group (IDP: C_1, C_1 dot, cartesian, previous action).
+  [ "$ok" = 1 ] && [ "$rows" -ge 5 ] && echo "ok   $m records ($rows steps)" || { echo "FAIL $m records: $rows steps; $(cat "$r")"; fail=1; }
+  grep -q "1 search(es): 0 done before, 1 now, 0 failed; 1 candidates trained" <<<"$out" && echo "ok   $m trains one run" \
+    || { echo "FAIL $m: not one training: $(tail -2 <<<"$out")"; fail=1; }
+  [ -f "$tmp/$m/report/report.html" ] && echo "ok   $m report" || { echo "FAIL $m: no report"; fail=1; }
+  check "$m-rerun" 0 "1 done before, 0 now, 0 failed; 0 candidates trained" -- "$BIN" search --method "$m" "${small[@]}" --out "$tmp/$m"
+done
+# The masked method's evaluations are counted; the others evaluate nothing.
+grep -Eq "^evaluation_steps: [1-9][0-9]*$" "$tmp/masked/$job/result.yaml" && echo "ok   masked evaluation steps" \
+  || { echo "FAIL masked evaluation steps: $(cat "$tmp/masked/$job/result.yaml")"; fail=1; }
+for m in saliency gates; do
+  t="$tmp/$m/$job/$m.csv"
+  [ -f "$t" ] && [ "$(head -1 "$t")" = "group,dims,actor,critic,relative_actor,relative_critic,selected" ] \
+    && [ "$(wc -l < "$t")" = 6 ] && echo "ok   $m.csv" || { echo "FAIL $m.csv: $(cat "$t" 2>&1)"; fail=1; }
+done
+# A masked selector's policy reads visibility inputs: deploy refuses it in one line.
+sel=$(sed -n 's/^selector_trial: //p' "$tmp/masked/$job/result.yaml")
+check deploy-masked-selector 1 "trained with mask groups" -- "$BIN" deploy "$tmp/masked/trials/$sel" --out "$tmp/dep"
+[ ! -e "$tmp/dep" ] && echo "ok   deploy-masked-selector wrote nothing" || { echo "FAIL deploy wrote $tmp/dep"; fail=1; }
+# play and the robustness sweep act on it with every group visible.
+check play-masked-selector 0 "^episode 0" -- "$BIN" play --run "$tmp/masked/trials/$sel" --episodes 1
+
+check dry-run 0 "one gates selector run of K = 1500" -- "$BIN" search --method gates "${small[@]}" --out "$tmp/dry" --dry-run
+[ ! -e "$tmp/dry" ] && echo "ok   dry-run wrote nothing" || { echo "FAIL dry run wrote $tmp/dry"; fail=1; }
+check bad-method 1 "method 'lasso' is not a search method; valid: paper, masked, saliency, gates" -- "$BIN" search --method lasso "${small[@]}" --out "$tmp/e1"
+one_line_error bad-method "$BIN" search --method lasso "${small[@]}" --out "$tmp/e1"
+check method-fast 1 "race is the paper search's fast mode" -- "$BIN" search --method masked --fast "${small[@]}" --out "$tmp/e2"
+check mask-rate 1 "mask_rate=1.5 must be in \(0, 1\)" -- "$BIN" search --method masked --mask-rate 1.5 "${small[@]}" --out "$tmp/e3"
+check mask-rate-other 1 "mask_rate is a setting of method masked" -- "$BIN" search --method saliency --mask-rate 0.3 "${small[@]}" --out "$tmp/e4"
+check gate-penalty 1 "gate_penalty=-1 must be a finite number > 0" -- "$BIN" search --method gates --gate-penalty -1 "${small[@]}" --out "$tmp/e5"
+check critic-space 1 "critic_space is for method paper" -- "$BIN" run /dev/stdin --out "$tmp/e6" <<<'{name: x, tasks: [inverted_double_pendulum], seeds: 1, steps: 1000, searches: {s: {steps: 1000, method: saliency, critic_space: gc}}, spaces: ["search:s"]}'
+for e in e1 e2 e3 e4 e5 e6; do [ -e "$tmp/$e" ] && { echo "FAIL $e: an error wrote $tmp/$e"; fail=1; }; done
+check set-lasso-torch 1 "lasso_groups=.* is invalid" -- "$BIN" train --task inverted_double_pendulum --space rs,c1_dot --steps 300 --set lasso_groups=v=c1_dot --set sac.backend=torch --run "$tmp/e7"
+exit $fail
