@@ -103,7 +103,29 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
     t.note = r.ok ? fmt::format("Selected space: {} (score {:.1f}; groups added: {}).", r.selected_space.ToString(), r.score,
                                 r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")))
                   : "Still running: the decisions so far.";
-    t.header = {"step", "group tried", "candidate space", fmt::format("score ({})", ScoreName(v.metric)), "decision",
+    // A one-run method's scores are not a training run's (search/one_run.h).
+    const bool threshold_method = v.method == "saliency" || v.method == "gates";
+    const std::string score_name = v.method == "masked"     ? "masked evaluation"
+                                   : v.method == "saliency" ? "actor saliency / start's"
+                                   : v.method == "gates"    ? "column norm / start's"
+                                                            : ScoreName(v.metric);
+    const std::string score_meaning =
+        v.method == "masked"
+            ? fmt::format("the mean return of {} deterministic episodes of the one masked selector run, the groups "
+                          "outside the candidate hidden; method masked: one run of K = {} steps on every group",
+                          v.probe_episodes, job.base.total_steps)
+        : v.method == "saliency"
+            ? fmt::format("for the start space 1, for a group its actor input saliency over the start space's, kept "
+                          "at {} or more; method saliency: one run of K = {} steps on every group",
+                          v.saliency_threshold, job.base.total_steps)
+        : v.method == "gates"
+            ? fmt::format("for the start space 1, for a group its input-layer column norm per input over the start "
+                          "space's under the group lasso, kept at {} or more; method gates: one run of K = {} steps on "
+                          "every group",
+                          v.gate_threshold, job.base.total_steps)
+            : fmt::format("{}, over the K = {} steps of the candidate's training run", ScoreMeaning(v.metric),
+                          job.base.total_steps);
+    t.header = {"step", "group tried", "candidate space", fmt::format("score ({})", score_name), "decision",
                 "pruned by Algorithm 2", "space after"};
     // The fast mode: where a candidate stopped, its running All there and the limit it fell below.
     const bool racing = !v.race.empty();
@@ -122,17 +144,17 @@ void AddDecisionTables(const Experiment& exp, const std::string& dir, ReportOpti
         if (def != nullptr && !def->hardware) estimated.push_back(c.name);
       }
       opt.answers.push_back(fmt::format(
-          "search:{} on {}, seed {}: the selected space is {}, score {:.1f} ({}, over the K = {} steps of the "
-          "candidate's training run). Groups added to the start space: {}. {}",
-          v.name, TaskDisplayName(job.task), job.seed, r.selected_space.ToString(), r.score, ScoreMeaning(v.metric),
-          job.base.total_steps, r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")),
+          "search:{} on {}, seed {}: the selected space is {}, score {:.1f} ({}). Groups added to the start space: {}. {}",
+          v.name, TaskDisplayName(job.task), job.seed, r.selected_space.ToString(), r.score, score_meaning,
+          r.selected_groups.empty() ? "none" : fmt::format("{}", fmt::join(r.selected_groups, ", ")),
           estimated.empty() ? "Every selected channel is one a real robot measures directly."
                             : fmt::format("Not measured directly on a real robot (needs state estimation): {}.",
                                           fmt::join(estimated, ", "))));
     }
     for (const SearchStep& st : steps) {
       std::vector<std::string> row = {std::to_string(st.index), st.group.empty() ? "(start)" : st.group, st.space,
-                                      fmt::format("{:.1f}", st.score), st.accepted ? "accepted" : "rejected",
+                                      threshold_method ? fmt::format("{:.3g}", st.score) : fmt::format("{:.1f}", st.score),
+                                      st.accepted ? "accepted" : "rejected",
                                       fmt::format("{}", fmt::join(st.pruned, ", ")), st.best_after};
       if (racing) {
         row.insert(row.begin() + 5, {st.stopped_at > 0 ? std::to_string(st.stopped_at) : "-",
