@@ -28,6 +28,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import claim_stats  # noqa: E402  (Welch, permutation)
+import search_cost  # noqa: E402  (a candidate's trial, a probe's time)
+import sqlite3  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 
@@ -74,6 +76,27 @@ def channels(binary, task, space):
     return _channels_cache[key]
 
 
+def training_seconds(folder, task, seed, K, method, result, rows):
+    """The store's wall_seconds of what the search trained (None where a record lacks it): the
+    selector trial of a one-run method; the paper's candidates plus each Algorithm 2 policy."""
+    db = sqlite3.connect(os.path.join(folder, "store.sqlite"))
+    if method != "paper":
+        row = db.execute("select wall_seconds from trials where id=?", (result["selector_trial"],)).fetchone()
+        return row[0] if row else None
+    total = 0.0
+    for x in rows:
+        t = search_cost.trials(db, task, x["space"], seed, K, False)
+        if t is None:
+            return None
+        total += t[2]
+        if x["index"] != "0" and x["accepted"] == "1":
+            p = search_cost.probe_seconds(folder, x["space"], seed, K)
+            if p is None:
+                return None
+            total += p
+    return total
+
+
 def read_jobs(folder, binary):
     """{variant: {seed: job}} with job = result.yaml, groups, final groups, steps."""
     out = {}
@@ -93,6 +116,7 @@ def read_jobs(folder, binary):
                 with open(os.path.join(d, "search.csv"), newline="") as f:
                     rows = list(csv.DictReader(f))
                 method = r.get("method", "paper")
+                seconds = training_seconds(folder, task, int(r["seed"]), K, method, r, rows)
                 if method == "paper":
                     # Start and candidates K each (a raced one where it stopped),
                     # an Algorithm 2 policy of K per accepted candidate.
@@ -103,7 +127,7 @@ def read_jobs(folder, binary):
                     steps, extra = int(r["selector_steps"]), int(r.get("evaluation_steps", 0))
                 out.setdefault(variant, {})[int(r["seed"])] = dict(
                     task=task, method=method, space=r["selected_space"], final=final, groups=list(groups),
-                    steps=steps, extra=extra, decisions=len(rows) - 1)
+                    steps=steps, extra=extra, decisions=len(rows) - 1, seconds=seconds)
     return out
 
 
@@ -131,7 +155,8 @@ def main():
     jobs = read_jobs(a.folder, a.bin)
     if "paper" not in jobs:
         sys.exit(f"one_run_benchmark: {a.folder} has no finished search of variant 'paper' to compare with")
-    methods = [v for v in jobs if v != "paper"]
+    order = {"masked": 0, "saliency": 1, "gates": 2}
+    methods = sorted((v for v in jobs if v != "paper"), key=lambda v: (order.get(v, 9), v))
     seeds = sorted(jobs["paper"])
     short = lambda gs: ", ".join(gs) if gs else "none"
     print("## Selections (candidate groups in each seed's final space)\n")
@@ -162,15 +187,20 @@ def main():
             cells.append(f"{sum(g in j['final'] for j in jobs[m].values())} / {len(jobs[m])}")
         print(f"| {g} | " + " | ".join(cells) + " |")
     print("\n## Cost in environment steps\n")
-    print("| method | seeds | env steps | per seed | of the paper's | evaluation steps on top | with them, of the paper's |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print("| method | seeds | env steps | per seed | of the paper's | evaluation steps on top | with them, of the paper's "
+          "| training time (h) | of the paper's |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for m in ["paper"] + methods:
         both = [s for s in seeds if s in jobs[m]]
         steps = sum(jobs[m][s]["steps"] for s in both)
         extra = sum(jobs[m][s]["extra"] for s in both)
         paper = sum(jobs["paper"][s]["steps"] for s in both)
+        secs = [jobs[m][s]["seconds"] for s in both]
+        psecs = [jobs["paper"][s]["seconds"] for s in both]
+        timed = None not in secs and None not in psecs
+        time_cells = (f"{sum(secs) / 3600:.2f} | {sum(secs) / sum(psecs):.3f}" if timed else "- | -")
         print(f"| {m} | {len(both)} | {steps} | {steps / len(both):.0f} | {steps / paper:.3f} | {extra} | "
-              f"{(steps + extra) / paper:.3f} |")
+              f"{(steps + extra) / paper:.3f} | {time_cells} |")
     data = auc_and_final(a.folder)
     print("\n## Learning of the selected spaces\n")
     print("| label | seeds | final return (mean) | AUC (mean) |")
