@@ -16,6 +16,7 @@ folder's committed records (experiments/one_run/*.yaml; docs/search.md,
      (scripts/claim_stats.py's functions).
 
   scripts/one_run_benchmark.py results/one-run-idp [--bin build/obspace]
+  scripts/one_run_benchmark.py results/one-run-hopper --paper results/repro/hopper
 Needs Python 3, the standard library and the obspace binary (to read
 preset names of selected spaces as channels).
 """
@@ -151,12 +152,27 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("folder")
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "obspace"))
+    ap.add_argument("--paper", help="take the paper's search (variant paper) and the rs, oai and search:paper "
+                                    "curves from this folder instead (e.g. results/repro/hopper)")
     a = ap.parse_args()
     jobs = read_jobs(a.folder, a.bin)
+    data = auc_and_final(a.folder) if os.path.exists(os.path.join(a.folder, "csv", "evaluations.csv")) else {}
+    if a.paper:
+        ref = read_jobs(a.paper, a.bin)
+        if "paper" not in ref:
+            sys.exit(f"one_run_benchmark: {a.paper} has no finished search of variant 'paper'")
+        jobs["paper"] = ref["paper"]
+        ref_data = auc_and_final(a.paper)
+        for lab in ["rs", "oai", "search:paper"]:
+            if lab in ref_data:
+                data[lab] = ref_data[lab]
+        print(f"(the paper's search and the rs, oai and search:paper curves: {a.paper})\n")
     if "paper" not in jobs:
         sys.exit(f"one_run_benchmark: {a.folder} has no finished search of variant 'paper' to compare with")
     order = {"masked": 0, "saliency": 1, "gates": 2}
-    methods = sorted((v for v in jobs if v != "paper"), key=lambda v: (order.get(v, 9), v))
+    # The one-run variants (the paper's fast mode is not one).
+    methods = sorted((v for v in jobs if v != "paper" and any(j["method"] != "paper" for j in jobs[v].values())),
+                     key=lambda v: (order.get(v, 9), v))
     seeds = sorted(jobs["paper"])
     short = lambda gs: ", ".join(gs) if gs else "none"
     print("## Selections (candidate groups in each seed's final space)\n")
@@ -201,7 +217,6 @@ def main():
         time_cells = (f"{sum(secs) / 3600:.2f} | {sum(secs) / sum(psecs):.3f}" if timed else "- | -")
         print(f"| {m} | {len(both)} | {steps} | {steps / len(both):.0f} | {steps / paper:.3f} | {extra} | "
               f"{(steps + extra) / paper:.3f} | {time_cells} |")
-    data = auc_and_final(a.folder)
     print("\n## Learning of the selected spaces\n")
     print("| label | seeds | final return (mean) | AUC (mean) |")
     print("|---|---:|---:|---:|")
