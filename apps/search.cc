@@ -25,6 +25,7 @@
 #include "obspace/rl/learner.h"
 #include "obspace/rl/runtime.h"
 #include "obspace/rl/sac_archive.h"
+#include "obspace/search/one_run.h"
 #include "obspace/search/probe.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/search/search.h"
@@ -147,7 +148,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     if (one_run.method != "paper") {
       // One selector run of K steps per seed (the masked method's evaluations
       // come on top: a few episodes per candidate, no training).
-      std::vector<const obspace::TrainConfig*> configs;
+      std::vector<obspace::TrainConfig> selectors;
       for (const obspace::SearchJob& j : exp.search_jobs) {
         const obspace::SearchVariant& v = exp.searches[j.variant];
         const auto groups = obspace::VariantGroups(v, j.task, j.seed);
@@ -155,8 +156,13 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
         for (const auto& gr : groups) names.push_back(gr.name);
         fmt::print("seed {}: start {} + {} candidate groups ({}); one {} selector run of K = {} on all of them\n", j.seed,
                    j.base.space.ToString(), groups.size(), fmt::join(names, ", "), one_run.method, j.base.total_steps);
-        configs.push_back(&j.base);
+        const obspace::SelectMethod method = obspace::ParseSelectMethod(v.method);
+        selectors.push_back(obspace::SelectorConfig(j.base, method, j.base.space, groups,
+                                                    method == obspace::SelectMethod::kGates ? v.gate_penalty
+                                                                                           : v.mask_rate));
       }
+      std::vector<const obspace::TrainConfig*> configs;
+      for (const obspace::TrainConfig& c : selectors) configs.push_back(&c);
       const int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       fmt::print("cost: {}\n", CostLine(EstimateTrainingCost(configs), n));
       fmt::print("dry run: nothing written ({} would be the folder)\n", out);

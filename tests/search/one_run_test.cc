@@ -234,6 +234,24 @@ TEST(OneRun, SelectorConfigsCoverEveryGroup) {
   EXPECT_THROW(ParseSelectMethod("lasso"), std::invalid_argument);
 }
 
+// A custom group may be called anything; the selector's config names it so
+// that its text round-trips (the child process reads it back).
+TEST(OneRun, SelectorGroupNamesSurviveTheConfigText) {
+  TrainConfig base;
+  base.task = "inverted_double_pendulum";
+  base.space = ParseSpaceSpec("rs");
+  const std::vector<ChannelGroupSpec> groups = {{"joint vel", {"c1_dot"}}, {"joint;vel", {"prev_action"}}};
+  const TrainConfig m = SelectorConfig(base, SelectMethod::kMasked, base.space, groups, 0.5);
+  EXPECT_EQ(GroupMaskText(m.mask), "joint_vel=c1_dot;joint_vel_1=prev_action");
+  EXPECT_EQ(FromYaml(ToYaml(m)).mask, m.mask);
+  try {
+    ParseInputGroupsText("mask_groups", "a/b=c1_dot");
+    FAIL() << "a/b accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mask_groups group name 'a/b' must be"), std::string::npos) << e.what();
+  }
+}
+
 TEST(OneRun, LassoKeysStayOutOfOldIdsAndRefuseMasksBesideThem) {
   EXPECT_EQ(IdentityText(TrainConfig{}).find("lasso"), std::string::npos);
   TrainConfig cfg = SmallMaskedIdp();

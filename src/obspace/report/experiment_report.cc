@@ -48,7 +48,12 @@ void AddCandidateCurves(const ResultStore& store, const std::string& candidates,
       b.first += e.ret;
       ++b.second;
     }
-    RunCurve c{row.spec.task, row.spec.space, row.spec.seed, {}, row.spec.steps};
+    // A one-run method's masked or gated selector run is not a plain run of its space.
+    const bool masked = row.spec.config_yaml.find("\nmask_groups:") != std::string::npos;
+    const bool gated = row.spec.config_yaml.find("\nlasso_groups:") != std::string::npos;
+    RunCurve c{row.spec.task,
+               row.spec.space + (masked ? " (masked selector)" : gated ? " (gates selector)" : ""), row.spec.seed, {},
+               row.spec.steps};
     for (const auto& [step, b] : bins) c.points.push_back({step, b.first / b.second});
     if (c.points.empty()) continue;
     // The same space and seed trained twice (the fast mode's race against

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <utility>
 #include <functional>
@@ -98,6 +99,12 @@ InputGroups ParseInputGroupsText(const std::string& key, const std::string& text
       a = b + 1;
     }
     const std::string name = item.substr(0, eq);
+    for (char ch : name) {
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '.' && ch != '-') {
+        throw std::invalid_argument(
+            fmt::format("{} group name '{}' must be letters, digits, '_', '.' or '-'", key, name));
+      }
+    }
     for (const auto& g : groups)
       if (g.first == name) throw std::invalid_argument(fmt::format("{} names group '{}' twice", key, name));
     groups.emplace_back(name, std::move(channels));

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
 #include "obspace/rl/runtime.h"
@@ -350,7 +351,11 @@ void SacLearner::LoadCheckpoint(const std::string& path) {
   const TrainConfig saved = OpenCheckpoint(path, ar);
   const auto spaces = [](const TrainConfig& c) {
     return c.space.ToString() + (c.critic_space ? " (critic " + c.critic_space->ToString() + ")" : "") +
-           (c.mask.Active() ? " (mask groups " + GroupMaskText(c.mask) + ")" : "");
+           (c.mask.Active() ? " (mask groups " + GroupMaskText(c.mask) + " at rate " + fmt::format("{}", c.mask.rate) + ")"
+                            : "") +
+           (c.lasso.Active() ? " (lasso groups " + InputGroupsText(c.lasso.groups) + " at penalty " +
+                                   fmt::format("{}", c.lasso.penalty) + ")"
+                             : "");
   };
   const std::string saved_space = spaces(saved), space = spaces(cfg_);
   if (saved.task != cfg_.task || saved_space != space || saved.sac.hidden != cfg_.sac.hidden) {

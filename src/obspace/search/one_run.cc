@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,7 +52,14 @@ TrainConfig SelectorConfig(const TrainConfig& base, SelectMethod method, const S
     std::vector<std::string> outside;
     for (const std::string& c : g.channels)
       if (!start.Has(c)) outside.push_back(c);
-    if (!outside.empty()) outside_start.emplace_back(g.name, outside);
+    // The config's text keeps names to [A-Za-z0-9_.-] (a custom group may be
+    // called anything): the records keep the group's own name.
+    std::string name = g.name;
+    for (char& ch : name)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '.' && ch != '-') ch = '_';
+    for (const auto& [other, unused] : outside_start)
+      if (other == name) name += "_" + std::to_string(outside_start.size());
+    if (!outside.empty()) outside_start.emplace_back(name, outside);
   }
   if (method == SelectMethod::kMasked) cfg.mask = GroupMask{outside_start, rate};
   if (method == SelectMethod::kGates) cfg.lasso = GroupLasso{outside_start, rate};

@@ -397,6 +397,15 @@ namespace {
 SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob& job, const SearchVariant& v,
                        SelectMethod method, SearchOptions so, SearchJournal& journal, const std::string& dir,
                        const std::string& tag, std::string& extra) {
+  // A group whose channels are all in the start space adds nothing (Algorithm
+  // 1 never proposes it either): left out before the selector run trains.
+  std::erase_if(so.groups, [&](const ChannelGroupSpec& g) {
+    return std::all_of(g.channels.begin(), g.channels.end(), [&](const std::string& c) { return so.start.Has(c); });
+  });
+  if (so.groups.empty()) {
+    throw std::invalid_argument(fmt::format("{}: every candidate group is inside the start space {}: nothing to select",
+                                            tag, so.start.ToString()));
+  }
   const TrainConfig cfg =
       SelectorConfig(job.base, method, so.start, so.groups, method == SelectMethod::kGates ? v.gate_penalty : v.mask_rate);
   const Trial t = StudyTrainer::TrialOf(cfg);
