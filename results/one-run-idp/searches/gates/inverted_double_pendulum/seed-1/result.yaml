@@ -1,0 +1,15 @@
+search: gates
+task: inverted_double_pendulum
+seed: 1
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: []
+selected_space: "rs"
+score: 1
+method: gates
+selector_trial: a679e7ae55d0f54f
+selector_steps: 30000
+gate_penalty: 0.10000000000000001
+gate_threshold: 0.10000000000000001
+evaluation_steps: 0

@@ -1,0 +1,15 @@
+search: gates
+task: inverted_double_pendulum
+seed: 2
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [cartesian]
+selected_space: "rs+cp"
+score: 1
+method: gates
+selector_trial: 049b9df407465562
+selector_steps: 30000
+gate_penalty: 0.10000000000000001
+gate_threshold: 0.10000000000000001
+evaluation_steps: 0

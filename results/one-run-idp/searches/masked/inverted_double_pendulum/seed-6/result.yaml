@@ -1,0 +1,14 @@
+search: masked
+task: inverted_double_pendulum
+seed: 6
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [prev_action]
+selected_space: "rs,prev_action"
+score: 9358.7646499731218
+method: masked
+selector_trial: 6cf257cb304f31d0
+selector_steps: 30000
+mask_rate: 0.5
+evaluation_steps: 50000

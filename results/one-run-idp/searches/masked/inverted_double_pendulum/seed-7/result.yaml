@@ -1,0 +1,14 @@
+search: masked
+task: inverted_double_pendulum
+seed: 7
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [prev_action]
+selected_space: "rs,prev_action"
+score: 6980.6867961394983
+method: masked
+selector_trial: e8d25c96c3544ae9
+selector_steps: 30000
+mask_rate: 0.5
+evaluation_steps: 40407

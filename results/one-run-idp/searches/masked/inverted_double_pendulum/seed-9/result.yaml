@@ -1,0 +1,14 @@
+search: masked
+task: inverted_double_pendulum
+seed: 9
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [prev_action]
+selected_space: "rs,prev_action"
+score: 9326.0135775881663
+method: masked
+selector_trial: 1fede9684062b0a7
+selector_steps: 30000
+mask_rate: 0.5
+evaluation_steps: 39759

@@ -1,0 +1,9 @@
+search: paper
+task: inverted_double_pendulum
+seed: 3
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [C_1]
+selected_space: "q_jt,q_jt_dot,c1_ddot"
+score: 867.79960359111612

@@ -1,0 +1,9 @@
+search: paper
+task: inverted_double_pendulum
+seed: 8
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: []
+selected_space: "rs"
+score: 928.88796945230411

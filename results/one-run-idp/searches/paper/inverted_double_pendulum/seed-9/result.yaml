@@ -1,0 +1,9 @@
+search: paper
+task: inverted_double_pendulum
+seed: 9
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [cartesian]
+selected_space: "q_jt,q_jt_dot,c1_ddot,c_i"
+score: 809.11133296108437

@@ -1,0 +1,15 @@
+search: saliency
+task: inverted_double_pendulum
+seed: 6
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: []
+selected_space: "rs"
+score: 1
+method: saliency
+selector_trial: 9cd56fa8307eae8f
+selector_steps: 30000
+saliency_threshold: 0.25
+saliency_samples: 4096
+evaluation_steps: 0

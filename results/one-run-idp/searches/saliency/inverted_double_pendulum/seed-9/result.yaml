@@ -1,0 +1,15 @@
+search: saliency
+task: inverted_double_pendulum
+seed: 9
+metric: all
+grouping: semantic
+K: 30000
+selected_groups: [prev_action]
+selected_space: "rs,prev_action"
+score: 1
+method: saliency
+selector_trial: 780373e5f1e0c16a
+selector_steps: 30000
+saliency_threshold: 0.25
+saliency_samples: 4096
+evaluation_steps: 0
