@@ -1,0 +1,14 @@
+search: masked
+task: hopper
+seed: 2
+metric: all
+grouping: semantic
+K: 100000
+selected_groups: [C_1_dot]
+selected_space: "rs,c1_dot"
+score: 2419.0987523778354
+method: masked
+selector_trial: 91fd9ce237ec4a58
+selector_steps: 100000
+mask_rate: 0.5
+evaluation_steps: 23256

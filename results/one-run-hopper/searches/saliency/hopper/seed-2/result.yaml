@@ -1,0 +1,15 @@
+search: saliency
+task: hopper
+seed: 2
+metric: all
+grouping: semantic
+K: 100000
+selected_groups: [C_1_dot, contact, prev_action]
+selected_space: "rs,c1_dot,contact,prev_action"
+score: 1
+method: saliency
+selector_trial: c89594e7bffd1f79
+selector_steps: 100000
+saliency_threshold: 0.25
+saliency_samples: 4096
+evaluation_steps: 0
