@@ -11,6 +11,18 @@
 
 namespace obspace {
 
+namespace {
+
+// A group's channels that the start space does not have already.
+std::vector<std::string> OutsideStart(const ChannelGroupSpec& g, const SpaceSpec& start) {
+  std::vector<std::string> outside;
+  for (const std::string& c : g.channels)
+    if (!start.Has(c)) outside.push_back(c);
+  return outside;
+}
+
+}  // namespace
+
 SelectMethod ParseSelectMethod(const std::string& text) {
   if (text == "paper") return SelectMethod::kPaper;
   if (text == "masked") return SelectMethod::kMasked;
@@ -49,9 +61,7 @@ TrainConfig SelectorConfig(const TrainConfig& base, SelectMethod method, const S
   cfg.lasso = GroupLasso{};
   InputGroups outside_start;
   for (const ChannelGroupSpec& g : groups) {
-    std::vector<std::string> outside;
-    for (const std::string& c : g.channels)
-      if (!start.Has(c)) outside.push_back(c);
+    const std::vector<std::string> outside = OutsideStart(g, start);
     // The config's text keeps names to [A-Za-z0-9_.-] (a custom group may be
     // called anything): the records keep the group's own name.
     std::string name = g.name;
@@ -169,10 +179,7 @@ std::vector<std::vector<int>> InputDims(const ObservationSpace& space, const Spa
   start_dims = dims_of(start_channels);
   std::vector<std::vector<int>> out;
   for (const ChannelGroupSpec& g : groups) {
-    std::vector<std::string> outside;
-    for (const std::string& c : g.channels)
-      if (!start.Has(c)) outside.push_back(c);
-    out.push_back(dims_of(outside));
+    out.push_back(dims_of(OutsideStart(g, start)));
     if (out.back().empty()) {
       throw std::invalid_argument(fmt::format("{}: group '{}' has no input outside the start space in {}", what, g.name,
                                               space.spec().ToString()));
