@@ -30,6 +30,21 @@ done
 # The masked method's evaluations are counted; the others evaluate nothing.
 grep -Eq "^evaluation_steps: [1-9][0-9]*$" "$tmp/masked/$job/result.yaml" && echo "ok   masked evaluation steps" \
   || { echo "FAIL masked evaluation steps: $(cat "$tmp/masked/$job/result.yaml")"; fail=1; }
+for m in masked saliency gates; do
+  grep -Eq "^evaluation_seconds: [0-9]+\.[0-9]{3}$" "$tmp/$m/$job/result.yaml" && echo "ok   $m evaluation seconds" \
+    || { echo "FAIL $m evaluation seconds: $(cat "$tmp/$m/$job/result.yaml")"; fail=1; }
+done
+# A masked search cut short (its journal holds two steps, no result) scores
+# every step again on the selector: the same decisions, and its evaluation
+# steps count the whole search, not the steps after the cut.
+cp -r "$tmp/masked" "$tmp/masked-cut"
+head -2 "$tmp/masked/$job/search.journal" > "$tmp/masked-cut/$job/search.journal"
+rm "$tmp/masked-cut/$job/result.yaml"
+out=$("$BIN" search --method masked "${small[@]}" --out "$tmp/masked-cut" 2>&1)
+grep -q "scoring the 2 journal steps again on the selector run" <<<"$out" \
+  && cmp -s "$tmp/masked/$job/search.csv" "$tmp/masked-cut/$job/search.csv" \
+  && [ "$(grep ^evaluation_steps "$tmp/masked/$job/result.yaml")" = "$(grep ^evaluation_steps "$tmp/masked-cut/$job/result.yaml")" ] \
+  && echo "ok   masked resume scores again" || { echo "FAIL masked resume: $(tail -3 <<<"$out"); $(cat "$tmp/masked-cut/$job/result.yaml")"; fail=1; }
 for m in saliency gates; do
   t="$tmp/$m/$job/$m.csv"
   [ -f "$t" ] && [ "$(head -1 "$t")" = "group,dims,actor,critic,relative_actor,relative_critic,selected" ] \

@@ -426,16 +426,32 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
   extra = fmt::format("method: {}\nselector_trial: {}\nselector_steps: {}\n", v.method, t.id, selector.steps_done());
   so.prune = false;
   so.race.clear();
+  // What scoring the groups on the selector costs beside its training (the
+  // store has that): env steps and seconds, recorded in result.yaml.
+  const auto start_time = std::chrono::steady_clock::now();
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  };
   if (method == SelectMethod::kMasked) {
+    // Every step is scored again from the selector (deterministic episodes of
+    // one policy: the same scores), not taken from an interrupted journal, so
+    // evaluation_steps and evaluation_seconds count the whole search.
+    if (!journal.replay.empty()) {
+      ctx.Print(fmt::format("[{}] scoring the {} journal steps again on the selector run", tag, journal.replay.size()));
+      journal.replay.clear();
+      WriteFileAtomic(dir + "/search.journal", "");
+    }
     MaskedScorer scorer(selector, v.probe_episodes, ProbeOptions{}.eval_seed);
     SearchResult res = RunSearch(scorer, so, &journal);
-    extra += fmt::format("mask_rate: {:.17g}\nevaluation_steps: {}\n", v.mask_rate, scorer.evaluation_steps());
+    extra += fmt::format("mask_rate: {:.17g}\nevaluation_steps: {}\nevaluation_seconds: {:.3f}\n", v.mask_rate,
+                         scorer.evaluation_steps(), seconds());
     return res;
   }
   constexpr int64_t kSamples = 4096;
   const bool gates = method == SelectMethod::kGates;
   const GroupScores sal = gates ? MeasureGates(selector, so.start, so.groups, v.gate_threshold)
                                 : MeasureSaliency(selector, so.start, so.groups, kSamples, job.seed, v.saliency_threshold);
+  const double measure_seconds = seconds();
   SearchResult res = ThresholdSelection(sal, so.start, so.groups);
   std::string csv = "group,dims,actor,critic,relative_actor,relative_critic,selected\n";
   csv += fmt::format("(start),,{:.17g},{:.17g},1,1,1\n", sal.start_actor, sal.start_critic);
@@ -456,6 +472,7 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
                                v.gate_threshold)
                  : fmt::format("saliency_threshold: {:.17g}\nsaliency_samples: {}\nevaluation_steps: 0\n",
                                v.saliency_threshold, sal.samples);
+  extra += fmt::format("evaluation_seconds: {:.3f}\n", measure_seconds);
   return res;
 }
 
