@@ -21,7 +21,7 @@ namespace obspace::cli {
 int CmdTasks();
 
 // Lists the training config keys (--markdown: the table of docs/sac.md).
-int CmdConfig(bool markdown);
+int CmdConfig(bool markdown, bool search = false);
 
 int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
                int episodes, uint64_t seed);
@@ -78,18 +78,13 @@ int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, c
 // `obspace search`: one search variant as a small experiment in the folder
 // `out` (candidates in its store, run by the local pool; resumable), then
 // Table 3 over the seeds.
-// `obspace search --method ...`: a one-run method and its settings
-// (search/one_run.h); unset values keep the method's defaults.
-struct OneRunFlags {
-  std::string method = "paper";
-  std::optional<double> mask_rate, saliency_threshold, gate_penalty, gate_threshold;
-};
+// `obspace search`: the search's settings as the experiment file's keys
+// (study/search_settings.h; only those given: the rest keep their
+// defaults), and the flags that are not search settings.
 int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
-              const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
-              std::string grouping, bool prune, double dropout, const std::string& probe_steps,
-              const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait, const std::string& start = "rs", const std::string& race = "none",
-              bool hardware_only = false, bool dry_run = false, const OneRunFlags& one_run = {});
+              const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds,
+              const obspace::KeyValues& settings, const std::vector<std::string>& groups, int jobs, std::string out,
+              bool wait, const std::string& start = "rs", bool dry_run = false);
 
 std::string SelfExe();
 

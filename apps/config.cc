@@ -1,5 +1,6 @@
 // `obspace config`: every training config key with its type, default, valid
-// values and meaning (the one table in src/obspace/rl/config.cc).
+// values and meaning (the one table in src/obspace/rl/config.cc); with
+// --search, every search setting (src/obspace/study/search_settings.cc).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -7,10 +8,25 @@
 
 #include "apps/commands.h"
 #include "obspace/rl/config.h"
+#include "obspace/study/search_settings.h"
 
 namespace obspace::cli {
 
-int CmdConfig(bool markdown) {
+int CmdConfig(bool markdown, bool search) {
+  if (search) {
+    if (markdown) {
+      fmt::print("{}", obspace::SearchSettingsMarkdown());
+      return 0;
+    }
+    size_t w = 0;
+    for (const auto& st : obspace::SearchSettings()) w = std::max(w, std::string(st.key).size());
+    for (const auto& st : obspace::SearchSettings()) {
+      fmt::print("{:<{}}  {:<8} default {:<12} valid: {}{}\n{:<{}}  {}{}\n", st.key, w, st.type, st.default_text, st.valid,
+                 st.flag ? fmt::format("  (flag {})", st.flag) : "", "", w, *st.method ? fmt::format("{}: ", st.method) : "",
+                 st.doc);
+    }
+    return 0;
+  }
   if (markdown) {
     fmt::print("{}", obspace::ConfigKeysMarkdown());
     return 0;

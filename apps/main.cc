@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -16,6 +17,7 @@
 #include "obspace/rl/robustness.h"
 #include "obspace/sim/model.h"
 #include "obspace/study/executor.h"
+#include "obspace/study/search_settings.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/study/store.h"
@@ -138,7 +140,9 @@ int main(int argc, char** argv) {
   auto* tasks = app.add_subcommand("tasks", "List the registered tasks with their dimensions");
   auto* config_cmd = app.add_subcommand("config", "List the training config keys: type, default, valid values, meaning");
   bool cf_markdown = false;
-  config_cmd->add_flag("--markdown", cf_markdown, "Print them as the Markdown table of docs/sac.md");
+  config_cmd->add_flag("--markdown", cf_markdown, "Print them as the Markdown table of docs/sac.md (with --search: of docs/search.md)");
+  bool cf_search = false;
+  config_cmd->add_flag("--search", cf_search, "The search settings instead: experiment files' searches.<name> keys and obspace search's flags");
 
   auto* rollout = app.add_subcommand("rollout", "Roll out a uniform random policy and summarize");
   std::string task = "all", model;
@@ -305,64 +309,47 @@ int main(int argc, char** argv) {
                         "dropout=0.3;delay=1 (the policy trains on --space as given)");
 
   auto* search_cmd = app.add_subcommand("search", "Observation-space search (Algorithm 1) from RS");
-  std::string se_task = "inverted_double_pendulum", se_steps = "30000", se_preset = "paper", se_metric = "all",
-              se_grouping = "semantic", se_out, se_probe_steps = "0";
+  std::string se_task = "inverted_double_pendulum", se_steps = "30000", se_preset = "paper", se_out;
   uint64_t se_seed = 0;
-  double se_dropout = 0.1;
-  bool se_no_prune = false;
   std::vector<std::string> se_sets;
-  obspace::ProbeOptions se_opt;
   search_cmd->add_option("--task", se_task, "Task name or task file (.yaml)")->capture_default_str();
   std::string se_start = "rs";
   search_cmd->add_option("--start", se_start,
                          "Start space (the paper: rs); with @realistic the search trains every candidate on "
                          "corrupted sensors (docs/observations.md)")->capture_default_str();
   search_cmd->add_option("--steps", se_steps, "K: training steps per candidate (paper: 200k, 30k for IDP)")->capture_default_str();
-  search_cmd->add_option("--metric", se_metric, "Score: all, half, test")->capture_default_str();
-  search_cmd->add_option("--grouping", se_grouping, "Candidate groups: semantic or random")->capture_default_str();
   std::vector<std::string> se_groups;
   search_cmd->add_option("--group", se_groups, "Custom candidate group NAME=ch1,ch2 (repeatable; replaces --grouping)");
-  search_cmd->add_option("--dropout", se_dropout, "Dropout of Algorithm 2's policy")->capture_default_str();
-  search_cmd->add_option("--threshold", se_opt.threshold, "Importance threshold of Algorithm 2")->capture_default_str();
-  search_cmd->add_option("--probe-steps", se_probe_steps, "Training steps of Algorithm 2's policy (0 = K)")->capture_default_str();
-  search_cmd->add_flag("--no-prune", se_no_prune, "Skip Algorithm 2 (ablation)");
-  bool se_hardware = false;
-  search_cmd->add_flag("--hardware-only", se_hardware,
-                       "Propose only channels real hardware measures directly (the channel table's hardware column)");
+  // Every scalar search setting's flag, from its one declaration
+  // (study/search_settings.cc): its help, default and check come from there.
+  struct SettingFlag {
+    const obspace::SearchSetting* setting;
+    CLI::Option* option;
+    std::string text;
+    bool on = false;
+  };
+  std::deque<SettingFlag> se_flags;
+  for (const obspace::SearchSetting& st : obspace::SearchSettings()) {
+    if (!st.set || st.flag == nullptr) continue;
+    SettingFlag& f = se_flags.emplace_back(SettingFlag{&st, nullptr, ""});
+    const std::string help = fmt::format("{}{}{} (default {})", *st.method ? st.method : "",
+                                         *st.method ? ": " : "", st.doc, st.default_text);
+    if (std::string(st.type) == "bool") {
+      f.option = search_cmd->add_flag(st.flag, f.on, help);
+    } else {
+      f.option = search_cmd->add_option(st.flag, f.text, help);
+    }
+  }
   search_cmd->add_option("--seed", se_seed, "Seed (proposal order and training)")->transform(kSeedCheck)->capture_default_str();
   search_cmd->add_option("--sac", se_preset, "SAC preset")->capture_default_str();
   search_cmd->add_option("--set", se_sets, "Training override key=value (repeatable)");
-  std::string se_race = "none";
   bool se_fast = false;
-  search_cmd->add_option("--race", se_race,
-                         "The fast mode's rule: fraction:margin checks against the incumbent's curve, e.g. "
-                         "0.25:0.1,0.5:0.05; default = that; none = the paper's search (docs/search.md)")
-      ->capture_default_str();
   search_cmd->add_flag("--fast", se_fast, "The fast mode with the default race (--race default)");
   std::string se_critic;
   search_cmd->add_option("--critic-space", se_critic,
                          "A fixed critic space for every candidate (e.g. gc: a privileged critic while the actor's "
                          "space is searched; default same: each candidate's own)");
   search_cmd->add_option("--out", se_out, "Search folder (a rerun resumes it)");
-  OneRunFlags se_one_run;
-  search_cmd
-      ->add_option("--method", se_one_run.method,
-                   "paper (Algorithm 1), or a one-run method: masked (one run hiding random groups, then Algorithm 1's "
-                   "rounds scored on it), saliency (input gradients of one run on every group) or gates (one run "
-                   "under an input-layer group lasso); docs/search.md")
-      ->capture_default_str();
-  double se_mask_rate = 0.5, se_saliency_threshold = 0.25;
-  auto* mask_rate_opt = search_cmd->add_option("--mask-rate", se_mask_rate,
-                                               "masked: probability that a group is hidden in an episode (default 0.5)");
-  auto* saliency_opt = search_cmd->add_option(
-      "--saliency-threshold", se_saliency_threshold,
-      "saliency: keep a group whose actor saliency is at least this times the start space's (default 0.25)");
-  double se_gate_penalty = 0.1, se_gate_threshold = 0.1;
-  auto* gate_penalty_opt = search_cmd->add_option(
-      "--gate-penalty", se_gate_penalty, "gates: the input-layer group lasso's weight (default 0.1)");
-  auto* gate_threshold_opt = search_cmd->add_option(
-      "--gate-threshold", se_gate_threshold,
-      "gates: keep a group whose column norm per input is at least this times the start space's (default 0.1)");
   bool se_dry = false;
   search_cmd->add_flag("--dry-run", se_dry,
                        "Say how many trainings the search can take and how long, then exit (nothing written)");
@@ -383,7 +370,7 @@ int main(int argc, char** argv) {
   try {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
-    if (*config_cmd) return CmdConfig(cf_markdown);
+    if (*config_cmd) return CmdConfig(cf_markdown, cf_search);
     if (*rollout) {
       CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history, task), episodes, seed);
@@ -443,17 +430,7 @@ int main(int argc, char** argv) {
       RejectEmptyValues(*search_cmd);
       if (search_cmd->count("--jobs") && (se_jobs < 1 || se_jobs > 1024))
         throw std::invalid_argument(fmt::format("--jobs={} must be in 1..1024 (leave it out for one per core)", se_jobs));
-      obspace::ParseScoreMetric(se_metric);
-      if (!std::isfinite(se_opt.threshold))
-        throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", se_opt.threshold));
-      if (se_grouping != "semantic" && se_grouping != "random" && se_groups.empty()) {
-        throw std::invalid_argument("--grouping '" + se_grouping + "' must be semantic or random");
-      }
-      if (!(se_dropout >= 0 && se_dropout < 1)) {
-        throw std::invalid_argument(fmt::format("--dropout={} must be in [0, 1)", se_dropout));
-      }
       CheckStepsFlag("--steps", se_steps, 1);
-      CheckStepsFlag("--probe-steps", se_probe_steps, 0);
       if (!se_critic.empty()) se_sets.push_back("critic_space=" + se_critic);
       std::vector<uint64_t> seeds;
       if (se_seeds > 1) {
@@ -461,14 +438,19 @@ int main(int argc, char** argv) {
       } else {
         seeds.push_back(se_seed);
       }
-      if (mask_rate_opt->count() > 0) se_one_run.mask_rate = se_mask_rate;
-      if (saliency_opt->count() > 0) se_one_run.saliency_threshold = se_saliency_threshold;
-      if (gate_penalty_opt->count() > 0) se_one_run.gate_penalty = se_gate_penalty;
-      if (gate_threshold_opt->count() > 0) se_one_run.gate_threshold = se_gate_threshold;
-      return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, se_metric, se_grouping, !se_no_prune, se_dropout,
-                       se_probe_steps, se_opt, se_groups, se_jobs, se_out, se_wait, se_start,
-                       se_fast && se_race == "none" ? std::string("default") : se_race, se_hardware, se_dry,
-                       se_one_run);
+      // The settings given, as the experiment file's keys (checked there
+      // and, for the flag's own message, in CmdSearch).
+      obspace::KeyValues settings;
+      for (const auto& f : se_flags) {
+        if (f.option->count() == 0) continue;
+        const std::string flag = f.setting->flag;
+        const bool negated = flag.rfind("--no-", 0) == 0;
+        settings.emplace_back(f.setting->key, std::string(f.setting->type) == "bool" ? (negated ? "false" : "true") : f.text);
+      }
+      const bool race_given = std::any_of(settings.begin(), settings.end(), [](const auto& kv) { return kv.first == "race"; });
+      if (se_fast && !race_given) settings.emplace_back("race", "default");
+      return CmdSearch(se_task, se_steps, se_preset, se_sets, seeds, settings, se_groups, se_jobs, se_out, se_wait,
+                       se_start, se_dry);
     }
     if (*probe_job_cmd) return obspace::RunProbeChild(pj_dir);
     if (*report_cmd) {

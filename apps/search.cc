@@ -34,6 +34,7 @@
 #include "obspace/env/rollout.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/experiment.h"
+#include "obspace/study/search_settings.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/tasks/registry.h"
@@ -51,12 +52,38 @@ using obspace::TaskModel;
 // `out` (candidates in its store, run by the local pool; resumable), then
 // Table 3 over the seeds.
 int CmdSearch(const std::string& task, const std::string& steps, const std::string& preset,
-              const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds, const std::string& metric,
-              std::string grouping, bool prune, double dropout, const std::string& probe_steps,
-              const obspace::ProbeOptions& popt, const std::vector<std::string>& groups, int jobs, std::string out,
-              bool wait, const std::string& start, const std::string& race, bool hardware_only, bool dry_run,
-              const OneRunFlags& one_run) {
-  if (!groups.empty()) grouping = "custom";
+              const std::vector<std::string>& sets, const std::vector<uint64_t>& seeds,
+              const obspace::KeyValues& settings, const std::vector<std::string>& groups, int jobs, std::string out,
+              bool wait, const std::string& start, bool dry_run) {
+  // Each setting checked as its declaration says, the error naming the flag.
+  obspace::SearchVariant given;
+  std::vector<std::string> keys;
+  const auto flag_error = [](const std::string& key, const std::invalid_argument& ex) {
+    const obspace::SearchSetting* st = obspace::FindSearchSetting(key);
+    std::string msg = ex.what();
+    if (st != nullptr && st->flag != nullptr && msg.rfind(key, 0) == 0) msg = std::string(st->flag) + msg.substr(key.size());
+    return std::invalid_argument(msg);
+  };
+  for (const auto& [key, text] : settings) {
+    keys.push_back(key);
+    try {
+      obspace::SetSearchSetting(given, key, text);
+    } catch (const std::invalid_argument& ex) {
+      throw flag_error(key, ex);
+    }
+  }
+  // A setting of another method than --method's (its message starts with the key).
+  for (const std::string& key : keys) {
+    try {
+      obspace::SearchVariant check = given;
+      obspace::CheckSearchMethod(check, {key});
+    } catch (const std::invalid_argument& ex) {
+      throw flag_error(key, ex);
+    }
+  }
+  const std::string metric = given.metric, method = given.method;
+  const std::string grouping = groups.empty() ? given.grouping : "custom";
+  const bool racing = !given.race.empty();
   obspace::CheckTask(task);  // a bad task file stops here, with its one line
   const std::string name = obspace::TaskSpecOf(task).name;
   const std::string ref = obspace::CanonicalTaskReference(task);  // a task file: its path
@@ -69,8 +96,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   // search resumes them; their ids ignore it.
   e << YAML::Key << "test_episodes" << YAML::Value << 10;
   if (out.empty()) {
-    const std::string fast = race == "none" ? "" : "-fast";
-    const std::string how = fast + (one_run.method == "paper" ? "" : "-" + one_run.method);
+    const std::string how = std::string(racing ? "-fast" : "") + (method == "paper" ? "" : "-" + method);
     out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}{}-s{}", name, metric, grouping, how, seeds[0])
                             : fmt::format("runs/search-{}-{}-{}{}", name, metric, grouping, how);
   }
@@ -91,26 +117,10 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   if (!gemm_given) e << YAML::Key << "sac.gemm" << YAML::Value << gemm;
   e << YAML::EndMap;
   e << YAML::Key << "searches" << YAML::Value << YAML::BeginMap << YAML::Key << "search" << YAML::Value
-    << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << steps << YAML::Key << "metric" << YAML::Value << metric
-    << YAML::Key << "grouping" << YAML::Value << grouping << YAML::Key << "prune" << YAML::Value << prune << YAML::Key
-    << "dropout" << YAML::Value << fmt::format("{}", dropout) << YAML::Key << "threshold" << YAML::Value
-    << fmt::format("{}", popt.threshold) << YAML::Key << "probe_steps" << YAML::Value << probe_steps << YAML::Key
-    << "probe_episodes" << YAML::Value << popt.episodes;
-  if (hardware_only) e << YAML::Key << "hardware_only" << YAML::Value << true;
-  if (one_run.method != "paper") e << YAML::Key << "method" << YAML::Value << one_run.method;
-  if (one_run.mask_rate) e << YAML::Key << "mask_rate" << YAML::Value << fmt::format("{}", *one_run.mask_rate);
-  if (one_run.saliency_threshold) {
-    e << YAML::Key << "saliency_threshold" << YAML::Value << fmt::format("{}", *one_run.saliency_threshold);
-  }
-  if (one_run.gate_penalty) e << YAML::Key << "gate_penalty" << YAML::Value << fmt::format("{}", *one_run.gate_penalty);
-  if (one_run.gate_threshold) e << YAML::Key << "gate_threshold" << YAML::Value << fmt::format("{}", *one_run.gate_threshold);
-  if (race != "none") {
-    try {
-      e << YAML::Key << "race" << YAML::Value << obspace::RaceText(obspace::ParseRace(race));
-    } catch (const std::invalid_argument& ex) {
-      throw std::invalid_argument(std::string("--") + ex.what());
-    }
-  }
+    << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << steps;
+  // The settings as given (a race in its full form, as search.yaml kept it).
+  for (const auto& [key, text] : settings)
+    e << YAML::Key << key << YAML::Value << (key == "race" ? obspace::RaceText(given.race) : text);
   if (start != "rs") {
     try {
       e << YAML::Key << "start" << YAML::Value << obspace::ParseSpaceOnTask(start, ref).ToString();
@@ -145,7 +155,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     // yet added: between 1 + G trainings (no group helps) and 1 + G(G+1)/2
     // (each round accepts one), plus an Algorithm 2 policy per acceptance.
     CostEstimate least, most;
-    if (one_run.method != "paper") {
+    if (method != "paper") {
       // One selector run of K steps per seed (the masked method's evaluations
       // come on top: a few episodes per candidate, no training).
       std::vector<obspace::TrainConfig> selectors;
@@ -155,7 +165,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
         std::vector<std::string> names;
         for (const auto& gr : groups) names.push_back(gr.name);
         fmt::print("seed {}: start {} + {} candidate groups ({}); one {} selector run of K = {} on all of them\n", j.seed,
-                   j.base.space.ToString(), groups.size(), fmt::join(names, ", "), one_run.method, j.base.total_steps);
+                   j.base.space.ToString(), groups.size(), fmt::join(names, ", "), method, j.base.total_steps);
         const obspace::SelectMethod method = obspace::ParseSelectMethod(v.method);
         selectors.push_back(obspace::SelectorConfig(j.base, method, j.base.space, groups,
                                                     method == obspace::SelectMethod::kGates ? v.gate_penalty

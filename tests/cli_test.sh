@@ -36,9 +36,9 @@ check space-yaml 0 'noise +0 +16 +3' -- "$BIN" space --task hopper --space-file 
 printf 'space:\n  preset: rs\n  colour: blue\n' > "$tmp/bad.yaml"
 check space-yaml-bad-key 1 "unknown key 'colour'" -- "$BIN" space --task hopper --space-file "$tmp/bad.yaml"
 # obspace search: flag errors name the flag and the value.
-check search-bad-metric 1 "score metric 'best'.*all, half, test" -- "$BIN" search --metric best --out "$tmp/s"
-check search-bad-grouping 1 "grouping 'odd' must be semantic or random" -- "$BIN" search --grouping odd --out "$tmp/s"
-check search-bad-dropout 1 "dropout=1.5" -- "$BIN" search --dropout 1.5 --out "$tmp/s"
+check search-bad-metric 1 "--metric=.best. must be all, half or test" -- "$BIN" search --metric best --out "$tmp/s"
+check search-bad-grouping 1 "--grouping=.odd. must be semantic or random" -- "$BIN" search --grouping odd --out "$tmp/s"
+check search-bad-dropout 1 "--dropout=1.5 must be in \[0, 1\)" -- "$BIN" search --dropout 1.5 --out "$tmp/s"
 check search-bad-steps 1 "steps='abc'" -- "$BIN" search --steps abc --out "$tmp/s"
 check search-bad-seeds 1 "seeds=0" -- "$BIN" search --seeds 0 --out "$tmp/s"
 one_line_error search-bad-steps "$BIN" search --steps abc --out "$tmp/s"
@@ -58,6 +58,9 @@ check play-torch-policy-without-libtorch 0 "mean return" -- "$BIN" play --run "$
 # docs/sac.md's key table is obspace config --markdown, verbatim.
 doc_table=$(sed -n '/<!-- obspace config --markdown: begin -->/,/<!-- obspace config --markdown: end -->/p' "$SRC/docs/sac.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --markdown)" ]; then echo "ok   docs-config-table"; else echo "FAIL docs/sac.md's key table differs from obspace config --markdown"; fail=1; fi
+# docs/search.md's settings table is obspace config --search --markdown, verbatim.
+doc_table=$(sed -n '/<!-- obspace config --search --markdown: begin -->/,/<!-- obspace config --search --markdown: end -->/p' "$SRC/docs/search.md" | sed '1d;$d')
+if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --search --markdown)" ]; then echo "ok   docs-search-table"; else echo "FAIL docs/search.md's settings table differs from obspace config --search --markdown"; fail=1; fi
 doc_table=$(sed -n '/<!-- obspace channels --markdown: begin -->/,/<!-- obspace channels --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; then echo "ok   docs-channel-table"; else echo "FAIL docs/observations.md's channel table differs from obspace channels --markdown"; fail=1; fi
 check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in \(0, 1\]' -- "$BIN" config

@@ -25,7 +25,7 @@ check search-threshold-inf 1 "threshold=inf must be a finite number" -- "$BIN" s
 printf 'tasks: [%s]\nspaces: [rs]\nseeds: 1\nsteps: 1000\nseeds: 2\n' $idp > "$tmp/dup.yaml"
 check duplicate-key 1 "key 'seeds' is given twice \(lines 3 and 5\)" -- "$BIN" run "$tmp/dup.yaml" --dry-run
 printf 'tasks: [%s]\nsearches:\n  main: {steps: 1000, dropout: abc}\nspaces: ["search:main"]\nseeds: 1\nsteps: 1000\n' $idp > "$tmp/nested.yaml"
-check nested-bad-number 1 "searches.main.dropout: 'abc' \(line 3\)" -- "$BIN" run "$tmp/nested.yaml" --dry-run
+check nested-bad-number 1 "searches.main.dropout=abc must be in \[0, 1\) \(line 3\)" -- "$BIN" run "$tmp/nested.yaml" --dry-run
 one_line_error nested-bad-number "$BIN" run "$tmp/nested.yaml" --dry-run
 printf 'task: hopper\nsac:\n  tau: 0.1\n  tau: 0.2\n' > "$tmp/cfg.yaml"
 check config-duplicate-key 1 "key 'sac.tau' is given twice \(lines 3 and 4\)" -- "$BIN" train --config "$tmp/cfg.yaml" --run "$tmp/c"

@@ -50,6 +50,21 @@ for m in saliency gates; do
   [ -f "$t" ] && [ "$(head -1 "$t")" = "group,dims,actor,critic,relative_actor,relative_critic,selected" ] \
     && [ "$(wc -l < "$t")" = 6 ] && echo "ok   $m.csv" || { echo "FAIL $m.csv: $(cat "$t" 2>&1)"; fail=1; }
 done
+# saliency_states (declared once in study/search_settings.cc): its flag,
+# range check and records. At its default it stays out of search_job.txt
+# (folders from before it keep their text); set, it is there and in
+# result.yaml, and the gradients average over that many buffer states.
+grep -q "^saliency_states" "$tmp/saliency/$job/search_job.txt" && { echo "FAIL saliency_states at its default in search_job.txt"; fail=1; } \
+  || echo "ok   saliency_states left out at its default"
+grep -q "^saliency_states: 4096$" "$tmp/saliency/$job/result.yaml" && echo "ok   saliency_states default in result.yaml" \
+  || { echo "FAIL saliency_states default: $(cat "$tmp/saliency/$job/result.yaml")"; fail=1; }
+"$BIN" search --method saliency --saliency-states 64 "${small[@]}" --out "$tmp/sal64" > /dev/null 2>&1
+grep -q "^saliency_states: 64$" "$tmp/sal64/$job/search_job.txt" && grep -q "^saliency_states: 64$" "$tmp/sal64/$job/result.yaml" \
+  && grep -q "^saliency_samples: 64$" "$tmp/sal64/$job/result.yaml" && echo "ok   saliency_states 64 recorded and used" \
+  || { echo "FAIL saliency_states 64: $(cat "$tmp/sal64/$job/result.yaml" "$tmp/sal64/$job/search_job.txt" 2>&1 | head -30)"; fail=1; }
+check saliency-states 1 "--saliency-states=0 must be in 1..1000000" -- "$BIN" search --method saliency --saliency-states 0 "${small[@]}" --out "$tmp/e8"
+check saliency-states-yaml 1 "searches.s.saliency_states=2.5 must be in 1..1000000" -- "$BIN" run /dev/stdin --out "$tmp/e9" <<<'{name: x, tasks: [inverted_double_pendulum], seeds: 1, steps: 1000, searches: {s: {steps: 1000, method: saliency, saliency_states: 2.5}}, spaces: ["search:s"]}'
+check saliency-states-other 1 "--saliency-states is a setting of method saliency" -- "$BIN" search --method gates --saliency-states 64 "${small[@]}" --out "$tmp/e10"
 # A masked selector's policy reads visibility inputs: deploy refuses it in one line.
 sel=$(sed -n 's/^selector_trial: //p' "$tmp/masked/$job/result.yaml")
 check deploy-masked-selector 1 "trained with mask groups" -- "$BIN" deploy "$tmp/masked/trials/$sel" --out "$tmp/dep"
@@ -62,10 +77,10 @@ check dry-run 0 "one gates selector run of K = 1500" -- "$BIN" search --method g
 check bad-method 1 "method 'lasso' is not a search method; valid: paper, masked, saliency, gates" -- "$BIN" search --method lasso "${small[@]}" --out "$tmp/e1"
 one_line_error bad-method "$BIN" search --method lasso "${small[@]}" --out "$tmp/e1"
 check method-fast 1 "race is the paper search's fast mode" -- "$BIN" search --method masked --fast "${small[@]}" --out "$tmp/e2"
-check mask-rate 1 "mask_rate=1.5 must be in \(0, 1\)" -- "$BIN" search --method masked --mask-rate 1.5 "${small[@]}" --out "$tmp/e3"
-check mask-rate-other 1 "mask_rate is a setting of method masked" -- "$BIN" search --method saliency --mask-rate 0.3 "${small[@]}" --out "$tmp/e4"
-check gate-penalty 1 "gate_penalty=-1 must be a finite number > 0" -- "$BIN" search --method gates --gate-penalty -1 "${small[@]}" --out "$tmp/e5"
+check mask-rate 1 "--mask-rate=1.5 must be in \(0, 1\)" -- "$BIN" search --method masked --mask-rate 1.5 "${small[@]}" --out "$tmp/e3"
+check mask-rate-other 1 "--mask-rate is a setting of method masked" -- "$BIN" search --method saliency --mask-rate 0.3 "${small[@]}" --out "$tmp/e4"
+check gate-penalty 1 "--gate-penalty=-1 must be a finite number > 0" -- "$BIN" search --method gates --gate-penalty -1 "${small[@]}" --out "$tmp/e5"
 check critic-space 1 "critic_space is for method paper" -- "$BIN" run /dev/stdin --out "$tmp/e6" <<<'{name: x, tasks: [inverted_double_pendulum], seeds: 1, steps: 1000, searches: {s: {steps: 1000, method: saliency, critic_space: gc}}, spaces: ["search:s"]}'
-for e in e1 e2 e3 e4 e5 e6; do [ -e "$tmp/$e" ] && { echo "FAIL $e: an error wrote $tmp/$e"; fail=1; }; done
+for e in e1 e2 e3 e4 e5 e6 e8 e9 e10; do [ -e "$tmp/$e" ] && { echo "FAIL $e: an error wrote $tmp/$e"; fail=1; }; done
 check set-lasso-torch 1 "lasso_groups=.* is invalid" -- "$BIN" train --task inverted_double_pendulum --space rs,c1_dot --steps 300 --set lasso_groups=v=c1_dot --set sac.backend=torch --run "$tmp/e7"
 exit $fail

@@ -13,6 +13,7 @@
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/tasks/registry.h"
+#include "obspace/util/numbers.h"
 
 namespace obspace {
 namespace {
@@ -36,31 +37,9 @@ struct Field {
   bool identity_only = false;  // written by IdentityText only (a key kept for old ids and as input)
 };
 
-double ParseDouble(const std::string& key, const std::string& v) {
-  size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != v.size() || !std::isfinite(x)) {
-    throw std::invalid_argument(fmt::format("{}='{}' is not a finite number", key, v));
-  }
-  return x;
-}
-
-int64_t ParseInt(const std::string& key, const std::string& v) {
-  // Accepts 200000, 2e5 and 1_000_000 (what people type for step counts).
-  std::string s;
-  for (char c : v)
-    if (c != '_') s += c;
-  const double x = ParseDouble(key, s);
-  if (x != std::floor(x) || std::abs(x) > 9e15) {
-    throw std::invalid_argument(fmt::format("{}='{}' is not an integer", key, v));
-  }
-  return static_cast<int64_t>(x);
-}
+// The project's one number parser (util/numbers.h), under the names this file uses.
+double ParseDouble(const std::string& key, const std::string& v) { return ParseNumber(key, v); }
+int64_t ParseInt(const std::string& key, const std::string& v) { return ParseInteger(key, v); }
 
 }  // namespace
 

@@ -19,6 +19,7 @@
 #include "obspace/obs/space.h"
 #include "obspace/search/one_run.h"
 #include "obspace/search/search.h"
+#include "obspace/study/search_settings.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/files.h"
 #include "obspace/util/yaml.h"
@@ -32,10 +33,6 @@ const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps"
                                      "robustness", "report_at", "reference"};
 const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_channel", "levels", "seed"};
 const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
-const std::set<std::string> kSearchKeys = {"steps", "metric", "grouping", "start", "prune", "dropout",
-                                           "threshold", "probe_steps", "probe_episodes", "seeds", "groups",
-                                           "critic_space", "race", "hardware_only", "method", "mask_rate",
-                                           "saliency_threshold", "gate_penalty", "gate_threshold"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -297,16 +294,26 @@ class ExperimentParser {
           bad(e.what());
         }
         if (!n.IsMap() && !n.IsNull()) bad("'" + where + "' must be a map of settings");
+        // The scalar settings through their one declaration each
+        // (search_settings.cc); the structured ones (steps, groups, start,
+        // critic_space, seeds) need the tasks or YAML maps, below.
+        std::vector<std::string> given;
         if (n.IsMap()) {
           for (const auto& f : n) {
             const std::string k = Scalar(f.first);
-            if (!kSearchKeys.count(k)) bad("unknown key '" + where + "." + k + "'; valid keys: " + Join(kSearchKeys));
+            const SearchSetting* setting = FindSearchSetting(k);
+            if (setting == nullptr) bad("unknown key '" + where + "." + k + "'; valid keys: " + SearchSettingKeys());
+            given.push_back(k);
+            if (!setting->set) continue;
+            try {
+              setting->set(v, Scalar(f.second));
+            } catch (const std::invalid_argument& e) {
+              bad(fmt::format("{}.{} (line {})", where, e.what(), f.second.Mark().line + 1));
+            }
           }
         }
+        v.probe_steps = Scaled(v.probe_steps, scale);
         try {
-          if (n["metric"]) v.metric = Scalar(n["metric"]);
-          ParseScoreMetric(v.metric);
-          if (n["grouping"]) v.grouping = Scalar(n["grouping"]);
           if (n["groups"]) {
             if (!n["groups"].IsMap() || n["groups"].size() == 0) {
               bad(where + ".groups must be a map of group names to channel lists, e.g. {vel: [c1_dot, z]}");
@@ -335,51 +342,7 @@ class ExperimentParser {
           }
           if (n["start"]) v.start = SpaceOf(n["start"]);
           if (n["critic_space"]) v.critic_space = CriticSpace(n["critic_space"], where + ".critic_space");
-          if (n["race"]) {
-            v.race = ParseRace(Scalar(n["race"]));
-            if (!v.race.empty() && v.metric != "all") bad(where + ": race needs metric all (the fast mode races on the All score)");
-          }
-          if (n["prune"]) v.prune = n["prune"].as<bool>();
-          if (n["hardware_only"]) v.hardware_only = n["hardware_only"].as<bool>();
-          if (n["dropout"]) v.dropout = n["dropout"].as<double>();
-          if (!(v.dropout >= 0.0 && v.dropout < 1.0)) bad(fmt::format("{}.dropout={} must be in [0, 1)", where, v.dropout));
-          if (n["threshold"]) v.threshold = n["threshold"].as<double>();
-          if (!std::isfinite(v.threshold)) bad(fmt::format("{}.threshold={} must be a finite number", where, v.threshold));
-          if (n["probe_steps"]) v.probe_steps = Scaled(ParseCount(Scalar(n["probe_steps"]), where + ".probe_steps", bad), scale);
-          if (n["probe_episodes"]) v.probe_episodes = n["probe_episodes"].as<int>();
-          if (v.probe_episodes < 1 || v.probe_episodes > 100000)
-            bad(fmt::format("{}.probe_episodes={} must be in 1..100000", where, v.probe_episodes));
-          if (n["method"]) v.method = Scalar(n["method"]);
-          const SelectMethod method = ParseSelectMethod(v.method);
-          if (n["mask_rate"]) {
-            v.mask_rate = n["mask_rate"].as<double>();
-            if (method != SelectMethod::kMasked) bad(where + ": mask_rate is a setting of method masked");
-          }
-          if (!(v.mask_rate > 0.0 && v.mask_rate < 1.0)) bad(fmt::format("{}.mask_rate={} must be in (0, 1)", where, v.mask_rate));
-          if (n["saliency_threshold"]) {
-            v.saliency_threshold = n["saliency_threshold"].as<double>();
-            if (method != SelectMethod::kSaliency) bad(where + ": saliency_threshold is a setting of method saliency");
-          }
-          if (!(v.saliency_threshold >= 0.0 && std::isfinite(v.saliency_threshold)))
-            bad(fmt::format("{}.saliency_threshold={} must be a finite number >= 0", where, v.saliency_threshold));
-          if (n["gate_penalty"]) {
-            v.gate_penalty = n["gate_penalty"].as<double>();
-            if (method != SelectMethod::kGates) bad(where + ": gate_penalty is a setting of method gates");
-          }
-          if (!(v.gate_penalty > 0.0 && std::isfinite(v.gate_penalty)))
-            bad(fmt::format("{}.gate_penalty={} must be a finite number > 0", where, v.gate_penalty));
-          if (n["gate_threshold"]) {
-            v.gate_threshold = n["gate_threshold"].as<double>();
-            if (method != SelectMethod::kGates) bad(where + ": gate_threshold is a setting of method gates");
-          }
-          if (!(v.gate_threshold >= 0.0 && std::isfinite(v.gate_threshold)))
-            bad(fmt::format("{}.gate_threshold={} must be a finite number >= 0", where, v.gate_threshold));
-          if (method != SelectMethod::kPaper) {
-            // One selector run: nothing to race, no Algorithm 2 to prune with.
-            if (!v.race.empty()) bad(where + ": race is the paper search's fast mode; method " + v.method + " trains one run");
-            if (v.critic_space) bad(where + ": critic_space is for method paper (a one-run method's critics see its space)");
-            v.prune = false;
-          }
+          CheckSearchMethod(v, given);
         } catch (const std::invalid_argument& e) {
           const std::string msg = e.what();
           if (msg.rfind("experiment '", 0) == 0) throw;

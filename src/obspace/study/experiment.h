@@ -62,6 +62,9 @@ struct SearchVariant {
   double saliency_threshold = 0.25;  // saliency: keep a group whose actor saliency is at least this times the start's
   double gate_penalty = 0.1;         // gates: the input-layer group lasso's weight (lasso_penalty)
   double gate_threshold = 0.1;       // gates: keep a group whose column norm per input is at least this times the start's
+  int64_t saliency_states = 4096;    // saliency: replay-buffer states the gradients are averaged over
+  // What each setting means, its default, range, flag and record: one
+  // declaration each in study/search_settings.cc.
 };
 
 // One run of a search variant on one task and seed.

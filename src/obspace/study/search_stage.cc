@@ -30,6 +30,7 @@
 #include "obspace/search/sac_trainer.h"
 #include "obspace/study/same_runs.h"
 #include "obspace/study/search_journal.h"
+#include "obspace/study/search_settings.h"
 #include "obspace/study/stage_context.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
@@ -327,13 +328,10 @@ std::string JobSettingsText(const SearchVariant& v, const SearchJob& job) {
       "threshold: {:.17g}\nprobe_steps: {}\nprobe_episodes: {}\nrace: {}\ncritic_space: {}\n",
       job.task, job.seed, job.base.total_steps, v.metric, v.grouping, groups, v.prune, v.dropout, v.threshold,
       v.probe_steps, v.probe_episodes, RaceText(v.race), v.critic_space ? v.critic_space->ToString() : "same");
-  // Written since one-run methods came (2026-12-22), for them only, so the
-  // folders of the paper's search keep their text.
-  if (v.method == "masked") text += fmt::format("method: masked\nmask_rate: {:.17g}\n", v.mask_rate);
-  if (v.method == "saliency") text += fmt::format("method: saliency\nsaliency_threshold: {:.17g}\n", v.saliency_threshold);
-  if (v.method == "gates") {
-    text += fmt::format("method: gates\ngate_penalty: {:.17g}\ngate_threshold: {:.17g}\n", v.gate_penalty, v.gate_threshold);
-  }
+  // The settings declared after this block's text was frozen (the method
+  // and its settings, 2026-12-22, and everything since: search_settings.h),
+  // written so that the folders of the paper's search keep their text.
+  text += SearchJobRecordLines(v);
   TrainConfig training_config = job.base;
   training_config.checkpoint_freq = 0;  // changes no number (and was 0 when folders began recording it)
   std::istringstream training(IdentityText(training_config));
@@ -443,14 +441,14 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
     }
     MaskedScorer scorer(selector, v.probe_episodes, ProbeOptions{}.eval_seed);
     SearchResult res = RunSearch(scorer, so, &journal);
-    extra += fmt::format("mask_rate: {:.17g}\nevaluation_steps: {}\nevaluation_seconds: {:.3f}\n", v.mask_rate,
-                         scorer.evaluation_steps(), seconds());
+    extra += MethodSettingLines(v) + fmt::format("evaluation_steps: {}\nevaluation_seconds: {:.3f}\n",
+                                                 scorer.evaluation_steps(), seconds());
     return res;
   }
-  constexpr int64_t kSamples = 4096;
   const bool gates = method == SelectMethod::kGates;
   const GroupScores sal = gates ? MeasureGates(selector, so.start, so.groups, v.gate_threshold)
-                                : MeasureSaliency(selector, so.start, so.groups, kSamples, job.seed, v.saliency_threshold);
+                                : MeasureSaliency(selector, so.start, so.groups, v.saliency_states, job.seed,
+                                                  v.saliency_threshold);
   const double measure_seconds = seconds();
   SearchResult res = ThresholdSelection(sal, so.start, so.groups);
   std::string csv = "group,dims,actor,critic,relative_actor,relative_critic,selected\n";
@@ -468,11 +466,10 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
     if (journal.on_step) journal.on_step(st);
   }
   WriteFileAtomic(dir + "/search.journal", text);
-  extra += gates ? fmt::format("gate_penalty: {:.17g}\ngate_threshold: {:.17g}\nevaluation_steps: 0\n", v.gate_penalty,
-                               v.gate_threshold)
-                 : fmt::format("saliency_threshold: {:.17g}\nsaliency_samples: {}\nevaluation_steps: 0\n",
-                               v.saliency_threshold, sal.samples);
-  extra += fmt::format("evaluation_seconds: {:.3f}\n", measure_seconds);
+  // saliency_samples: the buffer states the gradients were averaged over
+  // (saliency_states, or the whole buffer when it holds fewer).
+  extra += MethodSettingLines(v) + (gates ? "" : fmt::format("saliency_samples: {}\n", sal.samples)) +
+           fmt::format("evaluation_steps: 0\nevaluation_seconds: {:.3f}\n", measure_seconds);
   return res;
 }
 

@@ -1,0 +1,227 @@
+#include "obspace/study/search_settings.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include "obspace/search/one_run.h"
+#include "obspace/search/search.h"
+#include "obspace/util/numbers.h"
+
+namespace obspace {
+namespace {
+
+std::string Exact(double x) { return fmt::format("{:.17g}", x); }
+
+// A number that `ok` accepts, else "key=text must be <valid>".
+double Number(const char* key, const std::string& text, const char* valid, bool (*ok)(double)) {
+  double x = 0;
+  try {
+    x = ParseNumber(key, text);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
+  }
+  if (!ok(x)) throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
+  return x;
+}
+
+int64_t Integer(const char* key, const std::string& text, const char* valid, int64_t lo, int64_t hi) {
+  int64_t x = 0;
+  try {
+    x = ParseInteger(key, text);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
+  }
+  if (x < lo || x > hi) throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
+  return x;
+}
+
+bool Bool(const char* key, const std::string& text) {
+  std::string s;
+  for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  throw std::invalid_argument(fmt::format("{}={} must be true or false", key, text));
+}
+
+#define NUMBER(member, valid, test)                                                                      \
+  [](SearchVariant& v, const std::string& t) {                                                           \
+    v.member = Number(#member, t, valid, [](double x) { return static_cast<bool>(test); });              \
+  },                                                                                                     \
+      [](const SearchVariant& v) { return Exact(v.member); }
+#define INTEGER(member, valid, lo, hi)                                                                            \
+  [](SearchVariant& v, const std::string& t) { v.member = static_cast<decltype(v.member)>(Integer(#member, t, valid, lo, hi)); }, \
+      [](const SearchVariant& v) { return std::to_string(v.member); }
+#define BOOL(member)                                                         \
+  [](SearchVariant& v, const std::string& t) { v.member = Bool(#member, t); }, \
+      [](const SearchVariant& v) { return std::string(v.member ? "true" : "false"); }
+#define PARSED_ELSEWHERE nullptr, nullptr
+
+const std::vector<SearchSetting>& Table() {
+  static const std::vector<SearchSetting> kTable = {
+      {"steps", "steps", "200000", "a whole number >= 1 (e.g. 30000 or 3e4), or a map of tasks to steps with `default`",
+       "K: training steps per candidate (the paper: 200k, 30k on InvertedDoublePendulum); a one-run method's selector "
+       "run trains K steps",
+       "", "--steps", JobRecord::kFixed, PARSED_ELSEWHERE},
+      {"metric", "text", "all", "all, half or test",
+       "a candidate's score: all (mean return of its training episodes, the paper's), half (of those ending in the "
+       "second half) or test (its final deterministic episodes)",
+       "", "--metric", JobRecord::kFixed,
+       [](SearchVariant& v, const std::string& t) {
+         try {
+           ParseScoreMetric(t);
+         } catch (const std::invalid_argument&) {
+           throw std::invalid_argument(fmt::format("metric='{}' must be all, half or test", t));
+         }
+         v.metric = t;
+       },
+       [](const SearchVariant& v) { return v.metric; }},
+      {"grouping", "text", "semantic", "semantic or random (custom when `groups` is given)",
+       "the candidate groups: the paper's semantic groups of the task, or its channels in random groups of the same "
+       "sizes",
+       "", "--grouping", JobRecord::kFixed,
+       [](SearchVariant& v, const std::string& t) {
+         if (t != "semantic" && t != "random" && t != "custom")
+           throw std::invalid_argument(fmt::format("grouping='{}' must be semantic or random (or custom, given groups)", t));
+         v.grouping = t;
+       },
+       [](const SearchVariant& v) { return v.grouping; }},
+      {"groups", "groups", "(the grouping's)", "a map of group names to channel lists, e.g. {vel: [c1_dot, z]}",
+       "custom candidate groups (the flag: NAME=ch1,ch2, repeatable); replaces the grouping", "", "--group",
+       JobRecord::kFixed, PARSED_ELSEWHERE},
+      {"start", "space", "rs", "a space on the task (docs/observations.md)",
+       "the start space; with @realistic every candidate trains on corrupted sensors", "", "--start", JobRecord::kNone,
+       PARSED_ELSEWHERE},
+      {"prune", "bool", "true", "true or false", "Algorithm 2 after each acceptance (false: the ablation)", "",
+       "--no-prune", JobRecord::kFixed, BOOL(prune)},
+      {"dropout", "number", "0.1", "in [0, 1)", "input dropout of Algorithm 2's policy (0: the no-dropout ablation)", "",
+       "--dropout", JobRecord::kFixed, NUMBER(dropout, "in [0, 1)", x >= 0 && x < 1)},
+      {"threshold", "number", "0.05", "a finite number", "Algorithm 2's importance threshold", "", "--threshold",
+       JobRecord::kFixed, NUMBER(threshold, "a finite number", std::isfinite(x))},
+      {"probe_steps", "steps", "0", "a whole number >= 0 (e.g. 30000 or 3e4)",
+       "training steps of Algorithm 2's policy (0: K)", "", "--probe-steps", JobRecord::kFixed,
+       INTEGER(probe_steps, "a whole number >= 0 (e.g. 30000 or 3e4)", 0, 1'000'000'000'000)},
+      {"probe_episodes", "integer", "10", "in 1..100000",
+       "deterministic episodes per score of Algorithm 2, and per candidate of the masked method", "",
+       "--probe-episodes", JobRecord::kFixed, INTEGER(probe_episodes, "in 1..100000", 1, 100000)},
+      {"seeds", "seeds", "the experiment's", "a count in 1..1000, or a list of seeds", "the search seeds", "", nullptr,
+       JobRecord::kNone, PARSED_ELSEWHERE},
+      {"critic_space", "space", "same", "same, or a space on the task",
+       "a fixed critic space for every candidate (a privileged critic while the actor's space is searched)", "paper",
+       "--critic-space", JobRecord::kFixed, PARSED_ELSEWHERE},
+      {"race", "race", "none", "none, default (0.25:0.1,0.5:0.05) or fraction:margin checks",
+       "the fast mode: candidates race the incumbent's curve and stop where they fall behind (docs/search.md); the "
+       "flag --fast is --race default",
+       "paper", "--race", JobRecord::kFixed,
+       [](SearchVariant& v, const std::string& t) { v.race = ParseRace(t); },
+       [](const SearchVariant& v) { return RaceText(v.race); }},
+      {"hardware_only", "bool", "false", "true or false",
+       "propose only channels real hardware measures directly (the channel table's hardware column)", "",
+       "--hardware-only", JobRecord::kNone, BOOL(hardware_only)},
+      {"method", "text", "paper", "paper, masked, saliency or gates",
+       "paper (Algorithm 1), or a one-run method: masked (one run hiding random groups, then Algorithm 1's rounds "
+       "scored on it), saliency (input gradients of one run on every group) or gates (one run under an input-layer "
+       "group lasso)",
+       "", "--method", JobRecord::kUnlessDefault,
+       [](SearchVariant& v, const std::string& t) {
+         ParseSelectMethod(t);  // throws naming the valid methods
+         v.method = t;
+       },
+       [](const SearchVariant& v) { return v.method; }},
+      {"mask_rate", "number", "0.5", "in (0, 1)", "probability that a group is hidden in an episode", "masked",
+       "--mask-rate", JobRecord::kWithMethod, NUMBER(mask_rate, "in (0, 1)", x > 0 && x < 1)},
+      {"saliency_threshold", "number", "0.25", "a finite number >= 0",
+       "keep a group whose actor saliency is at least this times the start space's", "saliency",
+       "--saliency-threshold", JobRecord::kWithMethod,
+       NUMBER(saliency_threshold, "a finite number >= 0", std::isfinite(x) && x >= 0)},
+      {"saliency_states", "integer", "4096", "in 1..1000000",
+       "replay-buffer states the gradients are averaged over (all of them when the buffer holds fewer)", "saliency",
+       "--saliency-states", JobRecord::kUnlessDefault, INTEGER(saliency_states, "in 1..1000000", 1, 1'000'000)},
+      {"gate_penalty", "number", "0.1", "a finite number > 0", "the input-layer group lasso's weight", "gates",
+       "--gate-penalty", JobRecord::kWithMethod, NUMBER(gate_penalty, "a finite number > 0", std::isfinite(x) && x > 0)},
+      {"gate_threshold", "number", "0.1", "a finite number >= 0",
+       "keep a group whose column norm per input is at least this times the start space's", "gates",
+       "--gate-threshold", JobRecord::kWithMethod,
+       NUMBER(gate_threshold, "a finite number >= 0", std::isfinite(x) && x >= 0)},
+  };
+  return kTable;
+}
+
+#undef NUMBER
+#undef INTEGER
+#undef BOOL
+#undef PARSED_ELSEWHERE
+
+}  // namespace
+
+std::span<const SearchSetting> SearchSettings() { return Table(); }
+
+const SearchSetting* FindSearchSetting(const std::string& key) {
+  for (const SearchSetting& s : Table())
+    if (key == s.key) return &s;
+  return nullptr;
+}
+
+std::string SearchSettingKeys() {
+  std::vector<std::string> keys;
+  for (const SearchSetting& s : Table()) keys.push_back(s.key);
+  std::sort(keys.begin(), keys.end());
+  std::string out;
+  for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+void SetSearchSetting(SearchVariant& v, const std::string& key, const std::string& text) {
+  const SearchSetting* s = FindSearchSetting(key);
+  if (s == nullptr) throw std::invalid_argument("unknown search setting '" + key + "'; valid: " + SearchSettingKeys());
+  if (!s->set) throw std::logic_error("search setting '" + key + "' is read by the experiment reader");
+  s->set(v, text);
+}
+
+void CheckSearchMethod(SearchVariant& v, const std::vector<std::string>& given) {
+  const SelectMethod method = ParseSelectMethod(v.method);
+  for (const std::string& key : given) {
+    const SearchSetting* s = FindSearchSetting(key);
+    if (s == nullptr || *s->method == '\0' || v.method == s->method) continue;
+    if (key == "race") throw std::invalid_argument("race is the paper search's fast mode; method " + v.method + " trains one run");
+    if (key == "critic_space")
+      throw std::invalid_argument("critic_space is for method paper (a one-run method's critics see its space)");
+    throw std::invalid_argument(fmt::format("{} is a setting of method {}", key, s->method));
+  }
+  if (!v.race.empty() && v.metric != "all") throw std::invalid_argument("race needs metric all (the fast mode races on the All score)");
+  // One selector run: no Algorithm 2 to prune with.
+  if (method != SelectMethod::kPaper) v.prune = false;
+}
+
+std::string SearchJobRecordLines(const SearchVariant& v) {
+  static const SearchVariant defaults;
+  std::string out;
+  for (const SearchSetting& s : Table()) {
+    const bool with_method = s.record == JobRecord::kWithMethod && v.method == s.method;
+    const bool away = s.record == JobRecord::kUnlessDefault && s.get(v) != s.get(defaults);
+    if (with_method || away) out += fmt::format("{}: {}\n", s.key, s.get(v));
+  }
+  return out;
+}
+
+std::string MethodSettingLines(const SearchVariant& v) {
+  std::string out;
+  if (v.method == "paper") return out;
+  for (const SearchSetting& s : Table())
+    if (v.method == s.method) out += fmt::format("{}: {}\n", s.key, s.get(v));
+  return out;
+}
+
+std::string SearchSettingsMarkdown() {
+  std::string out = "| key | flag | type | default | valid | method | meaning |\n|---|---|---|---|---|---|---|\n";
+  for (const SearchSetting& s : Table()) {
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", s.key, s.flag ? fmt::format("`{}`", s.flag) : "-",
+                       s.type, s.default_text, s.valid, *s.method ? s.method : "all", s.doc);
+  }
+  return out;
+}
+
+}  // namespace obspace

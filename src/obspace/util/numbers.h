@@ -1,0 +1,18 @@
+// Numbers from text, one way everywhere settings are read (config keys,
+// search settings, flags): the whole text must be the number, and an error
+// is one line naming the key and the value.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace obspace {
+
+// A finite number ("0.1", "3e-3"); else "key='text' is not a finite number".
+double ParseNumber(const std::string& key, const std::string& text);
+
+// An integer, also written 2e5 or 1_000_000 (what people type for step
+// counts); else "key='text' is not an integer".
+int64_t ParseInteger(const std::string& key, const std::string& text);
+
+}  // namespace obspace
