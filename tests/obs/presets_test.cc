@@ -243,6 +243,22 @@ TEST(DerivedSpecs, RestrictedWithoutExtended) {
   EXPECT_THROW(space->Extended({{"bogus", {}}}), std::invalid_argument);
 }
 
+TEST(DerivedSpecs, DimsCoverAChannelOverEveryLag) {
+  // Hopper rs@h2: q_jt (3) first at lag 0; its lag-1 copy follows the 15
+  // base dimensions. Dims is exactly the slices Find returns, in order.
+  auto task = TaskModel::Load("hopper");
+  auto space = ObservationSpace::Build(*task, ParseSpaceSpec("rs@h2"));
+  const std::vector<int> d = space->Dims("q_jt");
+  std::vector<int> want;
+  for (const ChannelSlice* s : space->Find("q_jt"))
+    for (int k = 0; k < s->size; ++k) want.push_back(s->offset + k);
+  EXPECT_EQ(d, want);
+  ASSERT_EQ(d.size(), 6u);
+  EXPECT_EQ(d[0], 0);
+  EXPECT_EQ(d[3], space->base_dim());
+  EXPECT_TRUE(space->Dims("z").empty());
+}
+
 TEST(YamlSpec, PresetAddAndHistory) {
   const SpaceSpec s = SpaceSpecFromYaml(YAML::Load("{preset: rs, add: [z, {name: noise, dim: 2}], history: 2}"));
   EXPECT_EQ(Names(s), (std::vector<std::string>{"q_jt", "q_jt_dot", "theta", "theta_dot", "c1_ddot", "z", "noise"}));

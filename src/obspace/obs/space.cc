@@ -547,6 +547,14 @@ std::vector<const ChannelSlice*> ObservationSpace::Find(std::string_view channel
   return out;
 }
 
+std::vector<int> ObservationSpace::Dims(std::string_view channel) const {
+  std::vector<int> out;
+  for (const ChannelSlice& s : layout_)
+    if (s.channel == channel)
+      for (int k = 0; k < s.size; ++k) out.push_back(s.offset + k);
+  return out;
+}
+
 std::vector<std::string> ObservationSpace::Labels() const {
   std::vector<std::string> out;
   out.reserve(dim_);

@@ -111,6 +111,9 @@ class ObservationSpace {
   const std::vector<ChannelSlice>& layout() const { return layout_; }
   // Slices of one channel over all lags (empty if absent).
   std::vector<const ChannelSlice*> Find(std::string_view channel) const;
+  // The observation's indices of one channel over all lags, in Find's
+  // order (empty if absent): what a mask, a lasso group or a probe covers.
+  std::vector<int> Dims(std::string_view channel) const;
   // All labels, one per dimension.
   std::vector<std::string> Labels() const;
   // The most demanding stage of any channel.

@@ -41,13 +41,12 @@ SacLearner::SacLearner(const TrainConfig& cfg, std::string run_dir, std::shared_
     for (const auto& [name, channels] : groups) {
       std::vector<int> dims;
       for (const std::string& c : channels) {
-        const auto slices = space_->Find(c);
-        if (slices.empty()) {
+        const std::vector<int> own = space_->Dims(c);
+        if (own.empty()) {
           throw std::invalid_argument(std::string(key) + ": channel '" + c + "' of group '" + name +
                                       "' is not in the space " + cfg_.space.ToString());
         }
-        for (const ChannelSlice* sl : slices)
-          for (int k = 0; k < sl->size; ++k) dims.push_back(sl->offset + k);
+        dims.insert(dims.end(), own.begin(), own.end());
       }
       out.push_back(std::move(dims));
     }

@@ -169,9 +169,10 @@ std::vector<std::vector<int>> InputDims(const ObservationSpace& space, const Spa
                                         std::vector<int>& start_dims) {
   const auto dims_of = [&](const std::vector<std::string>& channels) {
     std::vector<int> dims;
-    for (const std::string& c : channels)
-      for (const ChannelSlice* s : space.Find(c))
-        for (int k = 0; k < s->size; ++k) dims.push_back(s->offset + k);
+    for (const std::string& c : channels) {
+      const std::vector<int> own = space.Dims(c);
+      dims.insert(dims.end(), own.begin(), own.end());
+    }
     return dims;
   };
   std::vector<std::string> start_channels;

@@ -64,10 +64,7 @@ ProbeResult DropoutPermutationTest(const Policy& policy, Env& env, const Observa
   for (const ChannelRequest& req : space.spec().channels) {
     ChannelImportance ci;
     ci.channel = req.name;
-    std::vector<int> dims;
-    for (const ChannelSlice* s : space.Find(req.name)) {
-      for (int k = 0; k < s->size; ++k) dims.push_back(s->offset + k);
-    }
+    const std::vector<int> dims = space.Dims(req.name);
     const Scored perm = Score(policy, env, opt.episodes, opt.eval_seed, Randomize(dims, range));
     ci.score = perm.mean;
     // The paper's prose: importance is positive when randomizing hurts.
