@@ -62,6 +62,12 @@ grep -q "^saliency_states: 4096$" "$tmp/saliency/$job/result.yaml" && echo "ok  
 grep -q "^saliency_states: 64$" "$tmp/sal64/$job/search_job.txt" && grep -q "^saliency_states: 64$" "$tmp/sal64/$job/result.yaml" \
   && grep -q "^saliency_samples: 64$" "$tmp/sal64/$job/result.yaml" && echo "ok   saliency_states 64 recorded and used" \
   || { echo "FAIL saliency_states 64: $(cat "$tmp/sal64/$job/result.yaml" "$tmp/sal64/$job/search_job.txt" 2>&1 | head -30)"; fail=1; }
+"$BIN" search --method saliency --saliency-reference strongest "${small[@]}" --out "$tmp/salmax" > /dev/null 2>&1
+grep -q "^saliency_reference: strongest$" "$tmp/salmax/$job/search_job.txt" && grep -q "^saliency_reference: strongest$" "$tmp/salmax/$job/result.yaml" \
+  && awk -F, 'NR > 1 && ($5 > 1.0000001 || $6 > 1.0000001) { bad = 1 } END { exit bad }' "$tmp/salmax/$job/saliency.csv" \
+  && echo "ok   saliency_reference strongest: recorded, every relative score <= 1" \
+  || { echo "FAIL saliency_reference strongest: $(cat "$tmp/salmax/$job/saliency.csv" "$tmp/salmax/$job/result.yaml" 2>&1 | head -20)"; fail=1; }
+check saliency-reference 1 "--saliency-reference='max' must be start or strongest" -- "$BIN" search --method saliency --saliency-reference max "${small[@]}" --out "$tmp/e11"
 check saliency-states 1 "--saliency-states=0 must be in 1..1000000" -- "$BIN" search --method saliency --saliency-states 0 "${small[@]}" --out "$tmp/e8"
 check saliency-states-yaml 1 "searches.s.saliency_states=2.5 must be in 1..1000000" -- "$BIN" run /dev/stdin --out "$tmp/e9" <<<'{name: x, tasks: [inverted_double_pendulum], seeds: 1, steps: 1000, searches: {s: {steps: 1000, method: saliency, saliency_states: 2.5}}, spaces: ["search:s"]}'
 check saliency-states-other 1 "--saliency-states is a setting of method saliency" -- "$BIN" search --method gates --saliency-states 64 "${small[@]}" --out "$tmp/e10"
@@ -81,6 +87,6 @@ check mask-rate 1 "--mask-rate=1.5 must be in \(0, 1\)" -- "$BIN" search --metho
 check mask-rate-other 1 "--mask-rate is a setting of method masked" -- "$BIN" search --method saliency --mask-rate 0.3 "${small[@]}" --out "$tmp/e4"
 check gate-penalty 1 "--gate-penalty=-1 must be a finite number > 0" -- "$BIN" search --method gates --gate-penalty -1 "${small[@]}" --out "$tmp/e5"
 check critic-space 1 "critic_space is for method paper" -- "$BIN" run /dev/stdin --out "$tmp/e6" <<<'{name: x, tasks: [inverted_double_pendulum], seeds: 1, steps: 1000, searches: {s: {steps: 1000, method: saliency, critic_space: gc}}, spaces: ["search:s"]}'
-for e in e1 e2 e3 e4 e5 e6 e8 e9 e10; do [ -e "$tmp/$e" ] && { echo "FAIL $e: an error wrote $tmp/$e"; fail=1; }; done
+for e in e1 e2 e3 e4 e5 e6 e8 e9 e10 e11; do [ -e "$tmp/$e" ] && { echo "FAIL $e: an error wrote $tmp/$e"; fail=1; }; done
 check set-lasso-torch 1 "lasso_groups=.* is invalid" -- "$BIN" train --task inverted_double_pendulum --space rs,c1_dot --steps 300 --set lasso_groups=v=c1_dot --set sac.backend=torch --run "$tmp/e7"
 exit $fail

@@ -84,7 +84,10 @@ TEST(SearchSettingsTest, JobRecordLinesKeepTheTextOfEarlierFolders) {
   EXPECT_EQ(SearchJobRecordLines(v), "method: saliency\nsaliency_threshold: 0.25\n");  // states at its default
   v.saliency_states = 64;
   EXPECT_EQ(SearchJobRecordLines(v), "method: saliency\nsaliency_threshold: 0.25\nsaliency_states: 64\n");
-  EXPECT_EQ(MethodSettingLines(v), "saliency_threshold: 0.25\nsaliency_states: 64\n");
+  EXPECT_EQ(MethodSettingLines(v), "saliency_threshold: 0.25\nsaliency_states: 64\nsaliency_reference: start\n");
+  v.saliency_reference = "strongest";
+  EXPECT_EQ(SearchJobRecordLines(v),
+            "method: saliency\nsaliency_threshold: 0.25\nsaliency_states: 64\nsaliency_reference: strongest\n");
 }
 
 TEST(SearchSettingsTest, ExperimentFilesReadThemAndRefuseAnotherMethods) {

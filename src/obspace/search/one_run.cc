@@ -190,10 +190,18 @@ std::vector<std::vector<int>> InputDims(const ObservationSpace& space, const Spa
 }
 
 // Scores relative to the start's, selected at `threshold` of the actor's.
-void Relate(GroupScores& out, double threshold) {
+void Relate(GroupScores& out, double threshold, bool to_strongest = false) {
+  out.reference_actor = out.start_actor;
+  out.reference_critic = out.start_critic;
+  if (to_strongest) {
+    for (const GroupScore& gs : out.groups) {
+      out.reference_actor = std::max(out.reference_actor, gs.actor);
+      out.reference_critic = std::max(out.reference_critic, gs.critic);
+    }
+  }
   for (GroupScore& gs : out.groups) {
-    gs.relative_actor = out.start_actor > 0.0 ? gs.actor / out.start_actor : 0.0;
-    gs.relative_critic = out.start_critic > 0.0 ? gs.critic / out.start_critic : 0.0;
+    gs.relative_actor = out.reference_actor > 0.0 ? gs.actor / out.reference_actor : 0.0;
+    gs.relative_critic = out.reference_critic > 0.0 ? gs.critic / out.reference_critic : 0.0;
     gs.selected = gs.relative_actor >= threshold;
   }
 }
@@ -243,7 +251,7 @@ InputGradients GradientsAt(const SacState& state, const std::vector<int>& hidden
 }
 
 GroupScores MeasureSaliency(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
-                               int64_t samples, uint64_t seed, double threshold) {
+                               int64_t samples, uint64_t seed, double threshold, bool to_strongest) {
   const ObservationSpace& space = *run.space();
   const ReplayBuffer& buf = run.buffer();
   if (run.config().mask.Active() || run.critic_space()) {
@@ -301,7 +309,7 @@ GroupScores MeasureSaliency(SacLearner& run, const SpaceSpec& start, const std::
     gs.critic = average(critic_sal, group_dims[i]);
     out.groups.push_back(gs);
   }
-  Relate(out, threshold);
+  Relate(out, threshold, to_strongest);
   return out;
 }
 

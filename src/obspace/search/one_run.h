@@ -84,6 +84,10 @@ struct GroupScore {
 };
 struct GroupScores {
   double start_actor = 0.0, start_critic = 0.0;
+  // What the relative scores divide by: the start space's (the default), or
+  // with a saliency `strongest` reference the largest of the start's and
+  // the groups' (so a start that carries little does not inflate them).
+  double reference_actor = 0.0, reference_critic = 0.0;
   std::vector<GroupScore> groups;  // in the order given
   int64_t samples = 0;                // buffer states averaged over
 };
@@ -93,9 +97,10 @@ struct GroupScores {
 // buffer with `seed` (all of them when it holds fewer). Gradients are exact
 // (backpropagation in double through the ReLU networks of ExportState).
 // Throws std::invalid_argument when a group has no channel in the run's
-// space or the buffer is empty.
+// space or the buffer is empty. Relative to the start space's saliency, or
+// with `to_strongest` to the largest of the start's and the groups'.
 GroupScores MeasureSaliency(SacLearner& run, const SpaceSpec& start, const std::vector<ChannelGroupSpec>& groups,
-                               int64_t samples, uint64_t seed, double threshold);
+                               int64_t samples, uint64_t seed, double threshold, bool to_strongest = false);
 
 // The gates method's read-off of a run trained with lasso groups: per group
 // the norm of its columns of the actor's first layer (critic: both critics'

@@ -63,6 +63,7 @@ struct SearchVariant {
   double gate_penalty = 0.1;         // gates: the input-layer group lasso's weight (lasso_penalty)
   double gate_threshold = 0.1;       // gates: keep a group whose column norm per input is at least this times the start's
   int64_t saliency_states = 4096;    // saliency: replay-buffer states the gradients are averaged over
+  std::string saliency_reference = "start";  // saliency: relative to the start's, or the strongest block's
   // What each setting means, its default, range, flag and record: one
   // declaration each in study/search_settings.cc.
 };

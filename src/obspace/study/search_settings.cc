@@ -140,6 +140,16 @@ const std::vector<SearchSetting>& Table() {
       {"saliency_states", "integer", "4096", "in 1..1000000",
        "replay-buffer states the gradients are averaged over (all of them when the buffer holds fewer)", "saliency",
        "--saliency-states", JobRecord::kUnlessDefault, INTEGER(saliency_states, "in 1..1000000", 1, 1'000'000)},
+      {"saliency_reference", "text", "start", "start or strongest",
+       "what a group's saliency is relative to: the start space's, or the largest of the start's and every "
+       "group's (a start that carries little then does not make every group look salient)",
+       "saliency", "--saliency-reference", JobRecord::kUnlessDefault,
+       [](SearchVariant& v, const std::string& t) {
+         if (t != "start" && t != "strongest")
+           throw std::invalid_argument(fmt::format("saliency_reference='{}' must be start or strongest", t));
+         v.saliency_reference = t;
+       },
+       [](const SearchVariant& v) { return v.saliency_reference; }},
       {"gate_penalty", "number", "0.1", "a finite number > 0", "the input-layer group lasso's weight", "gates",
        "--gate-penalty", JobRecord::kWithMethod, NUMBER(gate_penalty, "a finite number > 0", std::isfinite(x) && x > 0)},
       {"gate_threshold", "number", "0.1", "a finite number >= 0",

@@ -448,11 +448,13 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
   const bool gates = method == SelectMethod::kGates;
   const GroupScores sal = gates ? MeasureGates(selector, so.start, so.groups, v.gate_threshold)
                                 : MeasureSaliency(selector, so.start, so.groups, v.saliency_states, job.seed,
-                                                  v.saliency_threshold);
+                                                  v.saliency_threshold, v.saliency_reference == "strongest");
   const double measure_seconds = seconds();
   SearchResult res = ThresholdSelection(sal, so.start, so.groups);
   std::string csv = "group,dims,actor,critic,relative_actor,relative_critic,selected\n";
-  csv += fmt::format("(start),,{:.17g},{:.17g},1,1,1\n", sal.start_actor, sal.start_critic);
+  const auto relative = [](double x, double ref) { return ref > 0.0 ? x / ref : 0.0; };
+  csv += fmt::format("(start),,{:.17g},{:.17g},{:.17g},{:.17g},1\n", sal.start_actor, sal.start_critic,
+                     relative(sal.start_actor, sal.reference_actor), relative(sal.start_critic, sal.reference_critic));
   for (const GroupScore& g : sal.groups) {
     csv += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", g.group, g.dims, g.actor, g.critic, g.relative_actor,
                        g.relative_critic, g.selected ? 1 : 0);
