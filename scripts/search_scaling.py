@@ -129,14 +129,14 @@ def plot(jobs, path):
             f.write(f"{G} {(1 + G * (G + 1) / 2) * K / 1e3:.3f}\n")
     styles = "".join(f"'{data}' index {i} using 1:{{col}} with linespoints lw 2 pt 7 title '{m}', "
                      for i, m in enumerate(METHODS))
-    worst = f"'{data}' index {len(METHODS)} using 1:2 with lines dt 2 lc 'black' title 'Algorithm 1 worst case'"
-    for term, out in (("pngcairo size 1100,420", path), ("svg size 1100,420", path.rsplit(".", 1)[0] + ".svg")):
+    worst = f"'{data}' index {len(METHODS)} using 1:2 with lines dt 2 lc 'black' title 'worst case'"
+    for term, out in (("pngcairo size 1300,420", path), ("svg size 1300,420", path.rsplit(".", 1)[0] + ".svg")):
         script = f"""set terminal {term}
 set output '{out}'
 set multiplot layout 1,2
 set xlabel 'candidate groups G'
 set logscale y
-set key top left
+set key outside right top
 set grid
 set xtics ({", ".join(str(g) for g in Gs)})
 set ylabel 'environment steps (thousands)'
@@ -177,6 +177,22 @@ def main():
                       f"{ev_steps} | {j['train_seconds'] / 60:.1f} min | {ev_time} | {j['selected']} | {ratio}{note} |")
         print(f"| {G} | Algorithm 1's worst case, no probes | | {1 + G * (G + 1) // 2} | | "
               f"{(1 + G * (G + 1) / 2) * K / 1e3:.0f}k | | | | | |")
+    # Per G and method: the seeds finished, mean steps and their range, and
+    # the mean of the per-seed ratios to the paper's search of that seed.
+    print("\n| G | method | seeds | env steps per search, mean (min-max) | of the paper's steps, mean (min-max) | "
+          "trainings, mean |")
+    print("|---:|---|---:|---:|---:|---:|")
+    for G in sorted({j["G"] for j in jobs}):
+        paper = {j["seed"]: j["train_steps"] for j in jobs if j["G"] == G and j["method"] == "paper"}
+        for m in METHODS:
+            sel = [j for j in jobs if j["G"] == G and j["method"] == m]
+            if not sel:
+                continue
+            steps = [j["train_steps"] + j["eval_steps"] for j in sel]
+            ratios = [(j["train_steps"] + j["eval_steps"]) / paper[j["seed"]] for j in sel if j["seed"] in paper]
+            r = f"{sum(ratios) / len(ratios):.3f} ({min(ratios):.3f}-{max(ratios):.3f})" if ratios else "-"
+            print(f"| {G} | {m} | {len(sel)} | {sum(steps) / len(steps) / 1e3:.1f}k ({min(steps) / 1e3:.1f}k-"
+                  f"{max(steps) / 1e3:.1f}k) | {r} | {sum(j['trainings'] for j in sel) / len(sel):.1f} |")
     if a.plot:
         plot(jobs, a.plot)
         print(f"\nwrote {a.plot}")

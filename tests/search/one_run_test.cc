@@ -197,6 +197,42 @@ TEST(OneRun, InputGradientsMatchFiniteDifferences) {
   }
 }
 
+// The masked margin (mask_margin): 0 is Algorithm 1's strict rule, the
+// same decisions as without it; a margin no gain can clear accepts nothing.
+TEST(OneRun, MaskMarginAcceptsOnlyGainsBeyondTheEpisodesNoise) {
+  TrainConfig cfg = SmallMaskedIdp();
+  SacLearner l(cfg);
+  l.Learn();
+  SearchOptions so;
+  so.start = ParseSpaceSpec("rs");
+  so.groups = {{"vel", {"c1_dot"}}, {"act", {"prev_action"}}};
+  so.prune = false;
+  so.steps = cfg.total_steps;
+  MaskedScorer plain(l, 3, 7);
+  MaskedScorer zero(l, 3, 7, 0.0);
+  MaskedScorer huge(l, 3, 7, 1e12);
+  const SearchResult a = RunSearch(plain, so), b = RunSearch(zero, so), c = RunSearch(huge, so);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].space, b.steps[i].space);
+    EXPECT_EQ(a.steps[i].accepted, b.steps[i].accepted);
+  }
+  EXPECT_TRUE(c.selected_groups.empty());
+  EXPECT_EQ(c.best.ToString(), "rs");
+  // Every group was scored against the start once (one round, nothing accepted).
+  EXPECT_EQ(c.steps.size(), 3u);
+  // The rule itself, on two scored spaces: a vanishing margin decides as
+  // the difference of the means does; an unscored space is a logic error.
+  MaskedScorer tiny(l, 3, 7, 1e-12);
+  const double s0 = tiny.TrainAndScore(ParseSpaceSpec("rs"), 0, ScoreMetric::kAll);
+  const double s1 = tiny.TrainAndScore(ParseSpaceSpec("rs,c1_dot"), 0, ScoreMetric::kAll);
+  EXPECT_EQ(tiny.Beats("rs,c1_dot", s1, "rs", s0), s1 > s0);
+  EXPECT_EQ(tiny.Beats("rs", s0, "rs,c1_dot", s1), s0 > s1);
+  EXPECT_FALSE(tiny.Beats("rs", s0, "rs", s0));
+  EXPECT_THROW(tiny.Beats("rs,prev_action", 0.0, "rs", s0), std::logic_error);
+  EXPECT_TRUE(zero.Beats("anything", 2.0, "else", 1.0));  // margin 0: the scores alone
+}
+
 TEST(OneRun, ThresholdSelectionKeepsGroupsAtTheThreshold) {
   GroupScores r;
   r.start_actor = 2.0;

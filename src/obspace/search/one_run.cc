@@ -78,8 +78,8 @@ TrainConfig SelectorConfig(const TrainConfig& base, SelectMethod method, const S
 
 // --- masked ---
 
-MaskedScorer::MaskedScorer(SacLearner& selector, int episodes, uint64_t eval_seed)
-    : selector_(selector), episodes_(episodes), eval_seed_(eval_seed) {
+MaskedScorer::MaskedScorer(SacLearner& selector, int episodes, uint64_t eval_seed, double margin)
+    : selector_(selector), episodes_(episodes), eval_seed_(eval_seed), margin_(margin) {
   if (!selector.config().mask.Active()) throw std::invalid_argument("MaskedScorer needs a run trained with mask groups");
 }
 
@@ -92,7 +92,25 @@ double MaskedScorer::TrainAndScore(const SpaceSpec& space, uint64_t /*seed*/, Sc
   }
   const EvalResult r = selector_.EvaluateMasked(visible, episodes_, eval_seed_);
   for (int64_t n : r.lengths) eval_steps_ += n;
+  returns_[space.ToString()] = r.returns;
   return r.mean;
+}
+
+bool MaskedScorer::Beats(const std::string& candidate, double score, const std::string& best, double best_score) {
+  if (margin_ <= 0.0) return score > best_score;
+  const auto c = returns_.find(candidate), b = returns_.find(best);
+  if (c == returns_.end() || b == returns_.end() || c->second.size() != b->second.size() || c->second.size() < 2) {
+    throw std::logic_error("masked margin: the episodes of '" + candidate + "' or '" + best + "' were not scored here");
+  }
+  const size_t n = c->second.size();
+  double mean = 0.0;
+  for (size_t i = 0; i < n; ++i) mean += (c->second[i] - b->second[i]) / static_cast<double>(n);
+  double var = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double d = c->second[i] - b->second[i] - mean;
+    var += d * d / static_cast<double>(n - 1);
+  }
+  return mean > margin_ * std::sqrt(var / static_cast<double>(n));
 }
 
 ProbeResult MaskedScorer::Probe(const SpaceSpec& /*space*/, uint64_t /*seed*/) {

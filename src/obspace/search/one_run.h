@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -54,11 +55,16 @@ TrainConfig SelectorConfig(const TrainConfig& base, SelectMethod method, const S
 // i, the same for every candidate) with every mask group whose channels are
 // not all in the candidate hidden. Never trains; Probe is refused (a one-run
 // method does not prune with Algorithm 2).
+// With `margin` > 0 a candidate is accepted only when its gain over the best
+// space's score exceeds `margin` standard errors of the paired differences
+// of their episodes (both are scored on the same evaluation seeds); 0 is
+// Algorithm 1's strict "greater".
 class MaskedScorer final : public Trainer {
  public:
-  MaskedScorer(SacLearner& selector, int episodes, uint64_t eval_seed);
+  MaskedScorer(SacLearner& selector, int episodes, uint64_t eval_seed, double margin = 0.0);
   double TrainAndScore(const SpaceSpec& space, uint64_t seed, ScoreMetric metric) override;
   ProbeResult Probe(const SpaceSpec& space, uint64_t seed) override;
+  bool Beats(const std::string& candidate, double score, const std::string& best, double best_score) override;
   // Env steps of the evaluations so far.
   int64_t evaluation_steps() const { return eval_steps_; }
 
@@ -66,7 +72,9 @@ class MaskedScorer final : public Trainer {
   SacLearner& selector_;
   int episodes_;
   uint64_t eval_seed_;
+  double margin_;
   int64_t eval_steps_ = 0;
+  std::map<std::string, std::vector<double>> returns_;  // each scored space's episode returns
 };
 
 // The saliency of one group of inputs: the mean over its dimensions (every

@@ -311,6 +311,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
   record(first, fresh0);
   res.best = opt.start;
   res.best_score = first.score;
+  std::string best_scored = first.space;  // the space whose score best_score is
 
   std::set<std::string> used;  // groups accepted (even if later pruned) are not proposed again
   int index = 1;
@@ -345,7 +346,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
       step = evaluate(step, cand);
       // A candidate stopped by the race is rejected; the others decide as
       // in the paper.
-      if (step.stopped_at == 0 && step.score > res.best_score) {
+      if (step.stopped_at == 0 && trainer.Beats(step.space, step.score, best_scored, res.best_score)) {
         // Accepted: prune with Algorithm 2, then restart the round.
         step.accepted = true;
         used.insert(g.name);
@@ -364,6 +365,7 @@ SearchResult RunSearch(Trainer& trainer, const SearchOptions& opt, SearchJournal
         if (kept.channels.empty()) kept = cand;  // never prune to nothing
         res.best = kept;
         res.best_score = step.score;
+        best_scored = step.space;
         incumbent = step.running;
         step.best_after = kept.ToString();
         record(step, fresh);

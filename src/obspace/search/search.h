@@ -105,6 +105,13 @@ class Trainer {
                               const RaceLimits& /*limits*/) {
     Prefetch(spaces, seed, metric);
   }
+  // Whether `candidate` (scored `score`) is accepted over the best space so
+  // far (the one scored `best_score`). The paper's rule: strictly greater.
+  // A scorer that knows each score's episodes may ask for more (the masked
+  // method's margin: search/one_run.h).
+  virtual bool Beats(const std::string& /*candidate*/, double score, const std::string& /*best*/, double best_score) {
+    return score > best_score;
+  }
 };
 
 struct SearchOptions {

@@ -59,6 +59,7 @@ struct SearchVariant {
   // space) and scores the groups on it.
   std::string method = "paper";
   double mask_rate = 0.5;            // masked: probability that a group is hidden in an episode
+  double mask_margin = 0.0;          // masked: accept a gain only beyond this many paired standard errors
   double saliency_threshold = 0.25;  // saliency: keep a group whose actor saliency is at least this times the start's
   double gate_penalty = 0.1;         // gates: the input-layer group lasso's weight (lasso_penalty)
   double gate_threshold = 0.1;       // gates: keep a group whose column norm per input is at least this times the start's

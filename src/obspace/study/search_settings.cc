@@ -133,6 +133,11 @@ const std::vector<SearchSetting>& Table() {
        [](const SearchVariant& v) { return v.method; }},
       {"mask_rate", "number", "0.5", "in (0, 1)", "probability that a group is hidden in an episode", "masked",
        "--mask-rate", JobRecord::kWithMethod, NUMBER(mask_rate, "in (0, 1)", x > 0 && x < 1)},
+      {"mask_margin", "number", "0", "a finite number >= 0",
+       "accept a group only when its gain exceeds this many standard errors of the paired episode differences "
+       "(0: Algorithm 1's strictly greater)",
+       "masked", "--mask-margin", JobRecord::kUnlessDefault,
+       NUMBER(mask_margin, "a finite number >= 0", std::isfinite(x) && x >= 0)},
       {"saliency_threshold", "number", "0.25", "a finite number >= 0",
        "keep a group whose actor saliency is at least this times the start space's", "saliency",
        "--saliency-threshold", JobRecord::kWithMethod,

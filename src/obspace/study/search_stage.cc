@@ -439,7 +439,7 @@ SearchResult RunOneRun(StageContext& ctx, StudyTrainer& trainer, const SearchJob
       journal.replay.clear();
       WriteFileAtomic(dir + "/search.journal", "");
     }
-    MaskedScorer scorer(selector, v.probe_episodes, ProbeOptions{}.eval_seed);
+    MaskedScorer scorer(selector, v.probe_episodes, ProbeOptions{}.eval_seed, v.mask_margin);
     SearchResult res = RunSearch(scorer, so, &journal);
     extra += MethodSettingLines(v) + fmt::format("evaluation_steps: {}\nevaluation_seconds: {:.3f}\n",
                                                  scorer.evaluation_steps(), seconds());
