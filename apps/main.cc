@@ -332,8 +332,11 @@ int main(int argc, char** argv) {
   for (const obspace::SearchSetting& st : obspace::SearchSettings()) {
     if (!st.set || st.flag == nullptr) continue;
     SettingFlag& f = se_flags.emplace_back(SettingFlag{&st, nullptr, ""});
-    const std::string help = fmt::format("{}{}{} (default {})", *st.method ? st.method : "",
-                                         *st.method ? ": " : "", st.doc, st.default_text);
+    const bool negated = std::string(st.flag).rfind("--no-", 0) == 0;
+    const std::string help =
+        negated ? fmt::format("Sets {} false; {}: {} (default {})", st.key, st.key, st.doc, st.default_text)
+                : fmt::format("{}{}{} (default {})", *st.method ? st.method : "", *st.method ? ": " : "", st.doc,
+                              st.default_text);
     if (std::string(st.type) == "bool") {
       f.option = search_cmd->add_flag(st.flag, f.on, help);
     } else {
