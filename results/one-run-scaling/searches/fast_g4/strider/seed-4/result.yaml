@@ -1,0 +1,11 @@
+search: fast_g4
+task: strider
+seed: 4
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [gyro]
+selected_space: "sensor:imu_gyro"
+score: 33.922134047784489
+race: "0.25:0.1,0.5:0.05"
+candidate_steps: 22500

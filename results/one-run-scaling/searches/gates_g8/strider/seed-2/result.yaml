@@ -1,0 +1,16 @@
+search: gates_g8
+task: strider
+seed: 2
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [gyro, root_velocity, height, previous_action, vel_hip_f, vel_knee_f, vel_hip_b, vel_knee_b]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b,sensor:imu_gyro,c1_dot,z,prev_action,sensor:vel_hip_f,sensor:vel_knee_f,sensor:vel_hip_b,sensor:vel_knee_b"
+score: 1
+method: gates
+selector_trial: 8c659ac732efe4a8
+selector_steps: 5000
+gate_penalty: 0.10000000000000001
+gate_threshold: 0.10000000000000001
+evaluation_steps: 0
+evaluation_seconds: 0.000

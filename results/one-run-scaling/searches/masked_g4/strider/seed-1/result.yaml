@@ -1,0 +1,15 @@
+search: masked_g4
+task: strider
+seed: 1
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [previous_action]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b,prev_action"
+score: 54.781042486820141
+method: masked
+selector_trial: e5b35026ab872215
+selector_steps: 5000
+mask_rate: 0.5
+evaluation_steps: 1433
+evaluation_seconds: 0.889

@@ -1,0 +1,15 @@
+search: masked_g4
+task: strider
+seed: 4
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [gyro]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b,sensor:imu_gyro"
+score: 68.344771600843842
+method: masked
+selector_trial: b57a016ec00e5d34
+selector_steps: 5000
+mask_rate: 0.5
+evaluation_steps: 1001
+evaluation_seconds: 0.637

@@ -1,0 +1,15 @@
+search: masked_g8
+task: strider
+seed: 4
+metric: all
+grouping: custom
+K: 5000
+selected_groups: []
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b"
+score: 47.267051768874936
+method: masked
+selector_trial: 3f922f29a7997b28
+selector_steps: 5000
+mask_rate: 0.5
+evaluation_steps: 1928
+evaluation_seconds: 5.478

@@ -1,0 +1,9 @@
+search: paper_g4
+task: strider
+seed: 3
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [height]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f"
+score: 36.738679823295946

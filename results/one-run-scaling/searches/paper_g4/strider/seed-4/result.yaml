@@ -1,0 +1,9 @@
+search: paper_g4
+task: strider
+seed: 4
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [gyro]
+selected_space: "sensor:imu_gyro"
+score: 33.922134047784489

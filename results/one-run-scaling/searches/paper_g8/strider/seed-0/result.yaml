@@ -1,0 +1,9 @@
+search: paper_g8
+task: strider
+seed: 0
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [previous_action, root_velocity, height]
+selected_space: "sensor:enc_knee_f,c1_dot,z"
+score: 35.350246053829338

@@ -1,0 +1,17 @@
+search: saliency_g16
+task: strider
+seed: 2
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [gyro, root_velocity, previous_action, vel_hip_f, vel_knee_f, vel_hip_b, vel_knee_b, accelerometer, touch_f, touch_b, orientation, angular_velocity, contact]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b,sensor:imu_gyro,c1_dot,prev_action,sensor:vel_hip_f,sensor:vel_knee_f,sensor:vel_hip_b,sensor:vel_knee_b,sensor:imu_acc,sensor:touch_f,sensor:touch_b,theta,theta_dot,contact"
+score: 1
+method: saliency
+selector_trial: f7ccd5dca6dddff1
+selector_steps: 5000
+saliency_threshold: 0.25
+saliency_states: 4096
+saliency_samples: 4096
+evaluation_steps: 0
+evaluation_seconds: 0.187

@@ -1,0 +1,17 @@
+search: saliency_g8
+task: strider
+seed: 4
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [gyro, root_velocity, previous_action, vel_hip_f, vel_knee_f, vel_hip_b, vel_knee_b]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b,sensor:imu_gyro,c1_dot,prev_action,sensor:vel_hip_f,sensor:vel_knee_f,sensor:vel_hip_b,sensor:vel_knee_b"
+score: 1
+method: saliency
+selector_trial: 8270bbe3c25514cd
+selector_steps: 5000
+saliency_threshold: 0.25
+saliency_states: 4096
+saliency_samples: 4096
+evaluation_steps: 0
+evaluation_seconds: 20.508
