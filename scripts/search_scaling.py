@@ -29,19 +29,15 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import one_run_benchmark  # noqa: E402  (result.yaml's flat reader)
 import search_cost  # noqa: E402  (a candidate's trial, a probe's time)
 
 METHODS = ["paper", "fast", "masked", "saliency", "gates"]
 
 
 def flat(path):
-    out = {}
-    if os.path.exists(path):
-        for line in open(path):
-            key, sep, value = line.rstrip("\n").partition(": ")
-            if sep and not key.startswith(" "):
-                out.setdefault(key, value.strip().strip('"'))
-    return out
+    """The top-level `key: value` lines of a record ({} when it is missing)."""
+    return one_run_benchmark.flat_yaml(path) if os.path.exists(path) else {}
 
 
 def job_cost(folder, db, d):
