@@ -23,6 +23,7 @@
 #include "obspace/rl/backend.h"
 #include "obspace/rl/config.h"
 #include "obspace/rl/learner.h"
+#include "obspace/rl/run.h"
 #include "obspace/rl/runtime.h"
 #include "obspace/rl/sac_archive.h"
 #include "obspace/search/probe.h"
@@ -97,19 +98,15 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
   // Resume continues the run the folder describes (its checkpoint's config,
   // or config.yaml when the checkpoint is torn or not written yet): what the
   // command line leaves out comes from there; anything it changes is
-  // refused, except a longer total_steps, which extends the run.
-  bool set_aside = false;
+  // refused, except a longer total_steps, which extends the run. A torn
+  // checkpoint is set aside by OpenRun below, and the run starts over.
   if (resume) {
     std::optional<obspace::TrainConfig> saved;
     if (std::filesystem::exists(ckpt)) {
       try {
         saved = obspace::ReadCheckpointConfig(ckpt);
       } catch (const obspace::UnreadableCheckpoint&) {
-        set_aside = true;  // torn: the run restarts from step 0
       }
-    } else if (std::filesystem::exists(run_dir + "/checkpoint.pt")) {
-      fmt::print(stderr, "obspace: {}/checkpoint.pt is a LibTorch checkpoint of an older obspace, which this version "
-                 "does not read; it is kept and {} starts from step 0\n", run_dir, run_dir);
     }
     if (!saved) {
       const std::string text = obspace::ReadTextFile(run_dir + "/config.yaml");
@@ -141,33 +138,14 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
       RequireBackend(cfg);  // the resumed run's kernel and precision, before anything is moved
     }
   }
-  if (set_aside) {
-    const std::string aside = obspace::SetAsideCheckpoint(ckpt);
-    fmt::print(stderr, "obspace: '{}' is not a readable checkpoint (torn or truncated?); moved it to {} and "
-               "starting {} from step 0\n", ckpt, aside, run_dir);
-  }
   const obspace::RuntimeInfo rt = obspace::ConfigureRuntime(cfg.threads);
   spdlog::info("BLAS: {}; allocator: {}; threads: {}", rt.blas, rt.allocator, rt.torch_threads);
-  obspace::SacLearner learner(cfg, run_dir);
-  if (resume && std::filesystem::exists(ckpt)) {
-    learner.LoadCheckpoint(ckpt);
-    spdlog::info("resumed {} at step {}", run_dir, learner.steps_done());
-  }
-  learner.Learn();
-  const obspace::Scores s = learner.ComputeScores();
-  obspace::WriteFileAtomic(run_dir + "/scores.yaml",
-                           fmt::format("steps: {}\nepisodes: {}\nall: {:.6g}\nhalf: {:.6g}\ntest: {:.6g}\n",
-                                       learner.steps_done(), s.episodes, s.all, s.half, s.test));
-  {
-    // The policy: the backend's state and the config (no replay buffer).
-    obspace::TensorArchive ar("policy");
-    obspace::PutBackend(ar, learner.backend());
-    ar.PutText("config", obspace::ToYaml(cfg));
-    ar.PutText("provenance", obspace::ProvenanceYaml(obspace::CurrentProvenance()));
-    ar.PutText("provenance_record", learner.ProvenanceRecordLine());  // every build that trained it
-    obspace::WriteFileAtomic(run_dir + "/policy.ckpt", ar.Serialize());
-  }
-  fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner.steps_done(),
+  // The run lifecycle every trainer shares (rl/run.h): open (resume or start
+  // over), learn, finish (scores.yaml and policy.ckpt).
+  const std::unique_ptr<obspace::SacLearner> learner = obspace::OpenRun("obspace", cfg, run_dir);
+  learner->Learn();
+  const obspace::Scores s = obspace::FinishRun(*learner);
+  fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner->steps_done(),
              s.episodes, s.all, s.half, s.test);
   return 0;
 }

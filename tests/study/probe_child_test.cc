@@ -13,6 +13,7 @@
 #include "obspace/rl/learner.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/stage_context.h"
+#include "obspace/rl/run.h"
 #include "obspace/study/trial_runner.h"
 #include "obspace/util/files.h"
 #include "common/stop_at.h"
@@ -69,7 +70,7 @@ TEST(ProbeChildTest, AStoppedProbeResumesFromItsCheckpointWithTheSameResult) {
   TrainConfig train = cfg;
   train.checkpoint_freq = 200;
   {
-    const std::unique_ptr<SacLearner> l = OpenRunLearner("probe", train, resumed + "/run");
+    const std::unique_ptr<SacLearner> l = OpenRun("probe", train, resumed + "/run");
     StopAt stop(300);
     l->Learn(&stop);
     ASSERT_LT(l->steps_done(), train.total_steps);

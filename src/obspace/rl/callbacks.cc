@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 #include "obspace/rl/learner.h"
 #include "obspace/util/files.h"
@@ -74,6 +75,55 @@ void EpisodeLog::WriteFiles(const std::string& run_dir) const {
   WriteFileAtomic(run_dir + "/episodes.csv", f);
 }
 
+// --- TrainCallback, CallbackList ---
+
+void TrainCallback::Stateful(std::vector<TrainCallback*>& out) {
+  if (!StateName().empty()) out.push_back(this);
+}
+
+CallbackList::CallbackList(const std::vector<TrainCallback*>& callbacks) {
+  for (TrainCallback* c : callbacks) Add(c);
+}
+
+void CallbackList::Add(TrainCallback* callback) {
+  if (!callback) throw std::invalid_argument("CallbackList: a null callback");
+  std::vector<TrainCallback*> have, adding;
+  Stateful(have);
+  callback->Stateful(adding);
+  for (const TrainCallback* a : adding) {
+    for (const TrainCallback* h : have) {
+      if (h->StateName() == a->StateName()) {
+        throw std::invalid_argument("CallbackList: two callbacks keep state under the name '" + a->StateName() +
+                                    "'; a run's stateful callbacks need names of their own");
+      }
+    }
+  }
+  callbacks_.push_back(callback);
+}
+
+bool CallbackList::OnStep(int64_t step) {
+  bool go_on = true;
+  for (TrainCallback* c : callbacks_) go_on = c->OnStep(step) && go_on;  // every member sees the step
+  return go_on;
+}
+
+void CallbackList::OnEpisode(const EpisodeRecord& e) {
+  for (TrainCallback* c : callbacks_) c->OnEpisode(e);
+}
+
+void CallbackList::OnEvaluation(const EvalResult& e) {
+  for (TrainCallback* c : callbacks_) c->OnEvaluation(e);
+}
+
+void CallbackList::OnLog(const LogRow& row) {
+  for (TrainCallback* c : callbacks_) c->OnLog(row);
+}
+
+void CallbackList::Stateful(std::vector<TrainCallback*>& out) {
+  TrainCallback::Stateful(out);  // a list subclass may keep state of its own
+  for (TrainCallback* c : callbacks_) c->Stateful(out);
+}
+
 // --- ProgressLog ---
 
 ProgressLog::ProgressLog(const EpisodeLog& episodes) : episodes_(episodes), tty_(isatty(STDERR_FILENO) != 0) {}
@@ -108,7 +158,7 @@ void ProgressLog::OnStep(SacLearner& l, TrainCallback* cb) {
   if (tty_ && (t & 127) == 0) Print(l, false);
 }
 
-void ProgressLog::OnEnd(SacLearner& l) {
+void ProgressLog::OnEnd(SacLearner& l, TrainCallback*) {
   if (tty_ && console_) {
     Print(l, true);
     std::fputc('\n', stderr);
@@ -224,17 +274,17 @@ void EvaluationLog::WriteFiles(const std::string& run_dir) const {
 
 // --- CheckpointSaver ---
 
-void CheckpointSaver::OnStep(SacLearner& l, TrainCallback*) {
+void CheckpointSaver::OnStep(SacLearner& l, TrainCallback* cb) {
   const TrainConfig& cfg = l.config();
   if (!l.run_dir().empty() && cfg.checkpoint_freq > 0 && l.steps_done() % cfg.checkpoint_freq == 0) {
-    l.SaveCheckpoint(l.run_dir() + "/checkpoint.ckpt");
+    l.SaveCheckpoint(l.run_dir() + "/checkpoint.ckpt", cb);
     l.WriteFiles();
   }
 }
 
-void CheckpointSaver::OnEnd(SacLearner& l) {
+void CheckpointSaver::OnEnd(SacLearner& l, TrainCallback* cb) {
   if (!l.run_dir().empty()) {
-    l.SaveCheckpoint(l.run_dir() + "/checkpoint.ckpt");
+    l.SaveCheckpoint(l.run_dir() + "/checkpoint.ckpt", cb);
     l.WriteFiles();
   }
 }

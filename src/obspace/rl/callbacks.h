@@ -7,7 +7,8 @@
 //   EvaluationLog    an evaluation every eval_freq   evaluations.csv
 //   CheckpointSaver  the checkpoint every checkpoint_freq steps and at the end
 // TrainCallback is the user's hook (SB3's BaseCallback): it observes the same
-// events and may stop training.
+// events, may stop training and may keep state across a resume;
+// CallbackList makes several one (SB3's CallbackList).
 #pragma once
 
 #include <cstdint>
@@ -43,8 +44,16 @@ struct LogColumn {
 };
 const std::vector<LogColumn>& LogColumns();
 
-// Hooks into training. OnStep returning false stops training (like SB3's
-// callbacks); the others observe.
+// Hooks into training (SB3's BaseCallback). OnStep returning false stops
+// training (like SB3's callbacks); the others observe.
+//
+// A callback with state a resumed run must continue from (a count, a best
+// score, a patience) names it: StateName() non-empty and unique among the
+// run's callbacks. The learner then saves SaveState's archive inside the
+// run's checkpoint (entry `callback:<name>`) at every checkpoint, and hands
+// it back to LoadState when training begins after a resume. A stateless
+// callback (the default) saves nothing. A checkpoint's state of a callback
+// that the resumed run is not given is kept and saved again, never dropped.
 class TrainCallback {
  public:
   virtual ~TrainCallback() = default;
@@ -52,6 +61,32 @@ class TrainCallback {
   virtual void OnEpisode(const EpisodeRecord&) {}
   virtual void OnEvaluation(const EvalResult&) {}
   virtual void OnLog(const LogRow&) {}
+  virtual std::string StateName() const { return ""; }
+  virtual void SaveState(TensorArchive&) const {}
+  virtual void LoadState(const TensorArchive&) {}
+  // Every callback with state here (itself, or a list's members), in order.
+  virtual void Stateful(std::vector<TrainCallback*>& out);
+};
+
+// Several callbacks as one (SB3's CallbackList): each event goes to every
+// member in order; OnStep calls every member and stops training when any
+// of them says stop. Members are not owned. Adding a second callback with
+// the state name of one already in the list (nested lists included) throws
+// std::invalid_argument naming it.
+class CallbackList : public TrainCallback {
+ public:
+  CallbackList() = default;
+  explicit CallbackList(const std::vector<TrainCallback*>& callbacks);
+  void Add(TrainCallback* callback);
+  bool OnStep(int64_t step) override;
+  void OnEpisode(const EpisodeRecord& e) override;
+  void OnEvaluation(const EvalResult& e) override;
+  void OnLog(const LogRow& row) override;
+  void Stateful(std::vector<TrainCallback*>& out) override;
+  size_t size() const { return callbacks_.size(); }
+
+ private:
+  std::vector<TrainCallback*> callbacks_;
 };
 
 // A part of the learn loop. The learner calls the parts in list order;
@@ -64,7 +99,7 @@ class LearnerPart {
   virtual void OnBegin(SacLearner&) {}
   virtual void OnEpisode(SacLearner&, const EpisodeRecord&) {}
   virtual void OnStep(SacLearner&, TrainCallback* /*cb*/) {}
-  virtual void OnEnd(SacLearner&) {}
+  virtual void OnEnd(SacLearner&, TrainCallback* /*cb*/) {}
   virtual void Save(TensorArchive&) const {}
   virtual void Load(const TensorArchive&) {}
   virtual void WriteFiles(const std::string& /*run_dir*/) const {}
@@ -87,7 +122,7 @@ class ProgressLog : public LearnerPart {
   explicit ProgressLog(const EpisodeLog& episodes);
   void OnBegin(SacLearner& l) override;
   void OnStep(SacLearner& l, TrainCallback* cb) override;
-  void OnEnd(SacLearner& l) override;
+  void OnEnd(SacLearner& l, TrainCallback* cb) override;
   void Save(TensorArchive& ar) const override;  // log_rows
   void Load(const TensorArchive& ar) override;
   void WriteFiles(const std::string& run_dir) const override;  // progress.csv
@@ -122,7 +157,7 @@ class EvaluationLog : public LearnerPart {
 class CheckpointSaver : public LearnerPart {
  public:
   void OnStep(SacLearner& l, TrainCallback* cb) override;
-  void OnEnd(SacLearner& l) override;
+  void OnEnd(SacLearner& l, TrainCallback* cb) override;
 };
 
 }  // namespace obspace

@@ -169,14 +169,40 @@ EvalResult SacLearner::Evaluate(int episodes, uint64_t seed) {
 }
 
 int64_t SacLearner::Learn(TrainCallback* cb) {
-  BeginLearn();
+  BeginLearn(cb);
   while (Step(cb)) {
   }
-  EndLearn();
+  EndLearn(cb);
   return t_;
 }
 
-void SacLearner::BeginLearn() {
+namespace {
+
+// The callbacks with state under `cb`, their names checked unique.
+std::vector<TrainCallback*> StatefulCallbacks(TrainCallback* cb) {
+  std::vector<TrainCallback*> out;
+  if (cb) cb->Stateful(out);
+  for (size_t i = 0; i < out.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (out[i]->StateName() == out[j]->StateName())
+        throw std::invalid_argument("two training callbacks keep state under the name '" + out[i]->StateName() +
+                                    "'; a run's stateful callbacks need names of their own");
+  return out;
+}
+
+}  // namespace
+
+void SacLearner::BeginLearn(TrainCallback* cb) {
+  for (TrainCallback* c : StatefulCallbacks(cb)) {
+    const auto it = callback_states_.find(c->StateName());
+    if (it == callback_states_.end()) continue;  // new to this run: it starts afresh
+    try {
+      c->LoadState(TensorArchive::Parse(it->second, "the checkpoint's entry callback:" + it->first));
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("training callback '" + it->first + "' cannot read its state from the checkpoint: " +
+                                  e.what());
+    }
+  }
   for (auto& p : parts_) p->OnBegin(*this);
   // Resumed after the race stopped it (its last checkpoint is at the stop).
   for (const auto& [step, limit] : cfg_.stop_below) {
@@ -248,8 +274,8 @@ bool SacLearner::Step(TrainCallback* cb) {
   return !stopped_early_ && t_ < cfg_.total_steps;
 }
 
-void SacLearner::EndLearn() {
-  for (auto& p : parts_) p->OnEnd(*this);
+void SacLearner::EndLearn(TrainCallback* cb) {
+  for (auto& p : parts_) p->OnEnd(*this, cb);
 }
 
 Scores SacLearner::ComputeScores() {
@@ -283,7 +309,7 @@ std::vector<ProvenanceSegment> SacLearner::Segments() const {
 
 std::string SacLearner::ProvenanceRecordLine() const { return ProvenanceRecord(Segments()); }
 
-void SacLearner::SaveCheckpoint(const std::string& path) const {
+void SacLearner::SaveCheckpoint(const std::string& path, TrainCallback* cb) const {
   TensorArchive ar("checkpoint");
   PutBackend(ar, *backend_);
   ar.PutText("config", ToYaml(cfg_));
@@ -306,6 +332,13 @@ void SacLearner::SaveCheckpoint(const std::string& path) const {
   const UpdateStats& u = last_update_;
   ar.PutF64("last_update", std::vector<double>{u.critic_loss, u.actor_loss, u.alpha, u.alpha_loss, u.q_mean, u.entropy});
   for (const auto& p : parts_) p->Save(ar);
+  std::map<std::string, std::string> states = callback_states_;
+  for (TrainCallback* c : StatefulCallbacks(cb)) {
+    TensorArchive state("callback");
+    c->SaveState(state);
+    states[c->StateName()] = state.Serialize();
+  }
+  for (const auto& [name, bytes] : states) ar.PutBytes("callback:" + name, bytes);
   // Written whole by rename: a kill or a full disk during the save leaves
   // the previous checkpoint intact.
   WriteFileAtomic(path, ar.Serialize());
@@ -391,6 +424,10 @@ void SacLearner::RestoreFrom(const TensorArchive& ar) {
   const auto u = ar.F64("last_update");
   last_update_ = {u.at(0), u.at(1), u.at(2), u.at(3), u.at(4), u.at(5)};
   for (auto& p : parts_) p->Load(ar);
+  callback_states_.clear();
+  for (const std::string& name : ar.Names()) {
+    if (name.rfind("callback:", 0) == 0) callback_states_[name.substr(9)] = ar.Bytes(name);
+  }
   // Who trained the steps so far: checkpoints before 2026-12-18 name only
   // the program that saved them last. An unreadable history costs the
   // record its earlier programs, never the checkpoint.

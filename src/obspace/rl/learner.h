@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -51,16 +52,17 @@ class SacLearner {
   ~SacLearner();
 
   // Trains until total_steps (or a callback stops it). Resumes where a loaded
-  // checkpoint left off. Returns the env steps done so far.
+  // checkpoint left off, handing the callbacks with state (rl/callbacks.h)
+  // what the checkpoint kept of theirs. Returns the env steps done so far.
   int64_t Learn(TrainCallback* cb = nullptr);
   // Learn in pieces, for drivers that interleave several learners (rl/lockstep.h):
-  // BeginLearn(); while (Step(cb)) {} EndLearn(); is exactly Learn(cb). Step
+  // BeginLearn(cb); while (Step(cb)) {} EndLearn(cb); is exactly Learn(cb). Step
   // takes one env step (and its updates, log row, evaluation, checkpoint) and
   // returns false once training is over (total_steps or a callback's stop);
   // EndLearn writes the final checkpoint and files.
-  void BeginLearn();
+  void BeginLearn(TrainCallback* cb = nullptr);
   bool Step(TrainCallback* cb = nullptr);
-  void EndLearn();
+  void EndLearn(TrainCallback* cb = nullptr);
   // The live console progress line on a terminal (on by default; lockstep
   // groups turn it off). Log lines to a file or pipe are written either way.
   void set_progress(bool on) { progress_->set_console(on); }
@@ -84,8 +86,10 @@ class SacLearner {
   Scores ComputeScores();
 
   // Throws std::runtime_error naming the file and the cause when it cannot
-  // be written (the previous checkpoint is kept).
-  void SaveCheckpoint(const std::string& path) const;
+  // be written (the previous checkpoint is kept). The state of `cb`'s
+  // stateful callbacks goes in with the run's (entries callback:<name>),
+  // beside any the loaded checkpoint kept for callbacks not given now.
+  void SaveCheckpoint(const std::string& path, TrainCallback* cb = nullptr) const;
   // Throws UnreadableCheckpoint for a file that is not a readable checkpoint,
   // std::invalid_argument for one made for another task, space or network.
   // The format: an obspace archive (util/tensor_archive.h, docs/checkpoint.md).
@@ -138,6 +142,8 @@ class SacLearner {
   std::shared_ptr<const TaskModel> task_;
   std::shared_ptr<const ObservationSpace> space_, critic_space_;
   std::unique_ptr<Env> env_, eval_env_;
+  // The callbacks' states of the loaded checkpoint (name -> archive bytes).
+  std::map<std::string, std::string> callback_states_;
   std::unique_ptr<SacBackend> backend_;
   StepProfile* profile_ = nullptr;
   std::unique_ptr<ReplayBuffer> buffer_;

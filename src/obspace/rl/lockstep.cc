@@ -9,7 +9,7 @@ int64_t LearnLockstep(std::span<const LockstepMember> members) {
   int64_t steps = 0;
   for (const LockstepMember& m : members) {
     m.learner->set_progress(false);
-    m.learner->BeginLearn();
+    m.learner->BeginLearn(m.callback);
     steps -= m.learner->steps_done();
     active.push_back(&m);
   }
@@ -21,7 +21,7 @@ int64_t LearnLockstep(std::span<const LockstepMember> members) {
     active.resize(keep);
   }
   for (const LockstepMember& m : members) {
-    m.learner->EndLearn();
+    m.learner->EndLearn(m.callback);
     steps += m.learner->steps_done();
   }
   return steps;

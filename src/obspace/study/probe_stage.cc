@@ -15,6 +15,7 @@
 #include "obspace/search/sac_trainer.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/study/stage_context.h"
+#include "obspace/rl/run.h"
 #include "obspace/study/trial_runner.h"
 #include "obspace/util/files.h"
 
@@ -105,7 +106,7 @@ int RunProbeChild(const std::string& dir) {
     ProbeResult r;
     double earlier = 0.0;  // what earlier processes of a resumed probe trained
     if (train.checkpoint_freq > 0) {
-      const std::unique_ptr<SacLearner> learner = OpenRunLearner("probe " + dir, train, run_dir);
+      const std::unique_ptr<SacLearner> learner = OpenRun("probe " + dir, train, run_dir);
       earlier = learner->earlier_seconds();
       learner->Learn();
       r = ProbeTrainedPolicy(*learner, popt);

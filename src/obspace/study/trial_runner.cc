@@ -13,6 +13,7 @@
 
 #include "obspace/util/provenance.h"
 #include "obspace/rl/lockstep.h"
+#include "obspace/rl/run.h"
 
 namespace obspace {
 namespace {
@@ -120,36 +121,10 @@ TrialOutcome DeserializeOutcome(const std::string& text) {
   return o;
 }
 
-std::unique_ptr<SacLearner> OpenRunLearner(const std::string& label, const TrainConfig& config,
-                                           const std::string& run_dir) {
-  std::filesystem::create_directories(run_dir);
-  auto learner = std::make_unique<SacLearner>(config, run_dir);
-  const std::string ckpt = run_dir + "/checkpoint.ckpt";
-  if (!std::filesystem::exists(ckpt) && std::filesystem::exists(run_dir + "/checkpoint.pt")) {
-    std::fprintf(stderr, "%s: %s/checkpoint.pt is a LibTorch checkpoint of an older obspace, which this version "
-                 "does not read; it is kept and the run starts from step 0\n", label.c_str(), run_dir.c_str());
-  }
-  if (std::filesystem::exists(ckpt)) {
-    try {
-      learner->LoadCheckpoint(ckpt);
-    } catch (const UnreadableCheckpoint& e) {
-      // A torn checkpoint would fail every rerun: keep it, start over.
-      const std::string aside = SetAsideCheckpoint(ckpt);
-      std::fprintf(stderr, "%s: %s; moved it to %s and restarting from step 0\n", label.c_str(), e.what(),
-                   aside.c_str());
-      learner = std::make_unique<SacLearner>(config, run_dir);
-      return learner;
-    }
-    std::fprintf(stderr, "%s: resuming from checkpoint at step %lld\n", label.c_str(),
-                 static_cast<long long>(learner->steps_done()));
-  }
-  return learner;
-}
-
 namespace {
 
 void Finish(SacLearner& learner, TrialOutcome& o) {
-  o.scores = learner.ComputeScores();
+  o.scores = FinishRun(learner);
   o.episodes = learner.episodes();
   o.evals = learner.evaluations();
   o.provenance = learner.ProvenanceRecordLine();
@@ -164,7 +139,7 @@ TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const st
   const double t0 = Now();
   double earlier = 0.0;  // what earlier processes of a resumed run trained
   try {
-    auto learner = OpenRunLearner("trial " + id, config, run_dir);
+    auto learner = OpenRun("trial " + id, config, run_dir);
     earlier = learner->earlier_seconds();
     ProgressWriter progress(run_dir + "/progress", config.total_steps);
     learner->Learn(&progress);
@@ -192,7 +167,7 @@ std::vector<TrialOutcome> RunTrialGroup(const std::vector<std::string>& ids, con
   for (size_t i = 0; i < n; ++i) {
     out[i].id = ids[i];
     try {
-      learners[i] = OpenRunLearner("trial " + ids[i], configs[i], run_dirs[i]);
+      learners[i] = OpenRun("trial " + ids[i], configs[i], run_dirs[i]);
       progress[i] = std::make_unique<ProgressWriter>(run_dirs[i] + "/progress", configs[i].total_steps);
       members.push_back({learners[i].get(), progress[i].get()});
       member_of.push_back(i);

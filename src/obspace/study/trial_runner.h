@@ -27,18 +27,13 @@ struct TrialOutcome {
 std::string SerializeOutcome(const TrialOutcome& o);
 TrialOutcome DeserializeOutcome(const std::string& text);
 
-// Trains `config` in this process with run folder `run_dir` (checkpoints
-// there; resumes from run_dir/checkpoint.ckpt when present). Every ~second,
+// Trains `config` in this process with run folder `run_dir`, the run
+// lifecycle of rl/run.h (checkpoints there; resumes from
+// run_dir/checkpoint.ckpt when present; scores.yaml and policy.ckpt at the
+// end, as `obspace train` leaves them). Every ~second,
 // writes run_dir/progress ("<step> <total>") for the live overview.
 // Exceptions become a failed outcome.
 TrialOutcome RunTrial(const std::string& id, const TrainConfig& config, const std::string& run_dir);
-
-// A learner for `run_dir` (created if missing), resumed from its
-// checkpoint.ckpt when there is one; an unreadable checkpoint is moved aside
-// (said on stderr, naming `label`) and the run starts from step 0. Throws
-// std::invalid_argument for a checkpoint of another run.
-std::unique_ptr<SacLearner> OpenRunLearner(const std::string& label, const TrainConfig& config,
-                                           const std::string& run_dir);
 
 // Trains several trials in this process in lockstep (rl/lockstep.h): the
 // same outcomes, checkpoints and files as RunTrial on each, one start-up for

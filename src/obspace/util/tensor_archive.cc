@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstring>
@@ -120,6 +121,14 @@ std::string TensorArchive::Serialize() const {
   out.append(reinterpret_cast<const char*>(&n), 8);
   out += header;
   out += data;
+  return out;
+}
+
+std::vector<std::string> TensorArchive::Names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, text] : texts_) out.push_back(name);
+  for (const auto& [name, array] : arrays_) out.push_back(name);
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -42,6 +42,8 @@ class TensorArchive {
   void PutBytes(const std::string& name, const std::string& bytes) { Put(name, "u8", bytes.data(), bytes.size(), 1); }
 
   bool Has(const std::string& name) const { return texts_.count(name) || arrays_.count(name); }
+  // Every entry's name, sorted.
+  std::vector<std::string> Names() const;
   // Drops an entry (nothing when there is none).
   void Erase(const std::string& name) {
     texts_.erase(name);
