@@ -11,6 +11,7 @@
 #include "obspace/obs/space.h"
 #include "obspace/rl/config.h"
 #include "obspace/search/probe.h"
+#include "obspace/study/experiment.h"
 
 namespace CLI {
 class App;
@@ -21,7 +22,7 @@ namespace obspace::cli {
 int CmdTasks();
 
 // Lists the training config keys (--markdown: the table of docs/sac.md).
-int CmdConfig(bool markdown, bool search = false);
+int CmdConfig(bool markdown, bool search = false, bool probe = false);
 
 int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
                int episodes, uint64_t seed);
@@ -70,10 +71,9 @@ int CmdRun(const std::string& file, double scale, int jobs, int lockstep, bool d
 obspace::TrainConfig SearchBaseConfig(const std::string& task, const std::string& preset, const std::string& steps,
                                       const std::vector<std::string>& sets);
 
-std::vector<double> ParseRates(const std::string& text);
-
-int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
-             const obspace::ProbeOptions& popt, std::string out, bool dry_run = false);
+// `obspace probe`: Algorithm 2 on probe.base.space, one dropout policy per
+// rate, its settings as study/probe_settings.cc declares them.
+int CmdProbe(const obspace::ProbeSpec& probe, std::string out, bool dry_run = false);
 
 // `obspace search`: one search variant as a small experiment in the folder
 // `out` (candidates in its store, run by the local pool; resumable), then

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -17,6 +18,7 @@
 #include "obspace/rl/robustness.h"
 #include "obspace/sim/model.h"
 #include "obspace/study/executor.h"
+#include "obspace/study/probe_settings.h"
 #include "obspace/study/search_settings.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/report/experiment_report.h"
@@ -143,6 +145,9 @@ int main(int argc, char** argv) {
   config_cmd->add_flag("--markdown", cf_markdown, "Print them as the Markdown table of docs/sac.md (with --search: of docs/search.md)");
   bool cf_search = false;
   config_cmd->add_flag("--search", cf_search, "The search settings instead: experiment files' searches.<name> keys and obspace search's flags");
+  bool cf_probe = false;
+  config_cmd->add_flag("--probe", cf_probe, "The probe settings instead: experiment files' probes entries and obspace probe's flags")
+      ->excludes("--search");
 
   auto* rollout = app.add_subcommand("rollout", "Roll out a uniform random policy and summarize");
   std::string task = "all", model;
@@ -286,27 +291,27 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--out", exp_out, "Output folder (default <exp_dir>/csv)");
 
   auto* probe_cmd = app.add_subcommand("probe", "Dropout-Permutation test (Algorithm 2): importance of each channel");
-  std::string pb_task = "hopper", pb_space = "ours+x", pb_rates = "0.1", pb_steps = "200000", pb_preset = "paper", pb_out;
-  uint64_t pb_seed = 0;
+  std::string pb_preset = "paper", pb_out;
   std::vector<std::string> pb_sets;
-  obspace::ProbeOptions pb_opt;
-  pb_opt.per_dimension = true;
-  probe_cmd->add_option("--task", pb_task, "Task name or task file (.yaml)")->capture_default_str();
-  probe_cmd->add_option("--space", pb_space, "Observation space to test")->capture_default_str();
-  probe_cmd->add_option("--dropout", pb_rates, "Dropout rates, comma-separated (paper: 0.3,0.1,0.05,0.01)")->capture_default_str();
-  probe_cmd->add_option("--steps", pb_steps, "Training steps of each dropout policy")->capture_default_str();
-  probe_cmd->add_option("--episodes", pb_opt.episodes, "Evaluation episodes per score")->capture_default_str();
-  probe_cmd->add_option("--threshold", pb_opt.threshold, "Remove channels with importance below this")->capture_default_str();
-  probe_cmd->add_option("--seed", pb_seed, "Seed")->transform(kSeedCheck)->capture_default_str();
+  // Every probe setting's flag, from its one declaration
+  // (study/probe_settings.cc): its help, default and check come from there.
+  struct ProbeFlag {
+    const obspace::ProbeSetting* setting;
+    CLI::Option* option;
+    std::string text;
+  };
+  std::deque<ProbeFlag> pb_flags;
+  for (const obspace::ProbeSetting& st : obspace::ProbeSettings()) {
+    if (st.flag == nullptr) continue;
+    ProbeFlag& f = pb_flags.emplace_back(ProbeFlag{&st, nullptr, st.default_text});
+    f.option = probe_cmd->add_option(st.flag, f.text, fmt::format("{} (default {})", st.doc, st.default_text));
+    if (std::string(st.key) == "seed") f.option->transform(kSeedCheck);
+  }
   probe_cmd->add_option("--sac", pb_preset, "SAC preset")->capture_default_str();
   probe_cmd->add_option("--set", pb_sets, "Training override key=value (repeatable)");
   probe_cmd->add_option("--out", pb_out, "Output folder");
   bool pb_dry = false;
   probe_cmd->add_flag("--dry-run", pb_dry, "Say what it would train and how long it would take, then exit");
-  std::string pb_corruption;
-  probe_cmd->add_option("--corruption", pb_corruption,
-                        "Evaluate the importance with this corruption laid over every channel, e.g. noise=0.1 or "
-                        "dropout=0.3;delay=1 (the policy trains on --space as given)");
 
   auto* search_cmd = app.add_subcommand("search", "Observation-space search (Algorithm 1) from RS");
   std::string se_task = "inverted_double_pendulum", se_steps = "30000", se_preset = "paper", se_out;
@@ -373,7 +378,7 @@ int main(int argc, char** argv) {
   try {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
-    if (*config_cmd) return CmdConfig(cf_markdown, cf_search);
+    if (*config_cmd) return CmdConfig(cf_markdown, cf_search, cf_probe);
     if (*rollout) {
       CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history, task), episodes, seed);
@@ -413,20 +418,25 @@ int main(int argc, char** argv) {
     if (*trial_cmd) return obspace::RunTrialChild(tc_dir, tc_id);
     if (*probe_cmd) {
       RejectEmptyValues(*probe_cmd);
-      obspace::TrainConfig base = SearchBaseConfig(pb_task, pb_preset, pb_steps, pb_sets);
-      base.seed = pb_seed;
-      if (!std::isfinite(pb_opt.threshold))
-        throw std::invalid_argument(fmt::format("--threshold={} must be a finite number", pb_opt.threshold));
-      if (pb_opt.episodes < 1 || pb_opt.episodes > 100000) throw std::invalid_argument(fmt::format("--episodes={} must be in 1..100000", pb_opt.episodes));
-      if (!pb_corruption.empty()) {
+      // The settings as the table parses and checks them, each error naming its flag.
+      std::map<std::string, std::string> given;
+      obspace::ProbeSpec probe;
+      for (const ProbeFlag& f : pb_flags) {
+        given[f.setting->key] = f.text;
+        if (!f.setting->set) continue;
         try {
-          pb_opt.corruption = obspace::ParseCorruption(pb_corruption);
+          f.setting->set(probe, f.text);
         } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(std::string("--") + e.what());
+          std::string msg = e.what();
+          const std::string key = f.setting->key;
+          if (msg.rfind(key, 0) == 0) msg = std::string(f.setting->flag) + msg.substr(key.size());
+          throw std::invalid_argument(msg);
         }
       }
-      return CmdProbe(base, obspace::ParseSpaceOnTask(pb_space, base.task), ParseRates(pb_rates), pb_opt, pb_out,
-                      pb_dry);
+      probe.base = SearchBaseConfig(given.at("task"), pb_preset, given.at("steps"), pb_sets);
+      probe.base.seed = obspace::ParseSeed("--seed", given.at("seed"));
+      probe.base.space = obspace::ParseSpaceOnTask(given.at("space"), probe.base.task);
+      return CmdProbe(probe, pb_out, pb_dry);
     }
     if (*search_cmd) {
       if (se_seeds < 1 || se_seeds > 1000) throw std::invalid_argument(fmt::format("--seeds={} must be in 1..1000", se_seeds));

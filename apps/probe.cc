@@ -25,6 +25,7 @@
 #include "obspace/rl/runtime.h"
 #include "obspace/rl/sac_archive.h"
 #include "obspace/search/probe.h"
+#include "obspace/study/probe_settings.h"
 #include "obspace/search/sac_trainer.h"
 #include "obspace/search/search.h"
 #include "obspace/env/env.h"
@@ -56,32 +57,11 @@ obspace::TrainConfig SearchBaseConfig(const std::string& task, const std::string
   return cfg;
 }
 
-std::vector<double> ParseRates(const std::string& text) {
-  std::vector<double> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string item = text.substr(start, end - start);
-    size_t used = 0;
-    double v = -1;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !(v >= 0.0 && v < 1.0)) {
-      throw std::invalid_argument("--dropout item '" + item + "' must be a rate in [0, 1), e.g. 0.3,0.1,0.05,0.01");
-    }
-    out.push_back(v);
-    start = end + 1;
-  }
-  return out;
-}
-
-// A corruption as channel options ("noise=0.1;delay=1"), via a channel's text.
-int CmdProbe(const obspace::TrainConfig& base, const obspace::SpaceSpec& spec, const std::vector<double>& rates,
-             const obspace::ProbeOptions& popt, std::string out, bool dry_run) {
+int CmdProbe(const obspace::ProbeSpec& probe, std::string out, bool dry_run) {
+  const obspace::TrainConfig& base = probe.base;
+  const obspace::SpaceSpec& spec = probe.base.space;
+  const std::vector<double>& rates = probe.dropouts;
+  const obspace::ProbeOptions popt = obspace::ProbeOptionsOf(probe);
   if (out.empty()) {
     out = "runs/" + obspace::SafeFolderName(fmt::format("probe-{}-{}-s{}", obspace::TaskSpecOf(base.task).name, spec.ToString(), base.seed));
     // A probe under a corruption has a folder of its own.

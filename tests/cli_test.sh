@@ -61,6 +61,15 @@ if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --markdown)" ]; then
 # docs/search.md's settings table is obspace config --search --markdown, verbatim.
 doc_table=$(sed -n '/<!-- obspace config --search --markdown: begin -->/,/<!-- obspace config --search --markdown: end -->/p' "$SRC/docs/search.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --search --markdown)" ]; then echo "ok   docs-search-table"; else echo "FAIL docs/search.md's settings table differs from obspace config --search --markdown"; fail=1; fi
+# ... and its probe settings table obspace config --probe --markdown.
+doc_table=$(sed -n '/<!-- obspace config --probe --markdown: begin -->/,/<!-- obspace config --probe --markdown: end -->/p' "$SRC/docs/search.md" | sed '1d;$d')
+if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --probe --markdown)" ]; then echo "ok   docs-probe-table"; else echo "FAIL docs/search.md's probe settings table differs from obspace config --probe --markdown"; fail=1; fi
+# A probe setting's error names its flag and what is valid, from the same declaration.
+check probe-bad-rate 1 "^obspace: error: --dropout=1.5 must be rates in \[0, 1\)" -- "$BIN" probe --task inverted_double_pendulum --space rs --dropout 0.1,1.5 --dry-run
+check probe-bad-episodes 1 "^obspace: error: --episodes=0 must be in 1..100000" -- "$BIN" probe --task inverted_double_pendulum --space rs --episodes 0 --dry-run
+check probe-bad-threshold 1 "^obspace: error: --threshold=nan must be a finite number" -- "$BIN" probe --task inverted_double_pendulum --space rs --threshold nan --dry-run
+check probe-bad-corruption 1 "^obspace: error: --corruption 'noise=x'" -- "$BIN" probe --task inverted_double_pendulum --space rs --corruption noise=x --dry-run
+check probe-default-rate 0 "1 dropout rate\(s\)" -- "$BIN" probe --task inverted_double_pendulum --space rs --steps 1000 --dry-run
 doc_table=$(sed -n '/<!-- obspace channels --markdown: begin -->/,/<!-- obspace channels --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" channels --markdown)" ]; then echo "ok   docs-channel-table"; else echo "FAIL docs/observations.md's channel table differs from obspace channels --markdown"; fail=1; fi
 check config-lists-keys 0 'sac.learning_rate +number +default 0.0003 +valid: in \(0, 1\]' -- "$BIN" config

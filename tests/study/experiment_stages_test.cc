@@ -127,7 +127,7 @@ TEST(ExperimentStagesTest, BadSearchInputNamesTheValue) {
             std::string::npos);
   EXPECT_NE(ErrorOf(head + "spaces: [rs]\nfigures: [{title: x, spaces: [oai]}]\n").find("not in 'spaces'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(head + "probes: [{task: hopper, space: rs, dropout: [1.0]}]\n").find("dropout 1"),
+  EXPECT_NE(ErrorOf(head + "probes: [{task: hopper, space: rs, dropout: [1.0]}]\n").find("probes 'hopper rs': dropout=1.0 must be rates in [0, 1)"),
             std::string::npos);
   EXPECT_NE(ErrorOf(head + "probes: [{task: hopper, space: rs, color: red}]\n").find("probes.color"),
             std::string::npos);

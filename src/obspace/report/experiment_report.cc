@@ -502,8 +502,11 @@ std::string WriteExperimentReport(const std::string& exp_dir, bool clips) {
       t.title = "Figure 3, " + p.name + ": channel importance by dropout rate";
       t.note = fmt::format("importance = (base - score) / |base| with the channel randomized over its observed range, "
                            "{} episodes on common seeds, {} training steps per rate; (standard error of the paired "
-                           "differences); * = below the threshold {} (removed by Algorithm 2).",
-                           p.episodes, p.base.total_steps, p.threshold);
+                           "differences); * = below the threshold {} (removed by Algorithm 2).{}",
+                           p.episodes, p.base.total_steps, p.threshold,
+                           p.corruption ? " Tested under " + CorruptionText(*p.corruption) +
+                                              " laid over every channel (the policies trained on the space as given)."
+                                        : "");
       t.header = {"channel"};
       for (const std::string& c : cols) t.header.push_back(c);
       std::vector<std::string> base_row = {"base score"};

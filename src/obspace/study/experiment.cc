@@ -19,6 +19,7 @@
 #include "obspace/obs/space.h"
 #include "obspace/search/one_run.h"
 #include "obspace/search/search.h"
+#include "obspace/study/probe_settings.h"
 #include "obspace/study/search_settings.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/files.h"
@@ -32,7 +33,6 @@ const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps"
                                      "threads", "set", "searches", "figures", "probes", "critic_spaces",
                                      "robustness", "report_at", "reference"};
 const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_channel", "levels", "seed"};
-const std::set<std::string> kProbeKeys = {"task", "space", "dropout", "steps", "episodes", "threshold", "seed", "name"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -443,7 +443,7 @@ class ExperimentParser {
         if (!n.IsMap() || !n["task"] || !n["space"]) bad("each 'probes' entry needs task and space");
         for (const auto& f : n) {
           const std::string k = Scalar(f.first);
-          if (!kProbeKeys.count(k)) bad("unknown key 'probes." + k + "'; valid keys: " + Join(kProbeKeys));
+          if (!FindProbeSetting(k)) bad("unknown key 'probes." + k + "'; valid keys: " + ProbeSettingKeys());
         }
         ProbeSpec p;
         std::string task;
@@ -470,22 +470,23 @@ class ExperimentParser {
             bad(e.what());
           }
         }
-        if (n["dropout"]) {
-          p.dropouts.clear();
-          const YAML::Node d = n["dropout"];
-          if (d.IsSequence()) {
-            for (const auto& r : d) p.dropouts.push_back(r.as<double>());
+        // Every setting the table parses (a list of rates as "0.3,0.1"), its
+        // error naming the probe.
+        for (const ProbeSetting& st : ProbeSettings()) {
+          if (!st.set || !n[st.key]) continue;
+          std::string text;
+          if (n[st.key].IsSequence()) {
+            for (const auto& item : n[st.key]) text += (text.empty() ? "" : ",") + Scalar(item);
+            if (n[st.key].size() == 0) text = "(an empty list)";
           } else {
-            p.dropouts.push_back(d.as<double>());
+            text = Scalar(n[st.key]);
+          }
+          try {
+            SetProbeSetting(p, st.key, text);
+          } catch (const std::invalid_argument& e) {
+            bad(fmt::format("probes '{}': {}", p.name, e.what()));
           }
         }
-        for (double r : p.dropouts)
-          if (!(r >= 0.0 && r < 1.0)) bad(fmt::format("probes '{}': dropout {} must be in [0, 1)", p.name, r));
-        if (p.dropouts.empty()) bad("probes '" + p.name + "': dropout must list at least one rate");
-        if (n["episodes"]) p.episodes = n["episodes"].as<int>();
-        if (p.episodes < 1) bad(fmt::format("probes '{}': episodes={} must be >= 1", p.name, p.episodes));
-        if (n["threshold"]) p.threshold = n["threshold"].as<double>();
-        if (!std::isfinite(p.threshold)) bad(fmt::format("probes '{}': threshold={} must be a finite number", p.name, p.threshold));
         exp.probes.push_back(std::move(p));
       }
     }

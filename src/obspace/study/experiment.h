@@ -86,12 +86,15 @@ struct PendingTrial {
 
 // A Dropout-Permutation study of one space (`probes:`): the paper's Figure 3,
 // importance per dimension by dropout rate.
+// Its settings are declared in study/probe_settings.cc (keys, flags,
+// defaults, checks, docs); the defaults here are theirs.
 struct ProbeSpec {
   std::string name;                 // e.g. "hopper_ours+x"
   TrainConfig base;                 // task, space, seed, total_steps = training steps per rate
-  std::vector<double> dropouts = {0.3, 0.1, 0.05, 0.01};
+  std::vector<double> dropouts = {0.1};
   int episodes = 10;                // evaluation episodes per score
   double threshold = 0.05;          // marks the channels Algorithm 2 would remove
+  std::optional<Corruption> corruption;  // laid over every channel while testing; none: the space as trained
 };
 
 // A learning-curve figure of chosen spaces (one per task), e.g. a panel of

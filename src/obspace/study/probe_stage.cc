@@ -16,6 +16,7 @@
 #include "obspace/study/search_stage.h"
 #include "obspace/study/stage_context.h"
 #include "obspace/rl/run.h"
+#include "obspace/study/probe_settings.h"
 #include "obspace/study/trial_runner.h"
 #include "obspace/util/files.h"
 
@@ -44,17 +45,9 @@ ProbeResult ReadProbeResult(const std::string& path) {
   return r;
 }
 
-ProbeOptions StudyProbeOptions(const ProbeSpec& p) {
-  ProbeOptions o;
-  o.episodes = p.episodes;
-  o.threshold = p.threshold;
-  o.per_dimension = true;
-  return o;
-}
-
 std::string ProbeResultPath(const std::string& exp_dir, const ProbeSpec& p, double dropout) {
   TrainConfig cfg = p.base;
-  return exp_dir + "/probes/" + TrialId(ProbeRequest(cfg, dropout, StudyProbeOptions(p))) + "/probe_result.yaml";
+  return exp_dir + "/probes/" + TrialId(ProbeRequest(cfg, dropout, ProbeOptionsOf(p))) + "/probe_result.yaml";
 }
 
 int RunProbeStage(const Experiment& exp, const RunOptions& opt, StageExecutor* exec) {
@@ -69,7 +62,7 @@ int RunProbeStage(const Experiment& exp, const RunOptions& opt, StageExecutor* e
     for (double d : p.dropouts) {
       threads.emplace_back([&, d] {
         try {
-          RunProbeRequest(ctx, p.base, d, StudyProbeOptions(p), fmt::format("probe {} d={}", p.name, d));
+          RunProbeRequest(ctx, p.base, d, ProbeOptionsOf(p), fmt::format("probe {} d={}", p.name, d));
         } catch (const std::exception& e) {
           ++failed;
           ctx.Print(fmt::format("probe {} dropout {} FAILED: {}", p.name, d, e.what()));
@@ -95,6 +88,7 @@ int RunProbeChild(const std::string& dir) {
     popt.episodes = n["episodes"].as<int>();
     popt.threshold = n["threshold"].as<double>();
     popt.per_dimension = n["per_dimension"] && n["per_dimension"].as<bool>();
+    if (n["corruption"]) popt.corruption = ParseCorruptionText(n["corruption"].as<std::string>());
     // The dropout policy's training checkpoints in <dir>/run every
     // checkpoint_freq steps (outside the request's identity: a request
     // written before 2026-12-18 has none and trains in one go), so a stopped

@@ -9,43 +9,15 @@
 
 #include "obspace/search/one_run.h"
 #include "obspace/search/search.h"
-#include "obspace/util/numbers.h"
+#include "obspace/study/setting_values.h"
 
 namespace obspace {
 namespace {
 
-std::string Exact(double x) { return fmt::format("{:.17g}", x); }
-
-// A number that `ok` accepts, else "key=text must be <valid>".
-double Number(const char* key, const std::string& text, const char* valid, bool (*ok)(double)) {
-  double x = 0;
-  try {
-    x = ParseNumber(key, text);
-  } catch (const std::invalid_argument&) {
-    throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
-  }
-  if (!ok(x)) throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
-  return x;
-}
-
-int64_t Integer(const char* key, const std::string& text, const char* valid, int64_t lo, int64_t hi) {
-  int64_t x = 0;
-  try {
-    x = ParseInteger(key, text);
-  } catch (const std::invalid_argument&) {
-    throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
-  }
-  if (x < lo || x > hi) throw std::invalid_argument(fmt::format("{}={} must be {}", key, text, valid));
-  return x;
-}
-
-bool Bool(const char* key, const std::string& text) {
-  std::string s;
-  for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (s == "true" || s == "yes" || s == "on") return true;
-  if (s == "false" || s == "no" || s == "off") return false;
-  throw std::invalid_argument(fmt::format("{}={} must be true or false", key, text));
-}
+using setting_values::Bool;
+using setting_values::Exact;
+using setting_values::Integer;
+using setting_values::Number;
 
 #define NUMBER(member, valid, test)                                                                      \
   [](SearchVariant& v, const std::string& t) {                                                           \

@@ -82,8 +82,10 @@ std::string ProbeRequest(TrainConfig& cfg, double dropout, const ProbeOptions& p
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "config" << YAML::Value << YAML::Literal << IdentityText(cfg) << YAML::Key
     << "episodes" << YAML::Value << popt.episodes << YAML::Key << "threshold" << YAML::Value
-    << fmt::format("{:.17g}", popt.threshold) << YAML::Key << "per_dimension" << YAML::Value << popt.per_dimension
-    << YAML::EndMap;
+    << fmt::format("{:.17g}", popt.threshold) << YAML::Key << "per_dimension" << YAML::Value << popt.per_dimension;
+  // Only when there is one, so the ids of probes without it stay as they were.
+  if (popt.corruption) e << YAML::Key << "corruption" << YAML::Value << CorruptionText(*popt.corruption);
+  e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
 
