@@ -49,8 +49,14 @@ void AddCandidateCurves(const ResultStore& store, const std::string& candidates,
       ++b.second;
     }
     // A one-run method's masked or gated selector run is not a plain run of its space.
-    const bool masked = row.spec.config_yaml.find("\nmask_groups:") != std::string::npos;
-    const bool gated = row.spec.config_yaml.find("\nlasso_groups:") != std::string::npos;
+    // Its stored config says which (a config this build cannot read is drawn as a plain run).
+    bool masked = false, gated = false;
+    try {
+      const TrainConfig cfg = FromYaml(row.spec.config_yaml);
+      masked = cfg.mask.Active();
+      gated = cfg.lasso.Active();
+    } catch (const std::exception&) {
+    }
     RunCurve c{row.spec.task,
                row.spec.space + (masked ? " (masked selector)" : gated ? " (gates selector)" : ""), row.spec.seed, {},
                row.spec.steps};
