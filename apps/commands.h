@@ -22,7 +22,7 @@ namespace obspace::cli {
 int CmdTasks();
 
 // Lists the training config keys (--markdown: the table of docs/sac.md).
-int CmdConfig(bool markdown, bool search = false, bool probe = false);
+int CmdConfig(bool markdown, bool search = false, bool probe = false, bool robustness = false);
 
 int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
                int episodes, uint64_t seed);
@@ -56,8 +56,12 @@ struct PlayVideo {
   bool caption = true;     // episode, step and return in the corner
 };
 
+// `robustness_settings`: further settings of --robustness as the keys of
+// study/robustness_settings.cc (its corruptions, episodes and seed come
+// from the arguments before).
 int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness = false,
-            const std::vector<std::string>& corruptions = {}, const PlayVideo& video = {});
+            const std::vector<std::string>& corruptions = {}, const PlayVideo& video = {},
+            const obspace::KeyValues& robustness_settings = {});
 
 // Writes a policy's deployment (policy.onnx, policy.h / policy.c, layout.json)
 // into `out` (default <dir>/deploy: the folder named, also for a search); with `verify`, the parity

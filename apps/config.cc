@@ -9,22 +9,20 @@
 #include "apps/commands.h"
 #include "obspace/rl/config.h"
 #include "obspace/study/probe_settings.h"
+#include "obspace/study/robustness_settings.h"
 #include "obspace/study/search_settings.h"
+#include "obspace/study/setting_values.h"
 
 namespace obspace::cli {
 
-int CmdConfig(bool markdown, bool search, bool probe) {
+int CmdConfig(bool markdown, bool search, bool probe, bool robustness) {
+  if (robustness) {
+    fmt::print("{}", markdown ? obspace::RobustnessSettingsMarkdown()
+                              : obspace::setting_values::Listing(obspace::RobustnessSettings()));
+    return 0;
+  }
   if (probe) {
-    if (markdown) {
-      fmt::print("{}", obspace::ProbeSettingsMarkdown());
-      return 0;
-    }
-    size_t w = 0;
-    for (const auto& st : obspace::ProbeSettings()) w = std::max(w, std::string(st.key).size());
-    for (const auto& st : obspace::ProbeSettings()) {
-      fmt::print("{:<{}}  {:<10} default {:<14} valid: {}{}\n{:<{}}  {}\n", st.key, w, st.type, st.default_text, st.valid,
-                 st.flag ? fmt::format("  (flag {})", st.flag) : "", "", w, st.doc);
-    }
+    fmt::print("{}", markdown ? obspace::ProbeSettingsMarkdown() : obspace::setting_values::Listing(obspace::ProbeSettings()));
     return 0;
   }
   if (search) {

@@ -19,6 +19,7 @@
 #include "obspace/sim/model.h"
 #include "obspace/study/executor.h"
 #include "obspace/study/probe_settings.h"
+#include "obspace/study/robustness_settings.h"
 #include "obspace/study/search_settings.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/report/experiment_report.h"
@@ -148,6 +149,11 @@ int main(int argc, char** argv) {
   bool cf_probe = false;
   config_cmd->add_flag("--probe", cf_probe, "The probe settings instead: experiment files' probes entries and obspace probe's flags")
       ->excludes("--search");
+  bool cf_robustness = false;
+  config_cmd->add_flag("--robustness", cf_robustness,
+                       "The robustness settings instead: experiment files' robustness: keys and obspace play --robustness's flags")
+      ->excludes("--search")
+      ->excludes("--probe");
 
   auto* rollout = app.add_subcommand("rollout", "Roll out a uniform random policy and summarize");
   std::string task = "all", model;
@@ -219,9 +225,24 @@ int main(int argc, char** argv) {
   std::vector<std::string> pl_corruptions;
   play->add_flag("--robustness", pl_robust,
                  "Evaluate under each corruption on each channel and on all (table + <run>/robustness.csv)");
-  play->add_option("--corruption", pl_corruptions,
-                   "A corruption of --robustness as channel options, e.g. dropout=0.5 or noise=0.1;delay=1 (repeatable; "
-                   "default: dropout=0.5, delay=2, noise=0.1, noise=0.5)");
+  // --robustness's settings, from their one declaration
+  // (study/robustness_settings.cc); play's --episodes and --seed serve both.
+  struct RobustnessFlag {
+    const obspace::RobustnessSetting* setting;
+    bool off = false;
+  };
+  std::deque<RobustnessFlag> pl_flags;
+  for (const obspace::RobustnessSetting& st : obspace::RobustnessSettings()) {
+    const std::string key = st.key;
+    if (st.flag == nullptr || key == "episodes" || key == "seed") continue;
+    if (key == "corruptions") {
+      play->add_option(st.flag, pl_corruptions, fmt::format("--robustness: {} (default {})", st.doc, st.default_text));
+      continue;
+    }
+    RobustnessFlag& f = pl_flags.emplace_back(RobustnessFlag{&st});
+    play->add_flag(st.flag, f.off, fmt::format("--robustness: sets {} false; {}: {} (default {})", st.key, st.key, st.doc,
+                                               st.default_text));
+  }
 
   auto* deploy = app.add_subcommand(
       "deploy", "Write a trained policy as policy.onnx, policy.c/.h and layout.json (its observation contract)");
@@ -378,7 +399,7 @@ int main(int argc, char** argv) {
   try {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
-    if (*config_cmd) return CmdConfig(cf_markdown, cf_search, cf_probe);
+    if (*config_cmd) return CmdConfig(cf_markdown, cf_search, cf_probe, cf_robustness);
     if (*rollout) {
       CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history, task), episodes, seed);
@@ -405,7 +426,15 @@ int main(int argc, char** argv) {
       pl_video.caption = !pl_no_caption;
       if (pl_robust && (!pl_video.path.empty() || !pl_video.frames_dir.empty()))
         throw std::invalid_argument("--video and --frames record plain episodes; leave out --robustness");
-      return CmdPlay(pl_run, pl_episodes, pl_seed, pl_robust, pl_corruptions, pl_video);
+      obspace::KeyValues pl_settings;
+      for (const RobustnessFlag& f : pl_flags)
+        if (f.off) pl_settings.emplace_back(f.setting->key, "false");
+      if (!pl_robust && (!pl_settings.empty() || !pl_corruptions.empty())) {
+        throw std::invalid_argument(fmt::format("{} is a setting of --robustness; add --robustness or leave it out",
+                                                pl_corruptions.empty() ? obspace::FindRobustnessSetting(pl_settings[0].first)->flag
+                                                                       : "--corruption"));
+      }
+      return CmdPlay(pl_run, pl_episodes, pl_seed, pl_robust, pl_corruptions, pl_video, pl_settings);
     }
     if (*run_cmd) {
       RejectEmptyValues(*run_cmd);

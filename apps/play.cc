@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "obspace/study/robustness_settings.h"
 #include "obspace/obs/space.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/report/plots.h"
@@ -48,22 +49,32 @@ namespace obspace::cli {
 using obspace::TaskModel;
 
 int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robustness,
-            const std::vector<std::string>& corruptions, const PlayVideo& video) {
+            const std::vector<std::string>& corruptions, const PlayVideo& video,
+            const obspace::KeyValues& robustness_settings) {
   if (episodes < 1 || episodes > 100000) throw std::invalid_argument(fmt::format("--episodes={} must be in 1..100000", episodes));
   const std::unique_ptr<obspace::LoadedPolicy> lp = obspace::LoadPolicy(run_dir);
   const obspace::TrainConfig& cfg = lp->config;
   if (robustness) {
     // The trained policy under failing sensors: each corruption on each
     // channel alone, then on all channels; the same episodes' seeds.
+    // Its settings as study/robustness_settings.cc declares and checks them,
+    // each error naming its flag; play's --episodes and --seed are theirs.
     obspace::RobustnessOptions opt;
-    if (!corruptions.empty()) opt.corruptions = corruptions;
-    opt.episodes = episodes;
-    opt.seed = seed;
-    for (const std::string& k : opt.corruptions) {
+    obspace::KeyValues given = robustness_settings;
+    std::string joined;
+    for (const std::string& k : corruptions) joined += (joined.empty() ? "" : ",") + k;
+    if (!corruptions.empty()) given.emplace_back("corruptions", joined);
+    given.emplace_back("episodes", std::to_string(episodes));
+    given.emplace_back("seed", std::to_string(seed));
+    for (const auto& [key, text] : given) {
       try {
-        obspace::ParseCorruption(k);
+        obspace::SetRobustnessSetting(opt, key, text);
       } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(std::string("--") + e.what());
+        const obspace::RobustnessSetting* st = obspace::FindRobustnessSetting(key);
+        std::string msg = e.what();
+        if (st && st->flag && msg.rfind(key, 0) == 0) msg = std::string(st->flag) + msg.substr(key.size());
+        else if (st && st->flag && msg.rfind("corruption ", 0) == 0) msg = "--" + msg;
+        throw std::invalid_argument(msg);
       }
     }
     const obspace::Robustness rb = obspace::EvaluateRobustness(*lp, opt);
@@ -84,6 +95,10 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robust
     }
     fmt::print("\n");
     obspace::WriteFileAtomic(run_dir + "/robustness.csv", csv);
+    if (!opt.levels) {  // --no-levels: the table alone
+      fmt::print("written: {}/robustness.csv\n", run_dir);
+      return 0;
+    }
     // Return against the level of each kind on every channel at once.
     std::string sweep_csv = "kind,level,mean_return,std_return\n";
     std::string figures;

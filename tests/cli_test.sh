@@ -64,6 +64,9 @@ if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --search --markdown)
 # ... and its probe settings table obspace config --probe --markdown.
 doc_table=$(sed -n '/<!-- obspace config --probe --markdown: begin -->/,/<!-- obspace config --probe --markdown: end -->/p' "$SRC/docs/search.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --probe --markdown)" ]; then echo "ok   docs-probe-table"; else echo "FAIL docs/search.md's probe settings table differs from obspace config --probe --markdown"; fail=1; fi
+# docs/observations.md's robustness settings table is obspace config --robustness --markdown.
+doc_table=$(sed -n '/<!-- obspace config --robustness --markdown: begin -->/,/<!-- obspace config --robustness --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
+if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --robustness --markdown)" ]; then echo "ok   docs-robustness-table"; else echo "FAIL docs/observations.md's robustness settings table differs from obspace config --robustness --markdown"; fail=1; fi
 # A probe setting's error names its flag and what is valid, from the same declaration.
 check probe-bad-rate 1 "^obspace: error: --dropout=1.5 must be rates in \[0, 1\)" -- "$BIN" probe --task inverted_double_pendulum --space rs --dropout 0.1,1.5 --dry-run
 check probe-bad-episodes 1 "^obspace: error: --episodes=0 must be in 1..100000" -- "$BIN" probe --task inverted_double_pendulum --space rs --episodes 0 --dry-run

@@ -50,6 +50,10 @@ check play-robustness 0 'sensor:imu_gyro +-?[0-9.]+ \( *[0-9-]+%\) ' -- "$BIN" p
   && ok play-robustness-figures || { echo "FAIL play-robustness-figures: $(ls "$tmp/train")"; fail=1; }
 [ "$(wc -l < "$tmp/train/robustness.csv")" = $((1 + 2 * 12)) ] && ok play-robustness-csv || { echo "FAIL play-robustness-csv: $(head -3 "$tmp/train/robustness.csv")"; fail=1; }
 check play-bad-corruption 1 "--corruption 'delay=x': bad value 'x' for option 'delay'" -- "$BIN" play --run "$tmp/train" --robustness --corruption delay=x
+# The robustness settings' flags (study/robustness_settings.cc): the all-channels row alone, no sweeps.
+check play-robustness-settings 0 "written: $tmp/train/robustness.csv$" -- "$BIN" play --run "$tmp/train" --episodes 1 --robustness --corruption dropout=0.5 --no-per-channel --no-levels
+[ "$(wc -l < "$tmp/train/robustness.csv")" = 2 ] && ok play-no-per-channel-csv || { echo "FAIL play-no-per-channel-csv: $(cat "$tmp/train/robustness.csv")"; fail=1; }
+check play-setting-needs-robustness 1 "^obspace: error: --no-levels is a setting of --robustness" -- "$BIN" play --run "$tmp/train" --no-levels
 "$BIN" search --task "$task" --steps 500 --set sac.learning_starts=100 --probe-steps 500 --out "$tmp/search" \
   > "$tmp/search.log" 2>&1
 rc=$?

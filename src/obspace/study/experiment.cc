@@ -20,6 +20,7 @@
 #include "obspace/search/one_run.h"
 #include "obspace/search/search.h"
 #include "obspace/study/probe_settings.h"
+#include "obspace/study/robustness_settings.h"
 #include "obspace/study/search_settings.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/files.h"
@@ -32,7 +33,6 @@ const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps"
                                      "eval_episodes", "test_episodes", "log_interval", "checkpoint_freq",
                                      "threads", "set", "searches", "figures", "probes", "critic_spaces",
                                      "robustness", "report_at", "reference"};
-const std::set<std::string> kRobustnessKeys = {"corruptions", "episodes", "per_channel", "levels", "seed"};
 constexpr const char* kSearchPrefix = "search:";
 const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
                             "checkpoint_freq", "threads"};
@@ -603,39 +603,34 @@ class ExperimentParser {
     if (!n) return;
     if (n.IsScalar()) {
       bool on = false;
-      if (!YAML::convert<bool>::decode(n, on)) bad("'robustness' must be true, false or a map of {" + Join(kRobustnessKeys) + "}");
+      if (!YAML::convert<bool>::decode(n, on)) bad("'robustness' must be true, false or a map of {" + RobustnessSettingKeys() + "}");
       if (on) exp.robustness = RobustnessOptions{};
       return;
     }
-    if (!n.IsMap()) bad("'robustness' must be true, false or a map of {" + Join(kRobustnessKeys) + "}");
+    if (!n.IsMap()) bad("'robustness' must be true, false or a map of {" + RobustnessSettingKeys() + "}");
     RobustnessOptions r;
     for (const auto& f : n) {
       const std::string k = Scalar(f.first);
-      if (!kRobustnessKeys.count(k)) bad("unknown key 'robustness." + k + "'; valid keys: " + Join(kRobustnessKeys));
+      if (!FindRobustnessSetting(k)) bad("unknown key 'robustness." + k + "'; valid keys: " + RobustnessSettingKeys());
     }
-    try {
-      if (n["corruptions"]) {
-        if (!n["corruptions"].IsSequence() || n["corruptions"].size() == 0) {
-          bad("robustness.corruptions must be a non-empty list of channel options, e.g. [dropout=0.5, noise=0.1]");
-        }
-        r.corruptions.clear();
-        for (const auto& c : n["corruptions"]) {
-          r.corruptions.push_back(Scalar(c));
-          ParseCorruption(r.corruptions.back());
-        }
+    // Every setting as the table parses and checks it (a list as "a,b").
+    for (const RobustnessSetting& st : RobustnessSettings()) {
+      const YAML::Node v = n[st.key];
+      if (!v) continue;
+      std::string text;
+      if (v.IsSequence()) {
+        for (const auto& item : v) text += (text.empty() ? "" : ",") + Scalar(item);
+      } else if (v.IsScalar()) {
+        text = Scalar(v);
+      } else {
+        bad(fmt::format("robustness.{} must be {}", st.key, st.valid));
       }
-      if (n["episodes"]) r.episodes = n["episodes"].as<int>();
-      if (n["per_channel"]) r.per_channel = n["per_channel"].as<bool>();
-      if (n["levels"]) r.levels = n["levels"].as<bool>();
-      if (n["seed"]) r.seed = n["seed"].as<uint64_t>();
-    } catch (const YAML::Exception& e) {
-      bad(std::string("robustness: ") + e.what());
-    } catch (const std::invalid_argument& e) {
-      const std::string msg = e.what();
-      if (msg.rfind("experiment '", 0) == 0) throw;
-      bad("robustness: " + msg);
+      try {
+        SetRobustnessSetting(r, st.key, text);
+      } catch (const std::invalid_argument& e) {
+        bad(std::string("robustness.") + e.what());
+      }
     }
-    if (r.episodes < 1) bad(fmt::format("robustness.episodes={} must be >= 1", r.episodes));
     exp.robustness = r;
   }
 

@@ -91,20 +91,9 @@ const std::vector<ProbeSetting>& Table() {
 
 std::span<const ProbeSetting> ProbeSettings() { return Table(); }
 
-const ProbeSetting* FindProbeSetting(const std::string& key) {
-  for (const ProbeSetting& s : Table())
-    if (key == s.key) return &s;
-  return nullptr;
-}
+const ProbeSetting* FindProbeSetting(const std::string& key) { return setting_values::Find(ProbeSettings(), key); }
 
-std::string ProbeSettingKeys() {
-  std::vector<std::string> keys;
-  for (const ProbeSetting& s : Table()) keys.push_back(s.key);
-  std::sort(keys.begin(), keys.end());
-  std::string out;
-  for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
-  return out;
-}
+std::string ProbeSettingKeys() { return setting_values::Keys(ProbeSettings()); }
 
 void SetProbeSetting(ProbeSpec& p, const std::string& key, const std::string& text) {
   const ProbeSetting* s = FindProbeSetting(key);
@@ -122,13 +111,6 @@ ProbeOptions ProbeOptionsOf(const ProbeSpec& p) {
   return o;
 }
 
-std::string ProbeSettingsMarkdown() {
-  std::string out = "| key | flag | type | default | valid | meaning |\n|---|---|---|---|---|---|\n";
-  for (const ProbeSetting& s : Table()) {
-    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", s.key, s.flag ? fmt::format("`{}`", s.flag) : "-",
-                       s.type, s.default_text, s.valid, s.doc);
-  }
-  return out;
-}
+std::string ProbeSettingsMarkdown() { return setting_values::Markdown(ProbeSettings()); }
 
 }  // namespace obspace

@@ -5,10 +5,13 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "obspace/util/numbers.h"
 
@@ -48,6 +51,51 @@ inline bool Bool(const char* key, const std::string& text) {
   if (s == "true" || s == "yes" || s == "on") return true;
   if (s == "false" || s == "no" || s == "off") return false;
   throw std::invalid_argument(fmt::format("{}={} must be true or false", key, text));
+}
+
+// What every table of settings (entries with key, flag, type, default_text,
+// valid and doc) answers alike.
+// The entry of `key`, or nullptr.
+template <class Setting>
+const Setting* Find(std::span<const Setting> table, const std::string& key) {
+  for (const Setting& s : table)
+    if (key == s.key) return &s;
+  return nullptr;
+}
+
+// The keys, sorted, as "a, b, c" (unknown-key errors list them).
+template <class Setting>
+std::string Keys(std::span<const Setting> table) {
+  std::vector<std::string> keys;
+  for (const Setting& s : table) keys.push_back(s.key);
+  std::sort(keys.begin(), keys.end());
+  std::string out;
+  for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+// The docs table: | key | flag | type | default | valid | meaning |.
+template <class Setting>
+std::string Markdown(std::span<const Setting> table) {
+  std::string out = "| key | flag | type | default | valid | meaning |\n|---|---|---|---|---|---|\n";
+  for (const Setting& s : table) {
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", s.key, s.flag ? fmt::format("`{}`", s.flag) : "-",
+                       s.type, s.default_text, s.valid, s.doc);
+  }
+  return out;
+}
+
+// `obspace config`'s listing: key, type, default, valid values and flag, then the meaning.
+template <class Setting>
+std::string Listing(std::span<const Setting> table) {
+  size_t w = 0;
+  for (const Setting& s : table) w = std::max(w, std::string(s.key).size());
+  std::string out;
+  for (const Setting& s : table) {
+    out += fmt::format("{:<{}}  {:<11} default {:<14} valid: {}{}\n{:<{}}  {}\n", s.key, w, s.type, s.default_text,
+                       s.valid, s.flag ? fmt::format("  (flag {})", s.flag) : "", "", w, s.doc);
+  }
+  return out;
 }
 
 }  // namespace obspace::setting_values

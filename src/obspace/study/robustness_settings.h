@@ -1,0 +1,47 @@
+// The settings of a robustness evaluation (rl/robustness.h's
+// RobustnessOptions: the trained policy under failing sensors), each
+// declared once (robustness_settings.cc): its key in an experiment file's
+// `robustness:` map, its `obspace play --robustness` flag, type, default,
+// valid values, meaning, and how it is parsed and checked. The experiment
+// reader, play's flags and their errors, and the docs table (`obspace
+// config --robustness --markdown`, docs/observations.md) read this table.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+
+#include "obspace/rl/robustness.h"
+
+namespace obspace {
+
+struct RobustnessSetting {
+  const char* key;
+  const char* type;          // corruptions, integer, bool
+  const char* default_text;  // as the docs show it
+  const char* valid;         // in words; errors say "must be <valid>"
+  const char* doc;
+  const char* flag;  // obspace play's flag ("--no-X" sets bool X false); nullptr: none
+  // Parses and checks one value (a list of corruptions joined by ','; throws
+  // "key=value must be <valid>" or, for a corruption, "corruption '<text>': ...").
+  std::function<void(RobustnessOptions&, const std::string&)> set;
+  std::function<std::string(const RobustnessOptions&)> get;  // the value as text
+};
+
+// Every robustness setting, in the docs table's order.
+std::span<const RobustnessSetting> RobustnessSettings();
+
+// The entry of `key`, or nullptr.
+const RobustnessSetting* FindRobustnessSetting(const std::string& key);
+
+// "corruptions, episodes, ..." (unknown-key errors list them).
+std::string RobustnessSettingKeys();
+
+// Sets one setting from its text. Throws std::invalid_argument (an unknown
+// key names the valid ones).
+void SetRobustnessSetting(RobustnessOptions& o, const std::string& key, const std::string& text);
+
+// The docs table: | key | flag | type | default | valid | meaning |.
+std::string RobustnessSettingsMarkdown();
+
+}  // namespace obspace
