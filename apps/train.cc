@@ -142,7 +142,7 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
   spdlog::info("BLAS: {}; allocator: {}; threads: {}", rt.blas, rt.allocator, rt.torch_threads);
   // The run lifecycle every trainer shares (rl/run.h): open (resume or start
   // over), learn, finish (scores.yaml and policy.ckpt).
-  const std::unique_ptr<obspace::SacLearner> learner = obspace::OpenRun("obspace", cfg, run_dir);
+  const std::unique_ptr<obspace::SacLearner> learner = obspace::OpenRun("obspace: " + run_dir, cfg, run_dir);
   learner->Learn();
   const obspace::Scores s = obspace::FinishRun(*learner);
   fmt::print("{}: {} steps, {} episodes; scores all {:.1f} half {:.1f} test {:.1f}\n", run_dir, learner->steps_done(),

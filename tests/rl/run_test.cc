@@ -182,6 +182,63 @@ TEST(RunLifecycle, ACheckpointKeepsTheStateOfACallbackTheResumedRunIsNotGiven) {
   EXPECT_EQ(fresh.steps, 400);
 }
 
+// Stands in for a kill: throws at a step.
+class KillAt : public TrainCallback {
+ public:
+  explicit KillAt(int64_t at) : at_(at) {}
+  bool OnStep(int64_t step) override {
+    if (step == at_) throw std::runtime_error("killed");
+    return true;
+  }
+
+ private:
+  int64_t at_;
+};
+
+TEST(RunLifecycle, APeriodicCheckpointHoldsTheCallbacksStateOfItsStep) {
+  TrainConfig cfg = Config();
+  cfg.checkpoint_freq = 200;
+  Counter whole("counter");
+  OpenRun("whole", cfg, RunDir("periodic_whole"), PointMassTask())->Learn(&whole);
+  const std::string dir = RunDir("periodic");
+  {
+    Counter c("counter");
+    KillAt kill(517);  // after the checkpoint at 400, before the one at 600
+    CallbackList list({&c, &kill});
+    const auto l = OpenRun("periodic", cfg, dir, PointMassTask());
+    EXPECT_THROW(l->Learn(&list), std::runtime_error);
+  }
+  Counter resumed("counter");
+  const auto l = OpenRun("periodic", cfg, dir, PointMassTask());
+  ASSERT_EQ(l->steps_done(), 400);
+  l->Learn(&resumed);
+  ExpectSameCounts(resumed, whole);
+}
+
+TEST(RunLifecycle, ASecondLearnKeepsTheCallbacksLiveStateAndEverySaveHasIt) {
+  const TrainConfig cfg = Config();
+  const std::string dir = RunDir("twice");
+  {
+    Counter c("counter");
+    StopAt stop(300);
+    CallbackList list({&c, &stop});
+    OpenRun("twice", cfg, dir, PointMassTask())->Learn(&list);
+  }
+  Counter c("counter");
+  const auto l = OpenRun("twice", cfg, dir, PointMassTask());
+  StopAt stop(500);
+  CallbackList first({&c, &stop});
+  l->Learn(&first);  // 301..500: the state from the checkpoint, then live
+  ASSERT_EQ(c.steps, 500);
+  l->Learn(&c);  // goes on to 1000 in the same process: not handed the step-300 state again
+  EXPECT_EQ(c.steps, 1000);
+  // A save without the callback keeps the last state it had.
+  l->SaveCheckpoint(dir + "/manual.ckpt");
+  Counter reread("counter");
+  reread.LoadState(TensorArchive::Parse(TensorArchive::ReadFile(dir + "/manual.ckpt").Bytes("callback:counter"), "t"));
+  EXPECT_EQ(reread.steps, 1000);
+}
+
 // A counter whose state reader wants an entry its writer never wrote.
 class Misreader : public Counter {
  public:

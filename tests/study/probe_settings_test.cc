@@ -77,6 +77,8 @@ TEST(ProbeSettingsTest, ValuesAreCheckedAsDeclared) {
   EXPECT_EQ(FindProbeSetting("corruption")->get(p), "noise=0.1;delay=1");
   SetProbeSetting(p, "corruption", "none");
   EXPECT_FALSE(p.corruption.has_value());
+  SetProbeSetting(p, "corruption", "noise=0");  // changes nothing: the space as trained, no folder of its own
+  EXPECT_FALSE(p.corruption.has_value());
 }
 
 TEST(ProbeSettingsTest, AnExperimentsProbesReadTheTableCorruptionIncluded) {
@@ -93,6 +95,10 @@ TEST(ProbeSettingsTest, AnExperimentsProbesReadTheTableCorruptionIncluded) {
   EXPECT_EQ(e.probes[1].dropouts, (std::vector<double>{0.1}));  // the one default, as obspace probe's
   ASSERT_TRUE(e.probes[1].corruption.has_value());
   EXPECT_DOUBLE_EQ(e.probes[1].corruption->noise, 0.1);
+  EXPECT_EQ(e.probes[1].name, "hopper ours+x under noise=0.1");  // beside the clean probe's figure, not over it
+  EXPECT_NE(ErrorOfFile("tasks: [hopper]\nprobes: [{task: hopper, space: rs}, {task: hopper, space: rs, dropout: 0.3}]\n")
+                .find("two probes are named 'hopper rs'"),
+            std::string::npos);
   const std::string err = ErrorOfFile("tasks: [hopper]\nprobes: [{task: hopper, space: rs, episodes: 0}]\n");
   EXPECT_NE(err.find("probes 'hopper rs': episodes=0 must be in 1..100000"), std::string::npos) << err;
 

@@ -274,7 +274,7 @@ void EvaluationLog::WriteFiles(const std::string& run_dir) const {
 
 // --- CheckpointSaver ---
 
-void CheckpointSaver::OnStep(SacLearner& l, TrainCallback* cb) {
+void CheckpointSaver::AfterStep(SacLearner& l, TrainCallback* cb) {
   const TrainConfig& cfg = l.config();
   if (!l.run_dir().empty() && cfg.checkpoint_freq > 0 && l.steps_done() % cfg.checkpoint_freq == 0) {
     l.SaveCheckpoint(l.run_dir() + "/checkpoint.ckpt", cb);

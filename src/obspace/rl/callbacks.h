@@ -99,6 +99,9 @@ class LearnerPart {
   virtual void OnBegin(SacLearner&) {}
   virtual void OnEpisode(SacLearner&, const EpisodeRecord&) {}
   virtual void OnStep(SacLearner&, TrainCallback* /*cb*/) {}
+  // After the user's callback has seen the step too (a checkpoint then holds
+  // the callback's state of this step).
+  virtual void AfterStep(SacLearner&, TrainCallback* /*cb*/) {}
   virtual void OnEnd(SacLearner&, TrainCallback* /*cb*/) {}
   virtual void Save(TensorArchive&) const {}
   virtual void Load(const TensorArchive&) {}
@@ -156,7 +159,7 @@ class EvaluationLog : public LearnerPart {
 
 class CheckpointSaver : public LearnerPart {
  public:
-  void OnStep(SacLearner& l, TrainCallback* cb) override;
+  void AfterStep(SacLearner& l, TrainCallback* cb) override;
   void OnEnd(SacLearner& l, TrainCallback* cb) override;
 };
 

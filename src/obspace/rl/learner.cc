@@ -195,7 +195,9 @@ std::vector<TrainCallback*> StatefulCallbacks(TrainCallback* cb) {
 void SacLearner::BeginLearn(TrainCallback* cb) {
   for (TrainCallback* c : StatefulCallbacks(cb)) {
     const auto it = callback_states_.find(c->StateName());
-    if (it == callback_states_.end()) continue;  // new to this run: it starts afresh
+    // New to this run: it starts afresh. Handed back already (a second
+    // Learn of this learner): its live state is newer than the checkpoint's.
+    if (it == callback_states_.end() || !handed_back_.insert(it->first).second) continue;
     try {
       c->LoadState(TensorArchive::Parse(it->second, "the checkpoint's entry callback:" + it->first));
     } catch (const std::exception& e) {
@@ -263,6 +265,7 @@ bool SacLearner::Step(TrainCallback* cb) {
   }
   for (auto& p : parts_) p->OnStep(*this, cb);
   const bool go_on = !cb || cb->OnStep(t_);
+  for (auto& p : parts_) p->AfterStep(*this, cb);
   clock.Lap(&StepProfile::rest);
   if (profile_) ++profile_->steps;
   if (!go_on) return false;
@@ -332,13 +335,14 @@ void SacLearner::SaveCheckpoint(const std::string& path, TrainCallback* cb) cons
   const UpdateStats& u = last_update_;
   ar.PutF64("last_update", std::vector<double>{u.critic_loss, u.actor_loss, u.alpha, u.alpha_loss, u.q_mean, u.entropy});
   for (const auto& p : parts_) p->Save(ar);
-  std::map<std::string, std::string> states = callback_states_;
+  // The callbacks' states now (the last known for one not given here).
   for (TrainCallback* c : StatefulCallbacks(cb)) {
     TensorArchive state("callback");
     c->SaveState(state);
-    states[c->StateName()] = state.Serialize();
+    callback_states_[c->StateName()] = state.Serialize();
+    handed_back_.insert(c->StateName());  // this learner's callback holds it live
   }
-  for (const auto& [name, bytes] : states) ar.PutBytes("callback:" + name, bytes);
+  for (const auto& [name, bytes] : callback_states_) ar.PutBytes("callback:" + name, bytes);
   // Written whole by rename: a kill or a full disk during the save leaves
   // the previous checkpoint intact.
   WriteFileAtomic(path, ar.Serialize());
@@ -425,6 +429,7 @@ void SacLearner::RestoreFrom(const TensorArchive& ar) {
   last_update_ = {u.at(0), u.at(1), u.at(2), u.at(3), u.at(4), u.at(5)};
   for (auto& p : parts_) p->Load(ar);
   callback_states_.clear();
+  handed_back_.clear();
   for (const std::string& name : ar.Names()) {
     if (name.rfind("callback:", 0) == 0) callback_states_[name.substr(9)] = ar.Bytes(name);
   }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -142,8 +143,10 @@ class SacLearner {
   std::shared_ptr<const TaskModel> task_;
   std::shared_ptr<const ObservationSpace> space_, critic_space_;
   std::unique_ptr<Env> env_, eval_env_;
-  // The callbacks' states of the loaded checkpoint (name -> archive bytes).
-  std::map<std::string, std::string> callback_states_;
+  // The callbacks' states (name -> archive bytes): the loaded checkpoint's,
+  // refreshed by every save; those already handed back to a live callback.
+  mutable std::map<std::string, std::string> callback_states_;
+  mutable std::set<std::string> handed_back_;
   std::unique_ptr<SacBackend> backend_;
   StepProfile* profile_ = nullptr;
   std::unique_ptr<ReplayBuffer> buffer_;

@@ -26,6 +26,7 @@ std::unique_ptr<SacLearner> OpenRun(const std::string& label, const TrainConfig&
     learner->LoadCheckpoint(ckpt);
   } catch (const UnreadableCheckpoint& e) {
     // A torn checkpoint would fail every rerun: keep it, start over.
+    learner.reset();  // one replay buffer in memory at a time
     const std::string aside = SetAsideCheckpoint(ckpt);
     std::fprintf(stderr, "%s: %s; moved it to %s and restarting from step 0\n", label.c_str(), e.what(),
                  aside.c_str());

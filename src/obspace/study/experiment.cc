@@ -487,6 +487,13 @@ class ExperimentParser {
             bad(fmt::format("probes '{}': {}", p.name, e.what()));
           }
         }
+        // Two probes of one space, one under a corruption: names of their own.
+        if (!n["name"] && p.corruption) p.name += " under " + CorruptionText(*p.corruption);
+        for (const ProbeSpec& other : exp.probes) {
+          if (other.name == p.name) {
+            bad(fmt::format("two probes are named '{}' (their figures would overwrite each other); give each a name", p.name));
+          }
+        }
         exp.probes.push_back(std::move(p));
       }
     }

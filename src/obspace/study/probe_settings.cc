@@ -78,7 +78,12 @@ const std::vector<ProbeSetting>& Table() {
            p.corruption.reset();
            return;
          }
-         p.corruption = ParseCorruption(t);  // "corruption '<text>': ..." naming the bad item
+         const Corruption c = ParseCorruption(t);  // "corruption '<text>': ..." naming the bad item
+         if (c.Active()) {
+           p.corruption = c;
+         } else {
+           p.corruption.reset();  // e.g. noise=0: the space as trained
+         }
        },
        [](const ProbeSpec& p) { return p.corruption ? CorruptionText(*p.corruption) : std::string("none"); }},
   };
