@@ -20,6 +20,7 @@
 #include "obspace/study/executor.h"
 #include "obspace/study/probe_settings.h"
 #include "obspace/study/robustness_settings.h"
+#include "obspace/study/setting_values.h"
 #include "obspace/study/search_settings.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/report/experiment_report.h"
@@ -456,10 +457,7 @@ int main(int argc, char** argv) {
         try {
           f.setting->set(probe, f.text);
         } catch (const std::invalid_argument& e) {
-          std::string msg = e.what();
-          const std::string key = f.setting->key;
-          if (msg.rfind(key, 0) == 0) msg = std::string(f.setting->flag) + msg.substr(key.size());
-          throw std::invalid_argument(msg);
+          throw std::invalid_argument(obspace::setting_values::AsFlagError(f.setting->key, f.setting->flag, e.what()));
         }
       }
       probe.base = SearchBaseConfig(given.at("task"), pb_preset, given.at("steps"), pb_sets);

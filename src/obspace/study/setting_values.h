@@ -53,6 +53,15 @@ inline bool Bool(const char* key, const std::string& text) {
   throw std::invalid_argument(fmt::format("{}={} must be true or false", key, text));
 }
 
+// A table's error as its flag says it: "key=..." or "key '...'" becomes
+// "--flag=..." (a corruption's "corruption '...'" becomes "--corruption '...'").
+inline std::string AsFlagError(const std::string& key, const char* flag, const std::string& msg) {
+  if (flag == nullptr) return msg;
+  if (msg.rfind(key, 0) == 0) return std::string(flag) + msg.substr(key.size());
+  if (msg.rfind("corruption ", 0) == 0) return "--" + msg;
+  return msg;
+}
+
 // What every table of settings (entries with key, flag, type, default_text,
 // valid and doc) answers alike.
 // The entry of `key`, or nullptr.
