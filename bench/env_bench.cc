@@ -1,7 +1,8 @@
 // Env layer overhead: env steps/s per task (random actions, reset on episode
 // end) beside a raw loop of mj_step x frame_skip on the same model, with the
 // same actions and the same reset states, in the same run. Prints the ratio
-// raw-time / env-time (1.0 = the env layer is free; target >= 0.95).
+// raw-time / env-time (1.0 = the env layer is free; target >= 0.95). Every
+// task is a task file (the registered four are their shipped files).
 //
 //   build/bench/env_bench [steps_per_rep=20000] [reps=5]
 #include <fmt/core.h>
@@ -9,10 +10,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "obspace/env/env.h"
-#include "obspace/tasks/task_file.h"
 #include "obspace/tasks/registry.h"
 
 namespace {
@@ -99,8 +100,12 @@ int main(int argc, char** argv) {
   fmt::print("{:<26} {:>14} {:>14} {:>12} {:>8}  {}\n", "task", "env steps/s", "raw steps/s",
              "us/step env", "ratio", "target >= 0.95");
   bool all_ok = true;
-  for (const obspace::TaskDefinition* def : obspace::RegisteredTasks()) {
-    const auto tm = TaskModel::Load(def->spec.name);
+  // The registered tasks, then the robots known only from files.
+  std::vector<std::string> names;
+  for (const obspace::TaskDefinition* def : obspace::RegisteredTasks()) names.push_back(def->spec.name);
+  names.insert(names.end(), {"ant", "strider"});
+  for (const std::string& name : names) {
+    const auto tm = TaskModel::Load(name);
     const Plan plan = MakePlan(tm, steps);
     double best_env = 1e30, best_raw = 1e30;
     // Interleave the two so drift in machine load hits both alike.
@@ -110,43 +115,9 @@ int main(int argc, char** argv) {
     }
     const double ratio = best_raw / best_env;
     all_ok = all_ok && ratio >= 0.95;
-    fmt::print("{:<26} {:>14.0f} {:>14.0f} {:>12.2f} {:>8.3f}  {}\n", def->spec.name,
-               steps / best_env, steps / best_raw, 1e6 * best_env / steps, ratio,
-               ratio >= 0.95 ? "ok" : "MISSED");
+    fmt::print("{:<26} {:>14.0f} {:>14.0f} {:>12.2f} {:>8.3f}  {}\n", name, steps / best_env, steps / best_raw,
+               1e6 * best_env / steps, ratio, ratio >= 0.95 ? "ok" : "MISSED");
   }
   fmt::print("overall: {}\n", all_ok ? "all tasks within 5% of raw MuJoCo" : "target missed");
-
-  // Task files (docs/tasks.md) against the built-in C++ tasks: the same
-  // actions and episodes (the files give the same numbers bit for bit).
-  fmt::print("\ntask file vs built-in C++ task: {} env steps x {} reps (best rep)\n", steps, reps);
-  fmt::print("{:<26} {:>16} {:>16} {:>8}  {}\n", "task", "C++ steps/s", "file steps/s", "ratio", "target >= 0.95");
-  bool files_ok = true;
-  for (const obspace::TaskDefinition* def : obspace::RegisteredTasks()) {
-    const auto cpp = TaskModel::Load(def->spec.name);
-    const auto file = obspace::LoadTaskFile("builtin:tasks/" + def->spec.name + ".yaml");
-    const Plan plan = MakePlan(cpp, steps);
-    double best_cpp = 1e30, best_file = 1e30;
-    for (int r = 0; r < reps; ++r) {
-      best_cpp = std::min(best_cpp, TimeEnv(cpp, plan));
-      best_file = std::min(best_file, TimeEnv(file, plan));
-    }
-    const double ratio = best_cpp / best_file;
-    files_ok = files_ok && ratio >= 0.95;
-    fmt::print("{:<26} {:>16.0f} {:>16.0f} {:>8.3f}  {}\n", def->spec.name, steps / best_cpp, steps / best_file, ratio,
-               ratio >= 0.95 ? "ok" : "MISSED");
-  }
-  // The robots known only from files, against their raw mj_step loop.
-  for (const char* name : {"ant", "strider"}) {
-    const auto tm = TaskModel::Load(name);
-    const Plan plan = MakePlan(tm, steps);
-    double best_env = 1e30, best_raw = 1e30;
-    for (int r = 0; r < reps; ++r) {
-      best_env = std::min(best_env, TimeEnv(tm, plan));
-      best_raw = std::min(best_raw, TimeRaw(tm, plan));
-    }
-    fmt::print("{:<26} {:>16} {:>16.0f} {:>8.3f}  (file task vs raw mj_step loop: {:.0f} steps/s)\n", name, "-",
-               steps / best_env, best_raw / best_env, steps / best_raw);
-  }
-  fmt::print("overall: {}\n", files_ok ? "task files within 5% of the C++ tasks" : "target missed");
   return 0;
 }

@@ -32,7 +32,7 @@ check check-summary 0 'dimensions flagged, [0-9]+ of them in a preset or search 
 out=$("$BIN" channels --task "$SRC/models/tasks/strider.yaml" --check --steps 2000 2>&1)
 if grep -q 'seen \[0, 3.14159\]' <<<"$out"; then echo "FAIL check flags a value at its bound: $(grep 'seen \[0, 3.14159' <<<"$out" | head -1)"; fail=1; else echo "ok   check-bound-rounding"; fi
 check file-rollout 0 '^myrobot +18 +2 ' -- "$BIN" rollout --task "$task" --space rs --episodes 2
-# The built-in task's file rolls out the C++ task's episodes (returns, lengths).
+# The registered task and its file on disk roll out the same episodes (returns, lengths).
 a=$("$BIN" rollout --task hopper --episodes 3 | grep '^hopper' | awk '{print $2,$3,$4,$6,$7,$8}')
 b=$("$BIN" rollout --task "$SRC/models/tasks/hopper.yaml" --episodes 3 | grep '^hopper' | awk '{print $2,$3,$4,$6,$7,$8}')
 [ -n "$a" ] && [ "$a" = "$b" ] && ok "file-rollout-equals-builtin ($a)" || { echo "FAIL file-rollout-equals-builtin: '$a' vs '$b'"; fail=1; }

@@ -1,11 +1,14 @@
-# Hopper-v4 as a task file. It gives the same observations, rewards,
-# terminations and truncations as the built-in C++ task "hopper", bit for bit
-# (tests/tasks/task_file_test.cc). docs/tasks.md explains every key.
+# Hopper-v4 as a task file. This file is the registered task "hopper": its
+# rules live here and nowhere else (docs/tasks.md explains every key). It
+# gives the numbers of a C++ transcription of Gymnasium's formulas bit for
+# bit (tests/tasks/task_file_test.cc).
 name: hopper
 gym_id: Hopper-v4
 model: ../hopper.xml
 frame_skip: 4
 max_episode_steps: 1000
+# What a --model must have (the rules read these by position and name):
+requires: {joints_at: {rootx: 0, rootz: 1, rooty: 2}, joints: [thigh_joint, leg_joint, foot_joint], actuators: 3}
 reward:
   - {term: forward_velocity, name: forward, weight: 1}
   - {term: healthy, weight: 1}           # paid on every step, the terminal one too (-v4)

@@ -1,10 +1,14 @@
-# Walker2d-v4 as a task file: the same numbers as the built-in C++ task
-# "walker2d", bit for bit (tests/tasks/task_file_test.cc). docs/tasks.md.
+# Walker2d-v4 as a task file. This file is the registered task "walker2d": its
+# rules live here and nowhere else (docs/tasks.md explains every key). It
+# gives the numbers of a C++ transcription of Gymnasium's formulas bit for
+# bit (tests/tasks/task_file_test.cc).
 name: walker2d
 gym_id: Walker2d-v4
 model: ../walker2d.xml
 frame_skip: 4
 max_episode_steps: 1000
+# What a --model must have (the rules read these by position and name):
+requires: {joints_at: {rootx: 0, rootz: 1, rooty: 2}, joints: [thigh_joint, leg_joint, foot_joint, thigh_left_joint, leg_left_joint, foot_left_joint], actuators: 6}
 reward:
   - {term: forward_velocity, name: forward, weight: 1}
   - {term: healthy, weight: 1}

@@ -1,6 +1,6 @@
 // HalfCheetah-v4: model facts (settotalmass 14, per-joint springs), the
 // unclipped observation, reward, no termination, truncation and reset noise.
-#include "obspace/tasks/half_cheetah.h"
+#include "obspace/tasks/registry.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "obspace/env/env.h"
-#include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
 #include "common/task_test_util.h"
 

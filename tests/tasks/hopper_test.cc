@@ -1,6 +1,6 @@
 // Hopper-v4: the model facts of gym-tasks.md, the reward, termination and
 // observation formulas, free fall and action clamping.
-#include "obspace/tasks/hopper.h"
+#include "obspace/tasks/registry.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -11,12 +11,14 @@
 #include <vector>
 
 #include "obspace/env/env.h"
-#include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
+#include "common/gym_reference_tasks.h"
 #include "common/task_test_util.h"
 
 namespace obspace {
 namespace {
+
+using reference::HopperIsHealthy;  // Gym's health test, transcribed
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;

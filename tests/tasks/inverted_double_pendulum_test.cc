@@ -1,7 +1,7 @@
 // InvertedDoublePendulum-v4: model facts, tip kinematics, the 11-dim
 // observation, the reward and the z_tip <= 1 termination (exactly at the
 // boundary, in a gravity-free copy of the model where nothing moves).
-#include "obspace/tasks/inverted_double_pendulum.h"
+#include "obspace/tasks/registry.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "obspace/env/env.h"
-#include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
 #include "common/task_test_util.h"
 
@@ -196,7 +195,7 @@ std::shared_ptr<const TaskModel> StillModelWithTipOffset(double tip_z) {
   mjModel* m = mj_copyModel(nullptr, &Idp()->model());
   for (int k = 0; k < 3; ++k) m->opt.gravity[k] = 0.0;
   m->site_pos[3 * mj_name2id(m, mjOBJ_SITE, "tip") + 2] = tip_z;
-  return TaskModel::FromModel(InvertedDoublePendulumDefinition(), ModelPtr(m, MjModelDeleter{}),
+  return TaskModel::FromModel(FindTask("inverted_double_pendulum"), ModelPtr(m, MjModelDeleter{}),
                               "test:still");
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "obspace/env/env.h"
+#include "obspace/util/files.h"
 
 namespace obspace {
 namespace {
@@ -108,6 +109,22 @@ TEST(Registry, LoadFromFileMatchesBuiltin) {
   ASSERT_EQ(a.nbody, b.nbody);
   ASSERT_EQ(a.ngeom, b.ngeom);
   for (int i = 0; i < a.nbody; ++i) EXPECT_EQ(a.body_mass[i], b.body_mass[i]);
+}
+
+TEST(Registry, ATaskCompilesOncePerProcessAndAgainWhenItsFilesChange) {
+  EXPECT_EQ(TaskModel::Load("hopper").get(), TaskModel::Load("Hopper-v4").get());
+  EXPECT_EQ(TaskModel::Load("ant").get(), TaskModel::Load("ant").get());
+  EXPECT_NE(TaskModel::Load("hopper").get(), TaskModel::Load("walker2d").get());
+  // A model given by path: the same text, the same TaskModel; edited, a new one.
+  const std::string xml = ReadTextFile(std::string(OBSPACE_SOURCE_DIR) + "/models/hopper.xml");
+  const std::string path = WriteTemp("cache_hopper.xml", xml);
+  const auto first = TaskModel::Load("hopper", path);
+  EXPECT_NE(first.get(), TaskModel::Load("hopper").get());
+  EXPECT_EQ(first.get(), TaskModel::Load("hopper", path).get());
+  WriteTemp("cache_hopper.xml", xml + "\n<!-- edited -->\n");
+  const auto edited = TaskModel::Load("hopper", path);
+  EXPECT_NE(first.get(), edited.get());
+  EXPECT_EQ(edited->model().nbody, first->model().nbody);
 }
 
 TEST(Registry, MissingModelFileNamesPath) {

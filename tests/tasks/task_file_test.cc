@@ -1,5 +1,5 @@
-// Task files: the four built-in tasks' files give the C++ tasks' numbers bit
-// for bit; Ant-v4's formulas; the extra robot's own-sensor presets and
+// Task files: the four registered tasks, which are their shipped files, give
+// the numbers of a C++ transcription of Gym's formulas bit for bit; Ant-v4's formulas; the extra robot's own-sensor presets and
 // groups; a task file in a temporary folder with its own MJCF; one-line
 // errors naming the file, the key and the bad value.
 #include "obspace/tasks/task_file.h"
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/gym_reference_tasks.h"
 #include "common/task_test_util.h"
 #include "obspace/env/env.h"
 #include "obspace/search/search.h"
@@ -59,12 +60,14 @@ struct Pair {
 
 class BuiltinTaskFile : public testing::TestWithParam<Pair> {};
 
-TEST_P(BuiltinTaskFile, SameNumbersBitForBitAsTheCppTask) {
+TEST_P(BuiltinTaskFile, SameNumbersBitForBitAsGymsFormulasInCpp) {
   const std::string name = GetParam().task;
-  const auto cpp = TaskModel::Load(name);
-  for (const std::string& path : {Shipped(name), "builtin:tasks/" + name + ".yaml"}) {
+  const TaskDefinition& def = reference::Definition(name);
+  const auto cpp = TaskModel::FromModel(
+      def, LoadModelFromFile(std::string(OBSPACE_SOURCE_DIR) + "/models/" + def.spec.model_file), "test:reference");
+  for (const std::string& path : {std::string("registered"), Shipped(name), "builtin:tasks/" + name + ".yaml"}) {
     SCOPED_TRACE(path);
-    const auto file = LoadTaskFile(path);
+    const auto file = path == "registered" ? TaskModel::Load(name) : LoadTaskFile(path);
     EXPECT_EQ(file->spec().name, cpp->spec().name);
     EXPECT_EQ(file->spec().gym_id, cpp->spec().gym_id);
     EXPECT_EQ(file->spec().frame_skip, cpp->spec().frame_skip);
@@ -469,6 +472,14 @@ INSTANTIATE_TEST_SUITE_P(
                 {"reset.qpos_noise.gauss", "unknown key", "uniform, normal"}},
         BadFile{"bad_frame_skip", "model: slider.xml\nframe_skip: 0\nreward: [{term: alive}]\n", {"frame_skip", "0 is outside [1, 1000]"}},
         BadFile{"no_reward", "model: slider.xml\n", {"reward", "missing"}},
+        BadFile{"requires_unknown_key", "model: slider.xml\nreward: [{term: alive}]\nrequires: {bodies: [cart]}\n",
+                {"requires.bodies", "unknown key", "joints_at"}},
+        BadFile{"requires_joint", "model: slider.xml\nreward: [{term: alive}]\nrequires: {joints: [hip]}\n",
+                {"task 'bad' needs joint 'hip' in its model", "its joints: x"}},
+        BadFile{"requires_joint_at", "model: slider.xml\nreward: [{term: alive}]\nrequires: {joints_at: {x: 1}}\n",
+                {"needs joint 'x' at qpos[1], found it at qpos[0]"}},
+        BadFile{"requires_actuators", "model: slider.xml\nreward: [{term: alive}]\nrequires: {sites: [imu], actuators: 2}\n",
+                {"needs 2 actuators in its model, which has 1"}},
         BadFile{"duplicate_term_name", "model: slider.xml\nreward: [{term: alive}, {term: alive, weight: 2}]\n",
                 {"reward[1].name", "'alive' is the name of another term"}}),
     [](const auto& info) { return std::string(info.param.name); });

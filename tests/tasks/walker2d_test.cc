@@ -1,6 +1,6 @@
 // Walker2d-v4: the model facts of gym-tasks.md (incl. the left-foot friction
 // asymmetry), reward, termination, observation, free fall and action clamping.
-#include "obspace/tasks/walker2d.h"
+#include "obspace/tasks/registry.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -11,12 +11,14 @@
 #include <vector>
 
 #include "obspace/env/env.h"
-#include "obspace/tasks/registry.h"
 #include "obspace/util/rng.h"
+#include "common/gym_reference_tasks.h"
 #include "common/task_test_util.h"
 
 namespace obspace {
 namespace {
+
+using reference::Walker2dIsHealthy;  // Gym's health test, transcribed
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;

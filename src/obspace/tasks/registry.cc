@@ -4,27 +4,46 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "obspace/util/files.h"
 
 #include "obspace/models/embedded.h"
-#include "obspace/tasks/half_cheetah.h"
-#include "obspace/tasks/hopper.h"
-#include "obspace/tasks/inverted_double_pendulum.h"
 #include "obspace/tasks/task_file.h"
-#include "obspace/tasks/walker2d.h"
 
 namespace obspace {
 namespace {
 
-// The registry table: one row per task.
-const TaskDefinition* const kTasks[] = {
-    &HopperDefinition(),
-    &Walker2dDefinition(),
-    &HalfCheetahDefinition(),
-    &InvertedDoublePendulumDefinition(),
-};
+// The registry: the paper's four tasks, in this order. Each is its shipped
+// task file, models/tasks/<name>.yaml (embedded with its model): one source
+// of truth for its rules (docs/tasks.md).
+constexpr const char* kRegistered[] = {"hopper", "walker2d", "half_cheetah", "inverted_double_pendulum"};
+
+std::string RegisteredFile(std::string_view name) { return "builtin:tasks/" + std::string(name) + ".yaml"; }
+
+// One row per registered task: the file's facts, and its rules for any model
+// (TaskModel::FromModel). Built once, on first use.
+std::span<const TaskDefinition* const> Definitions() {
+  static const std::vector<std::unique_ptr<TaskDefinition>> defs = [] {
+    std::vector<std::unique_ptr<TaskDefinition>> out;
+    for (const char* name : kRegistered) {
+      const std::string file = RegisteredFile(name);
+      TaskSpec spec = ReadTaskFileSpec(file);
+      spec.model_file = std::filesystem::path(spec.model_file).filename().string();  // the embedded model's name
+      out.push_back(std::make_unique<TaskDefinition>(
+          TaskDefinition{std::move(spec), [file](const mjModel& m) { return LoadTaskFileRules(file, m); }}));
+    }
+    return out;
+  }();
+  static const std::vector<const TaskDefinition*> ptrs = [] {
+    std::vector<const TaskDefinition*> out;
+    for (const auto& d : defs) out.push_back(d.get());
+    return out;
+  }();
+  return ptrs;
+}
 
 std::string Lower(std::string_view s) {
   std::string out(s);
@@ -34,14 +53,14 @@ std::string Lower(std::string_view s) {
 }
 
 bool IsRegisteredName(std::string_view name) {
-  for (const TaskDefinition* t : kTasks)
-    if (name == t->spec.name) return true;
+  for (const char* t : kRegistered)
+    if (name == t) return true;
   return false;
 }
 
 }  // namespace
 
-std::span<const TaskDefinition* const> RegisteredTasks() { return kTasks; }
+std::span<const TaskDefinition* const> RegisteredTasks() { return Definitions(); }
 
 std::string ShippedTaskNameList() {
   std::string out;
@@ -56,16 +75,16 @@ std::string ShippedTaskNameList() {
 
 std::string TaskNameList() {
   std::string out;
-  for (const TaskDefinition* t : kTasks) {
+  for (const char* t : kRegistered) {
     if (!out.empty()) out += ", ";
-    out += t->spec.name;
+    out += t;
   }
   return out;
 }
 
 const TaskDefinition& FindTask(std::string_view name) {
   const std::string key = Lower(name);
-  for (const TaskDefinition* t : kTasks) {
+  for (const TaskDefinition* t : Definitions()) {
     const std::string gym = Lower(t->spec.gym_id);
     const std::string unversioned = gym.substr(0, gym.rfind('-'));
     if (key == t->spec.name || key == gym || key == unversioned) return *t;
@@ -153,21 +172,58 @@ std::shared_ptr<const TaskModel> TaskModel::FromRules(TaskSpec spec, ModelPtr mo
   return tm;
 }
 
-std::shared_ptr<const TaskModel> TaskModel::Load(std::string_view task_name,
-                                                 const std::string& model_path) {
+namespace {
+
+std::shared_ptr<const TaskModel> Compile(std::string_view task_name, const std::string& model_path) {
   if (IsTaskFilePath(task_name)) return LoadTaskFile(std::string(task_name), model_path);
   if (!IsRegistered(task_name)) {
     const std::string shipped = ShippedTaskFile(task_name);
     if (!shipped.empty()) return LoadTaskFile("builtin:" + shipped, model_path, Lower(task_name));
   }
-  const TaskDefinition& def = FindTask(task_name);
-  if (!model_path.empty()) return FromModel(def, LoadModelFromFile(model_path), model_path);
-  const std::string_view xml = EmbeddedModel(def.spec.model_file);
-  if (xml.empty()) {
-    throw std::runtime_error("built-in model '" + def.spec.model_file + "' is not embedded");
+  const std::string& name = FindTask(task_name).spec.name;
+  return LoadTaskFile(RegisteredFile(name), model_path, name);
+}
+
+// FNV-1a 64 of a file's text ("" when it cannot be read: the load then fails
+// and names it).
+std::string FileHash(const std::string& path) {
+  std::string text;
+  try {
+    text = ReadTextFile(path);
+  } catch (const std::exception&) {
+    return "";
   }
-  return FromModel(def, LoadModelFromString(xml, def.spec.model_file),
-                   "builtin:" + def.spec.model_file);
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return std::to_string(h);
+}
+
+}  // namespace
+
+std::shared_ptr<const TaskModel> TaskModel::Load(std::string_view task_name,
+                                                 const std::string& model_path) {
+  // A task is compiled once per process: a TaskModel is const and shared by
+  // every Env, so the search's candidates, probes and evaluations reuse it.
+  // Files are keyed by their content too, so an edited robot compiles again.
+  std::string key;
+  try {
+    key = CanonicalTaskReference(task_name) + '\n' + model_path + '\n' + TaskContentHash(task_name);
+  } catch (const std::exception&) {
+    return Compile(task_name, model_path);  // a bad name or file: its own error
+  }
+  if (!model_path.empty()) key += '\n' + FileHash(model_path);
+  static std::mutex mu;
+  static std::map<std::string, std::shared_ptr<const TaskModel>> cache;
+  {
+    const std::lock_guard<std::mutex> lock(mu);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  std::shared_ptr<const TaskModel> tm = Compile(task_name, model_path);
+  const std::lock_guard<std::mutex> lock(mu);
+  return cache.emplace(key, std::move(tm)).first->second;
 }
 
 }  // namespace obspace

@@ -61,6 +61,9 @@ class TaskModel {
   // Loads a task as TaskSpecOf names it: a registered task with its
   // built-in model (or `model_path` when not empty), or a task file
   // (tasks/task_file.h; `model_path` then replaces the file's model).
+  // Compiled once per process: the same name, model and file contents give
+  // the same shared TaskModel (an edited task file or model compiles again;
+  // files its model includes are not part of the key).
   static std::shared_ptr<const TaskModel> Load(std::string_view task_name,
                                                const std::string& model_path = "");
   // Builds a task from an already-compiled model (tests, user models).

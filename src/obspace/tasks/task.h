@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -105,10 +106,12 @@ class Task : public DefaultObservationSource {
   // and search groups the task defines.
 };
 
-// A task definition: the static facts and a factory for the rules.
+// A task definition: the static facts and a factory for the rules (the
+// registered tasks' make their shipped file's rules; a C++ task of one's own
+// makes its Task subclass, as tests/common/point_mass.h does).
 struct TaskDefinition {
   TaskSpec spec;
-  std::unique_ptr<Task> (*make)(const mjModel& m);
+  std::function<std::unique_ptr<Task>(const mjModel& m)> make;
 };
 
 // Sum of squares of an action, in double (control costs use the unclipped action).

@@ -11,7 +11,6 @@
 #include <stdexcept>
 
 #include "obspace/models/embedded.h"
-#include "obspace/tasks/locomotion.h"
 #include "obspace/util/files.h"
 #include "obspace/util/yaml.h"
 
@@ -630,7 +629,8 @@ TaskText ReadSource(const std::string& path) {
 
 const std::vector<std::string> kTopKeys = {"name",    "description",   "gym_id",  "model",   "frame_skip",
                                            "max_episode_steps", "paper_hidden", "forward", "reward",  "healthy",
-                                           "terminate_when_unhealthy", "reset", "observation", "presets", "groups"};
+                                           "terminate_when_unhealthy", "reset", "observation", "presets", "groups",
+                                           "requires"};
 
 TaskSpec ParseSpec(const Where& w, const YAML::Node& root, const std::string& path) {
   CheckKeys(w, "", root, kTopKeys);
@@ -671,6 +671,9 @@ FileTask::Noise ParseNoise(const Where& w, const std::string& key, const YAML::N
   scale = Bounded(w, key + (uniform ? ".uniform" : ".normal"), uniform ? n["uniform"] : n["normal"], 0.0, 1e3);
   return uniform ? FileTask::Noise::kUniform : FileTask::Noise::kNormal;
 }
+
+// The rules of a parsed file on a compiled model (below).
+std::unique_ptr<FileTask> ParseRules(const Where& w, const YAML::Node& root, const TaskSpec& spec, const mjModel& m);
 
 }  // namespace
 
@@ -721,97 +724,158 @@ std::shared_ptr<const TaskModel> LoadTaskFile(const std::string& path, const std
       }
       source = p.string();
     }
-    const mjModel& m = *model;
-    if (m.nu < 1) w.Fail("model", "'" + spec.model_file + "' has no actuators (a task needs at least one)");
-
-    auto task = std::make_unique<FileTask>();
-    if (root["forward"]) {
-      CheckKeys(w, "forward", root["forward"], WithSelectorKeys({}));
-      task->forward = ParseEntries(w, "forward", root["forward"], m);
-      if (task->forward.size() != 1) w.Fail("forward", "must select one number (e.g. qpos: 0, or body: torso with axis: x)");
-    }
-    if (const YAML::Node r = root["reward"]) {
-      if (!r.IsSequence()) w.Fail("reward", "must be a list of terms");
-      if (r.size() > static_cast<size_t>(kMaxRewardTerms)) {
-        w.Fail("reward", fmt::format("has {} terms; at most {}", r.size(), kMaxRewardTerms));
-      }
-      for (size_t i = 0; i < r.size(); ++i) {
-        Term t = ParseTerm(w, fmt::format("reward[{}]", i), r[i], m);
-        for (const Term& o : task->terms) {
-          if (o.name == t.name) {
-            w.Fail(fmt::format("reward[{}].name", i),
-                   "'" + t.name + "' is the name of another term; give each term its own `name` (the step's info lists terms by name)");
-          }
-        }
-        task->terms.push_back(std::move(t));
-      }
-    } else {
-      w.Fail("reward", "missing: a list of terms (" + TaskFileTermList() + ")");
-    }
-    if (const YAML::Node h = root["healthy"]) {
-      if (!h.IsSequence()) w.Fail("healthy", "must be a list of conditions");
-      for (size_t i = 0; i < h.size(); ++i) task->healthy.push_back(ParseCondition(w, fmt::format("healthy[{}]", i), h[i], m));
-    }
-    if (root["terminate_when_unhealthy"]) task->terminate_when_unhealthy = root["terminate_when_unhealthy"].as<bool>();
-    if (const YAML::Node r = root["reset"]) {
-      CheckKeys(w, "reset", r, {"keyframe", "qpos_noise", "qvel_noise"});
-      if (r["keyframe"]) {
-        const std::string k = r["keyframe"].as<std::string>();
-        task->keyframe = mj_name2id(&m, mjOBJ_KEY, k.c_str());
-        if (task->keyframe < 0) w.Fail("reset.keyframe", "no keyframe '" + k + "' in the model; its keyframes: " + NamesOf(m, mjOBJ_KEY, m.nkey));
-      }
-      task->qpos_noise = ParseNoise(w, "reset.qpos_noise", r["qpos_noise"], task->qpos_scale);
-      task->qvel_noise = ParseNoise(w, "reset.qvel_noise", r["qvel_noise"], task->qvel_scale);
-    }
-    if (const YAML::Node o = root["observation"]) {
-      if (!o.IsSequence() || o.size() == 0) w.Fail("observation", "must be a non-empty list of parts");
-      for (size_t i = 0; i < o.size(); ++i) {
-        const std::string key = fmt::format("observation[{}]", i);
-        CheckKeys(w, key, o[i], WithSelectorKeys({"clip", "fn"}));
-        ObsPart p;
-        p.entries = ParseEntries(w, key, o[i], m);
-        if (o[i]["clip"]) {
-          p.clip = Number(w, key + ".clip", o[i]["clip"]);
-          if (!(p.clip > 0)) w.Fail(key + ".clip", "must be > 0");
-        }
-        if (o[i]["fn"]) {
-          const std::string fn = o[i]["fn"].as<std::string>();
-          if (fn == "sin") {
-            p.fn = ObsPart::Fn::kSin;
-          } else if (fn == "cos") {
-            p.fn = ObsPart::Fn::kCos;
-          } else {
-            w.Fail(key + ".fn", "'" + fn + "' is not a function; valid: sin, cos");
-          }
-        }
-        task->obs_dim += static_cast<int>(p.entries.size());
-        task->needs_rne = task->needs_rne || p.entries.source == Source::kCfrcExt;
-        task->observation.push_back(std::move(p));
-      }
-    } else {
-      // Gym's convention: qpos without the root's horizontal x, then qvel.
-      for (const char* k : {"qpos", "qvel"}) {
-        if (std::string(k) == "qpos" && m.nq < 2) continue;
-        YAML::Node n;
-        n[k] = std::string(k) == "qpos" ? "1:" : ":";
-        ObsPart p;
-        p.entries = ParseEntries(w, "observation", n, m);
-        task->obs_dim += static_cast<int>(p.entries.size());
-        task->observation.push_back(std::move(p));
-      }
-    }
-    // Anything reading cfrc_ext needs mj_rnePostConstraint after the step (else
-    // the value would depend on the observation space's refresh).
-    for (const Term& t : task->terms) {
-      task->needs_rne = task->needs_rne || t.kind == TermKind::kContactCost || t.entries.source == Source::kCfrcExt;
-    }
-    for (const Condition& c : task->healthy) task->needs_rne = task->needs_rne || c.entries.source == Source::kCfrcExt;
-    task->needs_rne = task->needs_rne || (task->forward.size() && task->forward.source == Source::kCfrcExt);
-    task->presets = ParseNamedLists(w, "presets", root["presets"], m);
-    task->groups = ParseNamedLists(w, "groups", root["groups"], m);
+    std::unique_ptr<FileTask> task = ParseRules(w, root, spec, *model);
     if (reference.empty()) reference = path;
     return TaskModel::FromRules(std::move(spec), std::move(model), std::move(task), source, reference);
   });
 }
+
+std::unique_ptr<Task> LoadTaskFileRules(const std::string& path, const mjModel& m) {
+  const TaskText src = ReadSource(path);
+  const Where w{path};
+  const std::string what = "task file '" + path + "'";
+  const YAML::Node root = LoadYamlText(src.text, what);
+  return WithKeyPaths(root, what, [&]() -> std::unique_ptr<Task> { return ParseRules(w, root, ParseSpec(w, root, path), m); });
+}
+
+namespace {
+
+// What a model must have for the file's rules (`requires`), checked before
+// anything else reads it, so that a --model of another robot fails naming
+// what it lacks.
+void CheckRequires(const Where& w, const YAML::Node& r, const TaskSpec& spec, const mjModel& m) {
+  if (!r) return;
+  CheckKeys(w, "requires", r, {"joints_at", "joints", "sites", "actuators"});
+  const std::string where = " (requires of task file '" + w.file + "')";
+  const auto need = [&](mjtObj type, const std::string& name) {
+    const int id = mj_name2id(&m, type, name.c_str());
+    if (id < 0) {
+      throw std::runtime_error("task '" + spec.name + "' needs " + mju_type2Str(type) + " '" + name +
+                                  "' in its model, which has none" + where + "; its " + mju_type2Str(type) +
+                                  "s: " + NamesOf(m, type, CountOf(m, type)));
+    }
+    return id;
+  };
+  // In the file's order: the first thing a model lacks is the one named.
+  for (const auto& entry : r) {
+    const std::string key = entry.first.as<std::string>();
+    const YAML::Node v = entry.second;
+    if (key == "joints_at") {
+      if (!v.IsMap()) w.Fail("requires.joints_at", "must map joint names to their qpos address, e.g. {rootx: 0}");
+      for (const auto& kv : v) {
+        const std::string name = kv.first.as<std::string>();
+        const int at = static_cast<int>(Bounded(w, "requires.joints_at." + name, kv.second, 0, 1e6));
+        const int id = need(mjOBJ_JOINT, name);
+        if (m.jnt_qposadr[id] != at || m.jnt_dofadr[id] != at) {
+          throw std::runtime_error(fmt::format("task '{}' needs joint '{}' at qpos[{}], found it at qpos[{}]{}",
+                                                  spec.name, name, at, m.jnt_qposadr[id], where));
+        }
+      }
+    } else if (key == "joints" || key == "sites") {
+      if (!v.IsSequence()) w.Fail("requires." + key, "must be a list of names");
+      for (const auto& n : v) need(key == "joints" ? mjOBJ_JOINT : mjOBJ_SITE, n.as<std::string>());
+    } else {  // actuators
+      const int nu = static_cast<int>(Bounded(w, "requires.actuators", v, 1, 1e6));
+      if (m.nu != nu) {
+        throw std::runtime_error(
+            fmt::format("task '{}' needs {} actuators in its model, which has {}{}", spec.name, nu, m.nu, where));
+      }
+    }
+  }
+}
+
+std::unique_ptr<FileTask> ParseRules(const Where& w, const YAML::Node& root, const TaskSpec& spec, const mjModel& m) {
+  CheckRequires(w, root["requires"], spec, m);
+  if (m.nu < 1) w.Fail("model", "'" + spec.model_file + "' has no actuators (a task needs at least one)");
+
+  auto task = std::make_unique<FileTask>();
+  if (root["forward"]) {
+    CheckKeys(w, "forward", root["forward"], WithSelectorKeys({}));
+    task->forward = ParseEntries(w, "forward", root["forward"], m);
+    if (task->forward.size() != 1) w.Fail("forward", "must select one number (e.g. qpos: 0, or body: torso with axis: x)");
+  }
+  if (const YAML::Node r = root["reward"]) {
+    if (!r.IsSequence()) w.Fail("reward", "must be a list of terms");
+    if (r.size() > static_cast<size_t>(kMaxRewardTerms)) {
+      w.Fail("reward", fmt::format("has {} terms; at most {}", r.size(), kMaxRewardTerms));
+    }
+    for (size_t i = 0; i < r.size(); ++i) {
+      Term t = ParseTerm(w, fmt::format("reward[{}]", i), r[i], m);
+      for (const Term& o : task->terms) {
+        if (o.name == t.name) {
+          w.Fail(fmt::format("reward[{}].name", i),
+                 "'" + t.name + "' is the name of another term; give each term its own `name` (the step's info lists terms by name)");
+        }
+      }
+      task->terms.push_back(std::move(t));
+    }
+  } else {
+    w.Fail("reward", "missing: a list of terms (" + TaskFileTermList() + ")");
+  }
+  if (const YAML::Node h = root["healthy"]) {
+    if (!h.IsSequence()) w.Fail("healthy", "must be a list of conditions");
+    for (size_t i = 0; i < h.size(); ++i) task->healthy.push_back(ParseCondition(w, fmt::format("healthy[{}]", i), h[i], m));
+  }
+  if (root["terminate_when_unhealthy"]) task->terminate_when_unhealthy = root["terminate_when_unhealthy"].as<bool>();
+  if (const YAML::Node r = root["reset"]) {
+    CheckKeys(w, "reset", r, {"keyframe", "qpos_noise", "qvel_noise"});
+    if (r["keyframe"]) {
+      const std::string k = r["keyframe"].as<std::string>();
+      task->keyframe = mj_name2id(&m, mjOBJ_KEY, k.c_str());
+      if (task->keyframe < 0) w.Fail("reset.keyframe", "no keyframe '" + k + "' in the model; its keyframes: " + NamesOf(m, mjOBJ_KEY, m.nkey));
+    }
+    task->qpos_noise = ParseNoise(w, "reset.qpos_noise", r["qpos_noise"], task->qpos_scale);
+    task->qvel_noise = ParseNoise(w, "reset.qvel_noise", r["qvel_noise"], task->qvel_scale);
+  }
+  if (const YAML::Node o = root["observation"]) {
+    if (!o.IsSequence() || o.size() == 0) w.Fail("observation", "must be a non-empty list of parts");
+    for (size_t i = 0; i < o.size(); ++i) {
+      const std::string key = fmt::format("observation[{}]", i);
+      CheckKeys(w, key, o[i], WithSelectorKeys({"clip", "fn"}));
+      ObsPart p;
+      p.entries = ParseEntries(w, key, o[i], m);
+      if (o[i]["clip"]) {
+        p.clip = Number(w, key + ".clip", o[i]["clip"]);
+        if (!(p.clip > 0)) w.Fail(key + ".clip", "must be > 0");
+      }
+      if (o[i]["fn"]) {
+        const std::string fn = o[i]["fn"].as<std::string>();
+        if (fn == "sin") {
+          p.fn = ObsPart::Fn::kSin;
+        } else if (fn == "cos") {
+          p.fn = ObsPart::Fn::kCos;
+        } else {
+          w.Fail(key + ".fn", "'" + fn + "' is not a function; valid: sin, cos");
+        }
+      }
+      task->obs_dim += static_cast<int>(p.entries.size());
+      task->needs_rne = task->needs_rne || p.entries.source == Source::kCfrcExt;
+      task->observation.push_back(std::move(p));
+    }
+  } else {
+    // Gym's convention: qpos without the root's horizontal x, then qvel.
+    for (const char* k : {"qpos", "qvel"}) {
+      if (std::string(k) == "qpos" && m.nq < 2) continue;
+      YAML::Node n;
+      n[k] = std::string(k) == "qpos" ? "1:" : ":";
+      ObsPart p;
+      p.entries = ParseEntries(w, "observation", n, m);
+      task->obs_dim += static_cast<int>(p.entries.size());
+      task->observation.push_back(std::move(p));
+    }
+  }
+  // Anything reading cfrc_ext needs mj_rnePostConstraint after the step (else
+  // the value would depend on the observation space's refresh).
+  for (const Term& t : task->terms) {
+    task->needs_rne = task->needs_rne || t.kind == TermKind::kContactCost || t.entries.source == Source::kCfrcExt;
+  }
+  for (const Condition& c : task->healthy) task->needs_rne = task->needs_rne || c.entries.source == Source::kCfrcExt;
+  task->needs_rne = task->needs_rne || (task->forward.size() && task->forward.source == Source::kCfrcExt);
+  task->presets = ParseNamedLists(w, "presets", root["presets"], m);
+  task->groups = ParseNamedLists(w, "groups", root["groups"], m);
+  return task;
+}
+
+}  // namespace
 
 }  // namespace obspace

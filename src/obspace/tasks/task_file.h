@@ -6,8 +6,10 @@
 // Every name (joint, body, site, sensor) is resolved when the file is
 // loaded; a bad key, term or name is one line naming the file, the key and
 // the value. The rules are then const and allocation-free per step, like
-// the built-in C++ tasks (tests/tasks/task_file_test.cc shows the four
-// built-in tasks' files give the same numbers bit for bit).
+// C++ code of a task (tests/tasks/task_file_test.cc shows the four
+// registered tasks, which are the shipped files models/tasks/<name>.yaml,
+// give the numbers of a C++ transcription of Gymnasium's formulas bit for
+// bit).
 #pragma once
 
 #include <memory>
@@ -24,6 +26,11 @@ namespace obspace {
 // `path`).
 std::shared_ptr<const TaskModel> LoadTaskFile(const std::string& path, const std::string& model_path = "",
                                               std::string reference = "");
+
+// The rules of a task file on a model compiled elsewhere (TaskModel::FromModel
+// of a registered task, whose rules are its shipped file). Throws like
+// LoadTaskFile, and naming what the model lacks (the file's `requires`).
+std::unique_ptr<Task> LoadTaskFileRules(const std::string& path, const mjModel& m);
 
 // The task file's static facts (name, frame skip, episode length, ...)
 // without compiling its model.
