@@ -22,7 +22,8 @@ namespace obspace::cli {
 int CmdTasks();
 
 // Lists the training config keys (--markdown: the table of docs/sac.md).
-int CmdConfig(bool markdown, bool search = false, bool probe = false, bool robustness = false);
+int CmdConfig(bool markdown, bool search = false, bool probe = false, bool robustness = false,
+              bool experiment = false);
 
 int CmdRollout(const std::string& task, const std::string& model, const obspace::SpaceSpec& spec,
                int episodes, uint64_t seed);

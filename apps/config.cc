@@ -1,6 +1,7 @@
 // `obspace config`: every training config key with its type, default, valid
 // values and meaning (the one table in src/obspace/rl/config.cc); with
-// --search, every search setting (src/obspace/study/search_settings.cc).
+// --search, --probe, --robustness or --experiment, that table instead
+// (src/obspace/study/*_settings.cc, experiment_keys.cc).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 
 #include "apps/commands.h"
 #include "obspace/rl/config.h"
+#include "obspace/study/experiment_keys.h"
 #include "obspace/study/probe_settings.h"
 #include "obspace/study/robustness_settings.h"
 #include "obspace/study/search_settings.h"
@@ -15,7 +17,11 @@
 
 namespace obspace::cli {
 
-int CmdConfig(bool markdown, bool search, bool probe, bool robustness) {
+int CmdConfig(bool markdown, bool search, bool probe, bool robustness, bool experiment) {
+  if (experiment) {
+    fmt::print("{}", markdown ? obspace::ExperimentKeysMarkdown() : obspace::ExperimentKeysListing());
+    return 0;
+  }
   if (robustness) {
     fmt::print("{}", markdown ? obspace::RobustnessSettingsMarkdown()
                               : obspace::setting_values::Listing(obspace::RobustnessSettings()));

@@ -155,6 +155,12 @@ int main(int argc, char** argv) {
                        "The robustness settings instead: experiment files' robustness: keys and obspace play --robustness's flags")
       ->excludes("--search")
       ->excludes("--probe");
+  bool cf_experiment = false;
+  config_cmd->add_flag("--experiment", cf_experiment,
+                       "The experiment file's top-level keys instead (the grid: tasks, spaces, seeds, ...)")
+      ->excludes("--search")
+      ->excludes("--probe")
+      ->excludes("--robustness");
 
   auto* rollout = app.add_subcommand("rollout", "Roll out a uniform random policy and summarize");
   std::string task = "all", model;
@@ -400,7 +406,7 @@ int main(int argc, char** argv) {
   try {
     obspace::InstallMujocoHandlers();
     if (*tasks) return CmdTasks();
-    if (*config_cmd) return CmdConfig(cf_markdown, cf_search, cf_probe, cf_robustness);
+    if (*config_cmd) return CmdConfig(cf_markdown, cf_search, cf_probe, cf_robustness, cf_experiment);
     if (*rollout) {
       CheckHistoryFlag(ro_history);
       return CmdRollout(task, model, ResolveSpace(ro_space, ro_space_file, ro_history, task), episodes, seed);

@@ -64,6 +64,9 @@ if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --search --markdown)
 # ... and its probe settings table obspace config --probe --markdown.
 doc_table=$(sed -n '/<!-- obspace config --probe --markdown: begin -->/,/<!-- obspace config --probe --markdown: end -->/p' "$SRC/docs/search.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --probe --markdown)" ]; then echo "ok   docs-probe-table"; else echo "FAIL docs/search.md's probe settings table differs from obspace config --probe --markdown"; fail=1; fi
+# docs/experiments.md's table of top-level keys is obspace config --experiment --markdown.
+doc_table=$(sed -n '/<!-- obspace config --experiment --markdown: begin -->/,/<!-- obspace config --experiment --markdown: end -->/p' "$SRC/docs/experiments.md" | sed '1d;$d')
+if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --experiment --markdown)" ]; then echo "ok   docs-experiment-table"; else echo "FAIL docs/experiments.md's key table differs from obspace config --experiment --markdown"; fail=1; fi
 # docs/observations.md's robustness settings table is obspace config --robustness --markdown.
 doc_table=$(sed -n '/<!-- obspace config --robustness --markdown: begin -->/,/<!-- obspace config --robustness --markdown: end -->/p' "$SRC/docs/observations.md" | sed '1d;$d')
 if [ -n "$doc_table" ] && [ "$doc_table" = "$("$BIN" config --robustness --markdown)" ]; then echo "ok   docs-robustness-table"; else echo "FAIL docs/observations.md's robustness settings table differs from obspace config --robustness --markdown"; fail=1; fi

@@ -19,6 +19,7 @@
 #include "obspace/obs/space.h"
 #include "obspace/search/one_run.h"
 #include "obspace/search/search.h"
+#include "obspace/study/experiment_keys.h"
 #include "obspace/study/probe_settings.h"
 #include "obspace/study/robustness_settings.h"
 #include "obspace/study/search_settings.h"
@@ -29,13 +30,8 @@
 namespace obspace {
 namespace {
 
-const std::set<std::string> kKeys = {"name", "tasks", "spaces", "seeds", "steps", "sac_preset", "eval_freq",
-                                     "eval_episodes", "test_episodes", "log_interval", "checkpoint_freq",
-                                     "threads", "set", "searches", "figures", "probes", "critic_spaces",
-                                     "robustness", "report_at", "reference"};
+// The top-level keys are declared in study/experiment_keys.cc.
 constexpr const char* kSearchPrefix = "search:";
-const char* kTrainKeys[] = {"sac_preset", "eval_freq", "eval_episodes", "test_episodes", "log_interval",
-                            "checkpoint_freq", "threads"};
 
 std::string Scalar(const YAML::Node& n) { return n.as<std::string>(); }
 
@@ -171,7 +167,7 @@ class ExperimentParser {
     if (!root.IsMap()) bad("must be a YAML map (tasks, spaces, seeds, steps, ...)");
     for (const auto& kv : root) {
       const std::string k = kv.first.as<std::string>();
-      if (!kKeys.count(k)) bad("unknown key '" + k + "'; valid keys: " + Join(kKeys));
+      if (FindExperimentKey(k) == nullptr) bad("unknown key '" + k + "'; valid keys: " + ExperimentKeyList());
     }
     exp.name = root["name"] ? Scalar(root["name"]) : name;
     // The name makes the default folder (runs/<name>): never a path.
@@ -218,8 +214,8 @@ class ExperimentParser {
     seeds = ParseSeeds(root["seeds"], bad, "seeds");
     // The folder's GEMM kernel, unless the file sets its own (`set:`, later).
     common.emplace_back("sac.gemm", default_gemm);
-    for (const char* k : kTrainKeys)
-      if (root[k]) common.emplace_back(k, Scalar(root[k]));
+    for (const ExperimentKey& k : ExperimentKeys())
+      if (k.train && root[k.key]) common.emplace_back(k.key, Scalar(root[k.key]));
     if (root["set"]) {
       if (!root["set"].IsMap()) bad("'set' must be a map of train config keys");
       const KeyValues s = FlattenYaml(root["set"]);

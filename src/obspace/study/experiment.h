@@ -134,7 +134,8 @@ struct Experiment {
 // space its search selected (`selected[i]` for search_jobs[i]).
 void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selected);
 
-// Reads and expands an experiment file. Keys:
+// Reads and expands an experiment file. Keys (each declared once, with its
+// meaning and default, in study/experiment_keys.cc):
 //   name: fig1
 //   tasks: [hopper, inverted_double_pendulum]        (names or Gymnasium ids)
 //   spaces: [rs, oai, "ours@h2", {preset: rs, add: [z]}]

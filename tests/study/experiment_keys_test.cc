@@ -1,0 +1,71 @@
+// The experiment file's top-level keys: one table, and the reader takes its
+// valid keys and the keys it hands to the trials' train configs from it.
+#include "obspace/study/experiment_keys.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "obspace/rl/config.h"
+#include "obspace/study/experiment.h"
+
+namespace obspace {
+namespace {
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseExperiment(yaml, "keys");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExperimentKeys, EachKeyOnceAndEveryTrainKeyIsATrainConfigKey) {
+  std::set<std::string> keys, config;
+  for (const ConfigKey& c : ConfigKeys()) config.insert(c.key);
+  for (const ExperimentKey& k : ExperimentKeys()) {
+    EXPECT_TRUE(keys.insert(k.key).second) << k.key << " is declared twice";
+    if (k.train) {
+      EXPECT_TRUE(config.count(k.key)) << k.key;
+    } else {
+      EXPECT_NE(std::string(k.type), "") << k.key;
+      EXPECT_NE(std::string(k.doc), "") << k.key;
+    }
+  }
+  EXPECT_EQ(FindExperimentKey("tasks")->key, std::string("tasks"));
+  EXPECT_EQ(FindExperimentKey("task"), nullptr);
+}
+
+TEST(ExperimentKeys, TheReaderAcceptsExactlyTheTable) {
+  const std::string grid = "tasks: [inverted_double_pendulum]\nspaces: [rs]\nsteps: 1000\n";
+  // Every train key is handed to the trials: a bad value is refused, named.
+  for (const ExperimentKey& k : ExperimentKeys()) {
+    if (!k.train) continue;
+    const std::string err = ErrorOf(grid + k.key + ": not-a-value\n");
+    EXPECT_NE(err.find("not-a-value"), std::string::npos) << k.key << ": " << err;
+    EXPECT_EQ(err.find("unknown key"), std::string::npos) << k.key << ": " << err;
+  }
+  // ... and its value reaches every trial's config.
+  const Experiment e = ParseExperiment(grid + "eval_episodes: 7\ntest_episodes: 3\n", "keys");
+  ASSERT_EQ(e.trials.size(), 1u);
+  EXPECT_EQ(e.trials[0].config.eval_episodes, 7);
+  EXPECT_EQ(e.trials[0].config.test_episodes, 3);
+  // A key outside the table is refused, listing the table's keys.
+  const std::string err = ErrorOf(grid + "seed: 3\n");
+  EXPECT_NE(err.find("unknown key 'seed'; valid keys: " + ExperimentKeyList()), std::string::npos) << err;
+}
+
+TEST(ExperimentKeys, TheDocsTableHasARowPerKeyWithTheTrainKeysDefaults) {
+  const std::string md = ExperimentKeysMarkdown();
+  for (const ExperimentKey& k : ExperimentKeys())
+    EXPECT_NE(md.find(std::string("| `") + k.key + "` |"), std::string::npos) << k.key;
+  for (const ConfigKey& c : ConfigKeys()) {
+    if (c.key != "eval_freq") continue;
+    EXPECT_NE(md.find("| `eval_freq` | " + c.type + " | " + c.default_text + " |"), std::string::npos) << md;
+  }
+}
+
+}  // namespace
+}  // namespace obspace
