@@ -1,4 +1,6 @@
 // `obspace search`: Algorithm 1 as a small experiment in its own folder, then its report.
+// The flags become a SearchRequest, and the experiment is built from those
+// values (study/experiment.h), not from YAML.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -87,14 +89,12 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   obspace::CheckTask(task);  // a bad task file stops here, with its one line
   const std::string name = obspace::TaskSpecOf(task).name;
   const std::string ref = obspace::CanonicalTaskReference(task);  // a task file: its path
-  YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "search-" + name;
-  e << YAML::Key << "tasks" << YAML::Value << YAML::Flow << std::vector<std::string>{ref};
-  e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << seeds;
-  e << YAML::Key << "sac_preset" << YAML::Value << preset << YAML::Key << "eval_freq" << YAML::Value << 0;
-  // Candidates checkpoint every 50k steps (the default), so an interrupted
-  // search resumes them; their ids ignore it.
-  e << YAML::Key << "test_episodes" << YAML::Value << 10;
+  obspace::SearchRequest request;
+  request.task = task;
+  request.seeds = seeds;
+  request.sac_preset = preset;
+  request.steps = steps;
+  request.settings = settings;
   if (out.empty()) {
     const std::string how = std::string(racing ? "-fast" : "") + (method == "paper" ? "" : "-" + method);
     out = seeds.size() == 1 ? fmt::format("runs/search-{}-{}-{}{}-s{}", name, metric, grouping, how, seeds[0])
@@ -108,42 +108,29 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     const YAML::Node before = obspace::LoadYamlFile(out + "/search.yaml", "search folder record");
     gemm = before["set"] && before["set"]["sac.gemm"] ? before["set"]["sac.gemm"].as<std::string>() : "openblas";
   }
-  bool gemm_given = false;
-  e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
-  for (const auto& [key, value] : obspace::ParseSetFlags(sets)) {
-    e << YAML::Key << key << YAML::Value << value;
-    gemm_given = gemm_given || key == "sac.gemm";
-  }
-  if (!gemm_given) e << YAML::Key << "sac.gemm" << YAML::Value << gemm;
-  e << YAML::EndMap;
-  e << YAML::Key << "searches" << YAML::Value << YAML::BeginMap << YAML::Key << "search" << YAML::Value
-    << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << steps;
-  // The settings as given (a race in its full form, as search.yaml kept it).
-  for (const auto& [key, text] : settings)
-    e << YAML::Key << key << YAML::Value << (key == "race" ? obspace::RaceText(given.race) : text);
+  request.set = obspace::ParseSetFlags(sets);
+  if (std::none_of(request.set.begin(), request.set.end(), [](const auto& kv) { return kv.first == "sac.gemm"; }))
+    request.set.emplace_back("sac.gemm", gemm);
   if (start != "rs") {
     try {
-      e << YAML::Key << "start" << YAML::Value << obspace::ParseSpaceOnTask(start, ref).ToString();
+      obspace::ParseSpaceOnTask(start, ref);
     } catch (const std::invalid_argument& ex) {
       throw std::invalid_argument("--start '" + start + "': " + ex.what());
     }
+    request.start = start;
   }
-  if (!groups.empty()) {
-    e << YAML::Key << "groups" << YAML::Value << YAML::BeginMap;
-    for (const std::string& g : groups) {
-      const size_t eq = g.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
-        throw std::invalid_argument("--group '" + g + "' must be NAME=channel[,channel...], e.g. vel=c1_dot,z");
-      }
-      std::vector<std::string> chans;
-      std::stringstream ss(g.substr(eq + 1));
-      for (std::string c; std::getline(ss, c, ',');) chans.push_back(c);
-      e << YAML::Key << g.substr(0, eq) << YAML::Value << YAML::Flow << chans;
+  for (const std::string& g : groups) {
+    const size_t eq = g.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
+      throw std::invalid_argument("--group '" + g + "' must be NAME=channel[,channel...], e.g. vel=c1_dot,z");
     }
-    e << YAML::EndMap;
+    std::vector<std::string> chans;
+    std::stringstream ss(g.substr(eq + 1));
+    for (std::string c; std::getline(ss, c, ',');) chans.push_back(c);
+    request.groups.emplace_back(g.substr(0, eq), chans);
   }
-  e << YAML::EndMap << YAML::EndMap << YAML::EndMap;
-  const obspace::Experiment exp = obspace::ParseExperiment(std::string(e.c_str()) + "\n", "search");
+  // The experiment as values; its record (search.yaml) reads back to it.
+  const obspace::Experiment exp = obspace::SearchExperiment(request);
   for (const obspace::SearchJob& j : exp.search_jobs) RequireBackend(j.base);
   {
     std::vector<const obspace::TrainConfig*> configs;

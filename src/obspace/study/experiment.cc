@@ -219,16 +219,21 @@ class ExperimentParser {
     if (root["set"]) {
       if (!root["set"].IsMap()) bad("'set' must be a map of train config keys");
       const KeyValues s = FlattenYaml(root["set"]);
-      for (const auto& [k, v] : s) {
-        if (k == "task" || k == "space" || k == "seed" || k == "history" || k == "total_steps") {
-          bad("set." + k + " is not a shared setting: the grid gives it ('tasks', 'spaces' with @hN for history, "
-            "'seeds', 'steps'; for a search its 'start' and 'steps')");
-        }
-      }
+      CheckShared(s);
       for (const auto& [k, v] : s) {
         if (k == "critic_space" && root["critic_spaces"]) bad("give the critic's space in 'critic_spaces' or in 'set', not both");
       }
       common.insert(common.end(), s.begin(), s.end());
+    }
+  }
+
+  // `set` keys are shared settings; the grid's own keys are refused.
+  void CheckShared(const KeyValues& set) const {
+    for (const auto& [k, v] : set) {
+      if (k == "task" || k == "space" || k == "seed" || k == "history" || k == "total_steps") {
+        bad("set." + k + " is not a shared setting: the grid gives it ('tasks', 'spaces' with @hN for history, "
+            "'seeds', 'steps'; for a search its 'start' and 'steps')");
+      }
     }
   }
 
@@ -275,110 +280,128 @@ class ExperimentParser {
 
   void Searches() {
     // Search variants, and one search job per variant, task and seed.
-    if (root["searches"]) {
-      if (!root["searches"].IsMap() || root["searches"].size() == 0) {
-        bad("'searches' must be a map of search names to settings, e.g. {default: {steps: 200000}}");
+    if (!root["searches"]) return;
+    if (!root["searches"].IsMap() || root["searches"].size() == 0) {
+      bad("'searches' must be a map of search names to settings, e.g. {default: {steps: 200000}}");
+    }
+    for (const auto& kv : root["searches"]) {
+      SearchVariant v;
+      v.name = Scalar(kv.first);
+      const YAML::Node n = kv.second;
+      const std::string where = "searches." + v.name;
+      try {
+        CheckFolderName("search name", v.name);  // searches/<name>/...
+      } catch (const std::invalid_argument& e) {
+        bad(e.what());
       }
-      for (const auto& kv : root["searches"]) {
-        SearchVariant v;
-        v.name = Scalar(kv.first);
-        const YAML::Node n = kv.second;
-        const std::string where = "searches." + v.name;
-        try {
-          CheckFolderName("search name", v.name);  // searches/<name>/...
-        } catch (const std::invalid_argument& e) {
-          bad(e.what());
-        }
-        if (!n.IsMap() && !n.IsNull()) bad("'" + where + "' must be a map of settings");
-        // The scalar settings through their one declaration each
-        // (search_settings.cc); the structured ones (steps, groups, start,
-        // critic_space, seeds) need the tasks or YAML maps, below.
-        std::vector<std::string> given;
-        if (n.IsMap()) {
-          for (const auto& f : n) {
-            const std::string k = Scalar(f.first);
-            const SearchSetting* setting = FindSearchSetting(k);
-            if (setting == nullptr) bad("unknown key '" + where + "." + k + "'; valid keys: " + SearchSettingKeys());
-            given.push_back(k);
-            if (!setting->set) continue;
-            try {
-              setting->set(v, Scalar(f.second));
-            } catch (const std::invalid_argument& e) {
-              bad(fmt::format("{}.{} (line {})", where, e.what(), f.second.Mark().line + 1));
-            }
-          }
-        }
-        v.probe_steps = Scaled(v.probe_steps, scale);
-        try {
-          if (n["groups"]) {
-            if (!n["groups"].IsMap() || n["groups"].size() == 0) {
-              bad(where + ".groups must be a map of group names to channel lists, e.g. {vel: [c1_dot, z]}");
-            }
-            if (n["grouping"] && v.grouping != "custom") bad(where + ": 'groups' needs grouping: custom (or no grouping)");
-            v.grouping = "custom";
-            for (const auto& g : n["groups"]) {
-              std::vector<std::string> chans;
-              const YAML::Node list = g.second;
-              if (list.IsSequence()) {
-                for (const auto& c : list) chans.push_back(Scalar(c));
-              } else {
-                chans.push_back(Scalar(list));
-              }
-              for (const std::string& c : chans) {
-                if (FindChannel(c) == nullptr) {
-                  bad(where + ".groups." + Scalar(g.first) + ": unknown channel '" + c + "' (obspace channels lists them)");
-                }
-              }
-              if (chans.empty()) bad(where + ".groups." + Scalar(g.first) + " lists no channel");
-              v.groups.emplace_back(Scalar(g.first), chans);
-            }
-          }
-          if (v.grouping != "semantic" && v.grouping != "random" && !(v.grouping == "custom" && !v.groups.empty())) {
-            bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
-          }
-          if (n["start"]) v.start = SpaceOf(n["start"]);
-          if (n["critic_space"]) v.critic_space = CriticSpace(n["critic_space"], where + ".critic_space");
-          CheckSearchMethod(v, given);
-        } catch (const std::invalid_argument& e) {
-          const std::string msg = e.what();
-          if (msg.rfind("experiment '", 0) == 0) throw;
-          bad(where + ": " + msg);
-        }
-        v.seeds = n["seeds"] ? ParseSeeds(n["seeds"], bad, where + ".seeds") : seeds;
-        for (const std::string& task : tasks) {
-          const std::string k = StepsText(n["steps"], task, "200000", bad, where + ".steps");
-          v.steps[task] = Scaled(ParseCount(k, where + ".steps", bad), scale);
-          if (v.steps[task] < 1) bad(fmt::format("{}.steps={} must be >= 1", where, k));
-          // The race's checks must fall on distinct steps of this K (refused
-          // here, before any folder exists).
+      if (!n.IsMap() && !n.IsNull()) bad("'" + where + "' must be a map of settings");
+      // The scalar settings through their one declaration each
+      // (search_settings.cc); the structured ones (steps, groups, start,
+      // critic_space, seeds) need the tasks or YAML maps, below.
+      std::vector<std::string> given;
+      if (n.IsMap()) {
+        for (const auto& f : n) {
+          const std::string k = Scalar(f.first);
+          const SearchSetting* setting = FindSearchSetting(k);
+          if (setting == nullptr) bad("unknown key '" + where + "." + k + "'; valid keys: " + SearchSettingKeys());
+          given.push_back(k);
+          if (!setting->set) continue;
           try {
-            RaceCheckSteps(v.race, v.steps[task]);
+            setting->set(v, Scalar(f.second));
           } catch (const std::invalid_argument& e) {
-            bad(fmt::format("{} on {}: {}", where, task, e.what()));
+            bad(fmt::format("{}.{} (line {})", where, e.what(), f.second.Mark().line + 1));
           }
         }
-        variant_index[v.name] = exp.searches.size();
-        exp.searches.push_back(std::move(v));
       }
-      for (size_t vi = 0; vi < exp.searches.size(); ++vi) {
-        const SearchVariant& v = exp.searches[vi];
-        for (const std::string& task : tasks) {
-          for (uint64_t seed : v.seeds) {
-            SearchJob job;
-            job.variant = vi;
-            job.task = task;
-            job.seed = seed;
-            job.base = Resolve(task, v.start, seed, std::to_string(v.steps.at(task)));
-            job.base.total_steps = v.steps.at(task);  // K is already scaled
-            job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
-            // Candidates checkpoint as the experiment's trials do (a stopped
-            // search resumes them), though their ids ignore it (search_stage.cc).
-            if (v.critic_space) job.base.critic_space = v.critic_space;
-            // A task file's folder is its task name (its path has slashes).
-            job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, IsTaskFilePath(task) ? TaskSpecOf(task).name : task, seed);
-            exp.search_jobs.push_back(std::move(job));
+      try {
+        if (n["groups"]) {
+          if (!n["groups"].IsMap() || n["groups"].size() == 0) {
+            bad(where + ".groups must be a map of group names to channel lists, e.g. {vel: [c1_dot, z]}");
+          }
+          if (n["grouping"] && v.grouping != "custom") bad(where + ": 'groups' needs grouping: custom (or no grouping)");
+          for (const auto& g : n["groups"]) {
+            std::vector<std::string> chans;
+            const YAML::Node list = g.second;
+            if (list.IsSequence()) {
+              for (const auto& c : list) chans.push_back(Scalar(c));
+            } else {
+              chans.push_back(Scalar(list));
+            }
+            v.groups.emplace_back(Scalar(g.first), chans);
           }
         }
+        CheckGroups(v, where);
+        if (n["start"]) v.start = SpaceOf(n["start"]);
+        if (n["critic_space"]) v.critic_space = CriticSpace(n["critic_space"], where + ".critic_space");
+        CheckSearchMethod(v, given);
+      } catch (const std::invalid_argument& e) {
+        const std::string msg = e.what();
+        if (msg.rfind("experiment '", 0) == 0) throw;
+        bad(where + ": " + msg);
+      }
+      v.seeds = n["seeds"] ? ParseSeeds(n["seeds"], bad, where + ".seeds") : seeds;
+      std::map<std::string, std::string> steps;
+      for (const std::string& task : tasks) steps[task] = StepsText(n["steps"], task, "200000", bad, where + ".steps");
+      AddVariant(std::move(v), steps);
+    }
+    for (size_t vi = 0; vi < exp.searches.size(); ++vi) AddSearchJobs(vi);
+  }
+
+  // Custom groups name known channels (then grouping is custom); otherwise
+  // the grouping is semantic or random.
+  void CheckGroups(SearchVariant& v, const std::string& where) const {
+    if (!v.groups.empty()) v.grouping = "custom";
+    for (const auto& [name, chans] : v.groups) {
+      for (const std::string& c : chans) {
+        if (FindChannel(c) == nullptr) {
+          bad(where + ".groups." + name + ": unknown channel '" + c + "' (obspace channels lists them)");
+        }
+      }
+      if (chans.empty()) bad(where + ".groups." + name + " lists no channel");
+    }
+    if (v.grouping != "semantic" && v.grouping != "random" && !(v.grouping == "custom" && !v.groups.empty())) {
+      bad(where + ".grouping='" + v.grouping + "' must be semantic or random (or custom with 'groups')");
+    }
+  }
+
+  // A checked variant with its K per task (text, as given): scaled, its
+  // race's checks on distinct steps of each K (refused here, before any
+  // folder exists).
+  void AddVariant(SearchVariant v, const std::map<std::string, std::string>& steps) {
+    const std::string where = "searches." + v.name;
+    v.probe_steps = Scaled(v.probe_steps, scale);
+    for (const std::string& task : tasks) {
+      const std::string& k = steps.at(task);
+      v.steps[task] = Scaled(ParseCount(k, where + ".steps", bad), scale);
+      if (v.steps[task] < 1) bad(fmt::format("{}.steps={} must be >= 1", where, k));
+      try {
+        RaceCheckSteps(v.race, v.steps[task]);
+      } catch (const std::invalid_argument& e) {
+        bad(fmt::format("{} on {}: {}", where, task, e.what()));
+      }
+    }
+    variant_index[v.name] = exp.searches.size();
+    exp.searches.push_back(std::move(v));
+  }
+
+  // One search job per task and seed of variant `vi`.
+  void AddSearchJobs(size_t vi) {
+    const SearchVariant& v = exp.searches[vi];
+    for (const std::string& task : tasks) {
+      for (uint64_t seed : v.seeds) {
+        SearchJob job;
+        job.variant = vi;
+        job.task = task;
+        job.seed = seed;
+        job.base = Resolve(task, v.start, seed, std::to_string(v.steps.at(task)));
+        job.base.total_steps = v.steps.at(task);  // K is already scaled
+        job.base.sac.learning_starts = std::min(job.base.sac.learning_starts, job.base.total_steps);
+        // Candidates checkpoint as the experiment's trials do (a stopped
+        // search resumes them), though their ids ignore it (search_stage.cc).
+        if (v.critic_space) job.base.critic_space = v.critic_space;
+        // A task file's folder is its task name (its path has slashes).
+        job.dir = fmt::format("searches/{}/{}/seed-{}", v.name, IsTaskFilePath(task) ? TaskSpecOf(task).name : task, seed);
+        exp.search_jobs.push_back(std::move(job));
       }
     }
   }
@@ -637,6 +660,72 @@ class ExperimentParser {
     exp.robustness = r;
   }
 
+  // `obspace search`'s experiment from its values (SearchExperiment): what
+  // Grid and Searches make of its record, without reading it.
+ public:
+  Experiment FromRequest(const SearchRequest& r) {
+    std::string ref;
+    try {
+      ref = CanonicalTaskReference(r.task);
+    } catch (const std::invalid_argument& e) {
+      bad(e.what());
+    }
+    exp.name = "search-" + TaskSpecOf(ref).name;
+    exp.source_yaml = yaml_text;
+    exp.scale = scale;
+    tasks = {ref};
+    if (r.seeds.empty()) bad("'seeds' must not be an empty list");
+    seeds = r.seeds;
+    common = {{"sac.gemm", default_gemm}, {"sac_preset", r.sac_preset}, {"eval_freq", "0"}, {"test_episodes", "10"}};
+    CheckShared(r.set);
+    // Each key once, as the record (a YAML map) must have it.
+    const auto once = [&](const std::string& what, const std::vector<std::string>& keys) {
+      std::set<std::string> seen;
+      for (const std::string& k : keys)
+        if (!seen.insert(k).second) bad(fmt::format("{}.{} is given twice", what, k));
+    };
+    std::vector<std::string> set_keys, group_names;
+    for (const auto& kv : r.set) set_keys.push_back(kv.first);
+    for (const auto& g : r.groups) group_names.push_back(g.first);
+    once("set", set_keys);
+    once("searches.search.groups", group_names);
+    common.insert(common.end(), r.set.begin(), r.set.end());
+    SearchVariant v;
+    v.name = "search";
+    const std::string where = "searches.search";
+    std::vector<std::string> given = {"steps"};
+    for (const auto& [key, text] : r.settings) {
+      given.push_back(key);
+      try {
+        SetSearchSetting(v, key, text);
+      } catch (const std::invalid_argument& e) {
+        bad(where + "." + e.what());
+      }
+    }
+    const bool has_start = !r.start.empty() && r.start != "rs";
+    if (has_start) given.push_back("start");
+    if (!r.groups.empty()) given.push_back("groups");
+    try {
+      if (!r.groups.empty() && std::find(given.begin(), given.end(), "grouping") != given.end() && v.grouping != "custom") {
+        bad(where + ": 'groups' needs grouping: custom (or no grouping)");
+      }
+      v.groups = r.groups;
+      CheckGroups(v, where);
+      if (has_start) v.start = ParseSpaceOnTask(r.start, ref);
+      CheckSearchMethod(v, given);
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      if (msg.rfind("experiment '", 0) == 0) throw;
+      bad(where + ": " + msg);
+    }
+    v.seeds = seeds;
+    AddVariant(std::move(v), {{ref, r.steps}});
+    AddSearchJobs(0);
+    return Finish();
+  }
+
+ private:
+
   Experiment Finish() {
     std::set<std::string> ids;
     for (const Trial& t : exp.trials)
@@ -668,6 +757,42 @@ Experiment ParseExperiment(const std::string& yaml_text, const std::string& name
   if (!(scale > 0.0 && scale <= 1.0)) throw std::invalid_argument(fmt::format("{}: --scale={} must be in (0, 1]", what, scale));
   const YAML::Node root = LoadYamlText(yaml_text, what);
   return WithKeyPaths(root, what, [&] { return ExperimentParser(root, yaml_text, name, scale, default_gemm).Parse(); });
+}
+
+std::string SearchRecordYaml(const SearchRequest& r) {
+  const std::string ref = CanonicalTaskReference(r.task);  // a task file: its path
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "search-" + TaskSpecOf(ref).name;
+  e << YAML::Key << "tasks" << YAML::Value << YAML::Flow << std::vector<std::string>{ref};
+  e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << r.seeds;
+  e << YAML::Key << "sac_preset" << YAML::Value << r.sac_preset << YAML::Key << "eval_freq" << YAML::Value << 0;
+  // Candidates checkpoint every 50k steps (the default), so an interrupted
+  // search resumes them; their ids ignore it.
+  e << YAML::Key << "test_episodes" << YAML::Value << 10;
+  e << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
+  for (const auto& [key, value] : r.set) e << YAML::Key << key << YAML::Value << value;
+  e << YAML::EndMap;
+  e << YAML::Key << "searches" << YAML::Value << YAML::BeginMap << YAML::Key << "search" << YAML::Value
+    << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << r.steps;
+  // The settings as given (a race in its full form).
+  for (const auto& [key, text] : r.settings)
+    e << YAML::Key << key << YAML::Value << (key == "race" ? RaceText(ParseRace(text)) : text);
+  if (!r.start.empty() && r.start != "rs") {
+    e << YAML::Key << "start" << YAML::Value << ParseSpaceOnTask(r.start, ref).ToString();
+  }
+  if (!r.groups.empty()) {
+    e << YAML::Key << "groups" << YAML::Value << YAML::BeginMap;
+    for (const auto& [name, chans] : r.groups) e << YAML::Key << name << YAML::Value << YAML::Flow << chans;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+Experiment SearchExperiment(const SearchRequest& request, const std::string& default_gemm) {
+  const std::string record = SearchRecordYaml(request);
+  static const YAML::Node kNone;
+  return ExperimentParser(kNone, record, "search", 1.0, default_gemm).FromRequest(request);
 }
 
 Experiment LoadExperiment(const std::string& path, double scale, const std::string& default_gemm) {

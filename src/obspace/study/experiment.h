@@ -171,6 +171,25 @@ Experiment LoadExperiment(const std::string& path, double scale = 1.0, const std
 Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale = 1.0,
                            const std::string& default_gemm = kDefaultGemm);
 
+// The experiment `obspace search` runs, as values: one search variant named
+// "search" with the given settings on one task and its seeds (no grid
+// trials). SearchExperiment builds it without going through YAML; its
+// source_yaml is SearchRecordYaml(request), the folder's record
+// (search.yaml, the store's experiment text), which ParseExperiment reads
+// back to the same experiment (tests/study/search_request_test.cc).
+struct SearchRequest {
+  std::string task;                 // as given: a name, Gymnasium id or task file
+  std::vector<uint64_t> seeds = {0};
+  std::string sac_preset = "sb3";
+  KeyValues set;                    // train config keys of every candidate, in order (e.g. sac.gemm, critic_space)
+  std::string steps = "200000";     // K, as given ("3e4" works)
+  KeyValues settings;               // search settings by key (study/search_settings.cc), as given
+  std::string start;                // the start space's text; "" or "rs": RS
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // custom groups: name -> channels
+};
+Experiment SearchExperiment(const SearchRequest& request, const std::string& default_gemm = kDefaultGemm);
+std::string SearchRecordYaml(const SearchRequest& request);
+
 // Stable trial id of a resolved config.
 std::string TrialId(const std::string& config_yaml);
 
