@@ -25,6 +25,7 @@
 #include "obspace/study/search_settings.h"
 #include "obspace/tasks/registry.h"
 #include "obspace/util/files.h"
+#include "obspace/util/numbers.h"
 #include "obspace/util/yaml.h"
 
 namespace obspace {
@@ -86,14 +87,8 @@ std::vector<uint64_t> ParseSeeds(const YAML::Node& n, const std::function<void(c
 }
 
 int64_t ParseCount(const std::string& text, const std::string& key, const std::function<void(const std::string&)>& bad) {
-  size_t used = 0;
-  double v = -1;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(v >= 0) || v != std::floor(v) || v > 1e12) {
+  const double v = ReadNumber(text).value_or(-1);
+  if (!(v >= 0) || v != std::floor(v) || v > 1e12) {
     bad(fmt::format("{}='{}' must be a whole number >= 0 (e.g. 200000 or 2e5)", key, text));
   }
   return static_cast<int64_t>(v);
@@ -556,7 +551,7 @@ class ExperimentParser {
     for (const auto& v : n) {
       if (!v.IsScalar()) bad("'report_at' must be a non-empty list of step counts, e.g. [100000, 200000]");
       const std::string text = Scalar(v);
-      const double d = std::strtod(text.c_str(), nullptr);
+      const double d = ReadNumber(text).value_or(0);
       if (!(d >= 1)) bad(fmt::format("report_at='{}' must be a step count >= 1 (e.g. 100000 or 1e5)", text));
       const int64_t at = Scaled(ParseCount(text, "report_at", bad), scale);
       if (std::find(exp.report_at.begin(), exp.report_at.end(), at) == exp.report_at.end()) exp.report_at.push_back(at);
@@ -599,11 +594,9 @@ class ExperimentParser {
         for (const auto& x : v[key]) {
           if (!x.IsScalar()) bad(fmt::format("reference.{} must be a list of numbers, not of lists or maps", key));
           const std::string text = Scalar(x);
-          char* end = nullptr;
-          const double d = std::strtod(text.c_str(), &end);
-          if (text.empty() || *end != '\0' || !std::isfinite(d))
-            bad(fmt::format("reference.{}: '{}' is not a finite number", key, text));
-          out.push_back(d);
+          const std::optional<double> d = ReadNumber(text);
+          if (!d) bad(fmt::format("reference.{}: '{}' is not a finite number", key, text));
+          out.push_back(*d);
         }
         return out;
       };

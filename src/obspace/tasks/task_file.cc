@@ -12,6 +12,7 @@
 
 #include "obspace/models/embedded.h"
 #include "obspace/util/files.h"
+#include "obspace/util/numbers.h"
 #include "obspace/util/yaml.h"
 
 namespace obspace {
@@ -262,15 +263,9 @@ double Number(const Where& w, const std::string& key, const YAML::Node& n) {
   const std::string t = n.Scalar();
   if (t == ".inf" || t == "inf") return kInf;
   if (t == "-.inf" || t == "-inf") return -kInf;
-  size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(t, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != t.size() || std::isnan(x)) w.Fail(key, "'" + t + "' is not a number");
-  return x;
+  const std::optional<double> x = ReadNumber(t, /*allow_inf=*/true);
+  if (!x) w.Fail(key, "'" + t + "' is not a number");
+  return *x;
 }
 
 // A number that must be finite and within [lo, hi] (weights, coefficients,

@@ -7,18 +7,22 @@
 
 namespace obspace {
 
-double ParseNumber(const std::string& key, const std::string& v) {
+std::optional<double> ReadNumber(const std::string& text, bool allow_inf) {
   size_t used = 0;
   double x = 0;
   try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {  // not a number, or beyond double's range
+    return std::nullopt;
   }
-  if (used == 0 || used != v.size() || !std::isfinite(x)) {
-    throw std::invalid_argument(fmt::format("{}='{}' is not a finite number", key, v));
-  }
+  if (used == 0 || used != text.size() || std::isnan(x) || (!allow_inf && !std::isfinite(x))) return std::nullopt;
   return x;
+}
+
+double ParseNumber(const std::string& key, const std::string& v) {
+  const std::optional<double> x = ReadNumber(v);
+  if (!x) throw std::invalid_argument(fmt::format("{}='{}' is not a finite number", key, v));
+  return *x;
 }
 
 int64_t ParseInteger(const std::string& key, const std::string& v) {

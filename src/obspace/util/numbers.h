@@ -4,9 +4,16 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace obspace {
+
+// The whole text as a number ("0.1", "3e-3", " 5"), or nothing: the one
+// reader under every number of a setting, flag, experiment or task file,
+// each of which words its own error. Finite only, unless `allow_inf`
+// (then inf and -inf too; NaN never).
+std::optional<double> ReadNumber(const std::string& text, bool allow_inf = false);
 
 // A finite number ("0.1", "3e-3"); else "key='text' is not a finite number".
 double ParseNumber(const std::string& key, const std::string& text);

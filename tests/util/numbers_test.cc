@@ -1,0 +1,41 @@
+// The one number reader: the whole text is the number, finite unless asked.
+#include "obspace/util/numbers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace obspace {
+namespace {
+
+TEST(ReadNumber, TheWholeTextIsTheNumber) {
+  EXPECT_EQ(ReadNumber("0.1"), 0.1);
+  EXPECT_EQ(ReadNumber("2e5"), 2e5);
+  EXPECT_EQ(ReadNumber("-3"), -3.0);
+  EXPECT_EQ(ReadNumber(" 5"), 5.0);  // leading blanks, as C's strtod
+  for (const char* bad : {"", "1x", "x1", "5 ", "1,5", "nan", "1e999", "inf", "-inf"})
+    EXPECT_FALSE(ReadNumber(bad).has_value()) << bad;
+}
+
+TEST(ReadNumber, InfinityOnlyWhenAskedAndNaNNever) {
+  EXPECT_EQ(ReadNumber("inf", true), HUGE_VAL);
+  EXPECT_EQ(ReadNumber("-inf", true), -HUGE_VAL);
+  EXPECT_FALSE(ReadNumber("nan", true).has_value());
+  EXPECT_FALSE(ReadNumber("1e999", true).has_value());  // beyond double's range is an error, not infinity
+}
+
+TEST(ParseNumberAndInteger, NameTheKeyAndTheValue) {
+  EXPECT_EQ(ParseInteger("steps", "1_000_000"), 1000000);
+  EXPECT_EQ(ParseInteger("steps", "2e5"), 200000);
+  try {
+    ParseNumber("sac.tau", "fast");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "sac.tau='fast' is not a finite number");
+  }
+  EXPECT_THROW(ParseInteger("steps", "1.5"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace obspace
