@@ -109,6 +109,10 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     gemm = before["set"] && before["set"]["sac.gemm"] ? before["set"]["sac.gemm"].as<std::string>() : "openblas";
   }
   request.set = obspace::ParseSetFlags(sets);
+  for (size_t i = 0; i < request.set.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (request.set[j].first == request.set[i].first)
+        throw std::invalid_argument("--set " + request.set[i].first + " is given twice (give each key once)");
   if (std::none_of(request.set.begin(), request.set.end(), [](const auto& kv) { return kv.first == "sac.gemm"; }))
     request.set.emplace_back("sac.gemm", gemm);
   if (start != "rs") {
@@ -127,6 +131,8 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     std::vector<std::string> chans;
     std::stringstream ss(g.substr(eq + 1));
     for (std::string c; std::getline(ss, c, ',');) chans.push_back(c);
+    for (const auto& [other, _] : request.groups)
+      if (other == g.substr(0, eq)) throw std::invalid_argument("--group " + other + " is given twice (one NAME per group)");
     request.groups.emplace_back(g.substr(0, eq), chans);
   }
   // The experiment as values; its record (search.yaml) reads back to it.

@@ -29,6 +29,8 @@ check nested-bad-number 1 "searches.main.dropout=abc must be in \[0, 1\) \(line 
 one_line_error nested-bad-number "$BIN" run "$tmp/nested.yaml" --dry-run
 printf 'task: hopper\nsac:\n  tau: 0.1\n  tau: 0.2\n' > "$tmp/cfg.yaml"
 check config-duplicate-key 1 "key 'sac.tau' is given twice \(lines 3 and 4\)" -- "$BIN" train --config "$tmp/cfg.yaml" --run "$tmp/c"
+check search-set-twice 1 "set sac.tau is given twice" -- "$BIN" search --set sac.tau=0.01 --set sac.tau=0.02 --dry-run --out "$tmp/j"
+check search-group-twice 1 "group vel is given twice" -- "$BIN" search --task hopper --group vel=z --group vel=c1_dot --dry-run --out "$tmp/j"
 check model-of-another-robot 1 "task 'half_cheetah' needs joint 'bthigh'" -- "$BIN" rollout --task half_cheetah --model "$SRC/models/hopper.xml"
 check model-other-actuators 1 "task 'hopper' needs 3 actuators in its model, which has 6" -- "$BIN" rollout --task hopper --model "$SRC/models/walker2d.xml"
 

@@ -131,7 +131,9 @@ INSTANTIATE_TEST_SUITE_P(FourTasks, BuiltinTaskFile,
                          });
 
 TEST(BuiltinTaskFile, HalfCheetahTruncatesAtTheTimeLimit) {
-  const auto cpp = TaskModel::Load("half_cheetah");
+  const TaskDefinition& def = reference::Definition("half_cheetah");
+  const auto cpp = TaskModel::FromModel(
+      def, LoadModelFromFile(std::string(OBSPACE_SOURCE_DIR) + "/models/" + def.spec.model_file), "test:reference");
   const auto file = LoadTaskFile(Shipped("half_cheetah"));
   Env a(cpp), b(file);
   a.Reset(3);
@@ -480,6 +482,8 @@ INSTANTIATE_TEST_SUITE_P(
                 {"needs joint 'x' at qpos[1], found it at qpos[0]"}},
         BadFile{"requires_actuators", "model: slider.xml\nreward: [{term: alive}]\nrequires: {sites: [imu], actuators: 2}\n",
                 {"needs 2 actuators in its model, which has 1"}},
+        BadFile{"requires_fraction", "model: slider.xml\nreward: [{term: alive}]\nrequires: {actuators: 1.5}\n",
+                {"requires.actuators", "1.5 is not an integer"}},
         BadFile{"duplicate_term_name", "model: slider.xml\nreward: [{term: alive}, {term: alive, weight: 2}]\n",
                 {"reward[1].name", "'alive' is the name of another term"}}),
     [](const auto& info) { return std::string(info.param.name); });

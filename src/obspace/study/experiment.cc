@@ -336,7 +336,10 @@ class ExperimentParser {
       }
       v.seeds = n["seeds"] ? ParseSeeds(n["seeds"], bad, where + ".seeds") : seeds;
       std::map<std::string, std::string> steps;
-      for (const std::string& task : tasks) steps[task] = StepsText(n["steps"], task, "200000", bad, where + ".steps");
+      for (const std::string& task : tasks) {  // each task's K read and checked in turn (AddVariant keeps it)
+        steps[task] = StepsText(n["steps"], task, "200000", bad, where + ".steps");
+        ParseCount(steps[task], where + ".steps", bad);
+      }
       AddVariant(std::move(v), steps);
     }
     for (size_t vi = 0; vi < exp.searches.size(); ++vi) AddSearchJobs(vi);
@@ -664,7 +667,6 @@ class ExperimentParser {
       bad(e.what());
     }
     exp.name = "search-" + TaskSpecOf(ref).name;
-    exp.source_yaml = yaml_text;
     exp.scale = scale;
     tasks = {ref};
     if (r.seeds.empty()) bad("'seeds' must not be an empty list");
@@ -783,9 +785,12 @@ std::string SearchRecordYaml(const SearchRequest& r) {
 }
 
 Experiment SearchExperiment(const SearchRequest& request, const std::string& default_gemm) {
-  const std::string record = SearchRecordYaml(request);
+  // The request is checked first (errors name the experiment), then its record written.
   static const YAML::Node kNone;
-  return ExperimentParser(kNone, record, "search", 1.0, default_gemm).FromRequest(request);
+  static const std::string kNoText;
+  Experiment exp = ExperimentParser(kNone, kNoText, "search", 1.0, default_gemm).FromRequest(request);
+  exp.source_yaml = SearchRecordYaml(request);
+  return exp;
 }
 
 Experiment LoadExperiment(const std::string& path, double scale, const std::string& default_gemm) {

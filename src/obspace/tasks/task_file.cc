@@ -742,6 +742,11 @@ void CheckRequires(const Where& w, const YAML::Node& r, const TaskSpec& spec, co
   if (!r) return;
   CheckKeys(w, "requires", r, {"joints_at", "joints", "sites", "actuators"});
   const std::string where = " (requires of task file '" + w.file + "')";
+  const auto whole = [&](const std::string& key, const YAML::Node& n, double lo) {
+    const double x = Bounded(w, key, n, lo, 1e6);
+    if (x != std::floor(x)) w.Fail(key, n.Scalar() + " is not an integer");
+    return static_cast<int>(x);
+  };
   const auto need = [&](mjtObj type, const std::string& name) {
     const int id = mj_name2id(&m, type, name.c_str());
     if (id < 0) {
@@ -759,7 +764,7 @@ void CheckRequires(const Where& w, const YAML::Node& r, const TaskSpec& spec, co
       if (!v.IsMap()) w.Fail("requires.joints_at", "must map joint names to their qpos address, e.g. {rootx: 0}");
       for (const auto& kv : v) {
         const std::string name = kv.first.as<std::string>();
-        const int at = static_cast<int>(Bounded(w, "requires.joints_at." + name, kv.second, 0, 1e6));
+        const int at = whole("requires.joints_at." + name, kv.second, 0);
         const int id = need(mjOBJ_JOINT, name);
         if (m.jnt_qposadr[id] != at || m.jnt_dofadr[id] != at) {
           throw std::runtime_error(fmt::format("task '{}' needs joint '{}' at qpos[{}], found it at qpos[{}]{}",
@@ -770,7 +775,7 @@ void CheckRequires(const Where& w, const YAML::Node& r, const TaskSpec& spec, co
       if (!v.IsSequence()) w.Fail("requires." + key, "must be a list of names");
       for (const auto& n : v) need(key == "joints" ? mjOBJ_JOINT : mjOBJ_SITE, n.as<std::string>());
     } else {  // actuators
-      const int nu = static_cast<int>(Bounded(w, "requires.actuators", v, 1, 1e6));
+      const int nu = whole("requires.actuators", v, 1);
       if (m.nu != nu) {
         throw std::runtime_error(
             fmt::format("task '{}' needs {} actuators in its model, which has {}{}", spec.name, nu, m.nu, where));
