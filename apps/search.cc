@@ -117,11 +117,10 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
     request.set.emplace_back("sac.gemm", gemm);
   if (start != "rs") {
     try {
-      obspace::ParseSpaceOnTask(start, ref);
+      request.start = obspace::ParseSpaceOnTask(start, ref);  // parsed once; a value from here on
     } catch (const std::invalid_argument& ex) {
       throw std::invalid_argument("--start '" + start + "': " + ex.what());
     }
-    request.start = start;
   }
   for (const std::string& g : groups) {
     const size_t eq = g.find('=');

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "obspace/env/space_on_task.h"
 #include "obspace/rl/config.h"
 #include "obspace/study/experiment.h"
 #include "obspace/study/search_settings.h"
@@ -63,7 +64,7 @@ TEST(SearchRequest, ValuesAndTheirRecordAreTheSameExperiment) {
   SearchRequest h;
   h.task = "hopper";
   h.steps = "2e4";
-  h.start = "ours@h2";
+  h.start = ParseSpaceOnTask("ours@h2", "hopper");
   h.groups = {{"vel", {"c1_dot", "z"}}, {"feet", {"contact"}}};
   h.set = {{"critic_space", "gc"}};
   h.settings = {{"method", "masked"}, {"mask_rate", "0.3"}};

@@ -697,8 +697,7 @@ class ExperimentParser {
         bad(where + "." + e.what());
       }
     }
-    const bool has_start = !r.start.empty() && r.start != "rs";
-    if (has_start) given.push_back("start");
+    if (r.start) given.push_back("start");
     if (!r.groups.empty()) given.push_back("groups");
     try {
       if (!r.groups.empty() && std::find(given.begin(), given.end(), "grouping") != given.end() && v.grouping != "custom") {
@@ -706,7 +705,7 @@ class ExperimentParser {
       }
       v.groups = r.groups;
       CheckGroups(v, where);
-      if (has_start) v.start = ParseSpaceOnTask(r.start, ref);
+      if (r.start) v.start = *r.start;
       CheckSearchMethod(v, given);
     } catch (const std::invalid_argument& e) {
       const std::string msg = e.what();
@@ -772,9 +771,7 @@ std::string SearchRecordYaml(const SearchRequest& r) {
   // The settings as given (a race in its full form).
   for (const auto& [key, text] : r.settings)
     e << YAML::Key << key << YAML::Value << (key == "race" ? RaceText(ParseRace(text)) : text);
-  if (!r.start.empty() && r.start != "rs") {
-    e << YAML::Key << "start" << YAML::Value << ParseSpaceOnTask(r.start, ref).ToString();
-  }
+  if (r.start) e << YAML::Key << "start" << YAML::Value << r.start->ToString();
   if (!r.groups.empty()) {
     e << YAML::Key << "groups" << YAML::Value << YAML::BeginMap;
     for (const auto& [name, chans] : r.groups) e << YAML::Key << name << YAML::Value << YAML::Flow << chans;

@@ -184,7 +184,7 @@ struct SearchRequest {
   KeyValues set;                    // train config keys of every candidate, in order (e.g. sac.gemm, critic_space)
   std::string steps = "200000";     // K, as given ("3e4" works)
   KeyValues settings;               // search settings by key (study/search_settings.cc), as given
-  std::string start;                // the start space's text; "" or "rs": RS
+  std::optional<SpaceSpec> start;   // the start space, parsed once by the caller; none: RS
   std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // custom groups: name -> channels
 };
 Experiment SearchExperiment(const SearchRequest& request, const std::string& default_gemm = kDefaultGemm);
