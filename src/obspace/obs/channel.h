@@ -123,9 +123,26 @@ struct ChannelOptions {
   // named channel reads (the sensor id of sensor:<name>); -1 in specs.
   int object = -1;
   // No option given (the object aside): the channel as a preset lists it.
-  bool Plain() const { return dim == 0 && contact_threshold == 0.0 && !corruption.Active(); }
+  bool Plain() const;
   bool operator==(const ChannelOptions&) const = default;
 };
+
+// A channel's own options beyond its corruption, each declared once like
+// CorruptionFields: its key in a space's channel options, meaning, valid
+// values and member. Reading, printing (SpaceSpec::ToString), Plain() and
+// the unknown-option error all read ChannelOptionFields(); a new option is
+// one row there and its member above. 0 means "not given" for each.
+struct ChannelOptionField {
+  const char* key;
+  const char* doc;
+  const char* valid;                      // in words, for errors
+  int ChannelOptions::*integer = nullptr;  // the member, or
+  double ChannelOptions::*real = nullptr;  // a real member
+  bool (*ok)(double) = nullptr;
+
+  double Get(const ChannelOptions& o) const { return integer ? static_cast<double>(o.*integer) : o.*real; }
+};
+std::span<const ChannelOptionField> ChannelOptionFields();
 
 // Dynamic, per-env inputs of the channels that are not in mjData.
 struct ObsRuntime {

@@ -559,6 +559,22 @@ std::span<const CorruptionField> CorruptionFields() {
   return kFields;
 }
 
+std::span<const ChannelOptionField> ChannelOptionFields() {
+  static const ChannelOptionField kFields[] = {
+      {"dim", "size of a sized channel (noise); 0: the channel's default", "an integer >= 1", &ChannelOptions::dim,
+       nullptr, [](double v) { return v >= 1; }},
+      {"contact_threshold", "touch force (N) above which a contact flag is on", "a number", nullptr,
+       &ChannelOptions::contact_threshold, [](double v) { return std::isfinite(v); }},
+  };
+  return kFields;
+}
+
+bool ChannelOptions::Plain() const {
+  for (const ChannelOptionField& f : ChannelOptionFields())
+    if (f.Get(*this) != 0.0) return false;
+  return !corruption.Active();
+}
+
 std::string CorruptionKeys() {
   std::string out;
   for (const CorruptionField& f : CorruptionFields()) out += (out.empty() ? "" : ", ") + std::string(f.key);

@@ -108,33 +108,39 @@ void ExpandPreset(const Preset& p, SpaceSpec& spec, const TaskPresetList* tp = n
 static_assert(kMaxHistory == 64, "CorruptionFields()'s delay range names 64");
 
 void SetOption(ChannelRequest& req, const std::string& key, const std::string& value) {
-  try {
+  for (const ChannelOptionField& f : ChannelOptionFields()) {
+    if (key != f.key) continue;
     size_t used = 0;
-    if (key == "dim") {
-      req.options.dim = std::stoi(value, &used);
-      if (req.options.dim < 1) throw std::invalid_argument("dim");
-    } else if (key == "contact_threshold") {
-      req.options.contact_threshold = std::stod(value, &used);
-    } else {
-      bool set = false;
-      try {
-        set = SetCorruptionField(req.options.corruption, key, value);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument("channel '" + req.name + "': " + e.what());
-      }
-      if (!set) {
-        throw std::invalid_argument("channel '" + req.name + "': unknown option '" + key +
-                                    "'; valid options: dim, contact_threshold, " + CorruptionKeys());
-      }
-      used = value.size();
+    double v = 0;
+    try {
+      v = f.integer ? static_cast<double>(std::stoi(value, &used)) : std::stod(value, &used);
+    } catch (const std::out_of_range&) {
+      throw std::invalid_argument("channel '" + req.name + "': value '" + value + "' out of range");
+    } catch (const std::exception&) {
+      used = 0;
     }
-    if (used != value.size()) throw std::invalid_argument("trailing");
+    if (used == 0 || used != value.size() || !f.ok(v)) {
+      throw std::invalid_argument("channel '" + req.name + "': bad value '" + value + "' for option '" + key + "' (" +
+                                  f.valid + ")");
+    }
+    if (f.integer) {
+      req.options.*f.integer = static_cast<int>(v);
+    } else {
+      req.options.*f.real = v;
+    }
+    return;
+  }
+  bool set = false;
+  try {
+    set = SetCorruptionField(req.options.corruption, key, value);
   } catch (const std::invalid_argument& e) {
-    if (std::strncmp(e.what(), "channel", 7) == 0) throw;
-    throw std::invalid_argument("channel '" + req.name + "': bad value '" + value + "' for option '" +
-                                key + "' (" + (key == "dim" ? "an integer >= 1" : "a number") + ")");
-  } catch (const std::out_of_range&) {
-    throw std::invalid_argument("channel '" + req.name + "': value '" + value + "' out of range");
+    throw std::invalid_argument("channel '" + req.name + "': " + e.what());
+  }
+  if (!set) {
+    std::string keys;
+    for (const ChannelOptionField& f : ChannelOptionFields()) keys += std::string(f.key) + ", ";
+    throw std::invalid_argument("channel '" + req.name + "': unknown option '" + key + "'; valid options: " + keys +
+                                CorruptionKeys());
   }
 }
 
@@ -296,10 +302,12 @@ std::string SpaceSpec::ToString() const {
     if (!out.empty()) out += ",";
     out += r.name;
     std::string opts;
-    if (r.options.dim > 0) opts += "dim=" + std::to_string(r.options.dim);
-    if (r.options.contact_threshold != 0.0) {
+    for (const ChannelOptionField& f : ChannelOptionFields()) {
+      const double v = f.Get(r.options);
+      if (v == 0.0) continue;
       // {} prints the shortest text that parses back to the same double.
-      opts += (opts.empty() ? "" : ";") + fmt::format("contact_threshold={}", r.options.contact_threshold);
+      opts += (opts.empty() ? "" : ";") + std::string(f.key) + "=" +
+              (f.integer ? std::to_string(r.options.*f.integer) : fmt::format("{}", v));
     }
     const std::string corruption = CorruptionText(r.options.corruption);
     if (!corruption.empty()) opts += (opts.empty() ? "" : ";") + corruption;
