@@ -6,12 +6,15 @@
 # Gymnasium's Walker2d-v4 and HalfCheetah-v4 (MuJoCo 2.2.2) instead of Gym -v2.
 # About 18 core-hours (48 trials at ~150 steps/s per core).
 # Rerun: build/obspace run experiments/repro/locomotion.yaml --out results/repro/locomotion
+# sac.gemm: openblas: the kernel that trained the committed results (the
+# default became onednn on 2026-12-19; docs/performance.md).
 name: repro-locomotion
 tasks: [walker2d, half_cheetah]
 spaces: [rs, oai, ours, gc, mc, rs+c, rs+cp, ours+x]
 seeds: 3
 steps: 200000
 sac_preset: paper
+set: {sac.gemm: openblas}
 eval_freq: 10000
 eval_episodes: 10
 test_episodes: 10
