@@ -45,6 +45,16 @@ std::span<const TaskDefinition* const> Definitions() {
   return ptrs;
 }
 
+// FNV-1a 64 of `text`, continuing from `h` (TaskContentHash, the task cache's keys).
+constexpr uint64_t kFnvOffset = 1469598103934665603ULL;
+uint64_t Fnv1a(std::string_view text, uint64_t h) {
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
 std::string Lower(std::string_view s) {
   std::string out(s);
   std::transform(out.begin(), out.end(), out.begin(),
@@ -142,13 +152,9 @@ std::string TaskContentHash(std::string_view task) {
   const std::string path(task);
   const TaskSpec spec = ReadTaskFileSpec(path);
   const std::filesystem::path model = std::filesystem::path(path).parent_path() / spec.model_file;
-  uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
-  for (const std::string& text : {ReadTextFile(path), std::string("\n--model--\n"), ReadTextFile(model.string())}) {
-    for (unsigned char c : text) {
-      h ^= c;
-      h *= 1099511628211ULL;
-    }
-  }
+  uint64_t h = kFnvOffset;
+  for (const std::string& text : {ReadTextFile(path), std::string("\n--model--\n"), ReadTextFile(model.string())})
+    h = Fnv1a(text, h);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
@@ -193,12 +199,7 @@ std::string FileHash(const std::string& path) {
   } catch (const std::exception&) {
     return "";
   }
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return std::to_string(h);
+  return std::to_string(Fnv1a(text, kFnvOffset));
 }
 
 }  // namespace
