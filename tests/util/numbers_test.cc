@@ -25,6 +25,28 @@ TEST(ReadNumber, InfinityOnlyWhenAskedAndNaNNever) {
   EXPECT_FALSE(ReadNumber("1e999", true).has_value());  // beyond double's range is an error, not infinity
 }
 
+TEST(ReadInteger, WholeNumbersOnly) {
+  EXPECT_EQ(ReadInteger("3"), 3);
+  EXPECT_EQ(ReadInteger("-2"), -2);
+  EXPECT_EQ(ReadInteger("2e5"), 200000);
+  EXPECT_FALSE(ReadInteger("2.5").has_value());
+  EXPECT_FALSE(ReadInteger("3x").has_value());
+  EXPECT_FALSE(ReadInteger("").has_value());
+  EXPECT_FALSE(ReadInteger("inf").has_value());
+  EXPECT_FALSE(ReadInteger("1e16").has_value());  // beyond what a double counts exactly
+  EXPECT_EQ(ReadInteger("9e15"), 9'000'000'000'000'000);
+}
+
+TEST(StartsWithNumber, TellsAMistypedNumberFromAWord) {
+  EXPECT_TRUE(StartsWithNumber("0.1x"));
+  EXPECT_TRUE(StartsWithNumber("5"));
+  EXPECT_TRUE(StartsWithNumber("1e999"));
+  EXPECT_TRUE(StartsWithNumber("nan"));  // a number's text, which the readers refuse
+  EXPECT_FALSE(StartsWithNumber("x"));
+  EXPECT_FALSE(StartsWithNumber(""));
+  EXPECT_FALSE(StartsWithNumber("fast"));
+}
+
 TEST(ParseNumberAndInteger, NameTheKeyAndTheValue) {
   EXPECT_EQ(ParseInteger("steps", "1_000_000"), 1000000);
   EXPECT_EQ(ParseInteger("steps", "2e5"), 200000);

@@ -11,11 +11,13 @@
 #include <cmath>
 #include <fmt/core.h>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "obspace/obs/channel.h"
 #include "obspace/obs/space.h"
 #include "obspace/sim/default_observation.h"
+#include "obspace/util/numbers.h"
 
 namespace obspace {
 namespace {
@@ -592,17 +594,18 @@ Corruption Corruption::Overlay(const Corruption& more) const {
 bool SetCorruptionField(Corruption& c, const std::string& key, const std::string& value) {
   for (const CorruptionField& f : CorruptionFields()) {
     if (key != f.key) continue;
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = f.integer ? static_cast<double>(std::stoi(value, &used)) : std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0) throw std::invalid_argument("bad value '" + value + "' for option '" + key + "' (a number)");
+    if (!StartsWithNumber(value)) throw std::invalid_argument("bad value '" + value + "' for option '" + key + "' (a number)");
     const std::string bad = key + "=" + value + " is invalid: must be ";
-    if (used != value.size()) throw std::invalid_argument(bad + (f.integer ? f.valid : "a number"));
-    if (!std::isfinite(v)) throw std::invalid_argument(bad + "a finite number");
+    double v = 0;
+    if (f.integer) {
+      const std::optional<int64_t> n = ReadInteger(value);
+      if (!n) throw std::invalid_argument(bad + f.valid);
+      v = static_cast<double>(*n);
+    } else {
+      const std::optional<double> x = ReadNumber(value);
+      if (!x) throw std::invalid_argument(bad + "a finite number");
+      v = *x;
+    }
     if (!f.ok(v)) throw std::invalid_argument(bad + f.valid);
     f.Set(c, v);
     return true;

@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <climits>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "obspace/sim/default_observation.h"
+#include "obspace/util/numbers.h"
 #include "obspace/util/yaml.h"
 
 namespace obspace {
@@ -110,23 +113,21 @@ static_assert(kMaxHistory == 64, "CorruptionFields()'s delay range names 64");
 void SetOption(ChannelRequest& req, const std::string& key, const std::string& value) {
   for (const ChannelOptionField& f : ChannelOptionFields()) {
     if (key != f.key) continue;
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = f.integer ? static_cast<double>(std::stoi(value, &used)) : std::stod(value, &used);
-    } catch (const std::out_of_range&) {
-      throw std::invalid_argument("channel '" + req.name + "': value '" + value + "' out of range");
-    } catch (const std::exception&) {
-      used = 0;
+    std::optional<double> v;
+    if (f.integer) {
+      const std::optional<int64_t> n = ReadInteger(value);
+      if (n && *n >= INT_MIN && *n <= INT_MAX) v = static_cast<double>(*n);
+    } else {
+      v = ReadNumber(value);
     }
-    if (used == 0 || used != value.size() || !f.ok(v)) {
+    if (!v || !f.ok(*v)) {
       throw std::invalid_argument("channel '" + req.name + "': bad value '" + value + "' for option '" + key + "' (" +
                                   f.valid + ")");
     }
     if (f.integer) {
-      req.options.*f.integer = static_cast<int>(v);
+      req.options.*f.integer = static_cast<int>(*v);
     } else {
-      req.options.*f.real = v;
+      req.options.*f.real = *v;
     }
     return;
   }
@@ -235,18 +236,12 @@ void ApplyRealistic(SpaceSpec& spec) {
 }
 
 int ParseHistory(const std::string& text) {
-  size_t used = 0;
-  int n = 0;
-  try {
-    n = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || n < 1 || n > kMaxHistory) {
+  const std::optional<int64_t> n = ReadInteger(text);
+  if (!n || *n < 1 || *n > kMaxHistory) {
     throw std::invalid_argument("history '" + text + "' must be an integer in [1, " + std::to_string(kMaxHistory) +
                                 "]");
   }
-  return n;
+  return static_cast<int>(*n);
 }
 
 }  // namespace

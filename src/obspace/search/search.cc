@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "obspace/util/numbers.h"
 #include "obspace/util/rng.h"
 
 namespace obspace {
@@ -50,15 +51,12 @@ std::vector<RaceCheck> ParseRace(const std::string& text) {
     const std::string item = text.substr(start, end - start);
     const size_t colon = item.find(':');
     if (colon == std::string::npos) bad("item '" + item + "' is not fraction:margin");
+    const std::optional<double> fraction = ReadNumber(item.substr(0, colon), /*allow_inf=*/true);
+    const std::optional<double> margin = ReadNumber(item.substr(colon + 1), /*allow_inf=*/true);
+    if (!fraction || !margin) bad("item '" + item + "' is not two numbers");
     RaceCheck c;
-    try {
-      size_t u1 = 0, u2 = 0;
-      c.fraction = std::stod(item.substr(0, colon), &u1);
-      c.margin = std::stod(item.substr(colon + 1), &u2);
-      if (u1 != colon || u2 != item.size() - colon - 1) bad("item '" + item + "' is not two numbers");
-    } catch (const std::logic_error&) {
-      bad("item '" + item + "' is not two numbers");
-    }
+    c.fraction = *fraction;
+    c.margin = *margin;
     if (!(c.fraction > 0.0 && c.fraction < 1.0)) bad("fraction in '" + item + "' is outside (0, 1)");
     if (!(c.margin >= 0.0 && c.margin <= 10.0)) bad("margin in '" + item + "' is outside [0, 10]");
     if (!out.empty() && c.fraction <= out.back().fraction) bad("fractions must increase");

@@ -1,6 +1,7 @@
 #include "obspace/study/store.h"
 
 #include "obspace/util/files.h"
+#include "obspace/util/numbers.h"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -382,14 +383,7 @@ void Validate(sqlite3* db, const std::string& path) {
     Reject(path,
            fmt::format("an SQLite database but not an obspace store (meta app is '{}')", app));
   }
-  int v = 0;
-  try {
-    size_t used = 0;
-    v = std::stoi(version, &used);
-    if (used != version.size()) v = 0;
-  } catch (const std::exception&) {
-    v = 0;
-  }
+  const int64_t v = ReadInteger(version).value_or(0);
   if (v > kSchemaVersion) {
     Reject(path, fmt::format("written by a newer obspace (schema version {}; this build reads "
                              "up to {})",

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -140,15 +141,9 @@ void SelectIndices(const Where& w, const std::string& key, const YAML::Node& nod
   const std::string text = node.Scalar();
   auto parse_int = [&](const std::string& s, int dflt) -> int {
     if (s.empty()) return dflt;
-    size_t used = 0;
-    int v = 0;
-    try {
-      v = std::stoi(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != s.size() || used == 0) w.Fail(key, "'" + text + "' is not an index, a slice 'a:b' or a name");
-    return v < 0 ? v + n : v;
+    const std::optional<int64_t> v = ReadInteger(s);
+    if (!v || *v < INT_MIN || *v > INT_MAX) w.Fail(key, "'" + text + "' is not an index, a slice 'a:b' or a name");
+    return static_cast<int>(*v < 0 ? *v + n : *v);
   };
   const size_t colon = text.find(':');
   const bool numeric = !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == ':');

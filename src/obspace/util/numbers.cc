@@ -19,6 +19,24 @@ std::optional<double> ReadNumber(const std::string& text, bool allow_inf) {
   return x;
 }
 
+std::optional<int64_t> ReadInteger(const std::string& text) {
+  const std::optional<double> x = ReadNumber(text);
+  if (!x || *x != std::floor(*x) || std::abs(*x) > 9e15) return std::nullopt;
+  return static_cast<int64_t>(*x);
+}
+
+bool StartsWithNumber(const std::string& text) {
+  size_t used = 0;
+  try {
+    (void)std::stod(text, &used);
+  } catch (const std::out_of_range&) {
+    return true;  // a number, only too large
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used > 0;
+}
+
 double ParseNumber(const std::string& key, const std::string& v) {
   const std::optional<double> x = ReadNumber(v);
   if (!x) throw std::invalid_argument(fmt::format("{}='{}' is not a finite number", key, v));
@@ -29,11 +47,10 @@ int64_t ParseInteger(const std::string& key, const std::string& v) {
   std::string s;
   for (char c : v)
     if (c != '_') s += c;
-  const double x = ParseNumber(key, s);
-  if (x != std::floor(x) || std::abs(x) > 9e15) {
-    throw std::invalid_argument(fmt::format("{}='{}' is not an integer", key, v));
-  }
-  return static_cast<int64_t>(x);
+  (void)ParseNumber(key, s);  // "is not a finite number" first
+  const std::optional<int64_t> x = ReadInteger(s);
+  if (!x) throw std::invalid_argument(fmt::format("{}='{}' is not an integer", key, v));
+  return *x;
 }
 
 }  // namespace obspace

@@ -15,6 +15,14 @@ namespace obspace {
 // (then inf and -inf too; NaN never).
 std::optional<double> ReadNumber(const std::string& text, bool allow_inf = false);
 
+// The whole text as a whole number ("3", "-2", also "2e5"; no more than
+// 9e15 in size), or nothing.
+std::optional<int64_t> ReadInteger(const std::string& text);
+
+// Whether the text begins with a number ("0.1x" does, "x" does not), so an
+// error can tell a mistyped number from a word.
+bool StartsWithNumber(const std::string& text);
+
 // A finite number ("0.1", "3e-3"); else "key='text' is not a finite number".
 double ParseNumber(const std::string& key, const std::string& text);
 
