@@ -61,16 +61,17 @@ add_custom_command(
 # of their own (build/rooms/<room>/obspace/<room> -> src/obspace/<room>), so
 # an #include that runs up a layer, or sideways to a room not named, does not
 # build. Keep this table and the architecture page's in step.
-set(OBSPACE_ROOMS util sim models tasks obs env rl search study render report deploy)
+set(OBSPACE_ROOMS util config sim models tasks obs env rl search study render report deploy)
 set(OBSPACE_ROOM_DEPS_util "")
+set(OBSPACE_ROOM_DEPS_config util)
 set(OBSPACE_ROOM_DEPS_sim "")
 set(OBSPACE_ROOM_DEPS_models "")
 set(OBSPACE_ROOM_DEPS_tasks models sim util)
-set(OBSPACE_ROOM_DEPS_obs sim util)
+set(OBSPACE_ROOM_DEPS_obs config sim util)
 set(OBSPACE_ROOM_DEPS_env obs sim tasks util)
-set(OBSPACE_ROOM_DEPS_rl env obs tasks util)
+set(OBSPACE_ROOM_DEPS_rl config env obs tasks util)
 set(OBSPACE_ROOM_DEPS_search obs rl util)
-set(OBSPACE_ROOM_DEPS_study obs rl search tasks util)
+set(OBSPACE_ROOM_DEPS_study config obs rl search tasks util)
 set(OBSPACE_ROOM_DEPS_render env rl util)
 set(OBSPACE_ROOM_DEPS_report obs render rl search study tasks util)
 set(OBSPACE_ROOM_DEPS_deploy env obs rl study tasks util)

@@ -59,7 +59,7 @@ int ChannelsMarkdown() {
   }
   md += "\n| corruption option | meaning | valid |\n|---|---|---|\n";
   for (const obspace::CorruptionField& f : obspace::CorruptionFields()) {
-    md += fmt::format("| {} | {} | {} |\n", f.key, f.meaning, f.valid);
+    md += fmt::format("| {} | {} | {} |\n", f.key, f.doc, f.valid);
   }
   md += "\n| preset | channels | what |\n|---|---|---|\n";
   for (const obspace::Preset& p : obspace::Presets()) {

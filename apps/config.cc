@@ -13,7 +13,6 @@
 #include "obspace/study/probe_settings.h"
 #include "obspace/study/robustness_settings.h"
 #include "obspace/study/search_settings.h"
-#include "obspace/study/setting_values.h"
 
 namespace obspace::cli {
 
@@ -24,11 +23,11 @@ int CmdConfig(bool markdown, bool search, bool probe, bool robustness, bool expe
   }
   if (robustness) {
     fmt::print("{}", markdown ? obspace::RobustnessSettingsMarkdown()
-                              : obspace::setting_values::Listing(obspace::RobustnessSettings()));
+                              : obspace::RobustnessSchema().Listing());
     return 0;
   }
   if (probe) {
-    fmt::print("{}", markdown ? obspace::ProbeSettingsMarkdown() : obspace::setting_values::Listing(obspace::ProbeSettings()));
+    fmt::print("{}", markdown ? obspace::ProbeSettingsMarkdown() : obspace::ProbeSchema().Listing());
     return 0;
   }
   if (search) {
@@ -36,26 +35,16 @@ int CmdConfig(bool markdown, bool search, bool probe, bool robustness, bool expe
       fmt::print("{}", obspace::SearchSettingsMarkdown());
       return 0;
     }
-    size_t w = 0;
-    for (const auto& st : obspace::SearchSettings()) w = std::max(w, std::string(st.key).size());
-    for (const auto& st : obspace::SearchSettings()) {
-      fmt::print("{:<{}}  {:<8} default {:<12} valid: {}{}\n{:<{}}  {}{}\n", st.key, w, st.type, st.default_text, st.valid,
-                 st.flag ? fmt::format("  (flag {})", st.flag) : "", "", w, *st.method ? fmt::format("{}: ", st.method) : "",
-                 st.doc);
-    }
+    fmt::print("{}", obspace::SearchSchema().Listing([](const obspace::SearchSetting& st) {
+      return *st.method ? fmt::format("{}: ", st.method) : std::string();
+    }));
     return 0;
   }
   if (markdown) {
     fmt::print("{}", obspace::ConfigKeysMarkdown());
     return 0;
   }
-  const auto keys = obspace::ConfigKeys();
-  size_t w = 0;
-  for (const auto& k : keys) w = std::max(w, k.key.size());
-  for (const auto& k : keys) {
-    fmt::print("{:<{}}  {:<14} default {:<12} valid: {}\n{:<{}}  {}\n", k.key, w, k.type, k.default_text, k.valid, "",
-               w, k.doc);
-  }
+  fmt::print("{}", obspace::ConfigKeysListing());
   return 0;
 }
 

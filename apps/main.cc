@@ -20,7 +20,7 @@
 #include "obspace/study/executor.h"
 #include "obspace/study/probe_settings.h"
 #include "obspace/study/robustness_settings.h"
-#include "obspace/study/setting_values.h"
+#include "obspace/config/values.h"
 #include "obspace/study/search_settings.h"
 #include "obspace/study/search_stage.h"
 #include "obspace/report/experiment_report.h"
@@ -463,7 +463,7 @@ int main(int argc, char** argv) {
         try {
           f.setting->set(probe, f.text);
         } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(obspace::setting_values::AsFlagError(f.setting->key, f.setting->flag, e.what()));
+          throw std::invalid_argument(obspace::config::AsFlagError(f.setting->key, f.setting->flag, e.what()));
         }
       }
       probe.base = SearchBaseConfig(given.at("task"), pb_preset, given.at("steps"), pb_sets);

@@ -17,7 +17,7 @@
 
 #include "apps/commands.h"
 #include "obspace/study/robustness_settings.h"
-#include "obspace/study/setting_values.h"
+#include "obspace/config/values.h"
 #include "obspace/obs/space.h"
 #include "obspace/report/experiment_report.h"
 #include "obspace/report/plots.h"
@@ -72,7 +72,7 @@ int CmdPlay(const std::string& run_dir, int episodes, uint64_t seed, bool robust
         obspace::SetRobustnessSetting(opt, key, text);
       } catch (const std::invalid_argument& e) {
         const obspace::RobustnessSetting* st = obspace::FindRobustnessSetting(key);
-        throw std::invalid_argument(obspace::setting_values::AsFlagError(key, st ? st->flag : nullptr, e.what()));
+        throw std::invalid_argument(obspace::config::AsFlagError(key, st ? st->flag : nullptr, e.what()));
       }
     }
     const obspace::Robustness rb = obspace::EvaluateRobustness(*lp, opt);

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "obspace/config/schema.h"
 #include "obspace/util/rng.h"
 
 namespace obspace {
@@ -86,20 +87,9 @@ struct Corruption {
 // One field of Corruption, declared once: its key (in a space's channel
 // options, `--corruption`, experiment files), its meaning and valid values.
 // Parsing, the canonical text (and so trial ids), Overlay, layout.json and
-// the docs all read CorruptionFields(); a new field is one row there.
-struct CorruptionField {
-  const char* key;
-  const char* meaning;
-  const char* valid;                   // what the check accepts, in words ("in [0, 1)")
-  double Corruption::*real = nullptr;  // the member, or
-  int Corruption::*integer = nullptr;  // an integer member
-  bool (*ok)(double v) = nullptr;      // the check
-  double Get(const Corruption& c) const { return real ? c.*real : static_cast<double>(c.*integer); }
-  void Set(Corruption& c, double v) const {
-    if (real) c.*real = v;
-    else c.*integer = static_cast<int>(v);
-  }
-};
+// the docs all read CorruptionFields(); a new field is one row there
+// (config/schema.h's NumberField: key, meaning, valid values, member, check).
+using CorruptionField = config::NumberField<Corruption>;
 // In the order of the canonical text: noise, noise_uniform, bias, quant, delay, dropout, clip, scale.
 std::span<const CorruptionField> CorruptionFields();
 // "noise, noise_uniform, ..." for messages.
@@ -132,16 +122,7 @@ struct ChannelOptions {
 // values and member. Reading, printing (SpaceSpec::ToString), Plain() and
 // the unknown-option error all read ChannelOptionFields(); a new option is
 // one row there and its member above. 0 means "not given" for each.
-struct ChannelOptionField {
-  const char* key;
-  const char* doc;
-  const char* valid;                      // in words, for errors
-  int ChannelOptions::*integer = nullptr;  // the member, or
-  double ChannelOptions::*real = nullptr;  // a real member
-  bool (*ok)(double) = nullptr;
-
-  double Get(const ChannelOptions& o) const { return integer ? static_cast<double>(o.*integer) : o.*real; }
-};
+using ChannelOptionField = config::NumberField<ChannelOptions>;
 std::span<const ChannelOptionField> ChannelOptionFields();
 
 // Dynamic, per-env inputs of the channels that are not in mjData.

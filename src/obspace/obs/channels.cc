@@ -563,10 +563,10 @@ std::span<const CorruptionField> CorruptionFields() {
 
 std::span<const ChannelOptionField> ChannelOptionFields() {
   static const ChannelOptionField kFields[] = {
-      {"dim", "size of a sized channel (noise); 0: the channel's default", "an integer >= 1", &ChannelOptions::dim,
-       nullptr, [](double v) { return v >= 1; }},
-      {"contact_threshold", "touch force (N) above which a contact flag is on", "a number", nullptr,
-       &ChannelOptions::contact_threshold, [](double v) { return std::isfinite(v); }},
+      {"dim", "size of a sized channel (noise); 0: the channel's default", "an integer >= 1", nullptr,
+       &ChannelOptions::dim, [](double v) { return v >= 1; }},
+      {"contact_threshold", "touch force (N) above which a contact flag is on", "a number",
+       &ChannelOptions::contact_threshold, nullptr, [](double v) { return std::isfinite(v); }},
   };
   return kFields;
 }
@@ -595,19 +595,13 @@ bool SetCorruptionField(Corruption& c, const std::string& key, const std::string
   for (const CorruptionField& f : CorruptionFields()) {
     if (key != f.key) continue;
     if (!StartsWithNumber(value)) throw std::invalid_argument("bad value '" + value + "' for option '" + key + "' (a number)");
-    const std::string bad = key + "=" + value + " is invalid: must be ";
-    double v = 0;
-    if (f.integer) {
-      const std::optional<int64_t> n = ReadInteger(value);
-      if (!n) throw std::invalid_argument(bad + f.valid);
-      v = static_cast<double>(*n);
-    } else {
-      const std::optional<double> x = ReadNumber(value);
-      if (!x) throw std::invalid_argument(bad + "a finite number");
-      v = *x;
+    const std::optional<double> v = f.Read(value);
+    if (!v) {
+      // A real member's text that is no finite number at all says so; else the field's own range.
+      const bool number = f.integer || ReadNumber(value).has_value();
+      throw std::invalid_argument(key + "=" + value + " is invalid: must be " + (number ? f.valid : "a finite number"));
     }
-    if (!f.ok(v)) throw std::invalid_argument(bad + f.valid);
-    f.Set(c, v);
+    f.Set(c, *v);
     return true;
   }
   return false;

@@ -113,22 +113,12 @@ static_assert(kMaxHistory == 64, "CorruptionFields()'s delay range names 64");
 void SetOption(ChannelRequest& req, const std::string& key, const std::string& value) {
   for (const ChannelOptionField& f : ChannelOptionFields()) {
     if (key != f.key) continue;
-    std::optional<double> v;
-    if (f.integer) {
-      const std::optional<int64_t> n = ReadInteger(value);
-      if (n && *n >= INT_MIN && *n <= INT_MAX) v = static_cast<double>(*n);
-    } else {
-      v = ReadNumber(value);
-    }
-    if (!v || !f.ok(*v)) {
+    const std::optional<double> v = f.Read(value);
+    if (!v) {
       throw std::invalid_argument("channel '" + req.name + "': bad value '" + value + "' for option '" + key + "' (" +
                                   f.valid + ")");
     }
-    if (f.integer) {
-      req.options.*f.integer = static_cast<int>(*v);
-    } else {
-      req.options.*f.real = *v;
-    }
+    f.Set(req.options, *v);
     return;
   }
   bool set = false;

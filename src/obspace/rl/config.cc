@@ -8,8 +8,10 @@
 #include <cmath>
 #include <utility>
 #include <functional>
+#include <span>
 #include <stdexcept>
 
+#include "obspace/config/schema.h"
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/tasks/registry.h"
@@ -25,16 +27,19 @@ namespace {
 // Fields added after trial ids were first derived from ToYaml's text carry the
 // text of their default in `omit_at`: ToYaml leaves them out at that value, so
 // the ids of existing trials and probes (hashes of that text) stay valid.
-struct Field {
-  const char* key;
-  const char* type;
-  const char* valid;  // the values it may take, in words (used in errors: "must be ...")
-  const char* doc;
-  std::function<void(TrainConfig&, const std::string&)> set;
-  std::function<std::string(const TrainConfig&)> get;
+// A key's default is get() of a default TrainConfig (the sb3 preset); its
+// flag is `--set key=value` for every key alike.
+struct Field : config::Field<TrainConfig> {
   std::function<bool(const TrainConfig&)> ok;  // null: any value that parses
   const char* omit_at = nullptr;
   bool identity_only = false;  // written by IdentityText only (a key kept for old ids and as input)
+  Field(const char* key, const char* type, const char* valid, const char* doc,
+        std::function<void(TrainConfig&, const std::string&)> set, std::function<std::string(const TrainConfig&)> get,
+        std::function<bool(const TrainConfig&)> ok = nullptr, const char* omit_at = nullptr, bool identity_only = false)
+      : config::Field<TrainConfig>{key, type, nullptr, valid, doc, nullptr, std::move(set), std::move(get)},
+        ok(std::move(ok)),
+        omit_at(omit_at),
+        identity_only(identity_only) {}
 };
 
 // The project's one number parser (util/numbers.h), under the names this file uses.
@@ -162,8 +167,8 @@ bool GroupsInSpace(const InputGroups& groups, const SpaceSpec& space) {
   return true;
 }
 
-const std::vector<Field>& Fields() {
-  static const std::vector<Field> kFields = {
+const config::Schema<TrainConfig, Field>& Table() {
+  static const config::Schema<TrainConfig, Field> kFields("config key", {
       STR_FIELD("task", task, "a task name or Gymnasium id (obspace tasks)", "the task to train on", nullptr),
       Field{"space", "space", "a preset, a channel list and @hN (docs/observations.md)",
             "observation space, its history included, e.g. ours@h2",
@@ -353,15 +358,11 @@ const std::vector<Field>& Fields() {
       DBL_FIELD("sac.log_std_min", sac.log_std_min, "< sac.log_std_max", "clamp of the actor's log std",
                 CHECK(c.sac.log_std_min < c.sac.log_std_max)),
       DBL_FIELD("sac.log_std_max", sac.log_std_max, "> sac.log_std_min", "clamp of the actor's log std", nullptr),
-  };
+  });
   return kFields;
 }
 
-std::string KeyList() {
-  std::string out;
-  for (const Field& f : Fields()) out += (out.empty() ? "" : ", ") + std::string(f.key);
-  return out;
-}
+std::span<const Field> Fields() { return Table().fields(); }
 
 }  // namespace
 
@@ -386,15 +387,7 @@ void ApplySacPreset(const std::string& preset, const std::string& task, SacConfi
   }
 }
 
-void SetConfigValue(TrainConfig& cfg, const std::string& key, const std::string& value) {
-  for (const Field& f : Fields()) {
-    if (key == f.key) {
-      f.set(cfg, value);
-      return;
-    }
-  }
-  throw std::invalid_argument("unknown config key '" + key + "'; valid keys: " + KeyList());
-}
+void SetConfigValue(TrainConfig& cfg, const std::string& key, const std::string& value) { Table().Set(cfg, key, value); }
 
 KeyValues FlattenYaml(const YAML::Node& node, const std::string& prefix) {
   if (!node.IsMap()) throw std::invalid_argument("config must be a YAML map of key: value");
@@ -442,13 +435,9 @@ std::vector<ConfigKey> ConfigKeys() {
   return out;
 }
 
-std::string ConfigKeysMarkdown() {
-  std::string md = "| key | type | default | valid | meaning |\n|---|---|---|---|---|\n";
-  for (const ConfigKey& k : ConfigKeys()) {
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", k.key, k.type, k.default_text, k.valid, k.doc);
-  }
-  return md;
-}
+std::string ConfigKeysMarkdown() { return Table().Markdown({}, /*with_flag=*/false); }
+
+std::string ConfigKeysListing() { return Table().Listing(); }
 
 namespace {
 

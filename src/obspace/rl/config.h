@@ -133,6 +133,8 @@ struct ConfigKey {
 // preset; `obspace config` prints them; docs/sac.md has ConfigKeysMarkdown()).
 std::vector<ConfigKey> ConfigKeys();
 std::string ConfigKeysMarkdown();
+// `obspace config`'s listing of the keys.
+std::string ConfigKeysListing();
 
 // Checks every field; throws std::invalid_argument naming the field and value.
 // `check_task` = false for tasks built outside the registry.

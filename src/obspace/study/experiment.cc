@@ -80,9 +80,11 @@ std::vector<uint64_t> ParseSeeds(const YAML::Node& n, const std::function<void(c
     if (seeds.empty()) bad("'" + key + "' must not be an empty list");
     return seeds;
   }
-  const int count = n.as<int>();
-  if (count < 1 || count > 1000) bad(fmt::format("{}={} must be in [1, 1000] or a list", key, count));
-  for (int i = 0; i < count; ++i) seeds.push_back(static_cast<uint64_t>(i));
+  const int64_t count = n.IsScalar() ? ReadInteger(n.Scalar()).value_or(0) : 0;
+  if (count < 1 || count > 1000) {
+    bad(fmt::format("{}={} must be a count in [1, 1000] or a list of seeds", key, n.IsScalar() ? n.Scalar() : "(a map)"));
+  }
+  for (int64_t i = 0; i < count; ++i) seeds.push_back(static_cast<uint64_t>(i));
   return seeds;
 }
 

@@ -2,18 +2,34 @@
 
 #include <fmt/core.h>
 
-#include <algorithm>
+#include <deque>
 #include <stdexcept>
 #include <vector>
 
 #include "obspace/rl/config.h"
-#include "obspace/study/setting_values.h"
+#include "obspace/study/experiment.h"
 
 namespace obspace {
 namespace {
 
-const std::vector<ExperimentKey>& Table() {
-  static const std::vector<ExperimentKey> kTable = {
+// A train key's row: its type, default and meaning from the train config
+// key of that name (the strings live as long as the table).
+ExperimentKey WithTrainKey(ExperimentKey k) {
+  if (!k.train) return k;
+  static std::deque<std::string> texts;
+  for (const ConfigKey& c : ConfigKeys()) {
+    if (c.key != k.key) continue;
+    k.type = texts.emplace_back(c.type).c_str();
+    k.default_text = texts.emplace_back(c.default_text).c_str();
+    k.doc = texts.emplace_back("every trial's train config key " + c.key + ": " + c.doc).c_str();
+    return k;
+  }
+  throw std::logic_error(std::string("experiment key '") + k.key + "' is marked train but is no train config key");
+}
+
+const config::Schema<Experiment, ExperimentKey>& Table() {
+  static const config::Schema<Experiment, ExperimentKey> kTable = [] {
+    std::vector<ExperimentKey> rows = {
       {"name", "text", "the file's stem", "the experiment's name: its default folder runs/<name>, the report's title (never a path)"},
       {"tasks", "list of tasks", "required",
        "registered names, Gymnasium ids (Hopper-v4), shipped task files (ant) or task file paths"},
@@ -48,53 +64,25 @@ const std::vector<ExperimentKey>& Table() {
       {"reference", "map", "none",
        "published curves drawn in a task's figure: {Hopper-v4: {label, source, steps, mean, sd}} (not scaled; no "
        "training setting)"},
-  };
+    };
+    for (ExperimentKey& k : rows) k = WithTrainKey(k);
+    return config::Schema<Experiment, ExperimentKey>("experiment key", std::move(rows));
+  }();
   return kTable;
-}
-
-// The train config key of a train entry (its type, default and meaning).
-ConfigKey TrainKeyOf(const ExperimentKey& k) {
-  for (const ConfigKey& c : ConfigKeys())
-    if (c.key == k.key) return c;
-  throw std::logic_error(std::string("experiment key '") + k.key + "' is marked train but is no train config key");
-}
-
-struct Row {
-  std::string key, type, default_text, doc;
-};
-
-Row RowOf(const ExperimentKey& k) {
-  if (!k.train) return {k.key, k.type, k.default_text, k.doc};
-  const ConfigKey c = TrainKeyOf(k);
-  return {k.key, c.type, c.default_text, "every trial's train config key " + c.key + ": " + c.doc};
 }
 
 }  // namespace
 
-std::span<const ExperimentKey> ExperimentKeys() { return Table(); }
+const config::Schema<Experiment, ExperimentKey>& ExperimentKeySchema() { return Table(); }
 
-const ExperimentKey* FindExperimentKey(const std::string& key) { return setting_values::Find(ExperimentKeys(), key); }
+std::span<const ExperimentKey> ExperimentKeys() { return Table().fields(); }
 
-std::string ExperimentKeyList() { return setting_values::Keys(ExperimentKeys()); }
+const ExperimentKey* FindExperimentKey(const std::string& key) { return Table().Find(key); }
 
-std::string ExperimentKeysMarkdown() {
-  std::string out = "| key | type | default | meaning |\n|---|---|---|---|\n";
-  for (const ExperimentKey& k : ExperimentKeys()) {
-    const Row r = RowOf(k);
-    out += fmt::format("| `{}` | {} | {} | {} |\n", r.key, r.type, r.default_text, r.doc);
-  }
-  return out;
-}
+std::string ExperimentKeyList() { return Table().Keys(); }
 
-std::string ExperimentKeysListing() {
-  size_t w = 0;
-  for (const ExperimentKey& k : ExperimentKeys()) w = std::max(w, std::string(k.key).size());
-  std::string out;
-  for (const ExperimentKey& k : ExperimentKeys()) {
-    const Row r = RowOf(k);
-    out += fmt::format("{:<{}}  {:<16} default {}\n{:<{}}  {}\n", r.key, w, r.type, r.default_text, "", w, r.doc);
-  }
-  return out;
-}
+std::string ExperimentKeysMarkdown() { return Table().Markdown({}, /*with_flag=*/false, /*with_valid=*/false); }
+
+std::string ExperimentKeysListing() { return Table().Listing(); }
 
 }  // namespace obspace

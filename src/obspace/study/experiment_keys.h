@@ -11,17 +11,26 @@
 #include <span>
 #include <string>
 
+#include "obspace/config/schema.h"
+
 namespace obspace {
 
-struct ExperimentKey {
-  const char* key;
-  const char* type;          // the value's shape; for a train key, "" (its train config key's type)
-  const char* default_text;  // for a train key, "" (its train config key's default)
-  const char* doc;
+struct Experiment;
+
+// An experiment key (config/schema.h): its type is the value's shape; no key
+// is set from text alone (the reader parses each value with the tasks in
+// hand; a train key's scalar goes to every trial's train config).
+struct ExperimentKey : config::Field<Experiment> {
   // A train key: its scalar is every trial's train config key of the same
-  // name (type, valid values and check are that key's, rl/config.cc).
+  // name (type, default, valid values and check are that key's, rl/config.cc).
   bool train = false;
+  ExperimentKey(const char* key, const char* type, const char* default_text, const char* doc, bool train = false)
+      : config::Field<Experiment>{key, type, default_text, "", doc, nullptr, nullptr, nullptr}, train(train) {}
 };
+
+// The table (a train key's type, default and meaning filled in from its
+// train config key).
+const config::Schema<Experiment, ExperimentKey>& ExperimentKeySchema();
 
 // Every key, in the docs table's order.
 std::span<const ExperimentKey> ExperimentKeys();

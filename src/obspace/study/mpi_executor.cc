@@ -21,6 +21,7 @@
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
+#include "obspace/util/numbers.h"
 #include "obspace/util/files.h"
 
 namespace obspace {
@@ -275,13 +276,20 @@ bool RunStagesMpi(const RunOptions& opt, const std::function<void(StageExecutor*
   return rank == 0;
 }
 
+namespace {
+
+// A launcher's variable as a whole number; 0 when unset or not a number.
+int64_t EnvInteger(const char* name) {
+  const char* s = std::getenv(name);
+  return s ? ReadInteger(s).value_or(0) : 0;
+}
+
+}  // namespace
+
 bool LaunchedUnderMpi() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
-    const char* s = std::getenv(v);
-    if (s && std::atoi(s) > 1) return true;
-  }
-  const char* slurm = std::getenv("SLURM_NTASKS");
-  return slurm && std::atoi(slurm) > 1 && std::getenv("SLURM_PROCID");
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (EnvInteger(v) > 1) return true;
+  return EnvInteger("SLURM_NTASKS") > 1 && std::getenv("SLURM_PROCID");
 }
 
 int MpiRankFromEnvironment() {
@@ -292,9 +300,7 @@ int MpiRankFromEnvironment() {
                                                         {"PMIX_SIZE", "PMIX_RANK"},
                                                         {"SLURM_NTASKS", "SLURM_PROCID"}};
   for (const auto& [size, rank] : kinds) {
-    const char* n = std::getenv(size);
-    const char* r = std::getenv(rank);
-    if (n && std::atoi(n) > 1 && r) return std::atoi(r);
+    if (EnvInteger(size) > 1 && std::getenv(rank)) return static_cast<int>(EnvInteger(rank));
   }
   return 0;
 }

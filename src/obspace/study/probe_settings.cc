@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "obspace/rl/robustness.h"
-#include "obspace/study/setting_values.h"
+#include "obspace/config/values.h"
 
 namespace obspace {
 namespace {
 
-using setting_values::Exact;
-using setting_values::Integer;
-using setting_values::Number;
+using config::Exact;
+using config::Integer;
+using config::Number;
 
 constexpr const char* kRatesValid = "rates in [0, 1), comma-separated (a list in a file), e.g. 0.3,0.1,0.05,0.01";
 
@@ -42,8 +42,8 @@ std::string RatesText(const std::vector<double>& rates) {
 
 #define PARSED_ELSEWHERE nullptr, nullptr
 
-const std::vector<ProbeSetting>& Table() {
-  static const std::vector<ProbeSetting> kTable = {
+const config::Schema<ProbeSpec>& Table() {
+  static const config::Schema<ProbeSpec> kTable("probe setting", {
       {"task", "text", "hopper", "a task name or task file (.yaml); required in a file's entry",
        "the task the policies train on", "--task", PARSED_ELSEWHERE},
       {"space", "space", "ours+x", "a space on the task (docs/observations.md); required in a file's entry",
@@ -86,7 +86,7 @@ const std::vector<ProbeSetting>& Table() {
          }
        },
        [](const ProbeSpec& p) { return p.corruption ? CorruptionText(*p.corruption) : std::string("none"); }},
-  };
+  });
   return kTable;
 }
 
@@ -94,17 +94,16 @@ const std::vector<ProbeSetting>& Table() {
 
 }  // namespace
 
-std::span<const ProbeSetting> ProbeSettings() { return Table(); }
+const config::Schema<ProbeSpec>& ProbeSchema() { return Table(); }
 
-const ProbeSetting* FindProbeSetting(const std::string& key) { return setting_values::Find(ProbeSettings(), key); }
+std::span<const ProbeSetting> ProbeSettings() { return Table().fields(); }
 
-std::string ProbeSettingKeys() { return setting_values::Keys(ProbeSettings()); }
+const ProbeSetting* FindProbeSetting(const std::string& key) { return Table().Find(key); }
+
+std::string ProbeSettingKeys() { return Table().Keys(); }
 
 void SetProbeSetting(ProbeSpec& p, const std::string& key, const std::string& text) {
-  const ProbeSetting* s = FindProbeSetting(key);
-  if (s == nullptr) throw std::invalid_argument("unknown probe setting '" + key + "'; valid: " + ProbeSettingKeys());
-  if (!s->set) throw std::logic_error("probe setting '" + key + "' is read by the experiment reader and the CLI");
-  s->set(p, text);
+  Table().Set(p, key, text);
 }
 
 ProbeOptions ProbeOptionsOf(const ProbeSpec& p) {
@@ -116,6 +115,6 @@ ProbeOptions ProbeOptionsOf(const ProbeSpec& p) {
   return o;
 }
 
-std::string ProbeSettingsMarkdown() { return setting_values::Markdown(ProbeSettings()); }
+std::string ProbeSettingsMarkdown() { return Table().Markdown(); }
 
 }  // namespace obspace

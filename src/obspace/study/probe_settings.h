@@ -12,24 +12,20 @@
 #include <span>
 #include <string>
 
+#include "obspace/config/schema.h"
 #include "obspace/search/probe.h"
 #include "obspace/study/experiment.h"
 
 namespace obspace {
 
-struct ProbeSetting {
-  const char* key;
-  const char* type;          // text, space, integer, steps, number, rates, corruption
-  const char* default_text;  // as the docs show it; `obspace probe`'s default
-  const char* valid;         // in words; errors say "must be <valid>"
-  const char* doc;
-  const char* flag;  // obspace probe's flag; nullptr: none
-  // Parses and checks one value (throws "key=value must be <valid>"); null
-  // for what the readers resolve themselves (the task, the space on it, the
-  // seed and steps of the training config, the name).
-  std::function<void(ProbeSpec&, const std::string&)> set;
-  std::function<std::string(const ProbeSpec&)> get;  // the value as text (numbers exact)
-};
+// A probe setting (config/schema.h): the type is text, space, integer,
+// steps, number, rates or corruption; the default is `obspace probe`'s; set
+// is null for what the readers resolve themselves (the task, the space on
+// it, the seed and steps of the training config, the name).
+using ProbeSetting = config::Field<ProbeSpec>;
+
+// The table.
+const config::Schema<ProbeSpec>& ProbeSchema();
 
 // Every probe setting, in the docs table's order.
 std::span<const ProbeSetting> ProbeSettings();

@@ -6,13 +6,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "obspace/study/setting_values.h"
+#include "obspace/config/values.h"
 
 namespace obspace {
 namespace {
 
-using setting_values::Bool;
-using setting_values::Integer;
+using config::Bool;
+using config::Integer;
 
 std::vector<std::string> SplitCorruptions(const std::string& text) {
   std::vector<std::string> out;
@@ -41,8 +41,8 @@ std::string JoinCorruptions(const std::vector<std::string>& c) {
   return out;
 }
 
-const std::vector<RobustnessSetting>& Table() {
-  static const std::vector<RobustnessSetting> kTable = {
+const config::Schema<RobustnessOptions>& Table() {
+  static const config::Schema<RobustnessOptions> kTable("robustness setting", {
       {"corruptions", "corruptions", "dropout=0.5,delay=2,noise=0.1,noise=0.5",
        "a non-empty list of corruptions as channel options (docs/observations.md), e.g. dropout=0.5 or "
        "noise=0.1;delay=1",
@@ -68,26 +68,24 @@ const std::vector<RobustnessSetting>& Table() {
        "--no-levels",
        [](RobustnessOptions& o, const std::string& t) { o.levels = Bool("levels", t); },
        [](const RobustnessOptions& o) { return std::string(o.levels ? "true" : "false"); }},
-  };
+  });
   return kTable;
 }
 
 }  // namespace
 
-std::span<const RobustnessSetting> RobustnessSettings() { return Table(); }
+const config::Schema<RobustnessOptions>& RobustnessSchema() { return Table(); }
 
-const RobustnessSetting* FindRobustnessSetting(const std::string& key) { return setting_values::Find(RobustnessSettings(), key); }
+std::span<const RobustnessSetting> RobustnessSettings() { return Table().fields(); }
 
-std::string RobustnessSettingKeys() { return setting_values::Keys(RobustnessSettings()); }
+const RobustnessSetting* FindRobustnessSetting(const std::string& key) { return Table().Find(key); }
+
+std::string RobustnessSettingKeys() { return Table().Keys(); }
 
 void SetRobustnessSetting(RobustnessOptions& o, const std::string& key, const std::string& text) {
-  const RobustnessSetting* s = FindRobustnessSetting(key);
-  if (s == nullptr) {
-    throw std::invalid_argument("unknown robustness setting '" + key + "'; valid: " + RobustnessSettingKeys());
-  }
-  s->set(o, text);
+  Table().Set(o, key, text);
 }
 
-std::string RobustnessSettingsMarkdown() { return setting_values::Markdown(RobustnessSettings()); }
+std::string RobustnessSettingsMarkdown() { return Table().Markdown(); }
 
 }  // namespace obspace

@@ -11,22 +11,18 @@
 #include <span>
 #include <string>
 
+#include "obspace/config/schema.h"
 #include "obspace/rl/robustness.h"
 
 namespace obspace {
 
-struct RobustnessSetting {
-  const char* key;
-  const char* type;          // corruptions, integer, bool
-  const char* default_text;  // as the docs show it
-  const char* valid;         // in words; errors say "must be <valid>"
-  const char* doc;
-  const char* flag;  // obspace play's flag ("--no-X" sets bool X false); nullptr: none
-  // Parses and checks one value (a list of corruptions joined by ','; throws
-  // "key=value must be <valid>" or, for a corruption, "corruption '<text>': ...").
-  std::function<void(RobustnessOptions&, const std::string&)> set;
-  std::function<std::string(const RobustnessOptions&)> get;  // the value as text
-};
+// A robustness setting (config/schema.h): the type is corruptions (a list
+// joined by ','; a bad one throws "corruption '<text>': ..."), integer or
+// bool; a "--no-X" flag sets bool X false.
+using RobustnessSetting = config::Field<RobustnessOptions>;
+
+// The table.
+const config::Schema<RobustnessOptions>& RobustnessSchema();
 
 // Every robustness setting, in the docs table's order.
 std::span<const RobustnessSetting> RobustnessSettings();

@@ -9,15 +9,15 @@
 
 #include "obspace/search/one_run.h"
 #include "obspace/search/search.h"
-#include "obspace/study/setting_values.h"
+#include "obspace/config/values.h"
 
 namespace obspace {
 namespace {
 
-using setting_values::Bool;
-using setting_values::Exact;
-using setting_values::Integer;
-using setting_values::Number;
+using config::Bool;
+using config::Exact;
+using config::Integer;
+using config::Number;
 
 #define NUMBER(member, valid, test)                                                                      \
   [](SearchVariant& v, const std::string& t) {                                                           \
@@ -32,8 +32,8 @@ using setting_values::Number;
       [](const SearchVariant& v) { return std::string(v.member ? "true" : "false"); }
 #define PARSED_ELSEWHERE nullptr, nullptr
 
-const std::vector<SearchSetting>& Table() {
-  static const std::vector<SearchSetting> kTable = {
+const config::Schema<SearchVariant, SearchSetting>& Table() {
+  static const config::Schema<SearchVariant, SearchSetting> kTable("search setting", {
       {"steps", "steps", "200000", "a whole number >= 1 (e.g. 30000 or 3e4), or a map of tasks to steps with `default`",
        "K: training steps per candidate (the paper: 200k, 30k on InvertedDoublePendulum); a one-run method's selector "
        "run trains K steps",
@@ -133,7 +133,7 @@ const std::vector<SearchSetting>& Table() {
        "keep a group whose column norm per input is at least this times the start space's", "gates",
        "--gate-threshold", JobRecord::kWithMethod,
        NUMBER(gate_threshold, "a finite number >= 0", std::isfinite(x) && x >= 0)},
-  };
+  });
   return kTable;
 }
 
@@ -144,29 +144,15 @@ const std::vector<SearchSetting>& Table() {
 
 }  // namespace
 
-std::span<const SearchSetting> SearchSettings() { return Table(); }
+const config::Schema<SearchVariant, SearchSetting>& SearchSchema() { return Table(); }
 
-const SearchSetting* FindSearchSetting(const std::string& key) {
-  for (const SearchSetting& s : Table())
-    if (key == s.key) return &s;
-  return nullptr;
-}
+std::span<const SearchSetting> SearchSettings() { return Table().fields(); }
 
-std::string SearchSettingKeys() {
-  std::vector<std::string> keys;
-  for (const SearchSetting& s : Table()) keys.push_back(s.key);
-  std::sort(keys.begin(), keys.end());
-  std::string out;
-  for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
-  return out;
-}
+const SearchSetting* FindSearchSetting(const std::string& key) { return Table().Find(key); }
 
-void SetSearchSetting(SearchVariant& v, const std::string& key, const std::string& text) {
-  const SearchSetting* s = FindSearchSetting(key);
-  if (s == nullptr) throw std::invalid_argument("unknown search setting '" + key + "'; valid: " + SearchSettingKeys());
-  if (!s->set) throw std::logic_error("search setting '" + key + "' is read by the experiment reader");
-  s->set(v, text);
-}
+std::string SearchSettingKeys() { return Table().Keys(); }
+
+void SetSearchSetting(SearchVariant& v, const std::string& key, const std::string& text) { Table().Set(v, key, text); }
 
 void CheckSearchMethod(SearchVariant& v, const std::vector<std::string>& given) {
   const SelectMethod method = ParseSelectMethod(v.method);
@@ -185,30 +171,20 @@ void CheckSearchMethod(SearchVariant& v, const std::vector<std::string>& given) 
 
 std::string SearchJobRecordLines(const SearchVariant& v) {
   static const SearchVariant defaults;
-  std::string out;
-  for (const SearchSetting& s : Table()) {
+  return Table().Lines(v, [&](const SearchSetting& s) {
     const bool with_method = s.record == JobRecord::kWithMethod && v.method == s.method;
     const bool away = s.record == JobRecord::kUnlessDefault && s.get(v) != s.get(defaults);
-    if (with_method || away) out += fmt::format("{}: {}\n", s.key, s.get(v));
-  }
-  return out;
+    return with_method || away;
+  });
 }
 
 std::string MethodSettingLines(const SearchVariant& v) {
-  std::string out;
-  if (v.method == "paper") return out;
-  for (const SearchSetting& s : Table())
-    if (v.method == s.method) out += fmt::format("{}: {}\n", s.key, s.get(v));
-  return out;
+  if (v.method == "paper") return "";
+  return Table().Lines(v, [&](const SearchSetting& s) { return v.method == s.method; });
 }
 
 std::string SearchSettingsMarkdown() {
-  std::string out = "| key | flag | type | default | valid | method | meaning |\n|---|---|---|---|---|---|---|\n";
-  for (const SearchSetting& s : Table()) {
-    out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", s.key, s.flag ? fmt::format("`{}`", s.flag) : "-",
-                       s.type, s.default_text, s.valid, *s.method ? s.method : "all", s.doc);
-  }
-  return out;
+  return Table().Markdown({{"method", [](const SearchSetting& s) { return std::string(*s.method ? s.method : "all"); }}});
 }
 
 }  // namespace obspace

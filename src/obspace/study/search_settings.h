@@ -11,8 +11,10 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "obspace/config/schema.h"
 #include "obspace/study/experiment.h"
 
 namespace obspace {
@@ -26,21 +28,25 @@ namespace obspace {
 // (hardware_only shows in the groups line, start in the training lines).
 enum class JobRecord { kNone, kFixed, kWithMethod, kUnlessDefault };
 
-struct SearchSetting {
-  const char* key;
-  const char* type;          // number, integer, steps, bool, text, space, race, groups, seeds
-  const char* default_text;  // as the docs show it
-  const char* valid;         // in words; errors say "must be <valid>"
-  const char* doc;
+// A search setting (config/schema.h) with the search's own columns. Its
+// type is number, integer, steps, bool, text, space, race, groups or seeds;
+// set is null for a structured setting the experiment reader parses itself
+// (it needs the task or a YAML map or list); get is the record's text
+// (numbers exact, %.17g); a "--no-X" flag sets bool X false.
+struct SearchSetting : config::Field<SearchVariant> {
   const char* method;  // "": every method; else the one method it is a setting of
-  const char* flag;    // obspace search's flag; nullptr: none. "--no-X" sets bool X false
   JobRecord record;
-  // Parses and checks one value (throws "key=value must be <valid>"); null
-  // for a structured setting the experiment reader parses itself (it needs
-  // the task or a YAML map or list).
-  std::function<void(SearchVariant&, const std::string&)> set;
-  std::function<std::string(const SearchVariant&)> get;  // record text (numbers exact, %.17g)
+  SearchSetting(const char* key, const char* type, const char* default_text, const char* valid, const char* doc,
+                const char* method, const char* flag, JobRecord record,
+                std::function<void(SearchVariant&, const std::string&)> set,
+                std::function<std::string(const SearchVariant&)> get)
+      : config::Field<SearchVariant>{key, type, default_text, valid, doc, flag, std::move(set), std::move(get)},
+        method(method),
+        record(record) {}
 };
+
+// The table.
+const config::Schema<SearchVariant, SearchSetting>& SearchSchema();
 
 // Every search setting, in the docs table's order.
 std::span<const SearchSetting> SearchSettings();
