@@ -57,6 +57,30 @@ TEST(ExperimentKeys, TheReaderAcceptsExactlyTheTable) {
   EXPECT_NE(err.find("unknown key 'seed'; valid keys: " + ExperimentKeyList()), std::string::npos) << err;
 }
 
+TEST(ExperimentKeys, EachKeyIsReadByItsRowInTheTablesOrder) {
+  for (const ExperimentKey& k : ExperimentKeys()) EXPECT_NE(k.read, nullptr) << k.key << " has no reader";
+  // The table's order, not the file's: spaces are read on the tasks, and a
+  // set's critic_space clashes with critic_spaces wherever each stands.
+  const std::string grid = "tasks: [inverted_double_pendulum]\nsteps: 1000\n";
+  const Experiment a = ParseExperiment("spaces: [rs, oai]\nseeds: [4]\n" + grid, "keys");
+  const Experiment b = ParseExperiment(grid + "seeds: [4]\nspaces: [rs, oai]\n", "keys");
+  ASSERT_EQ(a.trials.size(), 2u);
+  ASSERT_EQ(b.trials.size(), 2u);
+  for (size_t i = 0; i < a.trials.size(); ++i) EXPECT_EQ(a.trials[i].id, b.trials[i].id);
+  EXPECT_EQ(a.trials[0].config.seed, 4u);
+  const std::string clash = "give the critic's space in 'critic_spaces' or in 'set', not both";
+  EXPECT_NE(ErrorOf("critic_spaces: [gc]\nset: {critic_space: gc}\nspaces: [rs]\n" + grid).find(clash), std::string::npos);
+  EXPECT_NE(ErrorOf("set: {critic_space: gc}\nspaces: [rs]\ncritic_spaces: [gc]\n" + grid).find(clash), std::string::npos);
+  // Shapes each reader checks.
+  EXPECT_NE(ErrorOf(grid + "spaces: [rs]\nseeds: 2.5\n").find("seeds=2.5 must be a count in [1, 1000] or a list of seeds"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("tasks: [inverted_double_pendulum]\nspaces: [rs]\nsteps: [1, 2]\n").find("'steps' must be a step count"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(grid + "spaces: [rs]\nrobustness: maybe\n").find("'robustness' must be true, false or a map"),
+            std::string::npos);
+  EXPECT_TRUE(ParseExperiment(grid + "spaces: [rs]\nrobustness: yes\n", "keys").robustness.has_value());
+}
+
 TEST(ExperimentKeys, TheDocsTableHasARowPerKeyWithTheTrainKeysDefaults) {
   const std::string md = ExperimentKeysMarkdown();
   for (const ExperimentKey& k : ExperimentKeys())

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "obspace/config/values.h"
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/channel.h"
 #include "obspace/obs/space.h"
@@ -136,9 +137,62 @@ std::string TrialId(const std::string& config_yaml) {
 
 namespace {
 
-// Reads one experiment file: the grid (tasks, spaces, seeds, shared
-// settings), then the searches, the trials, the probes and the figures, each
-// in its own step; `bad` throws naming the experiment.
+// A published curve's keys (`reference: {<task>: {...}}`), each declared
+// once; the lengths and order are checked by the reader.
+struct ReferenceDraft {
+  std::string label, source;
+  std::vector<double> steps, mean, sd;
+};
+
+// "a,b,c" as finite numbers; else "reference.<key>: '<item>' is not a finite number".
+std::vector<double> NumberList(const char* key, const std::string& text) {
+  std::vector<double> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(start, end - start);
+    const std::optional<double> x = ReadNumber(item);
+    if (!x) throw std::invalid_argument(fmt::format("reference.{}: '{}' is not a finite number", key, item));
+    out.push_back(*x);
+    start = end + 1;
+  }
+  return out;
+}
+
+std::string ListText(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : ",") + config::Exact(x);
+  return out;
+}
+
+#define NUMBER_LIST(member)                                                                  \
+  [](ReferenceDraft& d, const std::string& t) { d.member = NumberList(#member, t); },       \
+      [](const ReferenceDraft& d) { return ListText(d.member); }
+
+const config::Schema<ReferenceDraft>& ReferenceSchema() {
+  static const config::Schema<ReferenceDraft> kSchema(
+      "reference key",
+      {{"label", "text", "required", "a non-empty text", "the curve's name in the figure's legend", nullptr,
+        [](ReferenceDraft& d, const std::string& t) { d.label = t; }, [](const ReferenceDraft& d) { return d.label; }},
+       {"source", "text", "none", "any text", "where the numbers were published", nullptr,
+        [](ReferenceDraft& d, const std::string& t) { d.source = t; }, [](const ReferenceDraft& d) { return d.source; }},
+       {"steps", "list of steps", "required", "whole numbers from 0 to 1e15, ascending",
+        "the steps of the published points (not scaled)", nullptr, NUMBER_LIST(steps)},
+       {"mean", "list of numbers", "required", "finite numbers, one per step", "the published mean return", nullptr,
+        NUMBER_LIST(mean)},
+       {"sd", "list of numbers", "required", "finite numbers >= 0, one per step", "the published standard deviation",
+        nullptr, NUMBER_LIST(sd)}});
+  return kSchema;
+}
+
+#undef NUMBER_LIST
+
+}  // namespace
+
+// Reads one experiment file: each top-level key by its row's reader
+// (ExperimentKeyRows), in the table's order, then the trials; `bad` throws
+// naming the experiment.
 class ExperimentParser {
  public:
   ExperimentParser(const YAML::Node& root, const std::string& yaml_text, const std::string& name, double scale,
@@ -147,47 +201,45 @@ class ExperimentParser {
     bad = [this](const std::string& what) { throw std::invalid_argument("experiment '" + this->name + "': " + what); };
   }
 
+  // Each key the file gives, read by its row's reader in the table's order
+  // (study/experiment_keys.h), then the trials of the grid.
   Experiment Parse() {
-    Grid();
-    Searches();
+    CheckTopLevel();
+    if (!root["name"]) ReadName(YAML::Node(name));  // the file's stem, unless the file names it
+    exp.source_yaml = yaml_text;
+    exp.scale = scale;
+    seeds = {0};
+    // The folder's GEMM kernel, unless the file sets its own (`set:`, later).
+    common.emplace_back("sac.gemm", default_gemm);
+    for (const ExperimentKey& k : ExperimentKeys())
+      if (root[k.key]) k.read(*this, k.key, root[k.key]);
     Trials();
-    Probes();
-    Figures();
-    ReportAt();
-    References();
-    RobustnessStage();
     return Finish();
   }
 
- private:
-  void Grid() {
-    if (!root.IsMap()) bad("must be a YAML map (tasks, spaces, seeds, steps, ...)");
-    for (const auto& kv : root) {
-      const std::string k = kv.first.as<std::string>();
-      if (FindExperimentKey(k) == nullptr) bad("unknown key '" + k + "'; valid keys: " + ExperimentKeyList());
-    }
-    exp.name = root["name"] ? Scalar(root["name"]) : name;
+  // The readers of the rows (ExperimentKeyRows, below).
+  void ReadName(const YAML::Node& n) {
+    exp.name = Scalar(n);
     // The name makes the default folder (runs/<name>): never a path.
     try {
       CheckFolderName("name", exp.name);
     } catch (const std::invalid_argument& e) {
       bad(e.what());
     }
-    exp.source_yaml = yaml_text;
-    exp.scale = scale;
-    if (!root["tasks"] || !root["tasks"].IsSequence() || root["tasks"].size() == 0) bad("'tasks' must be a non-empty list");
-    if (root["spaces"] && !root["spaces"].IsSequence()) bad("'spaces' must be a list");
-    if (!root["searches"] && !root["probes"] && (!root["spaces"] || root["spaces"].size() == 0)) {
-      bad("'spaces' must be a non-empty list (or give 'searches' or 'probes')");
-    }
-    for (const auto& t : root["tasks"]) {
+  }
+
+  void ReadTasks(const YAML::Node& n) {
+    for (const auto& t : n) {
       try {
         tasks.push_back(CanonicalTaskReference(Scalar(t)));
       } catch (const std::invalid_argument& e) {
         bad(e.what());
       }
     }
-    for (const auto& s : root["spaces"]) {
+  }
+
+  void ReadSpaces(const YAML::Node& n) {
+    for (const auto& s : n) {
       if (s.IsScalar() && Scalar(s).rfind(kSearchPrefix, 0) == 0) {
         spaces.push_back({{}, Scalar(s).substr(std::string(kSearchPrefix).size())});  // resolved after the search stage
         continue;
@@ -198,29 +250,48 @@ class ExperimentParser {
         bad(std::string("space: ") + e.what());
       }
     }
-    // The critics' spaces, crossed with `spaces` ("same": the actor's).
-    if (root["critic_spaces"]) {
-      if (!root["critic_spaces"].IsSequence() || root["critic_spaces"].size() == 0) {
-        bad("'critic_spaces' must be a non-empty list of spaces (same = the actor's), e.g. [same, gc]");
-      }
-      critics.clear();
-      for (const auto& c : root["critic_spaces"]) {
-        critics.push_back(CriticSpace(c, "critic_spaces"));
-      }
+  }
+
+  void ReadSeeds(const YAML::Node& n) { seeds = ParseSeeds(n, bad, "seeds"); }
+
+  // Read per task with the trials (StepsText); here its shape.
+  void ReadSteps(const YAML::Node& n) {
+    if (!n.IsScalar() && !n.IsMap()) bad("'steps' must be a step count or a map of tasks to step counts with 'default'");
+  }
+
+  void ReadTrainKey(const std::string& key, const YAML::Node& n) { common.emplace_back(key, Scalar(n)); }
+
+  void ReadSet(const YAML::Node& n) {
+    if (!n.IsMap()) bad("'set' must be a map of train config keys");
+    const KeyValues s = FlattenYaml(n);
+    CheckShared(s);
+    for (const auto& [k, v] : s) {
+      if (k == "critic_space" && root["critic_spaces"]) bad("give the critic's space in 'critic_spaces' or in 'set', not both");
     }
-    seeds = ParseSeeds(root["seeds"], bad, "seeds");
-    // The folder's GEMM kernel, unless the file sets its own (`set:`, later).
-    common.emplace_back("sac.gemm", default_gemm);
-    for (const ExperimentKey& k : ExperimentKeys())
-      if (k.train && root[k.key]) common.emplace_back(k.key, Scalar(root[k.key]));
-    if (root["set"]) {
-      if (!root["set"].IsMap()) bad("'set' must be a map of train config keys");
-      const KeyValues s = FlattenYaml(root["set"]);
-      CheckShared(s);
-      for (const auto& [k, v] : s) {
-        if (k == "critic_space" && root["critic_spaces"]) bad("give the critic's space in 'critic_spaces' or in 'set', not both");
-      }
-      common.insert(common.end(), s.begin(), s.end());
+    common.insert(common.end(), s.begin(), s.end());
+  }
+
+  // The critics' spaces, crossed with `spaces` ("same": the actor's).
+  void ReadCriticSpaces(const YAML::Node& n) {
+    if (!n.IsSequence() || n.size() == 0) {
+      bad("'critic_spaces' must be a non-empty list of spaces (same = the actor's), e.g. [same, gc]");
+    }
+    critics.clear();
+    for (const auto& c : n) critics.push_back(CriticSpace(c, "critic_spaces"));
+  }
+
+ private:
+  // What holds for the file as a whole before any key is read.
+  void CheckTopLevel() const {
+    if (!root.IsMap()) bad("must be a YAML map (tasks, spaces, seeds, steps, ...)");
+    for (const auto& kv : root) {
+      const std::string k = kv.first.as<std::string>();
+      if (FindExperimentKey(k) == nullptr) bad("unknown key '" + k + "'; valid keys: " + ExperimentKeyList());
+    }
+    if (!root["tasks"] || !root["tasks"].IsSequence() || root["tasks"].size() == 0) bad("'tasks' must be a non-empty list");
+    if (root["spaces"] && !root["spaces"].IsSequence()) bad("'spaces' must be a list");
+    if (!root["searches"] && !root["probes"] && (!root["spaces"] || root["spaces"].size() == 0)) {
+      bad("'spaces' must be a non-empty list (or give 'searches' or 'probes')");
     }
   }
 
@@ -275,6 +346,7 @@ class ExperimentParser {
     return c;
   }
 
+ public:
   void Searches() {
     // Search variants, and one search job per variant, task and seed.
     if (!root["searches"]) return;
@@ -416,6 +488,7 @@ class ExperimentParser {
     return 0;
   }
 
+ private:
   void Trials() {
     for (const std::string& task : tasks) {
       const std::string steps_text = StepsText(root["steps"], task, "1000000", bad, "steps");
@@ -455,6 +528,7 @@ class ExperimentParser {
     }
   }
 
+ public:
   void Probes() {
     if (root["probes"]) {
       if (!root["probes"].IsSequence()) bad("'probes' must be a list of {task, space, dropout, steps, ...}");
@@ -518,6 +592,7 @@ class ExperimentParser {
     }
   }
 
+ public:
   void Figures() {
     if (root["figures"]) {
       if (!root["figures"].IsSequence()) bad("'figures' must be a list of {title, spaces}");
@@ -549,6 +624,7 @@ class ExperimentParser {
 
   // `report_at: [100000, 200000]`: the report's table of returns at these
   // steps (scaled like `steps`), in ascending order without repeats.
+ public:
   void ReportAt() {
     const YAML::Node n = root["report_at"];
     if (!n) return;
@@ -567,6 +643,7 @@ class ExperimentParser {
   // `reference: {<task>: {label, source, steps, mean, sd}}`: a published
   // curve per task (one of `tasks`), lists of equal length, steps ascending,
   // sd >= 0.
+ public:
   void References() {
     const YAML::Node n = root["reference"];
     if (!n) return;
@@ -585,29 +662,42 @@ class ExperimentParser {
         if (o.task == r.task) bad(fmt::format("reference '{}' is given twice", Scalar(kv.first)));
       const YAML::Node v = kv.second;
       if (!v.IsMap()) bad(form);
+      const config::Schema<ReferenceDraft>& schema = ReferenceSchema();
       for (const auto& f : v) {
         const std::string k = Scalar(f.first);
-        if (k != "label" && k != "source" && k != "steps" && k != "mean" && k != "sd")
-          bad(fmt::format("unknown key 'reference.{}'; valid keys: label, mean, sd, source, steps", k));
+        if (!schema.Find(k)) bad(fmt::format("unknown key 'reference.{}'; valid keys: {}", k, schema.Keys()));
       }
       if (!v["label"] || !v["label"].IsScalar() || Scalar(v["label"]).empty()) bad(form + " (a label is missing)");
-      r.label = Scalar(v["label"]);
-      if (v["source"]) r.source = Scalar(v["source"]);
-      auto numbers = [&](const char* key) {
-        std::vector<double> out;
-        if (!v[key] || !v[key].IsSequence() || v[key].size() == 0) bad(fmt::format("reference.{} must be a non-empty list of numbers", key));
-        for (const auto& x : v[key]) {
-          if (!x.IsScalar()) bad(fmt::format("reference.{} must be a list of numbers, not of lists or maps", key));
-          const std::string text = Scalar(x);
-          const std::optional<double> d = ReadNumber(text);
-          if (!d) bad(fmt::format("reference.{}: '{}' is not a finite number", key, text));
-          out.push_back(*d);
+      // Each key as its row reads it; a list ("list of ...") is handed over as "a,b,c".
+      ReferenceDraft d;
+      for (const config::Field<ReferenceDraft>& f : schema.fields()) {
+        const YAML::Node x = v[f.key];
+        const bool list = std::string(f.type).rfind("list", 0) == 0;
+        if (!x) {
+          if (list) bad(fmt::format("reference.{} must be a non-empty list of numbers", f.key));
+          continue;
         }
-        return out;
-      };
-      const std::vector<double> steps = numbers("steps");
-      r.mean = numbers("mean");
-      r.sd = numbers("sd");
+        std::string text;
+        if (list) {
+          if (!x.IsSequence() || x.size() == 0) bad(fmt::format("reference.{} must be a non-empty list of numbers", f.key));
+          for (const auto& item : x) {
+            if (!item.IsScalar()) bad(fmt::format("reference.{} must be a list of numbers, not of lists or maps", f.key));
+            text += (text.empty() ? "" : ",") + Scalar(item);
+          }
+        } else {
+          text = Scalar(x);
+        }
+        try {
+          schema.Set(d, f.key, text);
+        } catch (const std::invalid_argument& e) {
+          bad(e.what());
+        }
+      }
+      r.label = d.label;
+      r.source = d.source;
+      const std::vector<double>& steps = d.steps;
+      r.mean = d.mean;
+      r.sd = d.sd;
       if (r.mean.size() != steps.size() || r.sd.size() != steps.size())
         bad(fmt::format("reference '{}': steps, mean and sd must have the same length ({}, {}, {})", Scalar(kv.first),
                         steps.size(), r.mean.size(), r.sd.size()));
@@ -622,12 +712,17 @@ class ExperimentParser {
     }
   }
 
+ public:
   void RobustnessStage() {
     const YAML::Node n = root["robustness"];
     if (!n) return;
     if (n.IsScalar()) {
       bool on = false;
-      if (!YAML::convert<bool>::decode(n, on)) bad("'robustness' must be true, false or a map of {" + RobustnessSettingKeys() + "}");
+      try {
+        on = config::Bool("robustness", Scalar(n));
+      } catch (const std::invalid_argument&) {
+        bad("'robustness' must be true, false or a map of {" + RobustnessSettingKeys() + "}");
+      }
       if (on) exp.robustness = RobustnessOptions{};
       return;
     }
@@ -744,8 +839,62 @@ class ExperimentParser {
   std::map<std::string, size_t> variant_index;  // search name -> index in exp.searches
 };
 
+// The experiment file's top-level keys, each with its reader, in the order
+// they are read (the docs table's order).
+std::vector<ExperimentKey> ExperimentKeyRows() {
+  using P = ExperimentParser;
+  const ExperimentKey::Reader kTrain = [](P& p, const std::string& key, const YAML::Node& n) { p.ReadTrainKey(key, n); };
+  return {
+      {"name", "text", "the file's stem", "the experiment's name: its default folder runs/<name>, the report's title (never a path)",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadName(n); }},
+      {"tasks", "list of tasks", "required",
+       "registered names, Gymnasium ids (Hopper-v4), shipped task files (ant) or task file paths",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadTasks(n); }},
+      {"spaces", "list of spaces", "required (unless searches or probes)",
+       "observation spaces as text (rs, \"ours@h2\", \"ours,noise(dim=3)\"), maps ({preset: rs, add: [z]}) or "
+       "search:<name>, the space that search selected",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadSpaces(n); }},
+      {"seeds", "count or list", "1 (seed 0)", "a count n (seeds 0..n-1, at most 1000) or a list of seeds",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadSeeds(n); }},
+      {"steps", "steps or map", "1000000",
+       "training steps per trial: one number (2e5 works) or {task: n, default: n}",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadSteps(n); }},
+      {"sac_preset", "", "", "", kTrain, true},
+      {"eval_freq", "", "", "", kTrain, true},
+      {"eval_episodes", "", "", "", kTrain, true},
+      {"test_episodes", "", "", "", kTrain, true},
+      {"log_interval", "", "", "", kTrain, true},
+      {"checkpoint_freq", "", "", "", kTrain, true},
+      {"threads", "", "", "", kTrain, true},
+      {"set", "map", "none",
+       "any train config key for every trial ({sac.learning_rate: 1e-3}; docs/sac.md), except task, space, seed, "
+       "history and total_steps, which the grid gives",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadSet(n); }},
+      {"critic_spaces", "list of spaces", "[same]",
+       "crossed with spaces: the critics' own space (same = the actor's; an asymmetric critic)",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadCriticSpaces(n); }},
+      {"searches", "map", "none",
+       "search variants by name, each a map of search settings (docs/search.md); \"search:<name>\" in spaces "
+       "trains the space each seed's search selected",
+       [](P& p, const std::string&, const YAML::Node&) { p.Searches(); }},
+      {"probes", "list", "none", "Dropout-Permutation studies (Figure 3), each a map of probe settings (docs/search.md)",
+       [](P& p, const std::string&, const YAML::Node&) { p.Probes(); }},
+      {"robustness", "map or true", "none",
+       "after the grid, each finished policy under failing sensors (docs/observations.md); true: the defaults",
+       [](P& p, const std::string&, const YAML::Node&) { p.RobustnessStage(); }},
+      {"figures", "list", "none",
+       "extra learning-curve figures of the report: [{title: \"(a) metric\", spaces: [search:all, search:half]}]",
+       [](P& p, const std::string&, const YAML::Node&) { p.Figures(); }},
+      {"report_at", "list of steps", "none",
+       "the report's table of returns at these steps (scaled by --scale; no training setting, so no trial id changes)",
+       [](P& p, const std::string&, const YAML::Node&) { p.ReportAt(); }},
+      {"reference", "map", "none",
+       "published curves drawn in a task's figure: {Hopper-v4: {label, source, steps, mean, sd}} (not scaled; no "
+       "training setting)",
+       [](P& p, const std::string&, const YAML::Node&) { p.References(); }},
+  };
+}
 
-}  // namespace
 
 Experiment ParseExperiment(const std::string& yaml_text, const std::string& name, double scale,
                            const std::string& default_gemm) {
