@@ -79,6 +79,15 @@ TEST(ExperimentKeys, EachKeyIsReadByItsRowInTheTablesOrder) {
   EXPECT_NE(ErrorOf(grid + "spaces: [rs]\nrobustness: maybe\n").find("'robustness' must be true, false or a map"),
             std::string::npos);
   EXPECT_TRUE(ParseExperiment(grid + "spaces: [rs]\nrobustness: yes\n", "keys").robustness.has_value());
+  // A step count reads alike in every key that takes one: 2e3 or 2_000.
+  const Experiment counts = ParseExperiment(
+      "tasks: [inverted_double_pendulum]\nspaces: [rs]\nsteps: 1_000\nsearches: {s: {steps: 2_000}}\n"
+      "probes: [{task: inverted_double_pendulum, space: rs, steps: 3e3}]\nreport_at: [5_00]\n",
+      "keys");
+  EXPECT_EQ(counts.trials[0].config.total_steps, 1000);
+  EXPECT_EQ(counts.searches[0].steps.begin()->second, 2000);
+  EXPECT_EQ(counts.probes[0].base.total_steps, 3000);
+  EXPECT_EQ(counts.report_at, (std::vector<int64_t>{500}));
 }
 
 TEST(ExperimentKeys, TheDocsTableHasARowPerKeyWithTheTrainKeysDefaults) {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace obspace {
 namespace {
@@ -45,6 +47,15 @@ TEST(StartsWithNumber, TellsAMistypedNumberFromAWord) {
   EXPECT_FALSE(StartsWithNumber("x"));
   EXPECT_FALSE(StartsWithNumber(""));
   EXPECT_FALSE(StartsWithNumber("fast"));
+}
+
+TEST(SplitList, KeepsEmptyItemsAndTrimsBlanks) {
+  EXPECT_EQ(SplitList("a,b"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(SplitList(" 0.3 , 0.1"), (std::vector<std::string>{"0.3", "0.1"}));
+  EXPECT_EQ(SplitList("a,,b"), (std::vector<std::string>{"a", "", "b"}));
+  EXPECT_EQ(SplitList("a,"), (std::vector<std::string>{"a", ""}));
+  EXPECT_EQ(SplitList(""), (std::vector<std::string>{""}));
+  EXPECT_EQ(SplitList("noise=0.1;delay=2", ';'), (std::vector<std::string>{"noise=0.1", "delay=2"}));
 }
 
 TEST(ParseNumberAndInteger, NameTheKeyAndTheValue) {

@@ -618,10 +618,7 @@ std::string CorruptionText(const Corruption& c) {
 
 Corruption ParseCorruptionText(const std::string& text) {
   Corruption c;
-  size_t from = 0;
-  while (from <= text.size()) {
-    const size_t end = std::min(text.find(';', from), text.size());
-    const std::string item = text.substr(from, end - from);
+  for (const std::string& item : SplitList(text, ';')) {
     const size_t eq = item.find('=');
     try {
       if (eq == std::string::npos || eq == 0) {
@@ -633,7 +630,6 @@ Corruption ParseCorruptionText(const std::string& text) {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("corruption '" + text + "': " + e.what());
     }
-    from = end + 1;
   }
   return c;
 }

@@ -62,26 +62,15 @@ InputGroups ParseInputGroupsText(const std::string& key, const std::string& text
   std::string s;
   for (char ch : text)
     if (ch != ' ' && ch != '"' && ch != '\'') s += ch;
-  size_t start = 0;
-  while (!s.empty() && start <= s.size()) {
-    size_t end = s.find(';', start);
-    if (end == std::string::npos) end = s.size();
-    const std::string item = s.substr(start, end - start);
+  for (const std::string& item : s.empty() ? std::vector<std::string>{} : SplitList(s, ';')) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
       throw std::invalid_argument(
           fmt::format("{} item '{}' must be NAME=channel[,channel...], e.g. vel=c1_dot,z", key, item));
     }
-    std::vector<std::string> channels;
-    size_t a = eq + 1;
-    while (a <= item.size()) {
-      size_t b = item.find(',', a);
-      if (b == std::string::npos) b = item.size();
-      const std::string c = item.substr(a, b - a);
+    const std::vector<std::string> channels = SplitList(item.substr(eq + 1));
+    for (const std::string& c : channels)
       if (c.empty()) throw std::invalid_argument(fmt::format("{} item '{}' has an empty channel name", key, item));
-      channels.push_back(c);
-      a = b + 1;
-    }
     const std::string name = item.substr(0, eq);
     for (char ch : name) {
       if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '.' && ch != '-') {
@@ -91,8 +80,7 @@ InputGroups ParseInputGroupsText(const std::string& key, const std::string& text
     }
     for (const auto& g : groups)
       if (g.first == name) throw std::invalid_argument(fmt::format("{} names group '{}' twice", key, name));
-    groups.emplace_back(name, std::move(channels));
-    start = end + 1;
+    groups.emplace_back(name, channels);
   }
   return groups;
 }
@@ -120,13 +108,8 @@ std::vector<int> ParseIntList(const std::string& key, const std::string& v) {
   for (char c : v)
     if (c != '[' && c != ']' && c != ' ') s += c;
   std::vector<int> out;
-  size_t start = 0;
-  while (start <= s.size() && !s.empty()) {
-    size_t end = s.find(',', start);
-    if (end == std::string::npos) end = s.size();
-    out.push_back(static_cast<int>(ParseInt(key, s.substr(start, end - start))));
-    start = end + 1;
-  }
+  if (!s.empty())
+    for (const std::string& item : SplitList(s)) out.push_back(static_cast<int>(ParseInt(key, item)));
   if (out.empty()) throw std::invalid_argument(fmt::format("{}='{}' must be a list like [256,256]", key, v));
   return out;
 }
@@ -240,11 +223,7 @@ const config::Schema<TrainConfig, Field>& Table() {
               std::string s;
               for (char ch : v)
                 if (ch != '[' && ch != ']' && ch != ' ' && ch != '"' && ch != '\'') s += ch;
-              size_t start = 0;
-              while (!s.empty() && start <= s.size()) {
-                size_t end = s.find(',', start);
-                if (end == std::string::npos) end = s.size();
-                const std::string item = s.substr(start, end - start);
+              for (const std::string& item : s.empty() ? std::vector<std::string>{} : SplitList(s)) {
                 const size_t colon = item.find(':');
                 if (colon == std::string::npos) {
                   throw std::invalid_argument(
@@ -252,7 +231,6 @@ const config::Schema<TrainConfig, Field>& Table() {
                 }
                 c.stop_below.emplace_back(ParseInt("stop_below", item.substr(0, colon)),
                                           ParseDouble("stop_below", item.substr(colon + 1)));
-                start = end + 1;
               }
             },
             [](const TrainConfig& c) {

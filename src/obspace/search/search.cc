@@ -44,11 +44,7 @@ std::vector<RaceCheck> ParseRace(const std::string& text) {
                                 "; valid: default, none, or fraction:margin pairs with increasing fractions in (0, 1) "
                                 "and margins in [0, 10], e.g. 0.25:0.1,0.5:0.05");
   };
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string item = text.substr(start, end - start);
+  for (const std::string& item : SplitList(text)) {
     const size_t colon = item.find(':');
     if (colon == std::string::npos) bad("item '" + item + "' is not fraction:margin");
     const std::optional<double> fraction = ReadNumber(item.substr(0, colon), /*allow_inf=*/true);
@@ -61,7 +57,6 @@ std::vector<RaceCheck> ParseRace(const std::string& text) {
     if (!(c.margin >= 0.0 && c.margin <= 10.0)) bad("margin in '" + item + "' is outside [0, 10]");
     if (!out.empty() && c.fraction <= out.back().fraction) bad("fractions must increase");
     out.push_back(c);
-    start = end + 1;
   }
   return out;
 }

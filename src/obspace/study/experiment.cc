@@ -89,12 +89,17 @@ std::vector<uint64_t> ParseSeeds(const YAML::Node& n, const std::function<void(c
   return seeds;
 }
 
+// A step count: a whole number >= 0, also written 2e5 or 1_000_000 (as
+// the train config's counts).
 int64_t ParseCount(const std::string& text, const std::string& key, const std::function<void(const std::string&)>& bad) {
-  const double v = ReadNumber(text).value_or(-1);
-  if (!(v >= 0) || v != std::floor(v) || v > 1e12) {
+  std::string s;
+  for (char c : text)
+    if (c != '_') s += c;
+  const std::optional<int64_t> v = ReadInteger(s);
+  if (!v || *v < 0 || *v > 1'000'000'000'000) {
     bad(fmt::format("{}='{}' must be a whole number >= 0 (e.g. 200000 or 2e5)", key, text));
   }
-  return static_cast<int64_t>(v);
+  return *v;
 }
 
 // Applies --scale to a resolved config.
@@ -147,15 +152,10 @@ struct ReferenceDraft {
 // "a,b,c" as finite numbers; else "reference.<key>: '<item>' is not a finite number".
 std::vector<double> NumberList(const char* key, const std::string& text) {
   std::vector<double> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string item = text.substr(start, end - start);
+  for (const std::string& item : SplitList(text)) {
     const std::optional<double> x = ReadNumber(item);
     if (!x) throw std::invalid_argument(fmt::format("reference.{}: '{}' is not a finite number", key, item));
     out.push_back(*x);
-    start = end + 1;
   }
   return out;
 }
@@ -632,7 +632,10 @@ class ExperimentParser {
     for (const auto& v : n) {
       if (!v.IsScalar()) bad("'report_at' must be a non-empty list of step counts, e.g. [100000, 200000]");
       const std::string text = Scalar(v);
-      const double d = ReadNumber(text).value_or(0);
+      std::string plain;  // 1_000 reads as 1000, as in every step count
+      for (char c : text)
+        if (c != '_') plain += c;
+      const double d = ReadNumber(plain).value_or(0);
       if (!(d >= 1)) bad(fmt::format("report_at='{}' must be a step count >= 1 (e.g. 100000 or 1e5)", text));
       const int64_t at = Scaled(ParseCount(text, "report_at", bad), scale);
       if (std::find(exp.report_at.begin(), exp.report_at.end(), at) == exp.report_at.end()) exp.report_at.push_back(at);

@@ -21,16 +21,8 @@ constexpr const char* kRatesValid = "rates in [0, 1), comma-separated (a list in
 
 std::vector<double> ParseRates(const std::string& text) {
   std::vector<double> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    std::string item = text.substr(start, end - start);
-    item.erase(0, item.find_first_not_of(' '));
-    item.erase(item.find_last_not_of(' ') + 1);
+  for (const std::string& item : SplitList(text))
     out.push_back(Number("dropout", item, kRatesValid, [](double x) { return x >= 0 && x < 1; }));
-    start = end + 1;
-  }
   return out;
 }
 

@@ -16,13 +16,7 @@ using config::Integer;
 
 std::vector<std::string> SplitCorruptions(const std::string& text) {
   std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    std::string item = text.substr(start, end - start);
-    item.erase(0, item.find_first_not_of(' '));
-    item.erase(item.find_last_not_of(' ') + 1);
+  for (const std::string& item : SplitList(text)) {
     if (item.empty()) {
       throw std::invalid_argument(fmt::format("corruptions={} must be a non-empty list of corruptions as channel "
                                               "options, e.g. dropout=0.5,noise=0.1;delay=1",
@@ -30,7 +24,6 @@ std::vector<std::string> SplitCorruptions(const std::string& text) {
     }
     ParseCorruption(item);  // "corruption '<item>': ..." naming the bad field
     out.push_back(item);
-    start = end + 1;
   }
   return out;
 }

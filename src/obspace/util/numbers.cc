@@ -37,6 +37,21 @@ bool StartsWithNumber(const std::string& text) {
   return used > 0;
 }
 
+std::vector<std::string> SplitList(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(sep, start);
+    if (end == std::string::npos) end = text.size();
+    std::string item = text.substr(start, end - start);
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    out.push_back(std::move(item));
+    start = end + 1;
+  }
+  return out;
+}
+
 double ParseNumber(const std::string& key, const std::string& v) {
   const std::optional<double> x = ReadNumber(v);
   if (!x) throw std::invalid_argument(fmt::format("{}='{}' is not a finite number", key, v));

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace obspace {
 
@@ -22,6 +23,12 @@ std::optional<int64_t> ReadInteger(const std::string& text);
 // Whether the text begins with a number ("0.1x" does, "x" does not), so an
 // error can tell a mistyped number from a word.
 bool StartsWithNumber(const std::string& text);
+
+// The items of a list written as text, split at `sep` ("a,b" -> a, b; an
+// empty item stays: "a,,b" -> a, "", b; "" -> one empty item), each with
+// its blanks at both ends removed. The one list splitter of settings
+// (rates, corruptions, groups, race checks, network sizes, curves).
+std::vector<std::string> SplitList(const std::string& text, char sep = ',');
 
 // A finite number ("0.1", "3e-3"); else "key='text' is not a finite number".
 double ParseNumber(const std::string& key, const std::string& text);
