@@ -72,6 +72,8 @@ TEST(SetConfigValue, HiddenLists) {
   SetConfigValue(c, "sac.hidden", "128");
   EXPECT_EQ(c.sac.hidden, (std::vector<int>{128}));
   EXPECT_THROW(SetConfigValue(c, "sac.hidden", "[64,x]"), std::invalid_argument);
+  // A size beyond int is refused, not wrapped (4294967552 would wrap to 256).
+  EXPECT_THROW(SetConfigValue(c, "sac.hidden", "[4294967552]"), std::invalid_argument);
   EXPECT_THROW(SetConfigValue(c, "sac.hidden", "[]"), std::invalid_argument);
 }
 

@@ -188,6 +188,11 @@ TEST(ExperimentStagesTest, ReferenceCurvesParseAndLeaveTrialsAlone) {
   EXPECT_NE(ref("hopper: {label: x, steps: [0, [10]], mean: [1, 2], sd: [0, 1]}").find("not of lists or maps"),
             std::string::npos);
   EXPECT_NE(ref("no_such_task: {" + ok + "}").find("reference 'no_such_task': "), std::string::npos);
+  // One number per item: an item's own comma, or an empty item, is refused.
+  EXPECT_NE(ref("hopper: {label: x, steps: [0, 10], mean: ['1,2'], sd: [0, 1]}").find("reference.mean: '1,2' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(ref("hopper: {label: x, steps: ['', 10], mean: [1, 2], sd: [0, 1]}").find("reference.steps: '' is not a finite number"),
+            std::string::npos);
   EXPECT_NE(ref("hopper: {" + ok + ", colour: red}").find("unknown key 'reference.colour'"), std::string::npos);
   EXPECT_NE(ref("hopper: {steps: [0, 10], mean: [1, 2], sd: [0, 1]}").find("a label is missing"), std::string::npos);
   EXPECT_NE(ref("hopper: {" + ok + "}, Hopper-v4: {" + ok + "}").find("is given twice"), std::string::npos);

@@ -37,6 +37,9 @@ TEST(ReadInteger, WholeNumbersOnly) {
   EXPECT_FALSE(ReadInteger("inf").has_value());
   EXPECT_FALSE(ReadInteger("1e16").has_value());  // beyond what a double counts exactly
   EXPECT_EQ(ReadInteger("9e15"), 9'000'000'000'000'000);
+  EXPECT_EQ(ReadInteger("1_000"), 1000);
+  EXPECT_FALSE(ReadInteger("0x4").has_value());  // decimal only
+  EXPECT_FALSE(ReadNumber("0x1p4").has_value());
 }
 
 TEST(StartsWithNumber, TellsAMistypedNumberFromAWord) {
@@ -56,6 +59,7 @@ TEST(SplitList, KeepsEmptyItemsAndTrimsBlanks) {
   EXPECT_EQ(SplitList("a,"), (std::vector<std::string>{"a", ""}));
   EXPECT_EQ(SplitList(""), (std::vector<std::string>{""}));
   EXPECT_EQ(SplitList("noise=0.1;delay=2", ';'), (std::vector<std::string>{"noise=0.1", "delay=2"}));
+  EXPECT_EQ(SplitList("a; b", ';', /*trim=*/false), (std::vector<std::string>{"a", " b"}));
 }
 
 TEST(ParseNumberAndInteger, NameTheKeyAndTheValue) {

@@ -7,7 +7,7 @@
 // listing of `obspace config` and the docs tables. So a new setting is one
 // row in its table. The tables are the train config (rl/config.cc), search
 // variants, probes, robustness checks and experiment keys (study/*_settings.cc,
-// study/experiment_keys.cc). Numeric member tables (NumberField: a
+// study/experiment.cc's ExperimentKeyRows). Numeric member tables (NumberField: a
 // corruption's fields, a channel's options) are kept in obs/channels.cc.
 //
 // Header only; it uses util/numbers.h (the one number reader) and nothing

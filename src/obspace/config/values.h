@@ -41,12 +41,12 @@ inline int64_t Integer(const char* key, const std::string& text, const char* val
   return x;
 }
 
-// true/yes/on or false/no/off, in any case.
+// true/yes/y/on or false/no/n/off, in any case (what YAML 1.1 reads as a bool).
 inline bool Bool(const char* key, const std::string& text) {
   std::string s;
   for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (s == "true" || s == "yes" || s == "on") return true;
-  if (s == "false" || s == "no" || s == "off") return false;
+  if (s == "true" || s == "yes" || s == "y" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "n" || s == "off") return false;
   throw std::invalid_argument(fmt::format("{}={} must be true or false", key, text));
 }
 

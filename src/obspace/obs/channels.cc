@@ -618,7 +618,7 @@ std::string CorruptionText(const Corruption& c) {
 
 Corruption ParseCorruptionText(const std::string& text) {
   Corruption c;
-  for (const std::string& item : SplitList(text, ';')) {
+  for (const std::string& item : SplitList(text, ';', /*trim=*/false)) {
     const size_t eq = item.find('=');
     try {
       if (eq == std::string::npos || eq == 0) {

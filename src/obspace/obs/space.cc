@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <climits>
 #include <cstring>
 #include <optional>
 #include <stdexcept>

@@ -109,7 +109,11 @@ std::vector<int> ParseIntList(const std::string& key, const std::string& v) {
     if (c != '[' && c != ']' && c != ' ') s += c;
   std::vector<int> out;
   if (!s.empty())
-    for (const std::string& item : SplitList(s)) out.push_back(static_cast<int>(ParseInt(key, item)));
+    for (const std::string& item : SplitList(s)) {
+      const int64_t x = ParseInt(key, item);
+      if (!std::in_range<int>(x)) throw std::invalid_argument(fmt::format("{}='{}': {} is out of range", key, v, item));
+      out.push_back(static_cast<int>(x));
+    }
   if (out.empty()) throw std::invalid_argument(fmt::format("{}='{}' must be a list like [256,256]", key, v));
   return out;
 }

@@ -44,7 +44,7 @@ std::vector<RaceCheck> ParseRace(const std::string& text) {
                                 "; valid: default, none, or fraction:margin pairs with increasing fractions in (0, 1) "
                                 "and margins in [0, 10], e.g. 0.25:0.1,0.5:0.05");
   };
-  for (const std::string& item : SplitList(text)) {
+  for (const std::string& item : SplitList(text, ',', /*trim=*/false)) {
     const size_t colon = item.find(':');
     if (colon == std::string::npos) bad("item '" + item + "' is not fraction:margin");
     const std::optional<double> fraction = ReadNumber(item.substr(0, colon), /*allow_inf=*/true);

@@ -32,10 +32,22 @@
 namespace obspace {
 namespace {
 
-// The top-level keys are declared in study/experiment_keys.cc.
+// The top-level keys are declared once, with their readers: ExperimentKeyRows below.
 constexpr const char* kSearchPrefix = "search:";
 
 std::string Scalar(const YAML::Node& n) { return n.as<std::string>(); }
+
+// A YAML list's items as one value text "a,b,c", as a table's reader takes
+// a list (an empty item stays one: ["", 1] is ",1").
+std::string ListText(const YAML::Node& list) {
+  std::string text;
+  bool first = true;
+  for (const auto& item : list) {
+    text += (first ? "" : ",") + Scalar(item);
+    first = false;
+  }
+  return text;
+}
 
 // One entry of `spaces`: a space, or "search:<name>" (the space that search selects).
 struct SpaceEntry {
@@ -83,7 +95,7 @@ std::vector<uint64_t> ParseSeeds(const YAML::Node& n, const std::function<void(c
   }
   const int64_t count = n.IsScalar() ? ReadInteger(n.Scalar()).value_or(0) : 0;
   if (count < 1 || count > 1000) {
-    bad(fmt::format("{}={} must be a count in [1, 1000] or a list of seeds", key, n.IsScalar() ? n.Scalar() : "(a map)"));
+    bad(fmt::format("{}={} must be a count in [1, 1000] or a list of seeds", key, n.IsScalar() ? n.Scalar() : "(no count)"));
   }
   for (int64_t i = 0; i < count; ++i) seeds.push_back(static_cast<uint64_t>(i));
   return seeds;
@@ -92,10 +104,7 @@ std::vector<uint64_t> ParseSeeds(const YAML::Node& n, const std::function<void(c
 // A step count: a whole number >= 0, also written 2e5 or 1_000_000 (as
 // the train config's counts).
 int64_t ParseCount(const std::string& text, const std::string& key, const std::function<void(const std::string&)>& bad) {
-  std::string s;
-  for (char c : text)
-    if (c != '_') s += c;
-  const std::optional<int64_t> v = ReadInteger(s);
+  const std::optional<int64_t> v = ReadInteger(text);
   if (!v || *v < 0 || *v > 1'000'000'000'000) {
     bad(fmt::format("{}='{}' must be a whole number >= 0 (e.g. 200000 or 2e5)", key, text));
   }
@@ -160,7 +169,7 @@ std::vector<double> NumberList(const char* key, const std::string& text) {
   return out;
 }
 
-std::string ListText(const std::vector<double>& v) {
+std::string NumbersText(const std::vector<double>& v) {
   std::string out;
   for (double x : v) out += (out.empty() ? "" : ",") + config::Exact(x);
   return out;
@@ -168,7 +177,7 @@ std::string ListText(const std::vector<double>& v) {
 
 #define NUMBER_LIST(member)                                                                  \
   [](ReferenceDraft& d, const std::string& t) { d.member = NumberList(#member, t); },       \
-      [](const ReferenceDraft& d) { return ListText(d.member); }
+      [](const ReferenceDraft& d) { return NumbersText(d.member); }
 
 const config::Schema<ReferenceDraft>& ReferenceSchema() {
   static const config::Schema<ReferenceDraft> kSchema(
@@ -569,8 +578,7 @@ class ExperimentParser {
           if (!st.set || !n[st.key]) continue;
           std::string text;
           if (n[st.key].IsSequence()) {
-            for (const auto& item : n[st.key]) text += (text.empty() ? "" : ",") + Scalar(item);
-            if (n[st.key].size() == 0) text = "(an empty list)";
+            text = n[st.key].size() == 0 ? "(an empty list)" : ListText(n[st.key]);
           } else {
             text = Scalar(n[st.key]);
           }
@@ -685,8 +693,10 @@ class ExperimentParser {
           if (!x.IsSequence() || x.size() == 0) bad(fmt::format("reference.{} must be a non-empty list of numbers", f.key));
           for (const auto& item : x) {
             if (!item.IsScalar()) bad(fmt::format("reference.{} must be a list of numbers, not of lists or maps", f.key));
-            text += (text.empty() ? "" : ",") + Scalar(item);
+            // One number per item: an item's own comma or blank is no second number.
+            if (!ReadNumber(Scalar(item))) bad(fmt::format("reference.{}: '{}' is not a finite number", f.key, Scalar(item)));
           }
+          text = ListText(x);
         } else {
           text = Scalar(x);
         }
@@ -741,7 +751,7 @@ class ExperimentParser {
       if (!v) continue;
       std::string text;
       if (v.IsSequence()) {
-        for (const auto& item : v) text += (text.empty() ? "" : ",") + Scalar(item);
+        text = ListText(v);
       } else if (v.IsScalar()) {
         text = Scalar(v);
       } else {

@@ -135,7 +135,7 @@ struct Experiment {
 void ResolvePendingTrials(Experiment& exp, const std::vector<SpaceSpec>& selected);
 
 // Reads and expands an experiment file. Keys (each declared once, with its
-// meaning and default, in study/experiment_keys.cc):
+// meaning, default and reader, in ExperimentKeyRows, experiment.cc):
 //   name: fig1
 //   tasks: [hopper, inverted_double_pendulum]        (names or Gymnasium ids)
 //   spaces: [rs, oai, "ours@h2", {preset: rs, add: [z]}]

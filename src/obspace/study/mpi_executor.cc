@@ -21,8 +21,8 @@
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/study/trial_runner.h"
-#include "obspace/util/numbers.h"
 #include "obspace/util/files.h"
+#include "obspace/util/numbers.h"
 
 namespace obspace {
 namespace {

@@ -8,6 +8,8 @@
 namespace obspace {
 
 std::optional<double> ReadNumber(const std::string& text, bool allow_inf) {
+  // Decimal only: strtod would also read hexadecimal (0x10, 0x1p4).
+  if (text.find_first_of("xX") != std::string::npos) return std::nullopt;
   size_t used = 0;
   double x = 0;
   try {
@@ -20,7 +22,10 @@ std::optional<double> ReadNumber(const std::string& text, bool allow_inf) {
 }
 
 std::optional<int64_t> ReadInteger(const std::string& text) {
-  const std::optional<double> x = ReadNumber(text);
+  std::string s;
+  for (char c : text)
+    if (c != '_') s += c;
+  const std::optional<double> x = ReadNumber(s);
   if (!x || *x != std::floor(*x) || std::abs(*x) > 9e15) return std::nullopt;
   return static_cast<int64_t>(*x);
 }
@@ -37,15 +42,17 @@ bool StartsWithNumber(const std::string& text) {
   return used > 0;
 }
 
-std::vector<std::string> SplitList(const std::string& text, char sep) {
+std::vector<std::string> SplitList(const std::string& text, char sep, bool trim) {
   std::vector<std::string> out;
   size_t start = 0;
   while (start <= text.size()) {
     size_t end = text.find(sep, start);
     if (end == std::string::npos) end = text.size();
     std::string item = text.substr(start, end - start);
-    item.erase(0, item.find_first_not_of(' '));
-    item.erase(item.find_last_not_of(' ') + 1);
+    if (trim) {
+      item.erase(0, item.find_first_not_of(' '));
+      item.erase(item.find_last_not_of(' ') + 1);
+    }
     out.push_back(std::move(item));
     start = end + 1;
   }

@@ -10,14 +10,14 @@
 
 namespace obspace {
 
-// The whole text as a number ("0.1", "3e-3", " 5"), or nothing: the one
+// The whole text as a decimal number ("0.1", "3e-3", " 5"; no hexadecimal), or nothing: the one
 // reader under every number of a setting, flag, experiment or task file,
 // each of which words its own error. Finite only, unless `allow_inf`
 // (then inf and -inf too; NaN never).
 std::optional<double> ReadNumber(const std::string& text, bool allow_inf = false);
 
-// The whole text as a whole number ("3", "-2", also "2e5"; no more than
-// 9e15 in size), or nothing.
+// The whole text as a whole number ("3", "-2", also "2e5" or "1_000_000";
+// no more than 9e15 in size), or nothing.
 std::optional<int64_t> ReadInteger(const std::string& text);
 
 // Whether the text begins with a number ("0.1x" does, "x" does not), so an
@@ -26,9 +26,9 @@ bool StartsWithNumber(const std::string& text);
 
 // The items of a list written as text, split at `sep` ("a,b" -> a, b; an
 // empty item stays: "a,,b" -> a, "", b; "" -> one empty item), each with
-// its blanks at both ends removed. The one list splitter of settings
+// its blanks at both ends removed unless `trim` is false. The one list splitter of settings
 // (rates, corruptions, groups, race checks, network sizes, curves).
-std::vector<std::string> SplitList(const std::string& text, char sep = ',');
+std::vector<std::string> SplitList(const std::string& text, char sep = ',', bool trim = true);
 
 // A finite number ("0.1", "3e-3"); else "key='text' is not a finite number".
 double ParseNumber(const std::string& key, const std::string& text);
