@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "obspace/config/values.h"
 #include "obspace/env/space_on_task.h"
 #include "obspace/obs/space.h"
 #include "obspace/report/experiment_report.h"
@@ -62,9 +63,7 @@ int CmdSearch(const std::string& task, const std::string& steps, const std::stri
   std::vector<std::string> keys;
   const auto flag_error = [](const std::string& key, const std::invalid_argument& ex) {
     const obspace::SearchSetting* st = obspace::FindSearchSetting(key);
-    std::string msg = ex.what();
-    if (st != nullptr && st->flag != nullptr && msg.rfind(key, 0) == 0) msg = std::string(st->flag) + msg.substr(key.size());
-    return std::invalid_argument(msg);
+    return std::invalid_argument(obspace::config::AsFlagError(key, st ? st->flag : nullptr, ex.what()));
   };
   for (const auto& [key, text] : settings) {
     keys.push_back(key);
