@@ -49,6 +49,15 @@ COMPARISONS = [
     ("C8", "hopper", "hopper", "search:paper", "rs", +1, "the searched space above RS"),
     ("C8", "hopper", "hopper", "search:paper", "oai", 0, "the searched space comparable to OAI"),
     ("C8", "idp", "inverted_double_pendulum", "search:search", "rs", 0, "the searched space comparable to RS"),
+    # Walker2d and HalfCheetah (experiments/repro/locomotion.yaml; "not yet run" until 2 seeds a side)
+    ("C1", "locomotion", "walker2d", "ours", "rs", +1, "Ours learns faster than RS"),
+    ("C1", "locomotion", "walker2d", "oai", "rs", +1, "RS learns worst (OAI)"),
+    ("C1", "locomotion", "half_cheetah", "ours", "rs", +1, "Ours learns faster than RS"),
+    ("C1", "locomotion", "half_cheetah", "oai", "rs", +1, "RS learns worst (OAI)"),
+    ("C3", "locomotion", "walker2d", "rs+c", "rs", 0, "RS+C changes little"),
+    ("C3", "locomotion", "walker2d", "rs+cp", "rs", 0, "RS+CP changes little"),
+    ("C3", "locomotion", "half_cheetah", "rs+c", "rs", +1, "minor gains of RS+C on HalfCheetah"),
+    ("C3", "locomotion", "half_cheetah", "rs+cp", "rs", +1, "minor gains of RS+CP on HalfCheetah"),
 ]
 
 
