@@ -485,7 +485,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"requires_fraction", "model: slider.xml\nreward: [{term: alive}]\nrequires: {actuators: 1.5}\n",
                 {"requires.actuators", "1.5 is not an integer"}},
         BadFile{"duplicate_term_name", "model: slider.xml\nreward: [{term: alive}, {term: alive, weight: 2}]\n",
-                {"reward[1].name", "'alive' is the name of another term"}}),
+                {"reward[1].name", "'alive' is the name of another term"}},
+        BadFile{"bool_not_a_bool", "model: slider.xml\nreward: [{term: alive}]\nterminate_when_unhealthy: maybe\n",
+                {"terminate_when_unhealthy", "'maybe' must be true or false"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(TaskFileErrors, AMissingFileAndAnUnknownNameSayWhatIsValid) {

@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "obspace/config/values.h"
 #include "obspace/models/embedded.h"
 #include "obspace/util/files.h"
 #include "obspace/util/numbers.h"
@@ -261,6 +262,16 @@ double Number(const Where& w, const std::string& key, const YAML::Node& n) {
   const std::optional<double> x = ReadNumber(t, /*allow_inf=*/true);
   if (!x) w.Fail(key, "'" + t + "' is not a number");
   return *x;
+}
+
+// true or false (yes/no, on/off, y/n too), as every setting's bool reads.
+bool Flag(const Where& w, const std::string& key, const YAML::Node& n) {
+  if (!n.IsScalar()) w.Fail(key, "must be true or false");
+  try {
+    return config::Bool(key.c_str(), n.Scalar());
+  } catch (const std::invalid_argument&) {
+    w.Fail(key, "'" + n.Scalar() + "' must be true or false");
+  }
 }
 
 // A number that must be finite and within [lo, hi] (weights, coefficients,
@@ -551,7 +562,7 @@ Condition ParseCondition(const Where& w, const std::string& key, const YAML::Nod
   Condition c;
   c.entries = ParseEntries(w, key, n, m);
   if (n["finite"]) {
-    c.finite = n["finite"].as<bool>();
+    c.finite = Flag(w, key + ".finite", n["finite"]);
     if (!c.finite) w.Fail(key + ".finite", "only `finite: true` is meaningful");
     if (n["range"]) w.Fail(key, "give either range or finite, not both");
     return c;
@@ -562,7 +573,7 @@ Condition ParseCondition(const Where& w, const std::string& key, const YAML::Nod
   c.lo = Number(w, key + ".range[0]", n["range"][0]);
   c.hi = Number(w, key + ".range[1]", n["range"][1]);
   if (!(c.lo < c.hi)) w.Fail(key + ".range", fmt::format("[{}, {}]: lo must be below hi", c.lo, c.hi));
-  if (n["closed"]) c.closed = n["closed"].as<bool>();
+  if (n["closed"]) c.closed = Flag(w, key + ".closed", n["closed"]);
   return c;
 }
 
@@ -811,7 +822,8 @@ std::unique_ptr<FileTask> ParseRules(const Where& w, const YAML::Node& root, con
     if (!h.IsSequence()) w.Fail("healthy", "must be a list of conditions");
     for (size_t i = 0; i < h.size(); ++i) task->healthy.push_back(ParseCondition(w, fmt::format("healthy[{}]", i), h[i], m));
   }
-  if (root["terminate_when_unhealthy"]) task->terminate_when_unhealthy = root["terminate_when_unhealthy"].as<bool>();
+  if (root["terminate_when_unhealthy"])
+    task->terminate_when_unhealthy = Flag(w, "terminate_when_unhealthy", root["terminate_when_unhealthy"]);
   if (const YAML::Node r = root["reset"]) {
     CheckKeys(w, "reset", r, {"keyframe", "qpos_noise", "qvel_noise"});
     if (r["keyframe"]) {
