@@ -52,6 +52,7 @@ COMPARISONS = [
     # Walker2d and HalfCheetah (experiments/repro/locomotion.yaml; "not yet run" until 2 seeds a side)
     ("C1", "locomotion", "walker2d", "ours", "rs", +1, "Ours learns faster than RS"),
     ("C1", "locomotion", "walker2d", "oai", "rs", +1, "RS learns worst (OAI)"),
+    ("C1", "locomotion", "walker2d", "ours", "oai", +1, "Ours above OAI"),
     ("C1", "locomotion", "half_cheetah", "ours", "rs", +1, "Ours learns faster than RS"),
     ("C1", "locomotion", "half_cheetah", "oai", "rs", +1, "RS learns worst (OAI)"),
     ("C3", "locomotion", "walker2d", "rs+c", "rs", 0, "RS+C changes little"),
