@@ -13,7 +13,12 @@ folder's committed records (experiments/one_run/*.yaml; docs/search.md,
      steps: the final evaluation and the AUC per label, and for each method's
      selection against the paper's selection, RS and OAI the AUC ratio, the
      seeds on each side, Welch's t-test and the exact permutation test
-     (scripts/claim_stats.py's functions).
+     (scripts/claim_stats.py's functions);
+  5. issue 34's target, per method: its selected spaces learn as well as the
+     paper search's (their mean AUC at or above the lowest AUC of the paper
+     search's own seeds: within its seed spread, or above it) at no more than
+     0.25 of the paper's environment steps, evaluation episodes included;
+     where a method misses, by how much.
 
   scripts/one_run_benchmark.py results/one-run-idp [--bin build/obspace]
   scripts/one_run_benchmark.py results/one-run-hopper --paper results/repro/hopper
@@ -148,12 +153,53 @@ def auc_and_final(folder):
     return out
 
 
+TARGET_STEPS = 0.25
+
+
+def target_table(methods, seeds, jobs, data, target):
+    """Issue 34's target per method: steps (evaluation included) <= target of the paper's,
+    and the mean AUC of its selections at or above the paper search's lowest seed."""
+    print("\n## The target: as well as the paper's search, at no more than "
+          f"{target:g} of its steps\n")
+    print("| method | of the paper's steps (with evaluation) | mean AUC | paper search's AUC, seeds [min, max] "
+          "| its seeds at or above that lowest | AUC ratio to the paper's mean | target |")
+    print("|---|---:|---:|---:|---:|---:|---|")
+    paper_auc = [v[0] for v in data.get("search:paper", {}).values()]
+    # RS, the start space with nothing selected (no search at all), for scale: where it
+    # meets the learning half too, the task cannot tell a selector from none by learning.
+    for m in methods + ["rs"]:
+        if m == "rs":
+            if "rs" not in data:
+                continue
+            frac, auc, name = 0.0, [v[0] for v in data["rs"].values()], "rs (no search: the start space)"
+        else:
+            both = [s for s in seeds if s in jobs[m]]
+            frac = sum(jobs[m][s]["steps"] + jobs[m][s]["extra"] for s in both) / sum(jobs["paper"][s]["steps"]
+                                                                                      for s in both)
+            auc, name = [v[0] for v in data.get(f"search:{m}", {}).values()], m
+        if len(auc) < 2 or len(paper_auc) < 2:
+            print(f"| {name} | {frac:.3f} | - | - | - | - | not yet run (fewer than 2 seeds a side) |")
+            continue
+        mean, low, high = claim_stats.mean(auc), min(paper_auc), max(paper_auc)
+        misses = []
+        if frac > target:
+            misses.append(f"steps {frac:.3f}, {frac / target:.2f}x the target's")
+        if mean < low:
+            misses.append(f"AUC {mean:.1f} under the paper's lowest seed {low:.1f} ({mean / low:.3f})")
+        verdict = "met" if not misses else "missed: " + "; ".join(misses)
+        above = sum(1 for x in auc if x >= low)
+        print(f"| {name} | {frac:.3f} | {mean:.1f} ({len(auc)} seeds) | {low:.1f}, {high:.1f} ({len(paper_auc)} seeds) "
+              f"| {above} of {len(auc)} | {mean / claim_stats.mean(paper_auc):.3f} | {verdict} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("folder")
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "obspace"))
     ap.add_argument("--paper", help="take the paper's search (variant paper) and the rs, oai and search:paper "
                                     "curves from this folder instead (e.g. results/repro/hopper)")
+    ap.add_argument("--target", type=float, default=TARGET_STEPS,
+                    help="the step fraction of the target (default %(default)s)")
     a = ap.parse_args()
     jobs = read_jobs(a.folder, a.bin)
     data = auc_and_final(a.folder) if os.path.exists(os.path.join(a.folder, "csv", "evaluations.csv")) else {}
@@ -241,6 +287,7 @@ def main():
             pp = claim_stats.permutation(xa, xb)
             print(f"| search:{m} vs {other} | {len(xa)} vs {len(xb)} | {claim_stats.mean(xa) / claim_stats.mean(xb):.3f} | "
                   f"{pw:.3f} | {pp:.3f} |")
+    target_table(methods, seeds, jobs, data, a.target)
 
 
 if __name__ == "__main__":
