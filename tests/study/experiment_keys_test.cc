@@ -90,6 +90,48 @@ TEST(ExperimentKeys, EachKeyIsReadByItsRowInTheTablesOrder) {
   EXPECT_EQ(counts.report_at, (std::vector<int64_t>{500}));
 }
 
+TEST(ExperimentKeys, TaskSetGivesOneTasksTrialsTheirOwnKeysOverSet) {
+  const std::string grid =
+      "tasks: [inverted_double_pendulum, hopper]\nspaces: [rs]\nsteps: 1000\nset: {sac.gemm: openblas, "
+      "sac.learning_rate: 1e-3}\n";
+  const Experiment plain = ParseExperiment(grid, "keys");
+  const Experiment per = ParseExperiment(grid + "task_set: {Hopper-v4: {sac.gemm: onednn, sac.batch_size: 64}}\n", "keys");
+  ASSERT_EQ(plain.trials.size(), 2u);
+  ASSERT_EQ(per.trials.size(), 2u);
+  // The other task's trials are the same trials (same ids, same config).
+  EXPECT_EQ(per.trials[0].config.task, "inverted_double_pendulum");
+  EXPECT_EQ(per.trials[0].id, plain.trials[0].id);
+  EXPECT_EQ(per.trials[0].config.sac.gemm, "openblas");
+  // The named task's trials take its keys over `set`'s, and keep the rest.
+  EXPECT_EQ(per.trials[1].config.task, "hopper");
+  EXPECT_NE(per.trials[1].id, plain.trials[1].id);
+  EXPECT_EQ(per.trials[1].config.sac.gemm, "onednn");
+  EXPECT_EQ(per.trials[1].config.sac.batch_size, 64);
+  EXPECT_DOUBLE_EQ(per.trials[1].config.sac.learning_rate, 1e-3);
+  // A search's candidates and a probe's policy of that task take them too.
+  const Experiment s = ParseExperiment(
+      "tasks: [hopper]\nsearches: {a: {steps: 1000}}\nprobes: [{task: hopper, space: rs, steps: 1000}]\n"
+      "task_set: {hopper: {sac.gemm: onednn}}\n",
+      "keys");
+  ASSERT_FALSE(s.search_jobs.empty());
+  EXPECT_EQ(s.search_jobs[0].base.sac.gemm, "onednn");
+  EXPECT_EQ(s.probes[0].base.sac.gemm, "onednn");
+  // Bad input, each named.
+  EXPECT_NE(ErrorOf(grid + "task_set: {walker2d: {sac.gemm: onednn}}\n")
+                .find("task_set: 'walker2d' is not one of the experiment's tasks (hopper, inverted_double_pendulum)"),
+            std::string::npos)
+      << ErrorOf(grid + "task_set: {walker2d: {sac.gemm: onednn}}\n");
+  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.gemm: x}, Hopper-v4: {sac.gemm: onednn}}\n")
+                .find("task_set: 'Hopper-v4' is given twice"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: onednn}\n").find("task_set.hopper must be a map of train config keys"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(grid + "task_set: [hopper]\n").find("'task_set' must be a map of tasks"), std::string::npos);
+  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {seed: 3}}\n").find("task_set.hopper.seed is not a shared setting"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.gemm: cublas}}\n").find("cublas"), std::string::npos);
+}
+
 TEST(ExperimentKeys, TheDocsTableHasARowPerKeyWithTheTrainKeysDefaults) {
   const std::string md = ExperimentKeysMarkdown();
   for (const ExperimentKey& k : ExperimentKeys())

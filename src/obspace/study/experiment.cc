@@ -280,6 +280,40 @@ class ExperimentParser {
     common.insert(common.end(), s.begin(), s.end());
   }
 
+  // Train config keys of one task's trials, after `set` (so they override
+  // it): {half_cheetah: {sac.gemm: onednn}}. A task is named as in `tasks`
+  // (any spelling that resolves to the same task).
+  void ReadTaskSet(const YAML::Node& n) {
+    if (!n.IsMap() || n.size() == 0) {
+      bad("'task_set' must be a map of tasks to maps of train config keys, e.g. {half_cheetah: {sac.gemm: onednn}}");
+    }
+    for (const auto& kv : n) {
+      const std::string given = Scalar(kv.first);
+      std::string task;
+      try {
+        task = CanonicalTaskReference(given);
+      } catch (const std::invalid_argument& e) {
+        bad("task_set: " + std::string(e.what()));
+      }
+      if (std::find(tasks.begin(), tasks.end(), task) == tasks.end()) {
+        std::set<std::string> listed(tasks.begin(), tasks.end());
+        bad("task_set: '" + given + "' is not one of the experiment's tasks (" + Join(listed) + ")");
+      }
+      if (task_common.count(task)) bad("task_set: '" + given + "' is given twice");
+      if (!kv.second.IsMap() || kv.second.size() == 0) {
+        bad("task_set." + given + " must be a map of train config keys, e.g. {sac.gemm: onednn}");
+      }
+      const KeyValues s = FlattenYaml(kv.second);
+      CheckShared(s, "task_set." + given + ".");
+      for (const auto& [k, v] : s) {
+        if (k == "critic_space" && root["critic_spaces"]) {
+          bad("give the critic's space in 'critic_spaces' or in 'task_set', not both");
+        }
+      }
+      task_common[task] = s;
+    }
+  }
+
   // The critics' spaces, crossed with `spaces` ("same": the actor's).
   void ReadCriticSpaces(const YAML::Node& n) {
     if (!n.IsSequence() || n.size() == 0) {
@@ -305,10 +339,10 @@ class ExperimentParser {
   }
 
   // `set` keys are shared settings; the grid's own keys are refused.
-  void CheckShared(const KeyValues& set) const {
+  void CheckShared(const KeyValues& set, const std::string& where = "set.") const {
     for (const auto& [k, v] : set) {
       if (k == "task" || k == "space" || k == "seed" || k == "history" || k == "total_steps") {
-        bad("set." + k + " is not a shared setting: the grid gives it ('tasks', 'spaces' with @hN for history, "
+        bad(where + k + " is not a shared setting: the grid gives it ('tasks', 'spaces' with @hN for history, "
             "'seeds', 'steps'; for a search its 'start' and 'steps')");
       }
     }
@@ -343,6 +377,9 @@ class ExperimentParser {
   TrainConfig Resolve(const std::string& task, const SpaceSpec& space, uint64_t seed, const std::string& steps) const {
     KeyValues kvs = {{"task", task}, {"seed", std::to_string(seed)}, {"total_steps", steps}};
     kvs.insert(kvs.end(), common.begin(), common.end());
+    if (const auto it = task_common.find(task); it != task_common.end()) {
+      kvs.insert(kvs.end(), it->second.begin(), it->second.end());
+    }
     TrainConfig c;
     try {
       c = ResolveTrainConfig(kvs);
@@ -849,6 +886,7 @@ class ExperimentParser {
   std::vector<uint64_t> seeds;
   std::string default_gemm;                  // sac.gemm where the file sets none (the folder's: study/experiment.h)
   KeyValues common;                          // training keys every trial shares
+  std::map<std::string, KeyValues> task_common;  // and one task's trials, over them (task_set)
   std::map<std::string, size_t> variant_index;  // search name -> index in exp.searches
 };
 
@@ -883,6 +921,10 @@ std::vector<ExperimentKey> ExperimentKeyRows() {
        "any train config key for every trial ({sac.learning_rate: 1e-3}; docs/sac.md), except task, space, seed, "
        "history and total_steps, which the grid gives",
        [](P& p, const std::string&, const YAML::Node& n) { p.ReadSet(n); }},
+      {"task_set", "map", "none",
+       "train config keys for one task's trials, over 'set': {half_cheetah: {sac.gemm: onednn}} (a task as in "
+       "'tasks'; the same exceptions as 'set')",
+       [](P& p, const std::string&, const YAML::Node& n) { p.ReadTaskSet(n); }},
       {"critic_spaces", "list of spaces", "[same]",
        "crossed with spaces: the critics' own space (same = the actor's; an asymmetric critic)",
        [](P& p, const std::string&, const YAML::Node& n) { p.ReadCriticSpaces(n); }},
