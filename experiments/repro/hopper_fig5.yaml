@@ -11,11 +11,15 @@
 # threshold 0.05), retrained here so this store holds the whole figure.
 # Differs from the paper: 3 seeds instead of 10, K 25k/50k/100k instead of
 # 50k/100k/200k (the reproduction's K is 100k), 200k steps instead of 1M.
-# Cost at OpenBLAS fp32 rates (150 steps/s): about 45 core-hours (the 100k
-# searches about 2 each per seed, the selected spaces 0.4 each).
+# Cost: about 45 core-hours at OpenBLAS fp32 rates (150 steps/s; the 100k
+# searches about 2 each per seed, the selected spaces 0.4 each), about 24 on
+# oneDNN fp32, which trains 1.9x as fast on the Zen 5 of these sessions.
 # Rerun: scripts/repro.sh hopper_fig5   (results/repro/hopper_fig5)
-# sac.gemm: openblas, as every other reproduction file: its numbers compare
-# with hopper.yaml's (docs/performance.md; bf16 only after its parity).
+# sac.gemm: onednn (2026-12-25, before any of its trials had started): every
+# panel compares spaces of this store only, so all its trials share one
+# kernel; oneDNN fp32 has learning parity with OpenBLAS on Hopper and
+# Walker2d (docs/performance.md), and each trial's provenance names it. bf16
+# is not used here.
 name: repro-hopper-fig5
 tasks: [hopper]
 searches:
@@ -36,7 +40,7 @@ figures:
 seeds: 3
 steps: 200000
 sac_preset: paper
-set: {sac.gemm: openblas}
+set: {sac.gemm: onednn}
 eval_freq: 10000
 eval_episodes: 10
 test_episodes: 10
