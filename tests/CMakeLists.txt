@@ -71,6 +71,9 @@ set_tests_properties(hardening_checks PROPERTIES TIMEOUT 600)
 add_test(NAME claim_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claim_stats_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME readme_layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_layout_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME parity_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parity_stats_test.sh ${PROJECT_SOURCE_DIR})
+# Every committed experiment file reads and expands (--dry-run).
+add_test(NAME experiment_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_files_test.sh $<TARGET_FILE:obspace>
+         ${PROJECT_SOURCE_DIR})
 # docs/search.md's one-run benchmark tables regenerate from the committed records.
 add_test(NAME one_run_benchmark COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_run_benchmark_test.sh $<TARGET_FILE:obspace>
          ${PROJECT_SOURCE_DIR})
