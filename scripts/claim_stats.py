@@ -32,22 +32,29 @@ import sys
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 ALPHA = 0.10
 
-# (claim, folder, task, space A, space B, the claim's way, what the claim says of A vs B)
+# Hopper's seeds 0-2 (hopper.yaml) and 3-4 (hopper_seeds.yaml, issue 31 item 5:
+# the same settings, so the same trial ids): read as one set of seeds.
+HOPPER = ("hopper", "hopper_seeds")
+# Walker2d's and HalfCheetah's grid (locomotion.yaml) and their searched spaces
+# (locomotion_search.yaml, issue 31 item 2): one set of spaces.
+LOCOMOTION = ("locomotion", "locomotion_search")
+
+# (claim, folder or folders, task, space A, space B, the claim's way, what the claim says of A vs B)
 COMPARISONS = [
-    ("C1", "hopper", "hopper", "ours", "rs", +1, "Ours learns faster than RS"),
-    ("C1", "hopper", "hopper", "oai", "rs", +1, "RS learns worst (OAI)"),
-    ("C1", "hopper", "hopper", "ours", "oai", +1, "Ours above OAI"),
+    ("C1", HOPPER, "hopper", "ours", "rs", +1, "Ours learns faster than RS"),
+    ("C1", HOPPER, "hopper", "oai", "rs", +1, "RS learns worst (OAI)"),
+    ("C1", HOPPER, "hopper", "ours", "oai", +1, "Ours above OAI"),
     ("C1", "idp", "inverted_double_pendulum", "ours", "rs", 0, "every space learns well on IDP"),
     ("C1", "idp", "inverted_double_pendulum", "oai", "rs", 0, "every space learns well on IDP"),
     ("C2", "idp", "inverted_double_pendulum", "gc", "mc", 0, "GC and MC do not differ notably"),
     ("C3", "idp", "inverted_double_pendulum", "rs+cp", "rs", 0, "RS+CP changes little"),
-    ("C3", "hopper", "hopper", "rs+c", "rs", 0, "RS+C changes little"),
-    ("C4", "hopper", "hopper", "rs@h2", "rs", +1, "history helps RS"),
-    ("C4", "hopper", "hopper", "oai@h2", "oai", +1, "history helps OAI"),
-    ("C4", "hopper", "hopper", "ours@h2", "ours", +1, "history helps Ours"),
-    ("C5", "hopper", "hopper", "ours+x", "ours", -1, "Ours+x slows Hopper"),
-    ("C8", "hopper", "hopper", "search:paper", "rs", +1, "the searched space above RS"),
-    ("C8", "hopper", "hopper", "search:paper", "oai", 0, "the searched space comparable to OAI"),
+    ("C3", HOPPER, "hopper", "rs+c", "rs", 0, "RS+C changes little"),
+    ("C4", HOPPER, "hopper", "rs@h2", "rs", +1, "history helps RS"),
+    ("C4", HOPPER, "hopper", "oai@h2", "oai", +1, "history helps OAI"),
+    ("C4", HOPPER, "hopper", "ours@h2", "ours", +1, "history helps Ours"),
+    ("C5", HOPPER, "hopper", "ours+x", "ours", -1, "Ours+x slows Hopper"),
+    ("C8", HOPPER, "hopper", "search:paper", "rs", +1, "the searched space above RS"),
+    ("C8", HOPPER, "hopper", "search:paper", "oai", 0, "the searched space comparable to OAI"),
     ("C8", "idp", "inverted_double_pendulum", "search:search", "rs", 0, "the searched space comparable to RS"),
     # Walker2d and HalfCheetah (experiments/repro/locomotion.yaml; "not yet run" until 2 seeds a side)
     ("C1", "locomotion", "walker2d", "ours", "rs", +1, "Ours learns faster than RS"),
@@ -59,11 +66,29 @@ COMPARISONS = [
     ("C3", "locomotion", "walker2d", "rs+cp", "rs", 0, "RS+CP changes little"),
     ("C3", "locomotion", "half_cheetah", "rs+c", "rs", +1, "minor gains of RS+C on HalfCheetah"),
     ("C3", "locomotion", "half_cheetah", "rs+cp", "rs", +1, "minor gains of RS+CP on HalfCheetah"),
+    ("C8", LOCOMOTION, "walker2d", "search:fast", "rs", +1, "the searched space above RS"),
+    ("C8", LOCOMOTION, "walker2d", "search:fast", "oai", 0, "the searched space comparable to OAI"),
+    ("C8", LOCOMOTION, "half_cheetah", "search:fast", "gc", -1,
+     "the exception: on HalfCheetah the search misses GC's minimal space"),
 ]
 
 
 def read_auc(folder):
-    """{(task, space): {seed: AUC}} of a results folder's evaluations."""
+    """{(task, space): {seed: AUC}} of a results folder's evaluations, or of several
+    folders' seeds together (a tuple; a folder not yet run adds none; a seed in two
+    folders must have the same AUC, as a trial of one id trained once would)."""
+    if isinstance(folder, tuple):
+        out = {}
+        for f in folder:
+            if not os.path.exists(os.path.join(ROOT, "results", "repro", f, "csv", "evaluations.csv")):
+                continue
+            for key, seeds in read_auc(f).items():
+                for seed, auc in seeds.items():
+                    have = out.setdefault(key, {}).get(seed)
+                    if have is not None and have != auc:
+                        sys.exit(f"claim_stats: {key} seed {seed} differs between the folders {folder}")
+                    out[key][seed] = auc
+        return out
     path = os.path.join(ROOT, "results", "repro", folder, "csv", "evaluations.csv")
     curves = {}
     with open(path, newline="") as f:
