@@ -75,28 +75,30 @@ COMPARISONS = [
 
 def read_auc(folder):
     """{(task, space): {seed: AUC}} of a results folder's evaluations, or of several
-    folders' seeds together (a tuple; a folder not yet run adds none; a seed in two
-    folders must have the same AUC, as a trial of one id trained once would)."""
-    if isinstance(folder, tuple):
-        out = {}
-        for f in folder:
-            if not os.path.exists(os.path.join(ROOT, "results", "repro", f, "csv", "evaluations.csv")):
-                continue
-            for key, seeds in read_auc(f).items():
-                for seed, auc in seeds.items():
-                    have = out.setdefault(key, {}).get(seed)
-                    if have is not None and have != auc:
-                        sys.exit(f"claim_stats: {key} seed {seed} differs between the folders {folder}")
-                    out[key][seed] = auc
-        return out
-    path = os.path.join(ROOT, "results", "repro", folder, "csv", "evaluations.csv")
-    curves = {}
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            key = (row["task"], row["space"], int(row["seed"]), row["trial_id"])
-            curves.setdefault(key, []).append((int(row["step"]), float(row["mean"])))
+    folders' seeds together (a tuple). A folder not yet run adds no seeds. A task,
+    space and seed must be one trial id: two ids (a setting or kernel changed between
+    runs) are refused, naming both; the same id in two folders is one trial, and the
+    curve of the first folder that has it is taken."""
+    folders = folder if isinstance(folder, tuple) else (folder,)
+    curves, ids = {}, {}
+    for f in folders:
+        path = os.path.join(ROOT, "results", "repro", f, "csv", "evaluations.csv")
+        if not os.path.exists(path):
+            continue
+        mine = {}
+        with open(path, newline="") as fh:
+            for row in csv.DictReader(fh):
+                key = (row["task"], row["space"], int(row["seed"]))
+                mine.setdefault(key, {}).setdefault(row["trial_id"], []).append((int(row["step"]), float(row["mean"])))
+        for key, by_id in mine.items():
+            for tid, pts in by_id.items():
+                have = ids.setdefault(key, tid)
+                if have != tid:
+                    sys.exit(f"claim_stats: {key[0]} {key[1]} seed {key[2]} is two trials, {have} and {tid} "
+                             f"(in {', '.join(folders)}): a comparison takes one run per seed")
+                curves.setdefault(key, pts)
     out = {}
-    for (task, space, seed, _), pts in curves.items():
+    for (task, space, seed), pts in curves.items():
         pts.sort()
         if len(pts) < 2:
             continue
@@ -199,6 +201,10 @@ def check():
     # 3 against 3 seeds, all of one above all of the other: p = 2/20.
     assert abs(permutation([10, 11, 12], [1, 2, 3]) - 0.1) < 1e-12
     assert abs(permutation([1, 2, 3], [1, 2, 3]) - 1.0) < 1e-12
+    # 5 against 3 (unequal sides): of the 56 splits only the observed one is as
+    # far apart (the 5 highest against the 3 lowest gives 8.4 - 2 = 6.4 < 8):
+    # p = 1/56, where 3 against 3 cannot go below 2/20.
+    assert abs(permutation([1, 2, 3, 4, 5], [10, 11, 12]) - 1 / 56) < 1e-12
     print("claim_stats: checks passed")
 
 

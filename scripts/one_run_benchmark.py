@@ -174,9 +174,13 @@ def target_table(methods, seeds, jobs, data, target):
             frac, auc, name = 0.0, [v[0] for v in data["rs"].values()], "rs (no search: the start space)"
         else:
             both = [s for s in seeds if s in jobs[m]]
+            if not both:
+                print(f"| {m} | - | - | - | - | - | not yet run (no seed of the paper's search) |")
+                continue
+            # The paper's search has no evaluation steps (its "extra" is 0).
             frac = sum(jobs[m][s]["steps"] + jobs[m][s]["extra"] for s in both) / sum(jobs["paper"][s]["steps"]
                                                                                       for s in both)
-            auc, name = [v[0] for v in data.get(f"search:{m}", {}).values()], m
+            auc, name = [v[0] for k, v in data.get(f"search:{m}", {}).items() if k in both], m
         if len(auc) < 2 or len(paper_auc) < 2:
             print(f"| {name} | {frac:.3f} | - | - | - | - | not yet run (fewer than 2 seeds a side) |")
             continue

@@ -4,7 +4,7 @@
 # from the committed records: results/one-run-idp, and results/one-run-hopper
 # against the reproduction's paper search (results/repro/hopper); and the
 # scaling summary is scripts/search_scaling.py's (results/one-run-scaling).
-set -u
+set -u -o pipefail
 BIN="$1"
 ROOT="$2"
 check() {  # name, doc section start, doc section end, script arguments...

@@ -121,7 +121,7 @@ TEST(ExperimentKeys, TaskSetGivesOneTasksTrialsTheirOwnKeysOverSet) {
                 .find("task_set: 'walker2d' is not one of the experiment's tasks (hopper, inverted_double_pendulum)"),
             std::string::npos)
       << ErrorOf(grid + "task_set: {walker2d: {sac.gemm: onednn}}\n");
-  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.gemm: x}, Hopper-v4: {sac.gemm: onednn}}\n")
+  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.gemm: openblas}, Hopper-v4: {sac.gemm: onednn}}\n")
                 .find("task_set: 'Hopper-v4' is given twice"),
             std::string::npos);
   EXPECT_NE(ErrorOf(grid + "task_set: {hopper: onednn}\n").find("task_set.hopper must be a map of train config keys"),
@@ -129,7 +129,11 @@ TEST(ExperimentKeys, TaskSetGivesOneTasksTrialsTheirOwnKeysOverSet) {
   EXPECT_NE(ErrorOf(grid + "task_set: [hopper]\n").find("'task_set' must be a map of tasks"), std::string::npos);
   EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {seed: 3}}\n").find("task_set.hopper.seed is not a shared setting"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.gemm: cublas}}\n").find("cublas"), std::string::npos);
+  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.gemm: cublas}}\n").find("task_set.hopper: sac.gemm=cublas"),
+            std::string::npos)
+      << ErrorOf(grid + "task_set: {hopper: {sac.gemm: cublas}}\n");
+  EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.nope: 1}}\n").find("task_set.hopper: unknown"), std::string::npos)
+      << ErrorOf(grid + "task_set: {hopper: {sac.nope: 1}}\n");
 }
 
 TEST(ExperimentKeys, TheDocsTableHasARowPerKeyWithTheTrainKeysDefaults) {

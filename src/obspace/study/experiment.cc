@@ -310,6 +310,27 @@ class ExperimentParser {
           bad("give the critic's space in 'critic_spaces' or in 'task_set', not both");
         }
       }
+      // A bad key or value of the task's own is named here, with its place;
+      // one that `set` already has is left to the trials' message.
+      const auto resolves = [&](const KeyValues& extra) {
+        KeyValues kvs = {{"task", task}};
+        kvs.insert(kvs.end(), common.begin(), common.end());
+        kvs.insert(kvs.end(), extra.begin(), extra.end());
+        Validate(ResolveTrainConfig(kvs));
+      };
+      bool shared_ok = true;
+      try {
+        resolves({});
+      } catch (const std::invalid_argument&) {
+        shared_ok = false;
+      }
+      if (shared_ok) {
+        try {
+          resolves(s);
+        } catch (const std::invalid_argument& e) {
+          bad("task_set." + given + ": " + e.what());
+        }
+      }
       task_common[task] = s;
     }
   }
