@@ -1,0 +1,11 @@
+search: fast_g16
+task: strider
+seed: 3
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [height]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f"
+score: 36.738679823295946
+race: "0.25:0.1,0.5:0.05"
+candidate_steps: 60000

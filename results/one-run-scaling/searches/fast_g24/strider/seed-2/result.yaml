@@ -1,0 +1,11 @@
+search: fast_g24
+task: strider
+seed: 2
+metric: all
+grouping: custom
+K: 5000
+selected_groups: []
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b"
+score: 35.260987542510442
+race: "0.25:0.1,0.5:0.05"
+candidate_steps: 120000

@@ -1,0 +1,11 @@
+search: fast_g24
+task: strider
+seed: 4
+metric: all
+grouping: custom
+K: 5000
+selected_groups: [quaternion]
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b,sensor:imu_quat"
+score: 37.090534011177098
+race: "0.25:0.1,0.5:0.05"
+candidate_steps: 110000

@@ -1,0 +1,9 @@
+search: paper_g16
+task: strider
+seed: 2
+metric: all
+grouping: custom
+K: 5000
+selected_groups: []
+selected_space: "sensor:enc_hip_f,sensor:enc_knee_f,sensor:enc_hip_b,sensor:enc_knee_b"
+score: 35.260987542510442
