@@ -9,8 +9,9 @@
 #   scripts/repro.sh --snapshot idp hopper ...   (while running: make the
 #     store, CSV and report committable without stopping anything)
 # The binary is build-repro/<commit>/obspace, built from a clean worktree of
-# REV (default HEAD) if missing; the commit is recorded in each folder as
-# binary_commit.txt. Start it in the background at low priority, e.g.
+# REV (default HEAD) if missing; the commit is added to each folder's
+# binary_commit.txt (one line per binary that trained there, the latest
+# last). Start it in the background at low priority, e.g.
 #   setsid bash -c 'echo 19 > /proc/self/autogroup; exec nice -n 19 scripts/repro.sh idp' &
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,7 +37,7 @@ done
 # Export and report with this checkout's build when there is one (they read
 # the store only; the trials were trained by the binary in binary_commit.txt).
 snapshot_of() {
-  local out="results/repro/$1" bin="build-repro/$(cat "results/repro/$1/binary_commit.txt")/obspace"
+  local out="results/repro/$1" bin="build-repro/$(tail -n 1 "results/repro/$1/binary_commit.txt")/obspace"
   [ -x build/obspace ] && bin=build/obspace
   # A folder of probes alone has no store until its probe stage ends: its
   # report is the probes finished so far.
@@ -89,7 +90,9 @@ esac
 for e in "$@"; do
   out="results/repro/$e"
   mkdir -p "$out"
-  echo "$commit" > "$out/binary_commit.txt"
+  # One line per binary that trained here, the latest last (each trial's
+  # provenance names its own).
+  [ "$(tail -n 1 "$out/binary_commit.txt" 2>/dev/null)" = "$commit" ] || echo "$commit" >> "$out/binary_commit.txt"
   echo "repro.sh: $e with $bin ($(date -u +%FT%TZ))"
   status=0
   "$bin" run "experiments/repro/$e.yaml" --out "$out" --jobs "$jobs" || status=$?

@@ -8,8 +8,15 @@
 # Rerun: build/obspace run experiments/repro/locomotion.yaml --out results/repro/locomotion
 # sac.gemm: openblas: the kernel that trained the committed results (the
 # default became onednn on 2026-12-19; docs/performance.md).
+# HalfCheetah trains on oneDNN fp32 (task_set, 2026-12-25): its trials had not
+# started, and oneDNN trains 1.9x as fast as OpenBLAS on the Zen 5 of these
+# sessions, with learning parity on Hopper and Walker2d (docs/performance.md).
+# Each task stays on one kernel, so every comparison within a task is of one
+# engine; each trial's provenance names its kernel. Walker2d keeps OpenBLAS and
+# its ids. HalfCheetah is listed first so that its C1 spaces come next.
 name: repro-locomotion
-tasks: [walker2d, half_cheetah]
+tasks: [half_cheetah, walker2d]
+task_set: {half_cheetah: {sac.gemm: onednn}}
 spaces: [rs, oai, ours, gc, mc, rs+c, rs+cp, ours+x]
 seeds: 3
 steps: 200000
