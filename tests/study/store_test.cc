@@ -435,6 +435,34 @@ TEST_F(StoreTest, RequeueRunningResetsOnlyRunningTrials) {
   EXPECT_EQ(store->RequeueRunning(), 0);
 }
 
+TEST_F(StoreTest, DropUnstartedNotInRemovesOnlyNeverStartedRowsTheFileNoLongerLists) {
+  auto store = OpenWithTrials();  // a, b, c of "exp"
+  store->PutExperiment("other", "");
+  store->AddTrials({MakeTrial("d", "Hopper", "default", 3), MakeTrial("e", "Hopper", "default", 4),
+                    TrialSpec{"k", "exp", "Hopper", "default", 5, 1000, "task: Hopper\nseed: 5\n", "run-key"},
+                    MakeTrial("x", "Hopper", "v", 1, "other")});
+  store->MarkRunning("b");  // started, then requeued after a kill: it has a checkpoint to resume
+  store->RequeueRunning();
+  store->MarkRunning("c");
+  store->CompleteTrial("c", MakeEpisodes(1), {}, Scores{}, 1.0);
+  store->MarkRunning("d");
+  store->MarkFailed("d", "bad");
+  // The file now lists a only: e and k were queued by its earlier version and
+  // never started; b, c and d started; x is another experiment's.
+  EXPECT_EQ(store->DropUnstartedNotIn("exp", {"a"}), 2);
+  EXPECT_FALSE(store->Trial("e").has_value());
+  EXPECT_FALSE(store->Trial("k").has_value());
+  EXPECT_EQ(store->StoredRunKey("k"), "");
+  EXPECT_EQ(store->Trial("a")->status, TrialStatus::kQueued);
+  EXPECT_EQ(store->Trial("b")->status, TrialStatus::kQueued);
+  EXPECT_EQ(store->Trial("b")->attempts, 1);
+  EXPECT_EQ(store->Trial("c")->status, TrialStatus::kDone);
+  EXPECT_EQ(store->Trial("d")->status, TrialStatus::kFailed);
+  EXPECT_EQ(store->Trial("x")->status, TrialStatus::kQueued);
+  EXPECT_EQ(store->DropUnstartedNotIn("exp", {"a"}), 0);
+  EXPECT_EQ(store->Trials("exp").size(), 4u);  // a, b, c, d
+}
+
 TEST_F(StoreTest, TrialsAreOrderedByTaskSpaceSeed) {
   auto store = ResultStore::Open(path_);
   store->PutExperiment("exp", "");

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -142,6 +143,14 @@ std::vector<const Trial*> PrepareRun(const Experiment& exp, ResultStore& store, 
   store.PutExperiment(exp.name, exp.source_yaml);
   store.AddTrials(specs);
   store.RequeueRunning();  // trials of a killed run go back to the queue
+  // An edited file: what its earlier version queued and it no longer lists,
+  // if never started, leaves the store (and the exports and report with it).
+  std::set<std::string> listed;
+  for (const TrialSpec& t : specs) listed.insert(t.id);
+  if (const int dropped = store.DropUnstartedNotIn(exp.name, listed); dropped > 0) {
+    spdlog::info("{}: {} queued trial(s) that the experiment file no longer lists, never started, removed from the store",
+                 exp.name, dropped);
+  }
   sum.total = static_cast<int>(exp.trials.size());
   WarnIfOtherBlas(store, exp.name);
   std::vector<const Trial*> queue;

@@ -730,6 +730,27 @@ int ResultStore::RequeueRunning() {
   return s.Run();
 }
 
+int ResultStore::DropUnstartedNotIn(const std::string& experiment, const std::set<std::string>& keep) {
+  Transaction tx(db_.get(), path_);
+  std::vector<std::string> drop;
+  {
+    Stmt s(db_.get(), path_, "SELECT id FROM trials WHERE experiment = ? AND status = 'queued' AND attempts = 0");
+    s.BindText(1, experiment);
+    while (s.Step()) {
+      std::string id = s.Text(0);
+      if (!keep.count(id)) drop.push_back(std::move(id));
+    }
+  }
+  // Foreign keys are on: a dropped trial's run key goes with it.
+  Stmt del(db_.get(), path_, "DELETE FROM trials WHERE id = ? AND status = 'queued' AND attempts = 0");
+  for (const std::string& id : drop) {
+    del.BindText(1, id).Run();
+    del.Reset();
+  }
+  tx.Commit();
+  return static_cast<int>(drop.size());
+}
+
 std::vector<TrialRow> ResultStore::Trials(const std::string& experiment) const {
   Stmt s(db_.get(), path_,
          fmt::format("{} WHERE t.experiment = ? ORDER BY {}", SelectTrials(db_.get(), path_), kTrialOrder));

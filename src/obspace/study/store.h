@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,13 @@ class ResultStore {
   // On startup after a crash: every running trial goes back to queued (its
   // attempts are kept). Returns how many.
   int RequeueRunning();
+
+  // Removes the experiment's trials that are queued and were never started
+  // (0 attempts) and whose ids are not in `keep`: what an earlier version of
+  // an edited experiment file queued and the file no longer lists. They hold
+  // no record, so nothing computed is lost; a trial that ever started (done,
+  // failed, or requeued after a kill) is never removed. Returns how many.
+  int DropUnstartedNotIn(const std::string& experiment, const std::set<std::string>& keep);
 
   // Returns the experiment's trials ordered by task, space, seed (then steps
   // and id); empty for an unknown experiment.
