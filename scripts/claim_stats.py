@@ -21,6 +21,8 @@ its steps divided by the step range (the time-averaged return).
 
   scripts/claim_stats.py            the Markdown table (docs/reproduction.md)
   scripts/claim_stats.py --check    also checks the statistics on known cases
+  scripts/claim_stats.py --update-doc  also puts the table in docs/reproduction.md,
+                                    in place of the one under "Tests behind the verdicts"
 Needs Python 3 and the standard library only.
 """
 import csv
@@ -182,6 +184,19 @@ def permutation(a, b):
     return hits / n
 
 
+def replace_table(doc, heading, rows):
+    """Replaces the first Markdown table after the line `heading` of docs/<doc> with rows."""
+    path = os.path.join(ROOT, "docs", doc)
+    with open(path) as f:
+        text = f.read().split("\n")
+    start = text.index(heading)
+    first = next(i for i in range(start, len(text)) if text[i].startswith("|"))
+    last = next(i for i in range(first, len(text)) if not text[i].startswith("|"))
+    text[first:last] = rows
+    with open(path, "w") as f:
+        f.write("\n".join(text))
+
+
 def verdict(way, diff, p_welch, p_perm):
     significant = p_welch <= ALPHA and p_perm <= ALPHA
     if way == 0:
@@ -208,26 +223,35 @@ def check():
     print("claim_stats: checks passed")
 
 
-def main():
-    if "--check" in sys.argv:
-        check()
+def table():
     folders = {}
-    print("| claim | task | A vs B (what the claim says) | seeds A / B | AUC A | AUC B | ratio A/B | Welch t (df), p | permutation p | verdict |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    rows = ["| claim | task | A vs B (what the claim says) | seeds A / B | AUC A | AUC B | ratio A/B | Welch t (df), p | "
+            "permutation p | verdict |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for claim, folder, task, sa, sb, way, says in COMPARISONS:
         if folder not in folders:
             folders[folder] = read_auc(folder)
         auc = folders[folder]
         a, b = auc.get((task, sa), {}), auc.get((task, sb), {})
         if len(a) < 2 or len(b) < 2:
-            print(f"| {claim} | {task} | {sa} vs {sb} ({says}) | {len(a)} / {len(b)} | | | | | | not yet run |")
+            rows.append(f"| {claim} | {task} | {sa} vs {sb} ({says}) | {len(a)} / {len(b)} | | | | | | not yet run |")
             continue
         xa, xb = list(a.values()), list(b.values())
         t, df, pw = welch(xa, xb)
         pp = permutation(xa, xb)
         v = verdict(way, mean(xa) - mean(xb), pw, pp)
-        print(f"| {claim} | {task} | {sa} vs {sb} ({says}) | {len(xa)} / {len(xb)} | {mean(xa):.1f} | {mean(xb):.1f} | "
-              f"{mean(xa) / mean(xb):.2f} | {t:+.2f} ({df:.1f}), {pw:.3f} | {pp:.3f} | {v} |")
+        rows.append(f"| {claim} | {task} | {sa} vs {sb} ({says}) | {len(xa)} / {len(xb)} | {mean(xa):.1f} | "
+                    f"{mean(xb):.1f} | {mean(xa) / mean(xb):.2f} | {t:+.2f} ({df:.1f}), {pw:.3f} | {pp:.3f} | {v} |")
+    return rows
+
+
+def main():
+    if "--check" in sys.argv:
+        check()
+    rows = table()
+    if "--update-doc" in sys.argv:
+        replace_table("reproduction.md", "## Tests behind the verdicts", rows)
+    print("\n".join(rows))
 
 
 if __name__ == "__main__":

@@ -32,7 +32,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from claim_stats import ALPHA, ROOT, mean, permutation, read_auc, welch  # noqa: E402
+from claim_stats import ALPHA, ROOT, mean, permutation, read_auc, replace_table, welch  # noqa: E402
 
 ENGINES = [("parity", "openblas fp32"), ("parity_onednn", "onednn fp32"), ("parity_bf16", "onednn bf16")]
 # (folder, "learner | environment") per task; the first is the reference.
@@ -147,18 +147,6 @@ def sb3_table():
             out(row)
             ref = ref if ref is not None else x
     return lines
-
-
-def replace_table(doc, heading, rows):
-    path = os.path.join(ROOT, "docs", doc)
-    with open(path) as f:
-        text = f.read().split("\n")
-    start = text.index(heading)
-    first = next(i for i in range(start, len(text)) if text[i].startswith("|"))
-    last = next(i for i in range(first, len(text)) if not text[i].startswith("|"))
-    text[first:last] = rows
-    with open(path, "w") as f:
-        f.write("\n".join(text))
 
 
 def main():
