@@ -68,6 +68,19 @@ grep -q "^## Return at fixed steps on inverted_double_pendulum" "$tmp/k/report/t
   && [ "$(sed -n '/^## Return at fixed steps/,/^## [^R]/p' "$tmp/k/report/table.md" \
           | grep -cE '^\| (oai|rs) \| 2 \| -?[0-9.]+ \[-?[0-9.]+, -?[0-9.]+\] \| -?[0-9.]+ \[-?[0-9.]+, -?[0-9.]+\] \| - \|$')" = 2 ] \
   && ok report-returns-at-steps || bad "no returns-at-steps table: $(grep -A5 'Return at' "$tmp/k/report/table.md")"
+# The report says which kernels trained the runs (their provenance): here
+# one process's, 4 runs; a store whose runs name two kernels lists both.
+numerics() { sed -n '/^## Numerics: the kernels that trained/,/^## /p' "$1" | grep '^| inverted_double_pendulum | trials | '; }
+[ "$(numerics "$tmp/k/report/table.md" | grep -c '| 4 |$')" = 1 ] && [ "$(numerics "$tmp/k/report/table.md" | wc -l)" = 1 ] \
+  && ok report-names-kernels || bad "numerics table: $(numerics "$tmp/k/report/table.md")"
+mkdir -p "$tmp/kn" && cp "$tmp/k/store.sqlite" "$tmp/k/run.yaml" "$tmp/k/experiment.yaml" "$tmp/kn/" 2>/dev/null
+sqlite3 "$tmp/kn/store.sqlite" "UPDATE trial_provenance SET provenance = 'obspace 0.1.0 (0000000); MuJoCo 2.2.2; OtherBLAS 1.0' WHERE trial_id = (SELECT trial_id FROM trial_provenance ORDER BY trial_id LIMIT 1)"
+if "$BIN" report "$tmp/kn" > "$tmp/kn.log" 2>&1 && numerics "$tmp/kn/report/table.md" | grep -q '| OtherBLAS 1.0 | 1 |$' \
+   && [ "$(numerics "$tmp/kn/report/table.md" | grep -c '| 3 |$')" = 1 ]; then
+  ok report-names-two-kernels
+else
+  bad "numerics with two kernels: $(tail -2 "$tmp/kn.log") $(numerics "$tmp/kn/report/table.md" 2>/dev/null)"
+fi
 n_eval=$(grep -c "^[0-9a-f]\{16\}," "$tmp/k/csv/evaluations.csv" 2>/dev/null)
 [ "$n_eval" = 16 ] && ok "evaluations-complete (16 rows)" || bad "evaluations.csv has $n_eval rows, want 16"
 "$BIN" run "$tmp/exp.yaml" --out "$tmp/k" --no-report > "$tmp/run3.log" 2>&1

@@ -29,6 +29,7 @@
 #include "obspace/study/search_stage.h"
 #include "obspace/study/store.h"
 #include "obspace/util/files.h"
+#include "obspace/util/provenance.h"
 #include "obspace/util/yaml.h"
 
 namespace obspace {
@@ -410,6 +411,43 @@ void AddClips(const ResultStore& store, const std::vector<std::string>& experime
   }
 }
 
+// Which matrix kernels trained each task's finished runs, from their
+// provenance: the BLAS library and, for a run of the fused engine on
+// oneDNN, its GEMM kernel, precision and ISA (util/provenance.h,
+// ProvenanceBlas). Runs on other kernels give other curves of the same
+// distribution, so a reader sees which engine each comparison rests on.
+// `experiments`: the experiment's name first, then its search's candidates'.
+void AddNumerics(const ResultStore& store, const std::vector<std::string>& experiments, ReportOptions& opt) {
+  // (task, runs: the experiment's trials or its search's candidates) -> kernels -> finished runs
+  std::map<std::pair<std::string, std::string>, std::map<std::string, int>> by_task;
+  for (const std::string& e : experiments) {
+    const std::string what = e == experiments.front() ? "trials" : "search candidates";
+    for (const TrialRow& row : store.Trials(e)) {
+      if (row.status != TrialStatus::kDone) continue;
+      std::vector<std::string> kernels;
+      for (const std::string& line : ProvenanceLines(row.provenance)) {
+        std::string k = ProvenanceBlas(line);
+        if (k.empty()) k = "not recorded (trained before 2026-12-17)";
+        if (std::find(kernels.begin(), kernels.end(), k) == kernels.end()) kernels.push_back(k);
+      }
+      if (kernels.empty()) kernels.push_back("not recorded (trained before 2026-12-17)");
+      std::string all = kernels.front();
+      for (size_t i = 1; i < kernels.size(); ++i) all += " (earlier steps: " + kernels[i] + ")";
+      ++by_task[{TaskDisplayName(row.spec.task), what}][all];
+    }
+  }
+  if (by_task.empty()) return;
+  ReportTable t;
+  t.title = "Numerics: the kernels that trained each task's runs";
+  t.note = "From each finished run's provenance (csv/trials.csv): the BLAS library, and for a run of the fused "
+           "engine on oneDNN its GEMM kernel, precision and instruction set. The same seed on other kernels gives "
+           "another curve of the same distribution (docs/reproduction.md, Numerics).";
+  t.header = {"task", "runs", "kernels", "finished"};
+  for (const auto& [key, kernels] : by_task)
+    for (const auto& [k, n] : kernels) t.rows.push_back({key.first, key.second, k, std::to_string(n)});
+  opt.tables.push_back(std::move(t));
+}
+
 }  // namespace
 
 std::string WriteExperimentReport(const std::string& exp_dir, bool clips) {
@@ -432,6 +470,7 @@ std::string WriteExperimentReport(const std::string& exp_dir, bool clips) {
   ReportOptions opt;
   opt.title = "obspace: " + name;
   std::vector<std::string> clip_experiments = {name};
+  std::vector<std::string> numerics_of = {name};  // the trials, then any search's candidates
   // Figures and searches of the experiment file: panels and Table 3.
   const std::string source = exp_dir + "/" + folder.source_file;
   if (std::filesystem::exists(source)) {
@@ -441,6 +480,7 @@ std::string WriteExperimentReport(const std::string& exp_dir, bool clips) {
       clip_experiments.push_back(SearchCandidatesName(exp));
       opt.value_label = "training episode return";
     }
+    if (folder.search_folder || !exp.searches.empty()) numerics_of.push_back(SearchCandidatesName(exp));
     for (const FigurePanel& p : exp.figures) opt.panels.push_back({p.title, p.spaces});
     for (const Experiment::Reference& r : exp.references) {
       // The legend names the label (a long one would crowd the key out); the source stays in the file.
@@ -550,6 +590,7 @@ std::string WriteExperimentReport(const std::string& exp_dir, bool clips) {
     }
     AddRobustness(exp_dir, order, opt);
   }
+  if (store) AddNumerics(*store, numerics_of, opt);
   if (runs.empty() && opt.tables.empty()) {
     if (!store) throw std::invalid_argument("no results store at '" + StorePath(exp_dir) + "' (made by obspace run)");
     throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");
