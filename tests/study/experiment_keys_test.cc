@@ -134,6 +134,10 @@ TEST(ExperimentKeys, TaskSetGivesOneTasksTrialsTheirOwnKeysOverSet) {
       << ErrorOf(grid + "task_set: {hopper: {sac.gemm: cublas}}\n");
   EXPECT_NE(ErrorOf(grid + "task_set: {hopper: {sac.nope: 1}}\n").find("task_set.hopper: unknown"), std::string::npos)
       << ErrorOf(grid + "task_set: {hopper: {sac.nope: 1}}\n");
+  const std::string critic = grid + "critic_spaces: [gc]\ntask_set: {hopper: {critic_space: gc}}\n";
+  EXPECT_NE(ErrorOf(critic).find("give the critic's space in 'critic_spaces' or in 'task_set', not both"),
+            std::string::npos)
+      << ErrorOf(critic);
 }
 
 TEST(ExperimentKeys, TheDocsTableHasARowPerKeyWithTheTrainKeysDefaults) {

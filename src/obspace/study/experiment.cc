@@ -270,13 +270,20 @@ class ExperimentParser {
 
   void ReadTrainKey(const std::string& key, const YAML::Node& n) { common.emplace_back(key, Scalar(n)); }
 
+  // The critic's space is given in one place: `critic_spaces` or `where`.
+  void CheckCriticSpaceOnce(const KeyValues& s, const std::string& where) {
+    for (const auto& [k, v] : s) {
+      if (k == "critic_space" && root["critic_spaces"]) {
+        bad("give the critic's space in 'critic_spaces' or in '" + where + "', not both");
+      }
+    }
+  }
+
   void ReadSet(const YAML::Node& n) {
     if (!n.IsMap()) bad("'set' must be a map of train config keys");
     const KeyValues s = FlattenYaml(n);
     CheckShared(s);
-    for (const auto& [k, v] : s) {
-      if (k == "critic_space" && root["critic_spaces"]) bad("give the critic's space in 'critic_spaces' or in 'set', not both");
-    }
+    CheckCriticSpaceOnce(s, "set");
     common.insert(common.end(), s.begin(), s.end());
   }
 
@@ -305,11 +312,7 @@ class ExperimentParser {
       }
       const KeyValues s = FlattenYaml(kv.second);
       CheckShared(s, "task_set." + given + ".");
-      for (const auto& [k, v] : s) {
-        if (k == "critic_space" && root["critic_spaces"]) {
-          bad("give the critic's space in 'critic_spaces' or in 'task_set', not both");
-        }
-      }
+      CheckCriticSpaceOnce(s, "task_set");
       // A bad key or value of the task's own is named here, with its place;
       // one that `set` already has is left to the trials' message.
       const auto resolves = [&](const KeyValues& extra) {
