@@ -101,12 +101,20 @@ def read_auc(folder):
                 curves.setdefault(key, pts)
     out = {}
     for (task, space, seed), pts in curves.items():
-        pts.sort()
-        if len(pts) < 2:
-            continue
-        area = sum((s1 - s0) * (m0 + m1) / 2 for (s0, m0), (s1, m1) in zip(pts, pts[1:]))
-        out.setdefault((task, space), {})[seed] = area / (pts[-1][0] - pts[0][0])
+        auc = curve_auc(pts)
+        if auc is not None:
+            out.setdefault((task, space), {})[seed] = auc
     return out
+
+
+def curve_auc(pts):
+    """The report's AUC of one run's [(step, mean)] (sorted here): the trapezoid area
+    over its step range divided by that range; None with fewer than two points."""
+    pts.sort()
+    if len(pts) < 2:
+        return None
+    area = sum((s1 - s0) * (m0 + m1) / 2 for (s0, m0), (s1, m1) in zip(pts, pts[1:]))
+    return area / (pts[-1][0] - pts[0][0])
 
 
 def mean(x):

@@ -33,7 +33,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import claim_stats  # noqa: E402  (Welch, permutation)
+import claim_stats  # noqa: E402  (AUC, Welch, permutation)
 import search_cost  # noqa: E402  (a candidate's trial, a probe's time)
 import sqlite3  # noqa: E402
 
@@ -145,11 +145,9 @@ def auc_and_final(folder):
             curves.setdefault((row["space"], int(row["seed"])), []).append((int(row["step"]), float(row["mean"])))
     out = {}
     for (label, seed), pts in curves.items():
-        pts.sort()
-        if len(pts) < 2:
-            continue
-        area = sum((s1 - s0) * (m0 + m1) / 2 for (s0, m0), (s1, m1) in zip(pts, pts[1:]))
-        out.setdefault(label, {})[seed] = (area / (pts[-1][0] - pts[0][0]), pts[-1][1], pts[-1][0])
+        auc = claim_stats.curve_auc(pts)  # sorts pts
+        if auc is not None:
+            out.setdefault(label, {})[seed] = (auc, pts[-1][1], pts[-1][0])
     return out
 
 
