@@ -147,10 +147,10 @@ TEST(ExperimentStagesTest, ReportAtListsStepsAndLeavesTrialsAlone) {
   EXPECT_EQ(ParseExperiment(head + "report_at: [100000]\n", "t", 0.1).report_at, (std::vector<int64_t>{10000}));
   EXPECT_NE(ErrorOf(head + "report_at: 100000\n").find("'report_at' must be a non-empty list"), std::string::npos);
   EXPECT_NE(ErrorOf(head + "report_at: []\n").find("'report_at' must be a non-empty list"), std::string::npos);
-  EXPECT_NE(ErrorOf(head + "report_at: [1e5, ten]\n").find("report_at='ten' must be a step count >= 1"), std::string::npos);
-  EXPECT_NE(ErrorOf(head + "report_at: [0]\n").find("report_at='0' must be a step count >= 1"), std::string::npos);
-  EXPECT_NE(ErrorOf(head + "report_at: [-5]\n").find("report_at='-5' must be a step count >= 1"), std::string::npos);
-  EXPECT_NE(ErrorOf(head + "report_at: [1.5]\n").find("report_at='1.5' must be a whole number"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "report_at: [1e5, ten]\n").find("report_at='ten' must be a whole step count >= 1"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "report_at: [0]\n").find("report_at='0' must be a whole step count >= 1"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "report_at: [-5]\n").find("report_at='-5' must be a whole step count >= 1"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "report_at: [1.5]\n").find("report_at='1.5' must be a whole step count >= 1"), std::string::npos);
   EXPECT_NE(ErrorOf(head + "report_at: [[5]]\n").find("'report_at' must be a non-empty list"), std::string::npos);
 }
 

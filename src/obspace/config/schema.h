@@ -138,15 +138,18 @@ class Schema {
   // then `note` (when given) and the meaning.
   std::string Listing(const std::function<std::string(const F&)>& note = nullptr) const {
     size_t w = 0, tw = 0, dw = 0;
+    std::vector<std::string> defaults;  // each field's, computed once
     for (const F& f : fields_) {
+      defaults.push_back(DefaultText(f));
       w = std::max(w, std::string(f.key).size());
       tw = std::max(tw, std::string(f.type).size());
-      dw = std::max(dw, std::min<size_t>(DefaultText(f).size(), 14));
+      dw = std::max(dw, std::min<size_t>(defaults.back().size(), 14));
     }
     std::string out;
-    for (const F& f : fields_) {
+    for (size_t i = 0; i < fields_.size(); ++i) {
+      const F& f = fields_[i];
       const std::string valid = f.valid != nullptr && *f.valid ? fmt::format("valid: {}", f.valid) : "";
-      std::string line = fmt::format("{:<{}}  {:<{}}  default {:<{}}  {}{}", f.key, w, f.type, tw, DefaultText(f), dw,
+      std::string line = fmt::format("{:<{}}  {:<{}}  default {:<{}}  {}{}", f.key, w, f.type, tw, defaults[i], dw,
                                      valid, f.flag ? fmt::format("  (flag {})", f.flag) : "");
       line.erase(line.find_last_not_of(' ') + 1);
       out += line + fmt::format("\n{:<{}}  {}\n", "", w, (note ? note(f) : "") + f.doc);

@@ -700,13 +700,12 @@ class ExperimentParser {
     if (!n.IsSequence() || n.size() == 0) bad("'report_at' must be a non-empty list of step counts, e.g. [100000, 200000]");
     for (const auto& v : n) {
       if (!v.IsScalar()) bad("'report_at' must be a non-empty list of step counts, e.g. [100000, 200000]");
-      const std::string text = Scalar(v);
-      std::string plain;  // 1_000 reads as 1000, as in every step count
-      for (char c : text)
-        if (c != '_') plain += c;
-      const double d = ReadNumber(plain).value_or(0);
-      if (!(d >= 1)) bad(fmt::format("report_at='{}' must be a step count >= 1 (e.g. 100000 or 1e5)", text));
-      const int64_t at = Scaled(ParseCount(text, "report_at", bad), scale);
+      const std::string text = Scalar(v);  // 1_000 reads as 1000, as in every step count
+      const std::optional<int64_t> count = ReadInteger(text);
+      if (!count || *count < 1 || *count > 1'000'000'000'000) {
+        bad(fmt::format("report_at='{}' must be a whole step count >= 1 (e.g. 100000 or 1e5)", text));
+      }
+      const int64_t at = Scaled(*count, scale);
       if (std::find(exp.report_at.begin(), exp.report_at.end(), at) == exp.report_at.end()) exp.report_at.push_back(at);
     }
     std::sort(exp.report_at.begin(), exp.report_at.end());
