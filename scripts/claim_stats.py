@@ -72,6 +72,24 @@ COMPARISONS = [
     ("C8", LOCOMOTION, "walker2d", "search:fast", "oai", 0, "the searched space comparable to OAI"),
     ("C8", LOCOMOTION, "half_cheetah", "search:fast", "gc", -1,
      "the exception: on HalfCheetah the search misses GC's minimal space"),
+    # C2 and C3 on locomotion (hopper.yaml's GC, MC and RS+CP; locomotion.yaml's GC and MC)
+    ("C2", HOPPER, "hopper", "gc", "mc", 0, "GC and MC do not differ notably"),
+    ("C2", "locomotion", "walker2d", "gc", "mc", 0, "GC and MC do not differ notably"),
+    ("C2", "locomotion", "half_cheetah", "gc", "mc", 0, "GC and MC do not differ notably"),
+    ("C3", HOPPER, "hopper", "rs+cp", "rs", 0, "RS+CP changes little"),
+    # C5's other probes (hopper.yaml, Figure 2b): none slows Hopper notably
+    ("C5", HOPPER, "hopper", "ours,t", "ours", 0, "t does not slow Hopper"),
+    ("C5", HOPPER, "hopper", "ours,frame", "ours", 0, "the frame counter does not slow Hopper"),
+    ("C5", HOPPER, "hopper", "ours,prev_action", "ours", 0, "the previous action does not slow Hopper"),
+    ("C5", HOPPER, "hopper", "ours,contact_count", "ours", 0, "cumulative contacts do not slow Hopper"),
+    ("C5", HOPPER, "hopper", "ours,noise", "ours", 0, "noise does not slow Hopper"),
+    # Figure 5 on Hopper (hopper_fig5.yaml): each variant's selected spaces against the reference search's
+    ("C9", "hopper_fig5", "hopper", "search:test", "search:all", 0, "metric Test comparable to All"),
+    ("C9", "hopper_fig5", "hopper", "search:half", "search:all", -1, "metric Half saturates, below All"),
+    ("C10", "hopper_fig5", "hopper", "search:k25k", "search:all", -1, "K = 25k learns slower than K = 100k"),
+    ("C10", "hopper_fig5", "hopper", "search:k50k", "search:all", -1, "K = 50k learns slower than K = 100k"),
+    ("C11", "hopper_fig5", "hopper", "search:random", "search:all", -1, "random groups slightly below semantic"),
+    ("C12", "hopper_fig5", "hopper", "search:nodropout", "search:all", -1, "without dropout the search finds worse spaces"),
 ]
 
 
