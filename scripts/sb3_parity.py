@@ -136,6 +136,7 @@ def run_seed(args, folder, seed):
     import torch
     from stable_baselines3 import SAC
     from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.logger import Logger
 
     torch.set_num_threads(1)
     task_name = TASKS[args.task]
@@ -202,6 +203,9 @@ def run_seed(args, folder, seed):
                 save_checkpoint()
             return True
 
+    # No log output (the rows above are the record): learn() would otherwise
+    # configure SB3's logger, which leaves an empty /tmp/SB3-<time> folder per run.
+    model.set_logger(Logger(None, []))
     remaining = args.steps - model.num_timesteps
     model.learn(total_timesteps=remaining, callback=Hooks(), reset_num_timesteps=False)
     wall = time.time() - t0

@@ -77,13 +77,13 @@ class UpdateEquivalence(unittest.TestCase):
 
     def make_pair(self, ent_coef, hidden=(64, 64), lr=1e-3, gamma=0.99, tau=0.005, batch=64, seed=0):
         from stable_baselines3 import SAC
-        from stable_baselines3.common.logger import configure
+        from stable_baselines3.common.logger import Logger
 
         env = gymnasium.make("obspace/Hopper-v4")
         model = SAC("MlpPolicy", env, learning_rate=lr, gamma=gamma, tau=tau, batch_size=batch,
                     ent_coef=ent_coef, learning_starts=0, buffer_size=1000, seed=seed, device="cpu",
                     policy_kwargs={"net_arch": list(hidden)}, verbose=0)
-        model.set_logger(configure(None, []))
+        model.set_logger(Logger(None, []))  # no output; configure() would make an empty /tmp/SB3-* folder
         settings = [("sac.hidden", "[" + ", ".join(str(h) for h in hidden) + "]"), ("sac.learning_rate", repr(lr)),
                     ("sac.gamma", repr(gamma)), ("sac.tau", repr(tau)), ("sac.batch_size", str(batch))]
         if ent_coef != "auto":
