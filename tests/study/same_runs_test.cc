@@ -29,9 +29,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A store file and what SQLite keeps beside it in WAL mode.
+void RemoveStore(const std::string& path) {
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix);
+}
+
 std::string TempStore(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("obspace-same-" + name + "-" + std::to_string(getpid()) + ".sqlite");
-  fs::remove(p);
+  RemoveStore(p.string());
   return p.string();
 }
 
@@ -142,7 +147,8 @@ TEST(SameRunsTest, TakesTheRecordOfTheSameRunOnly) {
   seed1.seed = 1;
   Queue(*s, "seed1", seed1);
   EXPECT_FALSE(TakeSameRun(*s, "seed1", seed1));
-  fs::remove(path);
+  s.reset();  // closed first, so SQLite leaves no -wal or -shm beside it
+  RemoveStore(path);
 }
 
 // Also a run resumed under a build of other kernels; one resumed under another
@@ -169,7 +175,8 @@ TEST(SameRunsTest, NeverTakesARecordOfOtherKernelsOrAStoppedOne) {
   const std::string other_commit = kHere.substr(0, open) + " (0123abc" + kHere.substr(close);
   Done(*s, "resumed_same", base, kHere + " | steps 0-300: " + other_commit);
   EXPECT_EQ(TakeSameRun(*s, "want", base), std::optional<std::string>("resumed_same"));
-  fs::remove(path);
+  s.reset();  // closed first, so SQLite leaves no -wal or -shm beside it
+  RemoveStore(path);
 }
 
 TEST(SameRunsTest, TheKeyAsRegisteredAndTheWholeNumericsDecide) {
@@ -195,7 +202,8 @@ TEST(SameRunsTest, TheKeyAsRegisteredAndTheWholeNumericsDecide) {
   s->AddTrials({TrialSpec{"keyed", "e", base.task, "rs", 0, base.total_steps, ToYaml(base), TrialId(RunKey(base))}});
   s->CompleteTrial("keyed", Rising(), {}, Scores{55.0, 80.0, 1.5, 10}, 1.0, kHere);
   EXPECT_EQ(SameRunDone(*s, "want", base), std::optional<std::string>("keyed"));
-  fs::remove(path);
+  s.reset();  // closed first, so SQLite leaves no -wal or -shm beside it
+  RemoveStore(path);
 }
 
 TEST(SameRunsTest, FollowersOfAFailedRunTrainOneAtATime) {
@@ -233,7 +241,8 @@ TEST(SameRunsTest, FollowersOfAFailedRunTrainOneAtATime) {
   EXPECT_EQ(FailFollowers(*s, followers, sum), 1);
   EXPECT_EQ(s->Trial("t0")->status, TrialStatus::kFailed);
   EXPECT_NE(s->Trial("t0")->message.find("t1"), std::string::npos);
-  fs::remove(path);
+  s.reset();  // closed first, so SQLite leaves no -wal or -shm beside it
+  RemoveStore(path);
 }
 
 // Scripted candidates that count each run (RunKey) they train; returns grow
