@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -418,33 +419,47 @@ void AddClips(const ResultStore& store, const std::vector<std::string>& experime
 // distribution, so a reader sees which engine each comparison rests on.
 // `experiments`: the experiment's name first, then its search's candidates'.
 void AddNumerics(const ResultStore& store, const std::vector<std::string>& experiments, ReportOptions& opt) {
-  // (task, runs: the experiment's trials or its search's candidates) -> kernels -> finished runs
+  constexpr const char* kUnrecorded = "not recorded (trained before 2026-12-17)";
+  // (task reference, runs: the experiment's trials or its search's candidates) -> kernels -> finished runs
   std::map<std::pair<std::string, std::string>, std::map<std::string, int>> by_task;
   for (const std::string& e : experiments) {
     const std::string what = e == experiments.front() ? "trials" : "search candidates";
     for (const TrialRow& row : store.Trials(e)) {
       if (row.status != TrialStatus::kDone) continue;
-      std::vector<std::string> kernels;
+      std::vector<std::string> kernels;  // the last program's first, then earlier ones
       for (const std::string& line : ProvenanceLines(row.provenance)) {
         std::string k = ProvenanceBlas(line);
-        if (k.empty()) k = "not recorded (trained before 2026-12-17)";
+        if (k.empty()) k = kUnrecorded;
         if (std::find(kernels.begin(), kernels.end(), k) == kernels.end()) kernels.push_back(k);
       }
-      if (kernels.empty()) kernels.push_back("not recorded (trained before 2026-12-17)");
+      if (kernels.empty()) kernels.push_back(kUnrecorded);
       std::string all = kernels.front();
-      for (size_t i = 1; i < kernels.size(); ++i) all += " (earlier steps: " + kernels[i] + ")";
-      ++by_task[{TaskDisplayName(row.spec.task), what}][all];
+      if (kernels.size() > 1) {
+        all += " (earlier steps: " + kernels[1];
+        for (size_t i = 2; i < kernels.size(); ++i) all += ", " + kernels[i];
+        all += ")";
+      }
+      ++by_task[{row.spec.task, what}][all];
     }
   }
   if (by_task.empty()) return;
+  // A task shows under its display name, unless two of its tasks share one
+  // (as the report's figures do).
+  std::map<std::string, int> uses;
+  std::set<std::string> refs;
+  for (const auto& [key, kernels] : by_task) refs.insert(key.first);
+  for (const std::string& r : refs) ++uses[TaskDisplayName(r)];
   ReportTable t;
   t.title = "Numerics: the kernels that trained each task's runs";
-  t.note = "From each finished run's provenance (csv/trials.csv): the BLAS library, and for a run of the fused "
-           "engine on oneDNN its GEMM kernel, precision and instruction set. The same seed on other kernels gives "
-           "another curve of the same distribution (docs/reproduction.md, Numerics).";
+  t.note = "From each finished run's provenance (its store's record; csv/trials.csv has the trials'): the BLAS "
+           "library, and for a run of the fused engine on oneDNN its GEMM kernel, precision and instruction set. "
+           "The same seed on other kernels gives another curve of the same distribution (docs/reproduction.md, "
+           "Numerics).";
   t.header = {"task", "runs", "kernels", "finished"};
-  for (const auto& [key, kernels] : by_task)
-    for (const auto& [k, n] : kernels) t.rows.push_back({key.first, key.second, k, std::to_string(n)});
+  for (const auto& [key, kernels] : by_task) {
+    const std::string shown = uses[TaskDisplayName(key.first)] == 1 ? TaskDisplayName(key.first) : key.first;
+    for (const auto& [k, n] : kernels) t.rows.push_back({shown, key.second, k, std::to_string(n)});
+  }
   opt.tables.push_back(std::move(t));
 }
 
@@ -590,11 +605,11 @@ std::string WriteExperimentReport(const std::string& exp_dir, bool clips) {
     }
     AddRobustness(exp_dir, order, opt);
   }
-  if (store) AddNumerics(*store, numerics_of, opt);
   if (runs.empty() && opt.tables.empty()) {
     if (!store) throw std::invalid_argument("no results store at '" + StorePath(exp_dir) + "' (made by obspace run)");
     throw std::invalid_argument("experiment '" + name + "' in '" + exp_dir + "' has no finished trial, search or probe yet");
   }
+  if (store) AddNumerics(*store, numerics_of, opt);
   // A task file shows under the name its file gives (`name: crawler`), not
   // its path, unless two files of the experiment share a name.
   if (clips && store) AddClips(*store, clip_experiments, exp_dir, runs, opt);
