@@ -68,6 +68,9 @@ COMPARISONS = [
     ("C3", "locomotion", "walker2d", "rs+cp", "rs", 0, "RS+CP changes little"),
     ("C3", "locomotion", "half_cheetah", "rs+c", "rs", +1, "minor gains of RS+C on HalfCheetah"),
     ("C3", "locomotion", "half_cheetah", "rs+cp", "rs", +1, "minor gains of RS+CP on HalfCheetah"),
+    # The paper's text (section 4, "Malicious Information"): the root's x "for locomotion tasks"
+    ("C5", "locomotion", "walker2d", "ours+x", "ours", -1, "x slows locomotion (Ours+x below Ours)"),
+    ("C5", "locomotion", "half_cheetah", "ours+x", "ours", -1, "x slows locomotion (Ours+x below Ours)"),
     ("C8", LOCOMOTION, "walker2d", "search:fast", "rs", +1, "the searched space above RS"),
     ("C8", LOCOMOTION, "walker2d", "search:fast", "oai", 0, "the searched space comparable to OAI"),
     ("C8", LOCOMOTION, "half_cheetah", "search:fast", "gc", -1,
