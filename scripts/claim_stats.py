@@ -34,9 +34,10 @@ import sys
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 ALPHA = 0.10
 
-# Hopper's seeds 0-2 (hopper.yaml) and 3-4 (hopper_seeds.yaml, issue 31 item 5:
-# the same settings, so the same trial ids): read as one set of seeds.
-HOPPER = ("hopper", "hopper_seeds")
+# Hopper's seeds 0-2 (hopper.yaml) and 3-4 (hopper_seeds.yaml and, for C8's
+# searched space, hopper_seeds_search.yaml; issue 31 item 5: the same
+# settings, so the grid's trial ids are hopper.yaml's): one set of seeds.
+HOPPER = ("hopper", "hopper_seeds", "hopper_seeds_search")
 # Walker2d's and HalfCheetah's grid (locomotion.yaml) and their searched spaces
 # (locomotion_search.yaml, issue 31 item 2): one set of spaces.
 LOCOMOTION = ("locomotion", "locomotion_search")
