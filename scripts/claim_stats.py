@@ -228,9 +228,12 @@ def replace_table(doc, heading, rows):
 
 
 def verdict(way, diff, p_welch, p_perm):
+    """docs/reproduction.md's rule: a difference confirms (or contradicts) only
+    when both tests give p <= ALPHA; "no notable difference" is consistent only
+    when neither does."""
     significant = p_welch <= ALPHA and p_perm <= ALPHA
     if way == 0:
-        return "not confirmed" if significant else "consistent"
+        return "not confirmed" if p_welch <= ALPHA or p_perm <= ALPHA else "consistent"
     if diff * way > 0:
         return "confirmed" if significant else "consistent"
     return "contradicted" if significant else "not confirmed"
@@ -250,6 +253,15 @@ def check():
     # far apart (the 5 highest against the 3 lowest gives 8.4 - 2 = 6.4 < 8):
     # p = 1/56, where 3 against 3 cannot go below 2/20.
     assert abs(permutation([1, 2, 3, 4, 5], [10, 11, 12]) - 1 / 56) < 1e-12
+    # The verdict rule, each branch; one test at p <= 0.10 is enough to
+    # doubt "no notable difference", not enough to confirm a difference.
+    assert verdict(0, 1.0, 0.5, 0.5) == "consistent"
+    assert verdict(0, 1.0, 0.108, 0.100) == "not confirmed"
+    assert verdict(0, -1.0, 0.05, 0.5) == "not confirmed"
+    assert verdict(+1, 1.0, 0.05, 0.10) == "confirmed"
+    assert verdict(+1, 1.0, 0.108, 0.10) == "consistent"
+    assert verdict(+1, -1.0, 0.5, 0.5) == "not confirmed"
+    assert verdict(-1, 1.0, 0.01, 0.01) == "contradicted"
     print("claim_stats: checks passed")
 
 
