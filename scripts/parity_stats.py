@@ -10,9 +10,9 @@ how many of its seeds lie inside the OpenBLAS seeds' AUC range, and the
 verdict under the rule written in docs/performance.md:
 
   parity         its mean AUC lies inside the OpenBLAS seeds' AUC range and
-                 the difference is not significant (not both tests at
-                 p <= 0.10, claim_stats.py's test)
-  not parity     its mean AUC lies outside that range, or both tests give
+                 neither test gives p <= 0.10 (claim_stats.py's rule for
+                 "no notable difference")
+  not parity     its mean AUC lies outside that range, or a test gives
                  p <= 0.10
   too few seeds  fewer than 5 seeds finished (the issue asks for 5)
 
@@ -22,6 +22,7 @@ environment, each cell against obspace's learner on obspace's task, with
 the number of seeds at 2,500 or more at 200k (docs/reproduction.md).
 
   scripts/parity_stats.py              the Markdown tables (--engines, --sb3: one)
+  scripts/parity_stats.py --check      the verdict rule's checks
   scripts/parity_stats.py --update-doc also puts them in docs/performance.md
                                        and docs/reproduction.md, in place of
                                        the tables there
@@ -83,6 +84,27 @@ def read_folder(folder):
     return finished(folder), read_auc(folder) if os.path.exists(path) else {}, returns_at(folder)
 
 
+def verdict(x, ref, p_welch, p_perm):
+    """The rule of docs/performance.md for seeds' AUCs x against the reference's."""
+    if len(x) < SEEDS_WANTED:
+        return "too few seeds"
+    if min(ref) <= mean(x) <= max(ref) and p_welch > ALPHA and p_perm > ALPHA:
+        return "parity"
+    return "not parity"
+
+
+def check():
+    ref = [1.0, 2.0, 3.0, 4.0, 5.0]
+    assert verdict([2.0, 3.0, 4.0], ref, 0.9, 0.9) == "too few seeds"
+    assert verdict([2.0, 3.0, 3.0, 4.0, 4.0], ref, 0.5, 0.5) == "parity"
+    # Inside the range, but one test at p <= 0.10: a difference is not ruled out.
+    assert verdict([2.0, 3.0, 3.0, 4.0, 4.0], ref, 0.5, 0.10) == "not parity"
+    assert verdict([2.0, 3.0, 3.0, 4.0, 4.0], ref, 0.08, 0.5) == "not parity"
+    # Outside the range, tests far from significant.
+    assert verdict([6.0, 6.0, 6.0, 6.0, 6.0], ref, 0.5, 0.5) == "not parity"
+    print("parity_stats: checks passed")
+
+
 def compare(task, label, folder, data, ref, good=False):
     """One row: the folder's seeds on task against ref (the reference's AUCs,
     None for the reference itself). Returns (row, AUCs or None)."""
@@ -106,13 +128,7 @@ def compare(task, label, folder, data, ref, good=False):
     t, df, pw = welch(x, ref) if len(x) >= 2 else (0.0, 0.0, 1.0)
     pp = permutation(x, ref)
     tests = f" {t:+.2f} ({df:.1f}), {pw:.3f} | {pp:.3f} |" if len(x) >= 2 else " | |"
-    significant = len(x) >= 2 and pw <= ALPHA and pp <= ALPHA
-    if len(x) < SEEDS_WANTED:
-        v = "too few seeds"
-    elif lo <= mean(x) <= hi and not significant:
-        v = "parity"
-    else:
-        v = "not parity"
+    v = verdict(x, ref, pw, pp)
     return cells + f" {mean(x) / mean(ref):.2f} |" + tests + f" {inside} of {len(x)} | {v} |", x
 
 
@@ -150,6 +166,9 @@ def sb3_table():
 
 
 def main():
+    if "--check" in sys.argv:
+        check()
+        return
     rows, sb3 = table(), sb3_table()
     if "--update-doc" in sys.argv:
         replace_table("performance.md", "#### Learning parity, from the stores", rows)
