@@ -50,6 +50,8 @@ COMPARISONS = [
     ("C1", "idp", "inverted_double_pendulum", "ours", "rs", 0, "every space learns well on IDP"),
     ("C1", "idp", "inverted_double_pendulum", "oai", "rs", 0, "every space learns well on IDP"),
     ("C2", "idp", "inverted_double_pendulum", "gc", "mc", 0, "GC and MC do not differ notably"),
+    ("C2", ("idp", "idp_mc_x"), "inverted_double_pendulum", "mc,x", "gc", 0,
+     "MC with the cart's x restored learns like GC"),
     ("C3", "idp", "inverted_double_pendulum", "rs+cp", "rs", 0, "RS+CP changes little"),
     ("C3", HOPPER, "hopper", "rs+c", "rs", 0, "RS+C changes little"),
     ("C4", HOPPER, "hopper", "rs@h2", "rs", +1, "history helps RS"),
@@ -59,6 +61,7 @@ COMPARISONS = [
     ("C8", HOPPER, "hopper", "search:paper", "rs", +1, "the searched space above RS"),
     ("C8", HOPPER, "hopper", "search:paper", "oai", 0, "the searched space comparable to OAI"),
     ("C8", "idp", "inverted_double_pendulum", "search:search", "rs", 0, "the searched space comparable to RS"),
+    ("C8", "idp", "inverted_double_pendulum", "search:search", "oai", 0, "the searched space comparable to OAI"),
     # Walker2d and HalfCheetah (experiments/repro/locomotion.yaml; "not yet run" until 2 seeds a side)
     ("C1", "locomotion", "walker2d", "ours", "rs", +1, "Ours learns faster than RS"),
     ("C1", "locomotion", "walker2d", "oai", "rs", +1, "RS learns worst (OAI)"),
