@@ -35,8 +35,10 @@ obspace::SpaceSpec ResolveSpace(const std::string& text, const std::string& file
 
 int CmdSpace(const std::string& task, const obspace::SpaceSpec& spec, int rollout, uint64_t seed);
 
-// The key=value pairs of a YAML config file (refusing duplicate keys).
-obspace::KeyValues ReadConfigFile(const std::string& config_file);
+// The key=value pairs of a YAML config file (refusing duplicate keys); a
+// run's config.yaml gets back the keys it leaves out at their stored value
+// (sac.gemm=openblas), with a note for those `given_later` does not set.
+obspace::KeyValues ReadConfigFile(const std::string& config_file, const obspace::KeyValues& given_later);
 
 // A config as the key=value pairs of its config.yaml.
 obspace::KeyValues FlatConfig(const obspace::TrainConfig& c);

@@ -47,9 +47,38 @@ namespace obspace::cli {
 
 using obspace::TaskModel;
 
-// The key=value pairs of a YAML config file (refusing duplicate keys).
-obspace::KeyValues ReadConfigFile(const std::string& config_file) {
-  return obspace::FlattenYaml(obspace::LoadYamlFile(config_file, "config"));
+// The key=value pairs of a YAML config file (refusing duplicate keys). A
+// run's own config.yaml leaves sac.gemm out where that run trained on
+// openblas (trial ids stay those of older runs); given such a file, the key
+// is put back, so the file retrains the run's kernel, not today's default,
+// and a note says so (unless `given_later`, the command line's keys, sets it).
+obspace::KeyValues ReadConfigFile(const std::string& config_file, const obspace::KeyValues& given_later) {
+  obspace::KeyValues kvs = obspace::FlattenYaml(obspace::LoadYamlFile(config_file, "config"));
+  const std::vector<std::string> omitted = obspace::OmittedKeysOfWrittenConfig(kvs);
+  if (omitted.empty()) return kvs;
+  const obspace::KeyValues stored = obspace::WithOmittedKeys(kvs);
+  // Name the keys whose stored value is not what today's default would give.
+  std::vector<std::string> put;
+  try {
+    const auto value_of = [](const obspace::KeyValues& pairs, const std::string& k) {
+      for (const auto& [key, value] : FlatConfig(obspace::ResolveTrainConfig(pairs, /*check_task=*/false)))
+        if (key == k) return value;
+      return std::string();
+    };
+    for (const std::string& k : omitted) {
+      const bool overridden = std::any_of(given_later.begin(), given_later.end(), [&](const auto& kv) { return kv.first == k; });
+      if (overridden) continue;
+      const std::string was = value_of(stored, k);
+      if (was != value_of(kvs, k)) put.push_back(k + "=" + was);
+    }
+  } catch (const std::exception&) {
+    return stored;  // the caller's resolve names what is wrong
+  }
+  if (!put.empty()) {
+    fmt::print(stderr, "obspace: '{}' is a run's config.yaml, which leaves out {}: training with {} as that run did "
+               "(--set to choose otherwise)\n", config_file, fmt::join(put, ", "), put.size() == 1 ? "it" : "them");
+  }
+  return stored;
 }
 
 // A config as the key=value pairs of its config.yaml, with the keys
@@ -73,10 +102,11 @@ std::vector<std::string> ChangedKeys(const obspace::TrainConfig& a, const obspac
 
 int CmdTrain(const std::string& config_file, const std::vector<std::string>& sets, const obspace::KeyValues& flags,
              std::string run_dir, bool resume, bool wait) {
+  obspace::KeyValues later = flags;
+  for (auto& kv : obspace::ParseSetFlags(sets)) later.push_back(std::move(kv));
   obspace::KeyValues kvs;
-  if (!config_file.empty()) kvs = ReadConfigFile(config_file);
-  kvs.insert(kvs.end(), flags.begin(), flags.end());
-  for (auto& kv : obspace::ParseSetFlags(sets)) kvs.push_back(std::move(kv));
+  if (!config_file.empty()) kvs = ReadConfigFile(config_file, later);
+  kvs.insert(kvs.end(), later.begin(), later.end());
   obspace::TrainConfig cfg = obspace::ResolveTrainConfig(kvs);
   obspace::Validate(cfg);
   if (run_dir.empty()) {
@@ -139,7 +169,9 @@ int CmdTrain(const std::string& config_file, const std::vector<std::string>& set
     }
   }
   const obspace::RuntimeInfo rt = obspace::ConfigureRuntime(cfg.threads);
-  spdlog::info("BLAS: {}; allocator: {}; threads: {}", rt.blas, rt.allocator, rt.torch_threads);
+  spdlog::info("BLAS: {}; allocator: {}; threads: {}; {}", rt.blas, rt.allocator, rt.torch_threads,
+               cfg.sac.backend == "fused" ? fmt::format("matmuls: {} {}", cfg.sac.gemm, cfg.sac.precision)
+                                          : "backend: " + cfg.sac.backend);
   // The run lifecycle every trainer shares (rl/run.h): open (resume or start
   // over), learn, finish (scores.yaml and policy.ckpt).
   const std::unique_ptr<obspace::SacLearner> learner = obspace::OpenRun("obspace: " + run_dir, cfg, run_dir);

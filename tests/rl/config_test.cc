@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <stdexcept>
 #include <string>
@@ -327,6 +328,33 @@ TEST(Yaml, IdentityTextIsTheOldRecordText) {
 TEST(Yaml, DefaultsRoundTrip) {
   const TrainConfig c;
   EXPECT_EQ(ToYaml(FromYaml(ToYaml(c))), ToYaml(c));
+}
+
+// A run's config.yaml, read back as a file of key=value pairs: the keys it
+// leaves out at their stored value (sac.gemm: openblas) are found and put
+// back; a file of a few keys is no run's config.yaml.
+TEST(Yaml, WrittenConfigGetsItsOmittedKeysBack) {
+  TrainConfig c;
+  c.sac.gemm = "openblas";
+  const std::string text = ToYaml(c);
+  ASSERT_FALSE(Contains(text, "gemm")) << text;
+  const KeyValues kvs = FlattenYaml(YAML::Load(text));
+  const std::vector<std::string> omitted = OmittedKeysOfWrittenConfig(kvs);
+  EXPECT_NE(std::find(omitted.begin(), omitted.end(), "sac.gemm"), omitted.end());
+  EXPECT_EQ(ResolveTrainConfig(WithOmittedKeys(kvs)).sac.gemm, "openblas");
+  EXPECT_EQ(ResolveTrainConfig(kvs).sac.gemm, "onednn");  // what the pairs alone mean
+  // An onednn run's file names its kernel, so nothing is put back that differs.
+  TrainConfig d;
+  const KeyValues dkvs = FlattenYaml(YAML::Load(ToYaml(d)));
+  EXPECT_EQ(ResolveTrainConfig(WithOmittedKeys(dkvs)).sac.gemm, "onednn");
+  // A hand-written file of a few keys, or one missing any key config.yaml
+  // writes, keeps today's defaults.
+  EXPECT_TRUE(OmittedKeysOfWrittenConfig({{"task", "hopper"}, {"space", "oai"}}).empty());
+  KeyValues partial = kvs;
+  partial.erase(std::remove_if(partial.begin(), partial.end(), [](const auto& kv) { return kv.first == "sac.tau"; }),
+                partial.end());
+  EXPECT_TRUE(OmittedKeysOfWrittenConfig(partial).empty());
+  EXPECT_TRUE(OmittedKeysOfWrittenConfig({{"sac.tau", "not a number"}}).empty());
 }
 
 }  // namespace

@@ -463,14 +463,38 @@ std::string RunKey(const TrainConfig& cfg) {
   return IdentityText(c);
 }
 
-KeyValues StoredKeyValues(const std::string& text) {
-  KeyValues kvs = FlattenYaml(YAML::Load(text));
+KeyValues StoredKeyValues(const std::string& text) { return WithOmittedKeys(FlattenYaml(YAML::Load(text))); }
+
+KeyValues WithOmittedKeys(KeyValues kvs) {
   for (const Field& f : Fields()) {
     if (f.omit_at == nullptr) continue;
     const bool given = std::any_of(kvs.begin(), kvs.end(), [&](const auto& kv) { return kv.first == f.key; });
     if (!given) kvs.emplace_back(f.key, f.omit_at);
   }
   return kvs;
+}
+
+std::vector<std::string> OmittedKeysOfWrittenConfig(const KeyValues& kvs) {
+  TrainConfig cfg;
+  try {
+    cfg = ResolveTrainConfig(WithOmittedKeys(kvs), /*check_task=*/false);
+  } catch (const std::exception&) {
+    return {};  // not a config at all: the caller's own resolve names what is wrong
+  }
+  const auto given = [&](const std::string& key) {
+    return std::any_of(kvs.begin(), kvs.end(), [&](const auto& kv) { return kv.first == key; });
+  };
+  // ToYaml's text of the config these pairs resolve to as a stored config
+  // (the omitted keys at their stored values): a file that gives every key
+  // of it was written by ToYaml (a run's config.yaml).
+  for (const auto& [k, v] : FlattenYaml(YAML::Load(ToYaml(cfg)))) {
+    if (!given(k)) return {};
+  }
+  std::vector<std::string> out;
+  for (const Field& f : Fields()) {
+    if (f.omit_at != nullptr && !given(f.key)) out.push_back(f.key);
+  }
+  return out;
 }
 
 TrainConfig FromYaml(const std::string& text) {

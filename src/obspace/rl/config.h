@@ -163,5 +163,13 @@ TrainConfig FromYaml(const std::string& text);
 // config leaves out (at its omit_at value, not always today's default:
 // sac.gemm was openblas before 2026-12-19) put back at that value.
 KeyValues StoredKeyValues(const std::string& text);
+// The same put-back on pairs already read.
+KeyValues WithOmittedKeys(KeyValues kvs);
+// For pairs read from a YAML file: when they give every key ToYaml writes for
+// the config they resolve to (the file is a run's config.yaml), the keys the
+// file leaves out that ToYaml omits at a stored value (sac.gemm: such a file
+// without it trained on openblas); otherwise (a hand-written file of a few
+// keys, where defaults apply) none.
+std::vector<std::string> OmittedKeysOfWrittenConfig(const KeyValues& kvs);
 
 }  // namespace obspace
