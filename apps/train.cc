@@ -57,7 +57,8 @@ obspace::KeyValues ReadConfigFile(const std::string& config_file, const obspace:
   const std::vector<std::string> omitted = obspace::OmittedKeysOfWrittenConfig(kvs);
   if (omitted.empty()) return kvs;
   const obspace::KeyValues stored = obspace::WithOmittedKeys(kvs);
-  // Name the keys whose stored value is not what today's default would give.
+  // Name the keys whose stored value is not what today's default would give
+  // (the fused engine's kernel; LibTorch runs have none).
   std::vector<std::string> put;
   try {
     const auto value_of = [](const obspace::KeyValues& pairs, const std::string& k) {
@@ -65,11 +66,12 @@ obspace::KeyValues ReadConfigFile(const std::string& config_file, const obspace:
         if (key == k) return value;
       return std::string();
     };
+    if (obspace::ResolveTrainConfig(stored, /*check_task=*/false).sac.backend != "fused") return stored;  // no kernel to name
     for (const std::string& k : omitted) {
       const bool overridden = std::any_of(given_later.begin(), given_later.end(), [&](const auto& kv) { return kv.first == k; });
       if (overridden) continue;
       const std::string was = value_of(stored, k);
-      if (was != value_of(kvs, k)) put.push_back(k + "=" + was);
+      if (was != value_of(kvs, k)) put.push_back(k + " (" + was + " in that run)");
     }
   } catch (const std::exception&) {
     return stored;  // the caller's resolve names what is wrong

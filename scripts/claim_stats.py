@@ -265,6 +265,8 @@ def check():
     assert verdict(+1, 1.0, 0.108, 0.10) == "consistent"
     assert verdict(+1, -1.0, 0.5, 0.5) == "not confirmed"
     assert verdict(-1, 1.0, 0.01, 0.01) == "contradicted"
+    assert verdict(-1, -1.0, 0.002, 0.10) == "confirmed"  # a slower space, as C5's Ours+x rows claim
+    assert verdict(-1, -1.0, 0.2, 0.10) == "consistent"
     print("claim_stats: checks passed")
 
 

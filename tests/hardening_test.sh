@@ -33,13 +33,19 @@ check config-duplicate-key 1 "key 'sac.tau' is given twice \(lines 3 and 4\)" --
 # sac.gemm out (ids of older runs), and --config puts it back, saying so;
 # a file of a few keys keeps today's default (onednn), and --set wins.
 "$BIN" train "${small[@]}" --steps 300 --set sac.gemm=openblas --run "$tmp/ob" >/dev/null 2>&1
-if grep -q gemm "$tmp/ob/config.yaml"; then echo "FAIL config-yaml-omits-openblas: $(grep gemm "$tmp/ob/config.yaml")"; fail=1; else echo "ok   config-yaml-omits-openblas"; fi
-check config-file-keeps-kernel 0 "leaves out sac.gemm=openblas: training with it as that run did" -- "$BIN" train --config "$tmp/ob/config.yaml" --run "$tmp/ob2"
+if [ ! -f "$tmp/ob/config.yaml" ]; then echo "FAIL config-yaml-omits-openblas: the openblas run wrote no config.yaml"; fail=1
+elif grep -q gemm "$tmp/ob/config.yaml"; then echo "FAIL config-yaml-omits-openblas: $(grep gemm "$tmp/ob/config.yaml")"; fail=1
+else echo "ok   config-yaml-omits-openblas"; fi
+check config-file-keeps-kernel 0 "leaves out sac.gemm \(openblas in that run\): training with it as that run did" -- "$BIN" train --config "$tmp/ob/config.yaml" --run "$tmp/ob2"
 check config-file-kernel-used 0 "matmuls: openblas fp32" -- "$BIN" train --config "$tmp/ob/config.yaml" --set total_steps=400 --run "$tmp/ob3"
 cmp -s "$tmp/ob/episodes.csv" "$tmp/ob2/episodes.csv" && echo "ok   config-file-same-run" || { echo "FAIL config-file-same-run: $tmp/ob2's episodes differ from the run its config.yaml came from"; fail=1; }
 printf 'task: %s\nsac_preset: paper\ntotal_steps: 300\neval_freq: 0\n' $idp > "$tmp/few.yaml"
 check config-few-keys-default 0 "matmuls: onednn fp32" -- "$BIN" train --config "$tmp/few.yaml" --run "$tmp/few"
-if "$BIN" train --config "$tmp/few.yaml" --run "$tmp/few2" 2>&1 | grep -q "leaves out"; then echo "FAIL config-few-keys-no-note"; fail=1; else echo "ok   config-few-keys-no-note"; fi
+out=$("$BIN" train --config "$tmp/few.yaml" --run "$tmp/few2" 2>&1); rc=$?
+if [ "$rc" = 0 ] && ! grep -q "leaves out" <<<"$out"; then echo "ok   config-few-keys-no-note"; else echo "FAIL config-few-keys-no-note: exit $rc: $out"; fail=1; fi
+"$BIN" train "${small[@]}" --steps 300 --run "$tmp/dn" >/dev/null 2>&1
+out=$("$BIN" train --config "$tmp/dn/config.yaml" --run "$tmp/dn2" 2>&1); rc=$?
+if [ "$rc" = 0 ] && grep -q "matmuls: onednn fp32" <<<"$out" && ! grep -q "leaves out" <<<"$out"; then echo "ok   config-file-onednn-no-note"; else echo "FAIL config-file-onednn-no-note: exit $rc: $out"; fail=1; fi
 out=$("$BIN" train --config "$tmp/ob/config.yaml" --set sac.gemm=onednn --run "$tmp/ob4" 2>&1)
 if grep -q "matmuls: onednn fp32" <<<"$out" && ! grep -q "leaves out" <<<"$out"; then echo "ok   config-file-set-wins"; else echo "FAIL config-file-set-wins: $out"; fail=1; fi
 check search-set-twice 1 "set sac.tau is given twice" -- "$BIN" search --set sac.tau=0.01 --set sac.tau=0.02 --dry-run --out "$tmp/j"

@@ -4,7 +4,7 @@
 # docs/reproduction.md's table of SB3 beside obspace (results/repro/sb3_*).
 set -u
 ROOT="$1"
-out=$(python3 "$ROOT/scripts/parity_stats.py" --check) || { echo "FAIL parity_stats.py --check: $out"; exit 1; }
+out=$(python3 "$ROOT/scripts/parity_stats.py" --check 2>&1) || { echo "FAIL parity_stats.py --check: $out"; exit 1; }
 grep -q "parity_stats: checks passed" <<<"$out" && echo "ok   parity-rule-checks" || { echo "FAIL no checks line"; exit 1; }
 table=$(python3 "$ROOT/scripts/parity_stats.py" --engines) || { echo "FAIL parity_stats.py: $table"; exit 1; }
 doc=$(sed -n '/^#### Learning parity, from the stores/,/^The rule:/p' "$ROOT/docs/performance.md" | grep '^|')

@@ -343,9 +343,12 @@ TEST(Yaml, WrittenConfigGetsItsOmittedKeysBack) {
   EXPECT_NE(std::find(omitted.begin(), omitted.end(), "sac.gemm"), omitted.end());
   EXPECT_EQ(ResolveTrainConfig(WithOmittedKeys(kvs)).sac.gemm, "openblas");
   EXPECT_EQ(ResolveTrainConfig(kvs).sac.gemm, "onednn");  // what the pairs alone mean
-  // An onednn run's file names its kernel, so nothing is put back that differs.
+  // An onednn run's file names its kernel: it is not among the keys put back.
   TrainConfig d;
   const KeyValues dkvs = FlattenYaml(YAML::Load(ToYaml(d)));
+  const std::vector<std::string> d_omitted = OmittedKeysOfWrittenConfig(dkvs);
+  EXPECT_FALSE(d_omitted.empty());  // a run's file (other keys are left out at their value)
+  EXPECT_EQ(std::find(d_omitted.begin(), d_omitted.end(), "sac.gemm"), d_omitted.end());
   EXPECT_EQ(ResolveTrainConfig(WithOmittedKeys(dkvs)).sac.gemm, "onednn");
   // A hand-written file of a few keys, or one missing any key config.yaml
   // writes, keeps today's defaults.

@@ -396,8 +396,12 @@ TrainConfig ResolveTrainConfig(const KeyValues& kvs, bool check_task) {
     if (k == "task" || k == "sac_preset") SetConfigValue(cfg, k, v);
   if (check_task) TaskSpecOf(cfg.task);  // throws listing the valid tasks (a task file: its own keys)
   ApplySacPreset(cfg.sac_preset, cfg.task, cfg.sac);
+  // task and sac_preset are final from the first pass (the last given wins):
+  // setting them again in order would parse a space given before a later
+  // task (a file's, then --task) against the earlier one.
   for (const auto& [k, v] : kvs)
-    if (k != "history" && k != "task_content") SetConfigValue(cfg, k, v);  // task_content: IdentityText's, derived
+    if (k != "history" && k != "task_content" && k != "task" && k != "sac_preset")
+      SetConfigValue(cfg, k, v);  // task_content: IdentityText's, derived
   for (const auto& [k, v] : kvs)
     if (k == "history") SetConfigValue(cfg, k, v);  // after `space`, whatever the order given
   return cfg;
