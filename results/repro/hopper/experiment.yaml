@@ -14,6 +14,8 @@
 # and probes of equal config (the start space, Algorithm 2 policies) are
 # shared by the two searches through the store.
 # Rerun: build/obspace run experiments/repro/hopper.yaml --out results/repro/hopper
+# sac.gemm: openblas: the kernel that trained the committed results (the
+# default became onednn on 2026-12-19; docs/performance.md).
 name: repro-hopper
 tasks: [hopper]
 searches:
@@ -31,6 +33,7 @@ spaces: [rs, oai, ours, ours+x, rs+c, "search:paper", "search:fast", "rs@h2", "o
 seeds: 3
 steps: 200000
 sac_preset: paper
+set: {sac.gemm: openblas}
 eval_freq: 10000
 eval_episodes: 10
 test_episodes: 10

@@ -1,3 +1,4 @@
 name: repro-hopper
 scale: 1
 source: experiments/repro/hopper.yaml
+gemm: openblas
