@@ -61,17 +61,14 @@ obspace::KeyValues ReadConfigFile(const std::string& config_file, const obspace:
   // (the fused engine's kernel; LibTorch runs have none).
   std::vector<std::string> put;
   try {
-    const auto value_of = [](const obspace::KeyValues& pairs, const std::string& k) {
-      for (const auto& [key, value] : FlatConfig(obspace::ResolveTrainConfig(pairs, /*check_task=*/false)))
-        if (key == k) return value;
-      return std::string();
-    };
-    if (obspace::ResolveTrainConfig(stored, /*check_task=*/false).sac.backend != "fused") return stored;  // no kernel to name
+    const obspace::TrainConfig with = obspace::ResolveTrainConfig(stored, /*check_task=*/false);
+    if (with.sac.backend != "fused") return stored;  // no kernel to name
+    std::map<std::string, std::string> was, now;
+    for (auto& [k, v] : FlatConfig(with)) was[k] = v;
+    for (auto& [k, v] : FlatConfig(obspace::ResolveTrainConfig(kvs, /*check_task=*/false))) now[k] = v;
     for (const std::string& k : omitted) {
       const bool overridden = std::any_of(given_later.begin(), given_later.end(), [&](const auto& kv) { return kv.first == k; });
-      if (overridden) continue;
-      const std::string was = value_of(stored, k);
-      if (was != value_of(kvs, k)) put.push_back(k + " (" + was + " in that run)");
+      if (!overridden && was[k] != now[k]) put.push_back(k + " (" + was[k] + " in that run)");
     }
   } catch (const std::exception&) {
     return stored;  // the caller's resolve names what is wrong
